@@ -1,0 +1,32 @@
+# Lintel: doorway detection for a semi-autonomous wheelchair.
+cmake_minimum_required(VERSION 3.25)
+project(lintel VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(LINTEL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(LINTEL_BUILD_TESTS "Build the test suite" ON)
+option(LINTEL_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+
+# Refuse dependency cycles between our own targets (as COLMAP does).
+set_property(GLOBAL PROPERTY GLOBAL_DEPENDS_NO_CYCLES ON)
+
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+include(cmake/LintelHelpers.cmake)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(LINTEL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

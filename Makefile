@@ -1,0 +1,28 @@
+# Thin wrapper: `make run` and `make test` are the two commands the README promises.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+
+.PHONY: deps configure build run test bench clean
+
+deps:
+	./scripts/install-deps.sh
+
+configure: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# Runs the headless runner on the embedded default input (a generated corridor clip).
+run: build
+	$(BUILD)/app/lintel --no-gui --out $(BUILD)/run/results.jsonl \
+	  --save-every 10 --save-dir $(BUILD)/run/frames
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD)/tests/bench/lintel_bench --benchmark_min_time=0.2
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,10 @@
+# app: the `lintel` executable (headless runner now; the GUI joins it in a later issue).
+lintel_add_library(lintel_app_lib
+  SOURCES cli.cpp eval_command.cpp interrupt.cpp progress.cpp run_command.cpp
+  PUBLIC_DEPS lintel_core
+  PRIVATE_DEPS opencv_imgcodecs)
+
+add_executable(lintel main.cpp)
+target_link_libraries(lintel PRIVATE lintel_app_lib lintel_core)
+target_compile_definitions(lintel PRIVATE LINTEL_VERSION="${PROJECT_VERSION}")
+lintel_set_common(lintel)

@@ -1,0 +1,168 @@
+// argv parsing for the runner and its sub-commands.
+#include "app/cli.h"
+
+#include "core/param_table.h"
+
+#include <charconv>
+
+namespace lintel {
+namespace {
+
+bool ParseInt(const std::string& text, int* out) {
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+bool ParseDouble(const std::string& text, double* out) {
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+}  // namespace
+
+std::string UsageText() {
+  return R"(usage: lintel [--no-gui] [COMMAND] [OPTIONS]
+
+Without --no-gui, lintel opens the tuning bench (GUI). With --no-gui it runs headless.
+
+Commands (headless):
+  run                 detect doorways in a source (the default command)
+  eval                score detections against YOLO labels
+
+Configuration (all commands):
+  --config FILE       JSON config (as the GUI exports it)
+  --preset NAME       default | thesis (the base the config file and --set apply to)
+  --set KEY=VALUE     override one parameter; repeatable (see docs/parameters.md)
+  --dump-config       print the effective configuration as JSON and exit
+  --save-config FILE  write the effective configuration (atomically) and exit
+  --frame-fit MODE    fit | stretch | native: how inputs reach camera size 640x480
+                      (default fit: scaled to fit 640x480 with the aspect ratio kept,
+                      as an undistorting camera delivers; stretch: exactly 640x480)
+
+run:
+  --source PATH       video file, image file, folder of images, or demo:corridor
+                      (default: demo:corridor, a generated corridor clip)
+  --out FILE          JSON lines, one per frame (default: standard output)
+  --save-every N      save a composite image every N frames into --save-dir
+  --save-dir DIR
+  --max-frames N      stop after N frames
+  --quiet             no progress on standard error
+
+eval:
+  --images DIR        images
+  --labels DIR        YOLO label files, <image stem>.txt
+  --iou X             minimum IoU for a match (default 0.3)
+  --hn-iou X          minimum IoU with a cabinet or fridge box for a hard-negative hit
+                      (default 0.1)
+  --out FILE          per-image JSON lines
+  --save-dir DIR      one picture per image: labelled doors green, matched detections
+                      yellow, false positives red, cabinet and fridge boxes grey
+
+Exit codes: 0 ok, 1 bad usage or config, 2 cannot open input or output,
+3 some frames or images unreadable (results so far kept), 130 interrupted.
+)";
+}
+
+std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
+  CliOptions o;
+  auto need = [&](int& i, const std::string& flag) -> std::optional<std::string> {
+    if (i + 1 >= argc) {
+      *error = flag + " needs a value";
+      return std::nullopt;
+    }
+    return std::string(argv[++i]);
+  };
+  bool command_seen = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    std::optional<std::string> v;
+    if (a == "--no-gui") {
+      o.no_gui = true;
+    } else if (a == "--help" || a == "-h") {
+      o.help = true;
+    } else if (a == "--version") {
+      o.version = true;
+    } else if (a == "--dump-config") {
+      o.dump_config = true;
+    } else if (a == "--quiet") {
+      o.quiet = true;
+    } else if (a == "--config" || a == "--preset" || a == "--set" || a == "--source" ||
+               a == "--out" || a == "--save-dir" || a == "--save-config" || a == "--images" ||
+               a == "--labels" || a == "--frame-fit") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (a == "--config") o.config_file = *v;
+      if (a == "--preset") o.preset = *v;
+      if (a == "--set") o.overrides.push_back(*v);
+      if (a == "--source") o.source = *v;
+      if (a == "--out") o.out = *v;
+      if (a == "--save-dir") o.save_dir = *v;
+      if (a == "--save-config") o.save_config = *v;
+      if (a == "--images") o.images_dir = *v;
+      if (a == "--labels") o.labels_dir = *v;
+      if (a == "--frame-fit") {
+        const auto fit = FrameFitFromString(*v);
+        if (!fit) {
+          *error = "--frame-fit: expected stretch, fit or native, got '" + *v + "'";
+          return std::nullopt;
+        }
+        o.frame_fit = *fit;
+      }
+    } else if (a == "--save-every" || a == "--max-frames") {
+      if (!(v = need(i, a))) return std::nullopt;
+      int n = 0;
+      if (!ParseInt(*v, &n) || n < 0) {
+        *error = a + ": expected a non-negative integer, got '" + *v + "'";
+        return std::nullopt;
+      }
+      (a == "--save-every" ? o.save_every : o.max_frames) = n;
+    } else if (a == "--iou" || a == "--hn-iou") {
+      if (!(v = need(i, a))) return std::nullopt;
+      double& target = a == "--iou" ? o.min_iou : o.hard_negative_iou;
+      if (!ParseDouble(*v, &target) || target <= 0 || target > 1) {
+        *error = a + ": expected a number in (0, 1], got '" + *v + "'";
+        return std::nullopt;
+      }
+    } else if (!command_seen && (a == "run" || a == "eval")) {
+      o.command = a;
+      command_seen = true;
+    } else {
+      *error = "unknown argument '" + a + "' (see lintel --help)";
+      return std::nullopt;
+    }
+  }
+  if (!PresetFromString(o.preset)) {
+    *error = "--preset: unknown preset '" + o.preset + "' (expected default or thesis)";
+    return std::nullopt;
+  }
+  if (o.command == "run" && o.save_every > 0 && o.save_dir.empty()) {
+    *error = "--save-every needs --save-dir";
+    return std::nullopt;
+  }
+  if (o.command == "eval" && !o.help && !o.dump_config && o.save_config.empty() &&
+      (o.images_dir.empty() || o.labels_dir.empty())) {
+    *error = "eval needs --images DIR and --labels DIR";
+    return std::nullopt;
+  }
+  return o;
+}
+
+std::optional<Config> ResolveConfig(const CliOptions& o, std::vector<std::string>* errors) {
+  Config config;
+  config.detector = MakePreset(*PresetFromString(o.preset));
+  if (!o.config_file.empty()) {
+    ConfigLoad load = LoadConfigFile(o.config_file, config);
+    if (!load.config) {
+      *errors = std::move(load.errors);
+      return std::nullopt;
+    }
+    config = *load.config;
+  }
+  for (const std::string& assignment : o.overrides) {
+    std::string error;
+    if (!ApplyOverride(assignment, &config.detector, &error)) errors->push_back(error);
+  }
+  if (!errors->empty()) return std::nullopt;
+  return config;
+}
+
+}  // namespace lintel

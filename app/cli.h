@@ -1,0 +1,55 @@
+// Command-line options of the headless runner, parsed from argv without any Qt.
+#pragma once
+
+#include "core/camera_frame.h"
+#include "core/config.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lintel {
+
+// Exit codes of `lintel --no-gui` (documented in the README).
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitUsage = 1,        // bad flag, bad config file or bad --set
+  kExitCannotOpen = 2,   // source, labels or output cannot be opened
+  kExitPartial = 3,      // some frames or images could not be read; results so far kept
+  kExitInterrupted = 130 // SIGINT or SIGTERM; the frame in hand was finished and flushed
+};
+
+struct CliOptions {
+  std::string command = "run";  // run | eval
+  bool no_gui = false;
+  bool help = false;
+  bool version = false;
+  bool dump_config = false;
+  std::string save_config;
+  std::string config_file;
+  std::string preset = "default";
+  std::vector<std::string> overrides;
+  FrameFit frame_fit = FrameFit::kFit;
+  // run
+  std::string source = "demo:corridor";
+  std::string out;              // "" = stdout
+  int save_every = 0;
+  std::string save_dir;
+  int max_frames = -1;
+  bool quiet = false;
+  // eval
+  std::string images_dir;
+  std::string labels_dir;
+  double min_iou = 0.3;
+  double hard_negative_iou = 0.1;
+};
+
+// Parses argv; nullopt with *error set on a bad command line.
+std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error);
+
+// Preset, then the config file (which may name its own preset), then each --set.
+std::optional<Config> ResolveConfig(const CliOptions& options, std::vector<std::string>* errors);
+
+std::string UsageText();
+
+}  // namespace lintel

@@ -1,0 +1,14 @@
+// The headless sub-commands of `lintel --no-gui`.
+#pragma once
+
+#include "app/cli.h"
+
+namespace lintel {
+
+// Detects doorways frame by frame; JSON lines out, optional composites. Returns an ExitCode.
+int RunDetect(const CliOptions& options, const Config& config);
+
+// Scores the detector against YOLO labels and prints recall, precision and hard negatives.
+int RunEval(const CliOptions& options, const Config& config);
+
+}  // namespace lintel

@@ -1,0 +1,69 @@
+// lintel: the tuning bench (GUI) and, with --no-gui, the headless runner.
+#include "app/cli.h"
+#include "app/commands.h"
+
+#include "core/config.h"
+#include "core/error.h"
+
+#include <exception>
+#include <iostream>
+
+#ifndef LINTEL_VERSION
+#define LINTEL_VERSION "0.0.0"
+#endif
+
+namespace {
+
+int Headless(const lintel::CliOptions& options) {
+  std::vector<std::string> errors;
+  const auto config = lintel::ResolveConfig(options, &errors);
+  if (!config) {
+    for (const std::string& e : errors) std::cerr << "lintel: " << e << "\n";
+    std::cerr << "lintel: configuration refused; nothing was run\n";
+    return lintel::kExitUsage;
+  }
+  if (options.dump_config) {
+    std::cout << lintel::ConfigToJson(*config);
+    return lintel::kExitOk;
+  }
+  if (!options.save_config.empty()) {
+    std::string error;
+    if (!lintel::SaveConfigFile(options.save_config, *config, &error)) {
+      std::cerr << "lintel: " << error << "\n";
+      return lintel::kExitCannotOpen;
+    }
+    return lintel::kExitOk;
+  }
+  if (options.command == "eval") return lintel::RunEval(options, *config);
+  return lintel::RunDetect(options, *config);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string error;
+  const auto options = lintel::ParseCli(argc, argv, &error);
+  if (!options) {
+    std::cerr << "lintel: " << error << "\n";
+    return lintel::kExitUsage;
+  }
+  if (options->help) {
+    std::cout << lintel::UsageText();
+    return lintel::kExitOk;
+  }
+  if (options->version) {
+    std::cout << "lintel " << LINTEL_VERSION << "\n";
+    return lintel::kExitOk;
+  }
+  if (!options->no_gui) {
+    std::cerr << "lintel: this build has no GUI yet (the tuning bench is issue #4); "
+                 "run with --no-gui\n";
+    return lintel::kExitUsage;
+  }
+  try {
+    return Headless(*options);
+  } catch (const std::exception& e) {  // broken invariants end here, with a message
+    std::cerr << "lintel: internal error: " << e.what() << "\n";
+    return 70;
+  }
+}

@@ -1,0 +1,25 @@
+// Progress with rate and ETA on standard error, for long inputs.
+#pragma once
+
+#include <chrono>
+
+namespace lintel {
+
+class Progress {
+ public:
+  Progress(int total, bool enabled);
+  void Update(int done);
+  void Finish(int done);
+
+ private:
+  void Print(int done, bool final_line);
+  using Clock = std::chrono::steady_clock;
+  int total_;
+  bool enabled_;
+  bool tty_;
+  Clock::time_point start_;
+  Clock::time_point last_;
+  bool printed_ = false;
+};
+
+}  // namespace lintel

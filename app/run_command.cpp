@@ -1,0 +1,105 @@
+// `lintel --no-gui run`: the headless runner.
+#include "app/commands.h"
+#include "app/interrupt.h"
+#include "app/progress.h"
+
+#include "core/atomic_file.h"
+#include "core/draw.h"
+#include "core/frame_source.h"
+#include "core/pipeline.h"
+#include "core/result_json.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace lintel {
+
+int RunDetect(const CliOptions& o, const Config& config) {
+  std::string error;
+  std::unique_ptr<FrameSource> source = OpenFrameSource(o.source, &error);
+  if (!source) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  if (!o.save_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.save_dir, ec);
+    if (ec) {
+      std::cerr << "lintel: " << o.save_dir << ": cannot create directory: " << ec.message() << "\n";
+      return kExitCannotOpen;
+    }
+  }
+  // Results go to a temporary file renamed over --out at the end, so an earlier good file is
+  // replaced only by a complete one (an interrupted or failed run still keeps what it did).
+  const std::string partial = o.out.empty() ? "" : o.out + ".partial";
+  std::ofstream file;
+  if (!partial.empty()) {
+    file.open(partial, std::ios::trunc);
+    if (!file) {
+      std::cerr << "lintel: " << partial << ": cannot open for writing\n";
+      return kExitCannotOpen;
+    }
+  }
+  std::ostream& out = partial.empty() ? std::cout : file;
+
+  InstallInterruptHandlers();
+  Progress progress(source->FrameCount(), !o.quiet);
+  int exit_code = kExitOk;
+  int frames = 0, errors = 0;
+  while (!InterruptRequested() && (o.max_frames < 0 || frames < o.max_frames)) {
+    FrameRead read = source->Read();
+    if (read.status == FrameRead::Status::kEnd) break;
+    if (read.status == FrameRead::Status::kError) {
+      std::cerr << "\nlintel: " << read.error << "\n";
+      ++errors;
+      exit_code = kExitPartial;
+      if (source->CanContinueAfterError()) continue;
+      break;
+    }
+    const CameraFrame camera = ToCameraFrame(read.image, o.frame_fit);
+    const FrameResult result = DetectDoorways(camera.image, config.detector);
+    out << FrameResultJson(result, source->Description(), read.index, read.name,
+                           {camera.to_source_x, camera.to_source_y})
+               .dump()
+        << "\n";
+    out.flush();
+    if (o.save_every > 0 && read.index % o.save_every == 0) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%06d.png", read.index);
+      const std::string path = (std::filesystem::path(o.save_dir) / name).string();
+      if (!cv::imwrite(path, DrawComposite(camera.image, result))) {
+        std::cerr << "\nlintel: " << path << ": cannot write composite\n";
+      }
+    }
+    ++frames;
+    progress.Update(frames);
+  }
+  progress.Finish(frames);
+  if (!partial.empty()) {
+    file.close();
+    std::error_code ec;
+    std::filesystem::rename(partial, o.out, ec);
+    if (ec) {
+      std::cerr << "lintel: " << o.out << ": cannot rename results into place: " << ec.message()
+                << " (results kept in " << partial << ")\n";
+      return kExitCannotOpen;
+    }
+  }
+  if (!o.quiet) {
+    std::cerr << "lintel: " << frames << " frames from " << source->Description();
+    if (errors) std::cerr << ", " << errors << " unreadable";
+    if (!o.out.empty()) std::cerr << " -> " << o.out;
+    std::cerr << "\n";
+  }
+  if (InterruptRequested()) {
+    std::cerr << "lintel: interrupted; " << frames << " frames written\n";
+    return kExitInterrupted;
+  }
+  return exit_code;
+}
+
+}  // namespace lintel

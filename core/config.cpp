@@ -1,0 +1,213 @@
+// JSON config: {"lintel_config_version": 1, "preset": "...", "params": {"group": {...}}}.
+#include "core/config.h"
+
+#include "core/atomic_file.h"
+#include "core/param_table.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace lintel {
+namespace {
+
+using nlohmann::json;
+
+// Line and column (1-based) of a byte offset, for JSON syntax errors.
+std::string LineColumn(const std::string& text, size_t byte) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+std::string TypeName(const json& value) { return value.type_name(); }
+
+// Reads one parameter value from JSON, checking its type and range.
+std::optional<double> ReadValue(const ParamSpec& spec, const json& value, std::string* error) {
+  switch (spec.type) {
+    case ParamType::kBool:
+      if (!value.is_boolean()) {
+        *error = "expected a boolean, got " + TypeName(value);
+        return std::nullopt;
+      }
+      return value.get<bool>() ? 1.0 : 0.0;
+    case ParamType::kEnum:
+      if (!value.is_string()) {
+        *error = "expected a string, got " + TypeName(value);
+        return std::nullopt;
+      }
+      return spec.Parse(value.get<std::string>(), error);
+    case ParamType::kInt:
+      if (!value.is_number_integer()) {
+        *error = "expected an integer, got " + (value.is_number() ? value.dump() : TypeName(value));
+        return std::nullopt;
+      }
+      return spec.Parse(std::to_string(value.get<long long>()), error);
+    case ParamType::kDouble: {
+      if (!value.is_number()) {
+        *error = "expected a number, got " + TypeName(value);
+        return std::nullopt;
+      }
+      std::ostringstream text;
+      text.precision(17);
+      text << value.get<double>();
+      return spec.Parse(text.str(), error);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const Config& base) {
+  ConfigLoad load;
+  auto problem = [&](const std::string& path, const std::string& message) {
+    load.errors.push_back(origin + ": " + path + (path.empty() ? "" : ": ") + message);
+  };
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    problem("", "not valid JSON at " + LineColumn(text, e.byte ? e.byte - 1 : 0));
+    return load;
+  }
+  if (!root.is_object()) {
+    problem("", "the top level must be an object, got " + TypeName(root));
+    return load;
+  }
+
+  Config config = base;
+  if (!root.contains("lintel_config_version")) {
+    problem("lintel_config_version", "missing (this program writes version " +
+                                         std::to_string(kConfigVersion) + ")");
+  } else if (!root["lintel_config_version"].is_number_integer() ||
+             root["lintel_config_version"].get<long long>() != kConfigVersion) {
+    problem("lintel_config_version", "unsupported version " +
+                                         root["lintel_config_version"].dump() +
+                                         " (this program reads version " +
+                                         std::to_string(kConfigVersion) + ")");
+  }
+  if (root.contains("preset")) {
+    const json& preset = root["preset"];
+    const auto p = preset.is_string() ? PresetFromString(preset.get<std::string>()) : std::nullopt;
+    if (!p) {
+      problem("preset", "unknown preset " + preset.dump() + " (expected \"default\" or \"thesis\")");
+    } else {
+      config.detector = MakePreset(*p);
+    }
+  }
+  for (const auto& [key, value] : root.items()) {
+    if (key == "lintel_config_version" || key == "preset" || key == "params") continue;
+    problem(key, "unknown key" + (key == "param" ? std::string(" (did you mean 'params'?)") : ""));
+  }
+  if (root.contains("params")) {
+    const json& groups = root["params"];
+    if (!groups.is_object()) {
+      problem("params", "expected an object, got " + TypeName(groups));
+    } else {
+      for (const auto& [group, fields] : groups.items()) {
+        const std::string group_path = "params." + group;
+        if (!fields.is_object()) {
+          problem(group_path, "expected an object of parameters, got " + TypeName(fields));
+          continue;
+        }
+        for (const auto& [name, value] : fields.items()) {
+          const std::string key = group + "." + name;
+          const ParamSpec* spec = FindParam(key);
+          if (!spec) {
+            const std::string suggestion = SuggestKey(key);
+            problem("params." + key, "unknown parameter" +
+                                         (suggestion.empty() ? std::string()
+                                                             : " (did you mean '" + suggestion + "'?)"));
+            continue;
+          }
+          std::string error;
+          const auto v = ReadValue(*spec, value, &error);
+          if (!v) {
+            problem("params." + key, error);
+            continue;
+          }
+          spec->set(config.detector, *v);
+        }
+      }
+    }
+  }
+  for (const std::string& message : Validate(config.detector)) problem("params", message);
+  if (load.errors.empty()) load.config = config;
+  return load;
+}
+
+ConfigLoad LoadConfigFile(const std::string& path, const Config& base) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ConfigLoad load;
+    load.errors.push_back(path + ": cannot open for reading");
+    return load;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseConfig(text.str(), path, base);
+}
+
+std::string ConfigToJson(const Config& config) {
+  json params = json::object();
+  for (const ParamSpec& spec : ParamTable()) {
+    const std::string group(spec.Group());
+    const std::string name(spec.key.substr(group.size() + 1));
+    const double v = spec.get(config.detector);
+    switch (spec.type) {
+      case ParamType::kBool: params[group][name] = v != 0; break;
+      case ParamType::kEnum: params[group][name] = spec.Format(v); break;
+      case ParamType::kInt: params[group][name] = static_cast<long long>(v); break;
+      case ParamType::kDouble: params[group][name] = v; break;
+    }
+  }
+  json root = {{"lintel_config_version", kConfigVersion}, {"params", params}};
+  return root.dump(2) + "\n";
+}
+
+bool SaveConfigFile(const std::string& path, const Config& config, std::string* error) {
+  return WriteFileAtomically(path, ConfigToJson(config), error);
+}
+
+bool ApplyOverride(const std::string& assignment, DetectorParams* params, std::string* error) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    *error = "--set " + assignment + ": expected key=value";
+    return false;
+  }
+  const std::string key = assignment.substr(0, eq);
+  const ParamSpec* spec = FindParam(key);
+  if (!spec) {
+    const std::string suggestion = SuggestKey(key);
+    *error = "--set " + key + ": unknown parameter" +
+             (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)");
+    return false;
+  }
+  std::string message;
+  const auto v = spec->Parse(assignment.substr(eq + 1), &message);
+  if (!v) {
+    *error = "--set " + key + ": " + message;
+    return false;
+  }
+  DetectorParams candidate = *params;
+  spec->set(candidate, *v);
+  const auto problems = Validate(candidate);
+  if (!problems.empty()) {
+    *error = "--set " + key + ": " + problems.front();
+    return false;
+  }
+  *params = candidate;
+  return true;
+}
+
+}  // namespace lintel

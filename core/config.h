@@ -1,0 +1,35 @@
+// The versioned JSON configuration file: load with precise errors, save atomically.
+#pragma once
+
+#include "core/params.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lintel {
+
+inline constexpr int kConfigVersion = 1;
+
+struct Config {
+  DetectorParams detector;
+};
+
+// Result of loading: a config, or every problem found (each "file: key.path: message").
+struct ConfigLoad {
+  std::optional<Config> config;
+  std::vector<std::string> errors;
+};
+
+// Parses JSON text. `origin` names the file in messages. Values not in the file keep the
+// value of `base` (the preset the file is applied on top of, unless it names its own).
+ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const Config& base);
+ConfigLoad LoadConfigFile(const std::string& path, const Config& base);
+
+std::string ConfigToJson(const Config& config);
+bool SaveConfigFile(const std::string& path, const Config& config, std::string* error);
+
+// Applies one "key=value" override to `params`; false with *error set (params untouched).
+bool ApplyOverride(const std::string& assignment, DetectorParams* params, std::string* error);
+
+}  // namespace lintel

@@ -1,0 +1,27 @@
+// Stages 2 and 5: vertical and horizontal edge images (8-bit, zero where no edge).
+#pragma once
+
+#include "core/params.h"
+
+#include <opencv2/core.hpp>
+
+namespace lintel {
+
+// First-order gradients of the working image, shared by both edge stages (16-bit signed).
+struct Gradients {
+  cv::Mat dx;
+  cv::Mat dy;
+};
+Gradients ComputeGradients(const cv::Mat& grey);
+
+// Laplacian: 3x3 aperture, saturated to 8 bit (negative responses become 0), threshold to zero.
+// SobelX: |dx| / 4 where |dx| >= |dy|, thinned to one pixel by horizontal non-maximum
+// suppression, threshold to zero. `gradients` is needed only for SobelX.
+cv::Mat VerticalEdges(const cv::Mat& grey, const Gradients* gradients, const VerticalParams& p);
+
+// SobelYY: 2nd-order y Sobel saturated to 8 bit, threshold to zero (the thesis).
+// SobelY: |dy| / 4 thinned by vertical non-maximum suppression, threshold to zero.
+cv::Mat HorizontalEdges(const cv::Mat& grey, const Gradients* gradients,
+                        const HorizontalParams& p);
+
+}  // namespace lintel

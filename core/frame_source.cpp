@@ -1,0 +1,143 @@
+// Video (OpenCV FFmpeg backend), image folder, single image and demo sources.
+#include "core/frame_source.h"
+
+#include "core/demo_corridor.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+namespace lintel {
+namespace fs = std::filesystem;
+namespace {
+
+bool IsImageFile(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".bmp" || ext == ".tif" ||
+         ext == ".tiff";
+}
+
+class ImageListSource : public FrameSource {
+ public:
+  ImageListSource(std::string description, std::vector<std::string> files)
+      : description_(std::move(description)), files_(std::move(files)) {}
+  std::string Description() const override { return description_; }
+  int FrameCount() const override { return static_cast<int>(files_.size()); }
+  bool CanContinueAfterError() const override { return true; }
+  FrameRead Read() override {
+    FrameRead r;
+    if (next_ >= files_.size()) return r;
+    r.index = static_cast<int>(next_);
+    const std::string& file = files_[next_++];
+    r.name = fs::path(file).filename().string();
+    r.image = cv::imread(file, cv::IMREAD_COLOR);
+    if (r.image.empty()) {
+      r.status = FrameRead::Status::kError;
+      r.error = file + ": frame " + std::to_string(r.index) + ": cannot decode image";
+      return r;
+    }
+    r.status = FrameRead::Status::kFrame;
+    return r;
+  }
+
+ private:
+  std::string description_;
+  std::vector<std::string> files_;
+  size_t next_ = 0;
+};
+
+class VideoSource : public FrameSource {
+ public:
+  VideoSource(std::string path, cv::VideoCapture capture)
+      : path_(std::move(path)), capture_(std::move(capture)) {
+    const double n = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+    frame_count_ = n > 0 ? static_cast<int>(n) : -1;
+  }
+  std::string Description() const override { return path_; }
+  int FrameCount() const override { return frame_count_; }
+  FrameRead Read() override {
+    FrameRead r;
+    r.index = next_;
+    if (ended_) return r;
+    if (!capture_.read(r.image) || r.image.empty()) {
+      ended_ = true;
+      // The container's frame count tells a clean end from a truncated or corrupt stream.
+      if (frame_count_ > 0 && next_ < frame_count_ - 1) {
+        r.status = FrameRead::Status::kError;
+        r.error = path_ + ": frame " + std::to_string(next_) + ": cannot decode (file truncated or "
+                  "corrupt; container says " + std::to_string(frame_count_) + " frames)";
+      }
+      return r;
+    }
+    r.status = FrameRead::Status::kFrame;
+    ++next_;
+    return r;
+  }
+
+ private:
+  std::string path_;
+  cv::VideoCapture capture_;
+  int frame_count_ = -1;
+  int next_ = 0;
+  bool ended_ = false;
+};
+
+class DemoSource : public FrameSource {
+ public:
+  std::string Description() const override { return "demo:corridor"; }
+  int FrameCount() const override { return corridor_.FrameCount(); }
+  FrameRead Read() override {
+    FrameRead r;
+    r.index = next_;
+    if (next_ >= corridor_.FrameCount()) return r;
+    r.image = corridor_.Render(next_++);
+    r.status = FrameRead::Status::kFrame;
+    return r;
+  }
+
+ private:
+  DemoCorridor corridor_;
+  int next_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::string> ListImages(const std::string& dir) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file() && IsImageFile(entry.path())) files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::string* error) {
+  if (spec == "demo:corridor") return std::make_unique<DemoSource>();
+  std::error_code ec;
+  if (!fs::exists(spec, ec)) {
+    *error = spec + ": no such file or directory";
+    return nullptr;
+  }
+  if (fs::is_directory(spec, ec)) {
+    auto files = ListImages(spec);
+    if (files.empty()) {
+      *error = spec + ": directory holds no images (jpg, jpeg, png, bmp, tif)";
+      return nullptr;
+    }
+    return std::make_unique<ImageListSource>(spec, std::move(files));
+  }
+  if (IsImageFile(spec)) return std::make_unique<ImageListSource>(spec, std::vector{spec});
+  cv::VideoCapture capture;
+  if (!capture.open(spec, cv::CAP_FFMPEG) || !capture.isOpened()) {
+    *error = spec + ": cannot open as video (OpenCV FFmpeg backend) or image";
+    return nullptr;
+  }
+  return std::make_unique<VideoSource>(spec, std::move(capture));
+}
+
+}  // namespace lintel

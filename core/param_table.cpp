@@ -1,0 +1,286 @@
+// The parameter table: every tunable value of the detector, declared once.
+#include "core/param_table.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace lintel {
+namespace {
+
+// Each entry binds a key to one struct field through two capture-free lambdas.
+#define LINTEL_PARAM(KEY, TYPE, FIELD, DEF, THESIS, LO, HI, STEP, UNIT, HELP, ...)        \
+  ParamSpec {                                                                              \
+    KEY, ParamType::TYPE, DEF, THESIS, LO, HI, STEP, UNIT, HELP, {__VA_ARGS__},            \
+        [](const DetectorParams& p) { return static_cast<double>(p.FIELD); },              \
+        [](DetectorParams& p, double v) {                                                  \
+          p.FIELD = static_cast<decltype(p.FIELD)>(                                        \
+              static_cast<std::conditional_t<std::is_enum_v<decltype(p.FIELD)>, int,      \
+                                             decltype(p.FIELD)>>(                          \
+                  std::is_floating_point_v<decltype(p.FIELD)> ? v : std::round(v)));       \
+        }                                                                                  \
+  }
+
+const std::vector<ParamSpec>& Table() {
+  static const std::vector<ParamSpec> table = {
+      LINTEL_PARAM("geometry.scale_with_image", kBool, geometry.scale_with_image, 1, 0, 0, 1, 1,
+                   "", "Scale px240 lengths by working rows / 240 (thesis: raw pixels)"),
+
+      LINTEL_PARAM("vertical.edge_op", kEnum, vertical.edge_op, 1, 0, 0, 1, 1, "",
+                   "Vertical-edge operator: 3x3 Laplacian (thesis) or |d/dx| Sobel with "
+                   "horizontal non-maximum suppression",
+                   "laplacian", "sobel_x"),
+      LINTEL_PARAM("vertical.edge_threshold", kInt, vertical.edge_threshold, 12, 32, 0, 255, 1,
+                   "8-bit", "Vertical-edge strength below this is set to zero"),
+      LINTEL_PARAM("vertical.extractor", kEnum, vertical.extractor, 1, 0, 0, 1, 1, "",
+                   "Segment finder: probabilistic Hough over all angles (thesis) or a chain "
+                   "tracer restricted to near-vertical lines",
+                   "hough", "chain"),
+      LINTEL_PARAM("vertical.hough_min_votes", kInt, vertical.hough_min_votes, 40, 40, 1, 200, 1,
+                   "votes", "HoughLinesP accumulator threshold (hough extractor only)"),
+      LINTEL_PARAM("vertical.min_length", kDouble, vertical.min_length, 36, 40, 5, 240, 1,
+                   "px240", "Shortest vertical segment kept"),
+      LINTEL_PARAM("vertical.max_gap", kDouble, vertical.max_gap, 4, 4, 0, 30, 1, "px240",
+                   "Largest gap bridged inside one vertical segment"),
+      LINTEL_PARAM("vertical.max_x_drift", kDouble, vertical.max_x_drift, 4, 4, 0, 30, 1,
+                   "px240", "Hough extractor: largest |x_top - x_bottom| (VERT_ENOUGH)"),
+      LINTEL_PARAM("vertical.max_tilt_deg", kDouble, vertical.max_tilt_deg, 6, 6, 0, 30, 0.5,
+                   "deg", "Chain extractor: largest tilt of a jamb from vertical"),
+
+      LINTEL_PARAM("vmerge.method", kEnum, vmerge.method, 1, 0, 0, 1, 1, "",
+                   "Vertical merge: the thesis's neighbour rules or collinear union",
+                   "thesis", "collinear"),
+      LINTEL_PARAM("vmerge.hgap", kDouble, vmerge.hgap, 2, 2, 0, 20, 1, "px240",
+                   "Columns apart that still count as the same vertical line (HGAP)"),
+      LINTEL_PARAM("vmerge.vgap", kDouble, vmerge.vgap, 7, 7, 0, 60, 1, "px240",
+                   "Rows of gap still joined into one vertical line (VGAP)"),
+      LINTEL_PARAM("vmerge.max_top_row", kDouble, vmerge.max_top_row, 110, 85, 0, 240, 1,
+                   "px240", "Jambs whose top lies below this row are dropped (MIN_VLINE_TOP)"),
+      LINTEL_PARAM("vmerge.thesis_lowest_top", kBool, vmerge.thesis_lowest_top, 0, 1, 0, 1, 1,
+                   "", "Reproduce the thesis defect: lowestTop read from a stale line"),
+
+      LINTEL_PARAM("horizontal.edge_op", kEnum, horizontal.edge_op, 1, 0, 0, 1, 1, "",
+                   "Horizontal-edge operator: 2nd-order y Sobel (thesis) or |d/dy| Sobel with "
+                   "vertical non-maximum suppression",
+                   "sobel_yy", "sobel_y"),
+      LINTEL_PARAM("horizontal.edge_threshold", kInt, horizontal.edge_threshold, 12, 32, 0, 255,
+                   1, "8-bit", "Horizontal-edge strength below this is set to zero"),
+      LINTEL_PARAM("horizontal.extractor", kEnum, horizontal.extractor, 1, 0, 0, 1, 1, "",
+                   "Segment finder: probabilistic Hough (thesis) or a chain tracer over "
+                   "slopes up to horizontal.max_slope",
+                   "hough", "chain"),
+      LINTEL_PARAM("horizontal.hough_min_votes", kInt, horizontal.hough_min_votes, 10, 10, 1, 200,
+                   1, "votes", "HoughLinesP accumulator threshold (hough extractor only)"),
+      LINTEL_PARAM("horizontal.min_length", kDouble, horizontal.min_length, 12, 15, 2, 240, 1,
+                   "px240", "Shortest horizontal segment kept"),
+      LINTEL_PARAM("horizontal.max_gap", kDouble, horizontal.max_gap, 3, 5, 0, 30, 1, "px240",
+                   "Largest gap bridged inside one horizontal segment"),
+      LINTEL_PARAM("horizontal.max_slope", kDouble, horizontal.max_slope, 2.0, 0.75, 0, 10, 0.05,
+                   "dy/dx", "Steepest lintel kept (HORZ_ENOUGH); side doors slope steeply"),
+      LINTEL_PARAM("horizontal.roi_margin", kDouble, horizontal.roi_margin, 13, 0, 0, 120, 1,
+                   "px240", "Rows below the lowest jamb top that are still searched for lintels"),
+
+      LINTEL_PARAM("hmerge.method", kEnum, hmerge.method, 1, 0, 0, 1, 1, "",
+                   "Horizontal merge: the thesis's rules (improper joins, Fig. 4.12) or "
+                   "collinear union",
+                   "thesis", "collinear"),
+      LINTEL_PARAM("hmerge.hgap", kDouble, hmerge.hgap, 5, 5, 0, 40, 1, "px240",
+                   "Horizontal gap still joined (HGAP)"),
+      LINTEL_PARAM("hmerge.vgap", kDouble, hmerge.vgap, 3, 4, 0, 30, 1, "px240",
+                   "Vertical offset still the same line (VGAP)"),
+
+      LINTEL_PARAM("match.method", kEnum, match.method, 1, 0, 0, 1, 1, "",
+                   "Jamb-lintel matching: thesis (first match per lintel) or lintel coverage "
+                   "over every jamb pair with non-maximum suppression",
+                   "thesis", "coverage"),
+      LINTEL_PARAM("match.corner_distance", kDouble, match.corner_distance, 13, 13, 1, 60, 1,
+                   "px240", "Largest distance from a lintel end to a jamb top (CORNER_DISTANCE)"),
+      LINTEL_PARAM("match.min_jamb_separation", kDouble, match.min_jamb_separation, 12, 12, 1,
+                   240, 1, "px240", "Jamb tops must be further apart than this (JAMB_DISTANCE)"),
+      LINTEL_PARAM("match.min_lintel_coverage", kDouble, match.min_lintel_coverage, 0.8, 0, 0, 1,
+                   0.05, "fraction", "Part of the span between jamb tops covered by lintel edges"),
+      LINTEL_PARAM("match.min_aspect", kDouble, match.min_aspect, 1.5, 0, 0, 20, 0.1, "h/w",
+                   "Smallest candidate height / width"),
+      LINTEL_PARAM("match.max_aspect", kDouble, match.max_aspect, 8, 1000, 0, 1000, 0.5, "h/w",
+                   "Largest candidate height / width"),
+      LINTEL_PARAM("match.min_jamb_ratio", kDouble, match.min_jamb_ratio, 0.45, 0, 0, 1, 0.05,
+                   "fraction", "Shorter jamb length / longer jamb length"),
+      LINTEL_PARAM("match.nms_iou", kDouble, match.nms_iou, 0.1, 1, 0, 1, 0.05, "IoU",
+                   "A candidate overlapping a better one by more than this is dropped (1: off)"),
+      LINTEL_PARAM("match.min_height", kDouble, match.min_height, 100, 0, 0, 240, 1, "px240",
+                   "Shortest candidate, lintel to the lower jamb end (doors within range are tall)"),
+      LINTEL_PARAM("match.border_jambs", kBool, match.border_jambs, 1, 0, 0, 1, 1, "",
+                   "A lintel reaching the image border may use the border as its second jamb "
+                   "(near doors cut by the frame; coverage matching only)"),
+  };
+  return table;
+}
+
+#undef LINTEL_PARAM
+
+size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::span<const ParamSpec> ParamTable() { return Table(); }
+
+const ParamSpec* FindParam(std::string_view key) {
+  for (const ParamSpec& spec : Table()) {
+    if (spec.key == key) return &spec;
+  }
+  return nullptr;
+}
+
+std::string SuggestKey(std::string_view key) {
+  std::string best;
+  size_t best_distance = key.size() / 2 + 2;  // further than this is not a typo
+  for (const ParamSpec& spec : Table()) {
+    const size_t d = EditDistance(key, spec.key);
+    // A bare field name ("max_gap") also suggests its full key.
+    const size_t tail = EditDistance(key, spec.key.substr(spec.key.find('.') + 1));
+    const size_t score = std::min(d, tail + 1);
+    if (score < best_distance) {
+      best_distance = score;
+      best = std::string(spec.key);
+    }
+  }
+  return best;
+}
+
+std::string ParamSpec::Format(double value) const {
+  switch (type) {
+    case ParamType::kBool:
+      return value != 0 ? "true" : "false";
+    case ParamType::kEnum: {
+      const auto i = static_cast<size_t>(value);
+      return i < enum_names.size() ? std::string(enum_names[i]) : std::to_string(i);
+    }
+    case ParamType::kInt:
+      return std::to_string(static_cast<long long>(std::llround(value)));
+    case ParamType::kDouble: {
+      std::ostringstream out;
+      out << value;
+      return out.str();
+    }
+  }
+  return {};
+}
+
+std::optional<double> ParamSpec::Parse(std::string_view text, std::string* error) const {
+  auto fail = [&](std::string message) -> std::optional<double> {
+    if (error) *error = std::move(message);
+    return std::nullopt;
+  };
+  std::optional<double> value;
+  switch (type) {
+    case ParamType::kBool:
+      if (text == "true" || text == "1" || text == "on") value = 1;
+      if (text == "false" || text == "0" || text == "off") value = 0;
+      if (!value) return fail("expected true or false, got '" + std::string(text) + "'");
+      return value;
+    case ParamType::kEnum: {
+      std::string names;
+      for (size_t i = 0; i < enum_names.size(); ++i) {
+        if (enum_names[i] == text) return static_cast<double>(i);
+        names += (i ? ", " : "") + std::string(enum_names[i]);
+      }
+      return fail("expected one of " + names + ", got '" + std::string(text) + "'");
+    }
+    case ParamType::kInt:
+    case ParamType::kDouble: {
+      double v = 0;
+      const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
+        return fail("expected a number, got '" + std::string(text) + "'");
+      }
+      if (type == ParamType::kInt && v != std::round(v)) {
+        return fail("expected an integer, got '" + std::string(text) + "'");
+      }
+      value = v;
+      break;
+    }
+  }
+  if (*value < min || *value > max) {
+    return fail("value " + std::string(text) + " is out of range [" + Format(min) + ", " +
+                Format(max) + "]");
+  }
+  return value;
+}
+
+std::optional<Preset> PresetFromString(std::string_view name) {
+  if (name == "default") return Preset::kDefault;
+  if (name == "thesis") return Preset::kThesis;
+  return std::nullopt;
+}
+
+DetectorParams MakePreset(Preset preset) {
+  DetectorParams params;
+  for (const ParamSpec& spec : Table()) {
+    spec.set(params, preset == Preset::kThesis ? spec.thesis_value : spec.default_value);
+  }
+  return params;
+}
+
+std::vector<std::string> Validate(const DetectorParams& params) {
+  std::vector<std::string> problems;
+  for (const ParamSpec& spec : Table()) {
+    const double v = spec.get(params);
+    if (!std::isfinite(v) || v < spec.min || v > spec.max) {
+      problems.push_back(std::string(spec.key) + ": value " + spec.Format(v) +
+                         " is out of range [" + spec.Format(spec.min) + ", " +
+                         spec.Format(spec.max) + "]");
+    }
+  }
+  if (params.match.min_aspect > params.match.max_aspect) {
+    problems.push_back("match.min_aspect: must not exceed match.max_aspect");
+  }
+  return problems;
+}
+
+std::vector<std::string> ChangedKeys(const DetectorParams& params) {
+  std::vector<std::string> keys;
+  for (const ParamSpec& spec : Table()) {
+    if (spec.get(params) != spec.default_value) keys.emplace_back(spec.key);
+  }
+  return keys;
+}
+
+std::string ParamTableMarkdown() {
+  std::ostringstream out;
+  out << "| key | default | thesis | range | step | unit | meaning |\n";
+  out << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const ParamSpec& spec : Table()) {
+    std::string range;
+    if (spec.type == ParamType::kEnum) {
+      for (size_t i = 0; i < spec.enum_names.size(); ++i) {
+        range += (i ? " \\| " : "") + std::string(spec.enum_names[i]);
+      }
+    } else if (spec.type == ParamType::kBool) {
+      range = "true \\| false";
+    } else {
+      range = spec.Format(spec.min) + " to " + spec.Format(spec.max);
+    }
+    out << "| `" << spec.key << "` | " << spec.Format(spec.default_value) << " | "
+        << spec.Format(spec.thesis_value) << " | " << range << " | "
+        << (spec.type == ParamType::kEnum || spec.type == ParamType::kBool ? std::string("")
+                                                                            : spec.Format(spec.step))
+        << " | " << spec.unit << " | " << spec.help << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace lintel

@@ -1,0 +1,173 @@
+// Wires the stages together and times each one.
+#include "core/pipeline.h"
+
+#include "core/chain_segments.h"
+#include "core/collinear_merge.h"
+#include "core/coverage_match.h"
+#include "core/edges.h"
+#include "core/preprocess.h"
+#include "core/thesis_stages.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace lintel {
+namespace {
+
+class StageTimer {
+ public:
+  explicit StageTimer(FrameResult* result) : result_(result), last_(Clock::now()) {}
+  void Lap(const char* stage) {
+    const auto now = Clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    result_->timings.push_back({stage, ms});
+    result_->total_ms += ms;
+    last_ = now;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  FrameResult* result_;
+  Clock::time_point last_;
+};
+
+}  // namespace
+
+const std::vector<const char*>& StageNames() {
+  static const std::vector<const char*> names = {
+      "preprocess",          "vertical_edges",   "vertical_segments",
+      "vertical_merge",      "horizontal_edges", "horizontal_segments",
+      "horizontal_merge",    "match"};
+  return names;
+}
+
+FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
+  FrameResult r;
+  r.frame_size = frame.size();
+  StageTimer timer(&r);
+
+  r.working = Preprocess(frame);
+  r.working_to_frame = static_cast<double>(frame.cols) / r.working.cols;
+  const int rows = r.working.rows;
+  auto px = [&](double px240) { return ScaledPx(p.geometry, px240, rows); };
+  auto ipx = [&](double px240) { return static_cast<int>(std::lround(px(px240))); };
+  timer.Lap("preprocess");
+
+  Gradients gradients;
+  const bool need_gradients = p.vertical.edge_op == VerticalEdgeOp::kSobelX ||
+                              p.horizontal.edge_op == HorizontalEdgeOp::kSobelY;
+  if (need_gradients) gradients = ComputeGradients(r.working);
+  r.vertical_edges = VerticalEdges(r.working, need_gradients ? &gradients : nullptr, p.vertical);
+  timer.Lap("vertical_edges");
+
+  HoughLines vertical_hough;
+  if (p.vertical.extractor == Extractor::kHough) {
+    vertical_hough = HoughSegments(r.vertical_edges, p.vertical.hough_min_votes,
+                                   px(p.vertical.min_length), px(p.vertical.max_gap));
+  } else {
+    ChainOptions o;
+    o.min_length = px(p.vertical.min_length);
+    o.max_gap = ipx(p.vertical.max_gap);
+    o.max_tilt_deg = p.vertical.max_tilt_deg;
+    r.raw_vertical = TraceVerticalSegments(r.vertical_edges, o);
+  }
+  timer.Lap("vertical_segments");
+
+  if (p.vmerge.method == MergeMethod::kThesis || p.vertical.extractor == Extractor::kHough) {
+    // The thesis filters and merges in one pass over its sequence (see ThesisVerticals).
+    if (p.vertical.extractor == Extractor::kChain) {
+      for (const Segment& s : r.raw_vertical) {
+        vertical_hough.emplace_back(cvRound(s.a.x), cvRound(s.a.y), cvRound(s.b.x), cvRound(s.b.y));
+      }
+    }
+    VerticalStage v = ThesisVerticals(vertical_hough, ipx(p.vertical.max_x_drift), ipx(p.vmerge.hgap),
+                                      ipx(p.vmerge.vgap), ipx(p.vmerge.max_top_row),
+                                      p.vmerge.thesis_lowest_top);
+    if (p.vmerge.method == MergeMethod::kCollinear) {
+      v.merged = MergeVerticalCollinear(v.raw, px(p.vmerge.hgap), px(p.vmerge.vgap));
+    }
+    r.raw_vertical = std::move(v.raw);
+    r.merged_vertical = std::move(v.merged);
+    r.lowest_top = v.lowest_top;
+    if (p.vmerge.method == MergeMethod::kCollinear) r.lowest_top = -2;  // recomputed below
+  } else {
+    r.merged_vertical = MergeVerticalCollinear(r.raw_vertical, px(p.vmerge.hgap), px(p.vmerge.vgap));
+    r.lowest_top = -2;
+  }
+  if (r.lowest_top == -2) {
+    // Drop jambs whose top is too low for a doorway, then the lowest remaining top.
+    const float max_top = static_cast<float>(px(p.vmerge.max_top_row));
+    Segments kept;
+    r.lowest_top = -1;
+    for (const Segment& s : r.merged_vertical) {
+      if (s.b.y > max_top) continue;
+      kept.push_back(s);
+      r.lowest_top = std::max(r.lowest_top, static_cast<int>(std::lround(s.b.y)));
+    }
+    r.merged_vertical = std::move(kept);
+  }
+  timer.Lap("vertical_merge");
+
+  // Lintels are only searched for when a doorway is possible (two jambs), above the jambs.
+  if (r.merged_vertical.size() >= 2) {
+    r.horizontal_edges =
+        HorizontalEdges(r.working, need_gradients ? &gradients : nullptr, p.horizontal);
+    if (p.vmerge.thesis_lowest_top) {
+      const int cap = ipx(p.vmerge.max_top_row);
+      r.horizontal_rows = (cap > r.lowest_top && r.lowest_top > 0) ? r.lowest_top : cap;
+    } else {
+      r.horizontal_rows = r.lowest_top + ipx(p.horizontal.roi_margin) + 1;
+    }
+    r.horizontal_rows = std::clamp(r.horizontal_rows, 0, rows);
+    timer.Lap("horizontal_edges");
+
+    if (p.horizontal.extractor == Extractor::kHough) {
+      const HoughLines lines = HoughSegments(
+          r.horizontal_edges(cv::Rect(0, 0, r.working.cols, r.horizontal_rows)),
+          p.horizontal.hough_min_votes, px(p.horizontal.min_length), px(p.horizontal.max_gap));
+      r.raw_horizontal = ThesisHorizontalFilter(lines, p.horizontal.max_slope);
+    } else {
+      ChainOptions o;
+      o.min_length = px(p.horizontal.min_length);
+      o.max_gap = ipx(p.horizontal.max_gap);
+      o.max_slope = p.horizontal.max_slope;
+      o.row_limit = r.horizontal_rows;
+      r.raw_horizontal = TraceHorizontalSegments(r.horizontal_edges, o);
+    }
+    timer.Lap("horizontal_segments");
+
+    r.merged_horizontal =
+        p.hmerge.method == MergeMethod::kThesis
+            ? ThesisHorizontalMerge(r.raw_horizontal, ipx(p.hmerge.hgap), ipx(p.hmerge.vgap))
+            : MergeHorizontalCollinear(r.raw_horizontal, px(p.hmerge.hgap), px(p.hmerge.vgap));
+    timer.Lap("horizontal_merge");
+
+    if (p.match.method == MatchMethod::kThesis) {
+      r.doors = ThesisMatch(r.merged_vertical, r.merged_horizontal, px(p.match.corner_distance),
+                            px(p.match.min_jamb_separation));
+      for (DoorCandidate& d : r.doors) d.bbox = CandidateBox(d);
+      r.doors = SuppressOverlaps(std::move(r.doors), p.match.nms_iou);
+    } else {
+      CoverageOptions o;
+      o.corner_distance = px(p.match.corner_distance);
+      o.min_separation = px(p.match.min_jamb_separation);
+      o.min_coverage = p.match.min_lintel_coverage;
+      o.max_slope = p.horizontal.max_slope;
+      o.min_aspect = p.match.min_aspect;
+      o.max_aspect = p.match.max_aspect;
+      o.min_jamb_ratio = p.match.min_jamb_ratio;
+      o.min_height = px(p.match.min_height);
+      o.nms_iou = p.match.nms_iou;
+      o.image_cols = p.match.border_jambs ? r.working.cols : 0;
+      r.doors = MatchByCoverage(r.merged_vertical, r.merged_horizontal, o);
+    }
+    timer.Lap("match");
+  } else {
+    for (const char* stage : {"horizontal_edges", "horizontal_segments", "horizontal_merge", "match"}) {
+      timer.Lap(stage);
+    }
+  }
+  return r;
+}
+
+}  // namespace lintel

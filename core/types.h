@@ -1,0 +1,38 @@
+// Value types shared by the detector stages: segments, doorway candidates, timings.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+namespace lintel {
+
+// A line segment in working-image pixels. For vertical segments `a` is the bottom end
+// (larger y) and `b` the top end; for horizontal ones `a` is the left end and `b` the right.
+struct Segment {
+  cv::Point2f a;
+  cv::Point2f b;
+
+  float Length() const { return static_cast<float>(cv::norm(b - a)); }
+  bool operator==(const Segment&) const = default;
+};
+using Segments = std::vector<Segment>;
+
+// Two jambs joined by a lintel, in working-image pixels.
+struct DoorCandidate {
+  Segment left_jamb;   // a = bottom, b = top
+  Segment right_jamb;  // a = bottom, b = top
+  Segment lintel;      // a = left, b = right
+  cv::Rect2f bbox;     // tops of the jambs / lintel down to the lower jamb bottom
+  float score = 0.f;   // evidence in [0, 1]: higher is more door-like
+};
+using DoorCandidates = std::vector<DoorCandidate>;
+
+// One stage's name and its wall-clock time in milliseconds.
+struct StageTime {
+  std::string stage;
+  double ms = 0.0;
+};
+
+}  // namespace lintel

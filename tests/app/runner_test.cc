@@ -1,0 +1,242 @@
+// The headless runner end to end: the real binary in a child process.
+#include "tests/core/test_scenes.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace lintel {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class RunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lintel_run_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs lintel with `args`; stdout and stderr captured through files.
+  Outcome Lintel(std::vector<std::string> args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      std::vector<char*> argv = {const_cast<char*>(LINTEL_BINARY_PATH)};
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(LINTEL_BINARY_PATH, argv.data());
+      ::_exit(127);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
+  }
+
+  std::vector<nlohmann::json> JsonLines(const std::string& text) {
+    std::vector<nlohmann::json> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+    return lines;
+  }
+
+  std::string DoorVideo(int frames) {
+    const std::string path = (dir_ / "door.avi").string();
+    cv::VideoWriter w(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
+                      cv::Size(640, 480));
+    for (int i = 0; i < frames; ++i) w.write(test::DrawDoor(200 + i, 400 + i).frame);
+    return path;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(RunnerTest, ImageFolderGivesOneLinePerImageInSourcePixels) {
+  const auto door = test::DrawDoor();
+  cv::Mat big;
+  cv::resize(door.frame, big, {1280, 960});
+  cv::imwrite((dir_ / "a.png").string(), big);
+  cv::imwrite((dir_ / "b.png").string(), door.frame);
+  const fs::path results = dir_ / "r.jsonl";
+  const Outcome r = Lintel({"--no-gui", "--source", dir_.string(), "--out", results.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = JsonLines(ReadFile(results));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["width"], 1280);
+  EXPECT_EQ(lines[0]["image"], "a.png");
+  ASSERT_FALSE(lines[0]["doors"].empty());
+  const auto& d = lines[0]["doors"][0];
+  EXPECT_NEAR(d["left_jamb"][0][0].get<double>(), 2 * door.left_top.x, 6);
+  EXPECT_NEAR(d["bbox"][1].get<double>(), 2 * door.left_top.y, 8);
+  for (const char* key : {"right_jamb", "lintel", "score"}) EXPECT_TRUE(d.contains(key)) << key;
+  EXPECT_TRUE(lines[1]["timings_ms"].contains("vertical_segments"));
+  EXPECT_FALSE(fs::exists(results.string() + ".partial"));
+}
+
+TEST_F(RunnerTest, VideoThroughFfmpegWithComposites) {
+  const fs::path frames = dir_ / "frames";
+  const Outcome r = Lintel({"--no-gui", "--source", DoorVideo(10), "--save-every", "5", "--save-dir",
+                        frames.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = JsonLines(r.out);
+  ASSERT_EQ(lines.size(), 10u);
+  int with_door = 0;
+  for (const auto& l : lines) with_door += !l["doors"].empty();
+  EXPECT_GE(with_door, 9);
+  EXPECT_TRUE(fs::exists(frames / "frame_000000.png"));
+  EXPECT_TRUE(fs::exists(frames / "frame_000005.png"));
+  EXPECT_EQ(cv::imread((frames / "frame_000005.png").string()).size(), cv::Size(960, 480));
+}
+
+TEST_F(RunnerTest, TruncatedVideoKeepsResultsAndExits3) {
+  const std::string video = DoorVideo(30);
+  fs::resize_file(video, fs::file_size(video) / 2);
+  const fs::path results = dir_ / "r.jsonl";
+  const Outcome r = Lintel({"--no-gui", "--source", video, "--out", results.string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find(video + ": frame "), std::string::npos) << r.err;
+  const auto lines = JsonLines(ReadFile(results));
+  EXPECT_GT(lines.size(), 5u);
+  EXPECT_LT(lines.size(), 30u);
+}
+
+TEST_F(RunnerTest, BadConfigIsRefusedWithFileAndKey) {
+  const fs::path config = dir_ / "bad.json";
+  std::ofstream(config) << R"({"lintel_config_version": 1, "params": {"match": {"corner_dist": 3}}})";
+  const fs::path results = dir_ / "r.jsonl";
+  std::ofstream(results) << "previous good results\n";
+  const Outcome r = Lintel({"--no-gui", "--config", config.string(), "--out", results.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(config.string() + ": params.match.corner_dist: unknown parameter (did you "
+                       "mean 'match.corner_distance'?)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(ReadFile(results), "previous good results\n");
+}
+
+TEST_F(RunnerTest, MissingSourceExits2AndUnknownFlagExits1) {
+  Outcome r = Lintel({"--no-gui", "--source", (dir_ / "none.mp4").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("none.mp4: no such file"), std::string::npos);
+  r = Lintel({"--no-gui", "--frobnicate"});
+  EXPECT_EQ(r.exit_code, 1);
+  r = Lintel({"--no-gui", "--set", "vertical.min_length=9999"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("out of range"), std::string::npos);
+}
+
+TEST_F(RunnerTest, DumpedConfigLoadsBackIdentically) {
+  const Outcome dump = Lintel({"--no-gui", "--preset", "thesis", "--set", "vertical.min_length=44",
+                           "--dump-config"});
+  ASSERT_EQ(dump.exit_code, 0) << dump.err;
+  const fs::path config = dir_ / "c.json";
+  std::ofstream(config) << dump.out;
+  const Outcome again = Lintel({"--no-gui", "--config", config.string(), "--dump-config"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, dump.out);
+  EXPECT_NE(dump.out.find("\"min_length\": 44"), std::string::npos);
+}
+
+TEST_F(RunnerTest, DefaultInputIsTheDemoCorridor) {
+  const Outcome r = Lintel({"--no-gui", "--max-frames", "40", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = JsonLines(r.out);
+  ASSERT_EQ(lines.size(), 40u);
+  EXPECT_EQ(lines[0]["source"], "demo:corridor");
+  int doors = 0;
+  for (const auto& l : lines) doors += static_cast<int>(l["doors"].size());
+  EXPECT_GT(doors, 10);
+}
+
+TEST_F(RunnerTest, SigintFinishesTheFrameFlushesAndExits130) {
+  // 400 images: the output (about 100 KiB) cannot fit in the pipe, so the runner is still
+  // working when it is interrupted, whatever the timing.
+  cv::imwrite((dir_ / "door.png").string(), test::DrawDoor().frame);
+  const fs::path images = dir_ / "many";
+  fs::create_directories(images);
+  for (int i = 0; i < 400; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%04d.png", i);
+    fs::create_symlink(dir_ / "door.png", images / name);
+  }
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(pipe_fds[1], 1);
+    ::close(pipe_fds[0]);
+    ::execl(LINTEL_BINARY_PATH, LINTEL_BINARY_PATH, "--no-gui", "--source", images.c_str(),
+            "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(pipe_fds[1]);
+  FILE* in = ::fdopen(pipe_fds[0], "r");
+  char* line = nullptr;
+  size_t cap = 0;
+  ASSERT_GT(::getline(&line, &cap, in), 0);  // the runner is working
+  ::kill(pid, SIGINT);
+  int lines = 1;
+  ssize_t n = 0;
+  while ((n = ::getline(&line, &cap, in)) > 0) {
+    EXPECT_NO_THROW(nlohmann::json::parse(std::string(line, static_cast<size_t>(n))));
+    ++lines;
+  }
+  ::free(line);
+  ::fclose(in);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_LT(lines, 400);
+}
+
+TEST_F(RunnerTest, EvalOnFixtureCountsDoorsAndHardNegatives) {
+  const fs::path images = dir_ / "images", labels = dir_ / "labels";
+  fs::create_directories(images);
+  fs::create_directories(labels);
+  const auto door = test::DrawDoor();
+  cv::imwrite((images / "door.png").string(), door.frame);
+  // The label is the drawn opening; a second file marks a cabinet where the door is.
+  std::ofstream(labels / "door.txt") << "0 0.5 0.552 0.3125 0.729\n";
+  cv::imwrite((images / "cabinet.png").string(), door.frame);
+  std::ofstream(labels / "cabinet.txt") << "2 0.5 0.552 0.3125 0.729\n";
+  const Outcome r = Lintel({"--no-gui", "eval", "--images", images.string(), "--labels",
+                        labels.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("images 2  doors 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("recall 1.000"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("hard-negative hits 1"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace lintel

@@ -1,0 +1,62 @@
+// YOLO labels and the matching rule.
+#include "core/eval.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+namespace lintel {
+namespace {
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("lintel_eval_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(YoloLabels, ParsesNormalisedBoxes) {
+  std::string error;
+  const auto boxes = LoadYoloLabels(WriteTemp("ok.txt", "0 0.5 0.5 0.2 0.4\n\n2 0.1 0.1 0.1 0.1\n"),
+                                    {1000, 500}, &error);
+  ASSERT_TRUE(boxes) << error;
+  ASSERT_EQ(boxes->size(), 2u);
+  EXPECT_FLOAT_EQ((*boxes)[0].box.x, 400);
+  EXPECT_FLOAT_EQ((*boxes)[0].box.height, 200);
+  EXPECT_EQ((*boxes)[1].cls, 2);
+}
+
+TEST(YoloLabels, BadLineNamesFileAndLine) {
+  std::string error;
+  const std::string path = WriteTemp("bad.txt", "0 0.5 0.5 0.2 0.4\n0 0.5 wide\n");
+  EXPECT_FALSE(LoadYoloLabels(path, {100, 100}, &error));
+  EXPECT_NE(error.find(path + ":2:"), std::string::npos) << error;
+  EXPECT_FALSE(LoadYoloLabels("/nonexistent/x.txt", {100, 100}, &error));
+}
+
+TEST(ScoreImage, OneDetectionPerDoorAndHardNegatives) {
+  const std::vector<LabelBox> labels = {{0, {100, 100, 100, 200}}, {2, {400, 100, 80, 80}}};
+  // Two detections on the door (one is a duplicate), one on the cabinet, one on empty wall.
+  const std::vector<cv::Rect2f> dets = {
+      {105, 105, 95, 190}, {110, 120, 90, 160}, {400, 100, 80, 90}, {600, 0, 10, 10}};
+  const ImageScore s = ScoreImage(dets, labels, 0.3);
+  EXPECT_EQ(s.doors, 1);
+  EXPECT_EQ(s.true_positives, 1);
+  EXPECT_EQ(s.false_positives, 3);
+  EXPECT_EQ(s.hard_negative_hits, 1);
+  EXPECT_TRUE(s.missed.empty());
+  const ImageScore none = ScoreImage({}, labels, 0.3);
+  EXPECT_EQ(none.missed, std::vector<int>{0});
+  EvalSummary sum;
+  sum.Add(s);
+  sum.Add(none);
+  EXPECT_DOUBLE_EQ(sum.Recall(), 0.5);
+  EXPECT_DOUBLE_EQ(sum.Precision(), 0.25);
+  EXPECT_DOUBLE_EQ(sum.FalsePositivesPerImage(), 1.5);
+}
+
+}  // namespace
+}  // namespace lintel
