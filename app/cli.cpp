@@ -34,6 +34,7 @@ Configuration (all commands):
   --preset NAME       default | thesis (the base the config file and --set apply to)
   --set KEY=VALUE     override one parameter; repeatable (see docs/parameters.md)
   --dump-config       print the effective configuration as JSON and exit
+  --param-docs        print the parameter reference (docs/parameters.md) and exit
   --save-config FILE  write the effective configuration (atomically) and exit
   --frame-fit MODE    fit | stretch | native: how inputs reach camera size 640x480
                       (default fit: scaled to fit 640x480 with the aspect ratio kept,
@@ -84,6 +85,8 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.version = true;
     } else if (a == "--dump-config") {
       o.dump_config = true;
+    } else if (a == "--param-docs") {
+      o.param_docs = true;
     } else if (a == "--quiet") {
       o.quiet = true;
     } else if (a == "--config" || a == "--preset" || a == "--set" || a == "--source" ||

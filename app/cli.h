@@ -25,6 +25,7 @@ struct CliOptions {
   bool help = false;
   bool version = false;
   bool dump_config = false;
+  bool param_docs = false;
   std::string save_config;
   std::string config_file;
   std::string preset = "default";

@@ -3,6 +3,7 @@
 #include "app/commands.h"
 
 #include "core/config.h"
+#include "core/param_table.h"
 #include "core/error.h"
 
 #include <exception>
@@ -49,6 +50,10 @@ int main(int argc, char** argv) {
   }
   if (options->help) {
     std::cout << lintel::UsageText();
+    return lintel::kExitOk;
+  }
+  if (options->param_docs) {
+    std::cout << lintel::ParamDocs();
     return lintel::kExitOk;
   }
   if (options->version) {

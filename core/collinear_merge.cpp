@@ -21,19 +21,24 @@ float DistanceToLine(cv::Point2f p, const Segment& s) {
   return std::abs(d.x * (p.y - s.a.y) - d.y * (p.x - s.a.x)) / n;
 }
 
+// Grows each segment in turn by every later one it can join (rescanning after a join, since
+// the grown segment may now reach others), until no pair joins.
 template <typename TryJoin>
 Segments MergeUntilStable(Segments segs, TryJoin try_join) {
   bool changed = true;
   while (changed) {
     changed = false;
-    for (size_t i = 0; i < segs.size() && !changed; ++i) {
-      for (size_t j = i + 1; j < segs.size(); ++j) {
+    for (size_t i = 0; i < segs.size(); ++i) {
+      for (size_t j = i + 1; j < segs.size();) {
         Segment joined;
         if (try_join(segs[i], segs[j], &joined)) {
           segs[i] = joined;
-          segs.erase(segs.begin() + static_cast<long>(j));
+          segs[j] = segs.back();
+          segs.pop_back();
           changed = true;
-          break;
+          j = i + 1;
+        } else {
+          ++j;
         }
       }
     }

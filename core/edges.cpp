@@ -3,23 +3,41 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace lintel {
 namespace {
 
-// |g| / 4 saturated to 8 bit: a 3x3 Sobel of an 8-bit image peaks at 4 * 255.
-inline uint8_t Strength(int g) {
-  const int v = std::abs(g) >> 2;
-  return static_cast<uint8_t>(v > 255 ? 255 : v);
+// 255 where `strength` exceeds `threshold` and is a local maximum along x (or along y):
+// >= the previous neighbour and > the next. Vectorised through OpenCV's compare.
+cv::Mat ThinAlong(const cv::Mat& strength, int threshold, bool along_x, int row_limit) {
+  const int rows = row_limit < 0 ? strength.rows : std::min(row_limit, strength.rows);
+  cv::Mat out = cv::Mat::zeros(strength.size(), CV_8U);
+  if (rows < 3 || strength.cols < 3) return out;
+  const cv::Mat s = strength.rowRange(0, rows);
+  const cv::Rect mid = along_x ? cv::Rect(1, 0, s.cols - 2, rows) : cv::Rect(0, 1, s.cols, rows - 2);
+  const cv::Rect prev = along_x ? cv::Rect(0, 0, s.cols - 2, rows) : cv::Rect(0, 0, s.cols, rows - 2);
+  const cv::Rect next = along_x ? cv::Rect(2, 0, s.cols - 2, rows) : cv::Rect(0, 2, s.cols, rows - 2);
+  cv::Mat ge, gt, strong;
+  cv::compare(s(mid), s(prev), ge, cv::CMP_GE);
+  cv::compare(s(mid), s(next), gt, cv::CMP_GT);
+  cv::compare(s(mid), threshold, strong, cv::CMP_GT);
+  cv::Mat m = out(mid);
+  cv::bitwise_and(ge, gt, m);
+  cv::bitwise_and(m, strong, m);
+  return out;
 }
 
 }  // namespace
 
 Gradients ComputeGradients(const cv::Mat& grey) {
   Gradients g;
-  cv::Sobel(grey, g.dx, CV_16S, 1, 0, 3);
-  cv::Sobel(grey, g.dy, CV_16S, 0, 1, 3);
+  cv::Mat d;
+  cv::Sobel(grey, d, CV_16S, 1, 0, 3);
+  cv::convertScaleAbs(d, g.ax, 0.25);
+  cv::Sobel(grey, d, CV_16S, 0, 1, 3);
+  cv::convertScaleAbs(d, g.ay, 0.25);
   return g;
 }
 
@@ -32,44 +50,25 @@ cv::Mat VerticalEdges(const cv::Mat& grey, const Gradients* gradients, const Ver
     cv::threshold(out, out, p.edge_threshold, 255, cv::THRESH_TOZERO);
     return out;
   }
-  const int rows = grey.rows, cols = grey.cols;
-  out = cv::Mat::zeros(rows, cols, CV_8U);
-  const int threshold = p.edge_threshold;
-  for (int y = 0; y < rows; ++y) {
-    const int16_t* dx = gradients->dx.ptr<int16_t>(y);
-    const int16_t* dy = gradients->dy.ptr<int16_t>(y);
-    uint8_t* o = out.ptr<uint8_t>(y);
-    for (int x = 1; x + 1 < cols; ++x) {
-      const int a = std::abs(dx[x]);
-      if ((a >> 2) <= threshold || a < std::abs(dy[x])) continue;
-      if (a >= std::abs(dx[x - 1]) && a > std::abs(dx[x + 1])) o[x] = Strength(a);
-    }
-  }
+  out = ThinAlong(gradients->ax, p.edge_threshold, /*along_x=*/true, -1);
+  // Keep only edges that are more vertical than horizontal.
+  cv::Mat vertical;
+  cv::compare(gradients->ax, gradients->ay, vertical, cv::CMP_GE);
+  cv::bitwise_and(out, vertical, out);
+  cv::bitwise_and(out, gradients->ax, out, out);
   return out;
 }
 
 cv::Mat HorizontalEdges(const cv::Mat& grey, const Gradients* gradients,
-                        const HorizontalParams& p) {
+                        const HorizontalParams& p, int row_limit) {
   cv::Mat out;
   if (p.edge_op == HorizontalEdgeOp::kSobelYY || gradients == nullptr) {
     cv::Sobel(grey, out, CV_8U, 0, 2, 3);  // saturating 8-bit, as cvSobel in place did
     cv::threshold(out, out, p.edge_threshold, 255, cv::THRESH_TOZERO);
     return out;
   }
-  const int rows = grey.rows, cols = grey.cols;
-  out = cv::Mat::zeros(rows, cols, CV_8U);
-  const int threshold = p.edge_threshold;
-  for (int y = 1; y + 1 < rows; ++y) {
-    const int16_t* up = gradients->dy.ptr<int16_t>(y - 1);
-    const int16_t* dy = gradients->dy.ptr<int16_t>(y);
-    const int16_t* down = gradients->dy.ptr<int16_t>(y + 1);
-    uint8_t* o = out.ptr<uint8_t>(y);
-    for (int x = 0; x < cols; ++x) {
-      const int a = std::abs(dy[x]);
-      if ((a >> 2) <= threshold) continue;
-      if (a >= std::abs(up[x]) && a > std::abs(down[x])) o[x] = Strength(a);
-    }
-  }
+  out = ThinAlong(gradients->ay, p.edge_threshold, /*along_x=*/false, row_limit);
+  cv::bitwise_and(out, gradients->ay, out, out);
   return out;
 }
 

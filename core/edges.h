@@ -7,10 +7,12 @@
 
 namespace lintel {
 
-// First-order gradients of the working image, shared by both edge stages (16-bit signed).
+// First-order gradient strengths of the working image, shared by both edge stages:
+// |d/dx| / 4 and |d/dy| / 4 of a 3x3 Sobel, saturated to 8 bit (a step of s grey levels
+// gives s).
 struct Gradients {
-  cv::Mat dx;
-  cv::Mat dy;
+  cv::Mat ax;
+  cv::Mat ay;
 };
 Gradients ComputeGradients(const cv::Mat& grey);
 
@@ -20,8 +22,9 @@ Gradients ComputeGradients(const cv::Mat& grey);
 cv::Mat VerticalEdges(const cv::Mat& grey, const Gradients* gradients, const VerticalParams& p);
 
 // SobelYY: 2nd-order y Sobel saturated to 8 bit, threshold to zero (the thesis).
-// SobelY: |dy| / 4 thinned by vertical non-maximum suppression, threshold to zero.
+// SobelY: |dy| / 4 thinned by vertical non-maximum suppression, threshold to zero, computed
+// only in rows [0, row_limit) (the lintel search region; -1 = all rows).
 cv::Mat HorizontalEdges(const cv::Mat& grey, const Gradients* gradients,
-                        const HorizontalParams& p);
+                        const HorizontalParams& p, int row_limit = -1);
 
 }  // namespace lintel

@@ -53,5 +53,7 @@ std::vector<std::string> ChangedKeys(const DetectorParams& params);
 
 // Markdown reference of the whole table (docs/parameters.md is generated from this).
 std::string ParamTableMarkdown();
+// The whole docs/parameters.md page: a heading, how to set values, and the table.
+std::string ParamDocs();
 
 }  // namespace lintel

@@ -110,8 +110,6 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
 
   // Lintels are only searched for when a doorway is possible (two jambs), above the jambs.
   if (r.merged_vertical.size() >= 2) {
-    r.horizontal_edges =
-        HorizontalEdges(r.working, need_gradients ? &gradients : nullptr, p.horizontal);
     if (p.vmerge.thesis_lowest_top) {
       const int cap = ipx(p.vmerge.max_top_row);
       r.horizontal_rows = (cap > r.lowest_top && r.lowest_top > 0) ? r.lowest_top : cap;
@@ -119,6 +117,9 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
       r.horizontal_rows = r.lowest_top + ipx(p.horizontal.roi_margin) + 1;
     }
     r.horizontal_rows = std::clamp(r.horizontal_rows, 0, rows);
+    // One row beyond the search region so non-maximum suppression sees its neighbours.
+    r.horizontal_edges = HorizontalEdges(r.working, need_gradients ? &gradients : nullptr,
+                                         p.horizontal, r.horizontal_rows + 1);
     timer.Lap("horizontal_edges");
 
     if (p.horizontal.extractor == Extractor::kHough) {

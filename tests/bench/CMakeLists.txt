@@ -1,1 +1,6 @@
-
+find_package(benchmark REQUIRED)
+add_executable(lintel_bench pipeline_bench.cc)
+target_link_libraries(lintel_bench PRIVATE lintel_core opencv_imgcodecs benchmark::benchmark)
+target_compile_definitions(lintel_bench PRIVATE
+  LINTEL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+lintel_set_common(lintel_bench)

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 namespace lintel {
 namespace {
@@ -82,6 +84,20 @@ TEST(ParamTable, MarkdownListsEveryKey) {
   for (const ParamSpec& spec : ParamTable()) {
     EXPECT_NE(md.find("`" + std::string(spec.key) + "`"), std::string::npos) << spec.key;
   }
+}
+
+}  // namespace
+}  // namespace lintel
+
+namespace lintel {
+namespace {
+
+TEST(ParamDocs, CheckedInReferenceMatchesTheTable) {
+  std::ifstream in(std::string(LINTEL_FIXTURES_DIR) + "/../../docs/parameters.md");
+  ASSERT_TRUE(in) << "docs/parameters.md missing: regenerate with lintel --param-docs";
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), ParamDocs()) << "regenerate: lintel --param-docs > docs/parameters.md";
 }
 
 }  // namespace
