@@ -1,9 +1,9 @@
 // argv parsing for the runner and its sub-commands.
 #include "app/cli.h"
 
-#include "core/param_table.h"
-
 #include <charconv>
+
+#include "core/param_table.h"
 
 namespace lintel {
 namespace {

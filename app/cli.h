@@ -1,22 +1,22 @@
 // Command-line options of the headless runner, parsed from argv without any Qt.
 #pragma once
 
-#include "core/camera_frame.h"
-#include "core/config.h"
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/camera_frame.h"
+#include "core/config.h"
 
 namespace lintel {
 
 // Exit codes of `lintel --no-gui` (documented in the README).
 enum ExitCode : int {
   kExitOk = 0,
-  kExitUsage = 1,        // bad flag, bad config file or bad --set
-  kExitCannotOpen = 2,   // source, labels or output cannot be opened
-  kExitPartial = 3,      // some frames or images could not be read; results so far kept
-  kExitInterrupted = 130 // SIGINT or SIGTERM; the frame in hand was finished and flushed
+  kExitUsage = 1,         // bad flag, bad config file or bad --set
+  kExitCannotOpen = 2,    // source, labels or output cannot be opened
+  kExitPartial = 3,       // some frames or images could not be read; results so far kept
+  kExitInterrupted = 130  // SIGINT or SIGTERM; the frame in hand was finished and flushed
 };
 
 struct CliOptions {
@@ -33,7 +33,7 @@ struct CliOptions {
   FrameFit frame_fit = FrameFit::kFit;
   // run
   std::string source = "demo:corridor";
-  std::string out;              // "" = stdout
+  std::string out;  // "" = stdout
   int save_every = 0;
   std::string save_dir;
   int max_frames = -1;

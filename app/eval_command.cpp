@@ -1,20 +1,18 @@
 // `lintel --no-gui eval`: detection quality against YOLO-labelled images.
-#include "app/commands.h"
-#include "app/interrupt.h"
-#include "app/progress.h"
-
-#include "core/eval.h"
-#include "core/frame_source.h"
-#include "core/pipeline.h"
-#include "core/result_json.h"
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "app/commands.h"
+#include "app/interrupt.h"
+#include "app/progress.h"
+#include "core/eval.h"
+#include "core/frame_source.h"
+#include "core/pipeline.h"
+#include "core/result_json.h"
 
 namespace lintel {
 namespace {
@@ -35,7 +33,8 @@ void SaveEvalImage(const std::string& path, const cv::Mat& camera_image, const S
   }
   for (const cv::Rect2f& d : detections) {
     const ImageScore s = ScoreImage({d}, labels, min_iou);
-    cv::rectangle(out, to_frame(d), s.true_positives ? cv::Scalar(0, 255, 255) : cv::Scalar(0, 0, 255), 2);
+    cv::rectangle(out, to_frame(d),
+                  s.true_positives ? cv::Scalar(0, 255, 255) : cv::Scalar(0, 0, 255), 2);
   }
   cv::imwrite(path, out);
 }
@@ -81,7 +80,8 @@ int RunEval(const CliOptions& o, const Config& config) {
     const CameraFrame camera = ToCameraFrame(image, o.frame_fit);
     const FrameResult result = DetectDoorways(camera.image, config.detector);
     const SourceScale scale{camera.to_source_x, camera.to_source_y};
-    const ImageScore score = ScoreImage(DoorBoxesInSource(result, scale), *labels, o.min_iou, o.hard_negative_iou);
+    const ImageScore score =
+        ScoreImage(DoorBoxesInSource(result, scale), *labels, o.min_iou, o.hard_negative_iou);
     summary.Add(score);
     if (!o.save_dir.empty()) {
       std::error_code ec;
@@ -90,7 +90,8 @@ int RunEval(const CliOptions& o, const Config& config) {
                     camera.image, scale, *labels, DoorBoxesInSource(result, scale), o.min_iou);
     }
     if (details) {
-      nlohmann::json line = FrameResultJson(result, path, done, fs::path(path).filename().string(), scale);
+      nlohmann::json line =
+          FrameResultJson(result, path, done, fs::path(path).filename().string(), scale);
       line["eval"] = {{"doors", score.doors},
                       {"true_positives", score.true_positives},
                       {"false_positives", score.false_positives},
@@ -106,9 +107,10 @@ int RunEval(const CliOptions& o, const Config& config) {
   std::printf("recall %.3f  precision %.3f  false positives/image %.3f  hard-negative hits %d\n",
               summary.Recall(), summary.Precision(), summary.FalsePositivesPerImage(),
               summary.hard_negative_hits);
-  std::printf("(match: IoU >= %.2f with a class-0 box, one detection per door; hard negative: "
-              "an unmatched detection with IoU >= %.2f on a class 2 or 3 box)\n",
-              o.min_iou, o.hard_negative_iou);
+  std::printf(
+      "(match: IoU >= %.2f with a class-0 box, one detection per door; hard negative: "
+      "an unmatched detection with IoU >= %.2f on a class 2 or 3 box)\n",
+      o.min_iou, o.hard_negative_iou);
   if (InterruptRequested()) return kExitInterrupted;
   return problems ? kExitPartial : kExitOk;
 }

@@ -1,13 +1,12 @@
 // lintel: the tuning bench (GUI) and, with --no-gui, the headless runner.
-#include "app/cli.h"
-#include "app/commands.h"
-
-#include "core/config.h"
-#include "core/param_table.h"
-#include "core/error.h"
-
 #include <exception>
 #include <iostream>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "core/config.h"
+#include "core/error.h"
+#include "core/param_table.h"
 
 #ifndef LINTEL_VERSION
 #define LINTEL_VERSION "0.0.0"

@@ -8,8 +8,11 @@
 namespace lintel {
 
 Progress::Progress(int total, bool enabled)
-    : total_(total), enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0),
-      start_(Clock::now()), last_(start_) {}
+    : total_(total),
+      enabled_(enabled),
+      tty_(isatty(STDERR_FILENO) != 0),
+      start_(Clock::now()),
+      last_(start_) {}
 
 void Progress::Update(int done) {
   if (!enabled_) return;

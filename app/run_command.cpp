@@ -1,20 +1,18 @@
 // `lintel --no-gui run`: the headless runner.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+
 #include "app/commands.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
-
 #include "core/atomic_file.h"
 #include "core/draw.h"
 #include "core/frame_source.h"
 #include "core/pipeline.h"
 #include "core/result_json.h"
-
-#include <opencv2/imgcodecs.hpp>
-
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
 
 namespace lintel {
 
@@ -29,7 +27,8 @@ int RunDetect(const CliOptions& o, const Config& config) {
     std::error_code ec;
     std::filesystem::create_directories(o.save_dir, ec);
     if (ec) {
-      std::cerr << "lintel: " << o.save_dir << ": cannot create directory: " << ec.message() << "\n";
+      std::cerr << "lintel: " << o.save_dir << ": cannot create directory: " << ec.message()
+                << "\n";
       return kExitCannotOpen;
     }
   }

@@ -1,9 +1,8 @@
 // Resizing inputs to camera resolution, remembering the factors to map results back.
 #include "core/camera_frame.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
+#include <opencv2/imgproc.hpp>
 
 namespace lintel {
 

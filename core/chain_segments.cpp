@@ -35,8 +35,8 @@ void FitLine(const std::vector<ChainPoint>& pts, size_t first, size_t last, doub
 // Splits pts[first, last] recursively at the point furthest from the chord until every
 // piece is straight within `tolerance`, and emits the pieces long enough to keep.
 template <typename Emit>
-void SplitAndEmit(const std::vector<ChainPoint>& pts, size_t first, size_t last,
-                  double tolerance, double min_span, Emit&& emit) {
+void SplitAndEmit(const std::vector<ChainPoint>& pts, size_t first, size_t last, double tolerance,
+                  double min_span, Emit&& emit) {
   if (last <= first || pts[last].u - pts[first].u < min_span) return;
   const double du = pts[last].u - pts[first].u;
   const double dv = pts[last].v - pts[first].v;
@@ -44,7 +44,8 @@ void SplitAndEmit(const std::vector<ChainPoint>& pts, size_t first, size_t last,
   double worst = 0;
   size_t worst_index = first;
   for (size_t i = first + 1; i < last; ++i) {
-    const double d = std::abs(dv * (pts[i].u - pts[first].u) - du * (pts[i].v - pts[first].v)) / norm;
+    const double d =
+        std::abs(dv * (pts[i].u - pts[first].u) - du * (pts[i].v - pts[first].v)) / norm;
     if (d > worst) {
       worst = d;
       worst_index = i;
@@ -153,13 +154,13 @@ Segments TraceHorizontalSegments(const cv::Mat& edges, const ChainOptions& o) {
         }
       }
       if (chain.back().u - chain.front().u < o.min_length) continue;
-      SplitAndEmit(chain, 0, chain.size() - 1, o.straightness, o.min_length,
-                   [&](int left, int right, double c0, double c1) {
-                     if (std::abs(c1) > o.max_slope) return;
-                     out.push_back({{static_cast<float>(left), static_cast<float>(c0 + c1 * left)},
-                                    {static_cast<float>(right),
-                                     static_cast<float>(c0 + c1 * right)}});
-                   });
+      SplitAndEmit(
+          chain, 0, chain.size() - 1, o.straightness, o.min_length,
+          [&](int left, int right, double c0, double c1) {
+            if (std::abs(c1) > o.max_slope) return;
+            out.push_back({{static_cast<float>(left), static_cast<float>(c0 + c1 * left)},
+                           {static_cast<float>(right), static_cast<float>(c0 + c1 * right)}});
+          });
     }
   }
   return out;

@@ -3,19 +3,19 @@
 // all-angle HoughLinesP the thesis wished it could limit to near-vertical lines.
 #pragma once
 
-#include "core/types.h"
-
 #include <opencv2/core.hpp>
+
+#include "core/types.h"
 
 namespace lintel {
 
 struct ChainOptions {
-  double min_length = 36;   // working px, measured along the main axis
-  int max_gap = 4;          // working px of missing edge bridged
-  double max_tilt_deg = 6;  // vertical: largest tilt from vertical, degrees
-  double max_slope = 2.0;   // horizontal: |dy/dx| allowed
+  double min_length = 36;     // working px, measured along the main axis
+  int max_gap = 4;            // working px of missing edge bridged
+  double max_tilt_deg = 6;    // vertical: largest tilt from vertical, degrees
+  double max_slope = 2.0;     // horizontal: |dy/dx| allowed
   double straightness = 1.5;  // largest distance of a chain point from its fitted line, px
-  int row_limit = -1;       // horizontal: only rows [0, row_limit) are searched (-1: all)
+  int row_limit = -1;         // horizontal: only rows [0, row_limit) are searched (-1: all)
 };
 
 // Near-vertical segments from a thinned vertical-edge image; a = bottom end, b = top end.

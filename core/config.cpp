@@ -1,14 +1,13 @@
 // JSON config: {"lintel_config_version": 1, "preset": "...", "params": {"group": {...}}}.
 #include "core/config.h"
 
-#include "core/atomic_file.h"
-#include "core/param_table.h"
-
-#include <nlohmann/json.hpp>
-
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/param_table.h"
 
 namespace lintel {
 namespace {
@@ -87,12 +86,11 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
 
   Config config = base;
   if (!root.contains("lintel_config_version")) {
-    problem("lintel_config_version", "missing (this program writes version " +
-                                         std::to_string(kConfigVersion) + ")");
+    problem("lintel_config_version",
+            "missing (this program writes version " + std::to_string(kConfigVersion) + ")");
   } else if (!root["lintel_config_version"].is_number_integer() ||
              root["lintel_config_version"].get<long long>() != kConfigVersion) {
-    problem("lintel_config_version", "unsupported version " +
-                                         root["lintel_config_version"].dump() +
+    problem("lintel_config_version", "unsupported version " + root["lintel_config_version"].dump() +
                                          " (this program reads version " +
                                          std::to_string(kConfigVersion) + ")");
   }
@@ -100,7 +98,8 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
     const json& preset = root["preset"];
     const auto p = preset.is_string() ? PresetFromString(preset.get<std::string>()) : std::nullopt;
     if (!p) {
-      problem("preset", "unknown preset " + preset.dump() + " (expected \"default\" or \"thesis\")");
+      problem("preset",
+              "unknown preset " + preset.dump() + " (expected \"default\" or \"thesis\")");
     } else {
       config.detector = MakePreset(*p);
     }
@@ -125,9 +124,10 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
           const ParamSpec* spec = FindParam(key);
           if (!spec) {
             const std::string suggestion = SuggestKey(key);
-            problem("params." + key, "unknown parameter" +
-                                         (suggestion.empty() ? std::string()
-                                                             : " (did you mean '" + suggestion + "'?)"));
+            problem(
+                "params." + key,
+                "unknown parameter" +
+                    (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)"));
             continue;
           }
           std::string error;
@@ -165,10 +165,18 @@ std::string ConfigToJson(const Config& config) {
     const std::string name(spec.key.substr(group.size() + 1));
     const double v = spec.get(config.detector);
     switch (spec.type) {
-      case ParamType::kBool: params[group][name] = v != 0; break;
-      case ParamType::kEnum: params[group][name] = spec.Format(v); break;
-      case ParamType::kInt: params[group][name] = static_cast<long long>(v); break;
-      case ParamType::kDouble: params[group][name] = v; break;
+      case ParamType::kBool:
+        params[group][name] = v != 0;
+        break;
+      case ParamType::kEnum:
+        params[group][name] = spec.Format(v);
+        break;
+      case ParamType::kInt:
+        params[group][name] = static_cast<long long>(v);
+        break;
+      case ParamType::kDouble:
+        params[group][name] = v;
+        break;
     }
   }
   json root = {{"lintel_config_version", kConfigVersion}, {"params", params}};

@@ -1,11 +1,11 @@
 // The versioned JSON configuration file: load with precise errors, save atomically.
 #pragma once
 
-#include "core/params.h"
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/params.h"
 
 namespace lintel {
 

@@ -22,8 +22,9 @@ float IoU(const cv::Rect2f& a, const cv::Rect2f& b) {
 }
 
 DoorCandidates SuppressOverlaps(DoorCandidates doors, double max_iou) {
-  std::stable_sort(doors.begin(), doors.end(),
-                   [](const DoorCandidate& a, const DoorCandidate& b) { return a.score > b.score; });
+  std::stable_sort(doors.begin(), doors.end(), [](const DoorCandidate& a, const DoorCandidate& b) {
+    return a.score > b.score;
+  });
   if (max_iou >= 1.0) return doors;
   DoorCandidates kept;
   for (const DoorCandidate& d : doors) {
@@ -120,8 +121,8 @@ DoorCandidates MatchByCoverage(const Segments& verticals, const Segments& horizo
     const double aspect = door.bbox.height / std::max(1.f, door.bbox.width);
     if (aspect < o.min_aspect || aspect > o.max_aspect || door.bbox.height < o.min_height) return;
     // Evidence: lintel coverage and how much of the door's height the jambs explain.
-    const double jamb_support = std::min(1.0, (border ? std::max(ll, lr) : (ll + lr) / 2) /
-                                                  std::max(1.f, door.bbox.height));
+    const double jamb_support = std::min(
+        1.0, (border ? std::max(ll, lr) : (ll + lr) / 2) / std::max(1.f, door.bbox.height));
     door.score = static_cast<float>((0.5 * c.fraction + 0.5 * jamb_support) * (border ? 0.8 : 1.0));
     doors.push_back(door);
   };

@@ -9,16 +9,16 @@
 namespace lintel {
 
 struct CoverageOptions {
-  double corner_distance = 13;     // working px: lintel line to jamb top, and end gaps
-  double min_separation = 12;      // working px between jamb tops
-  double min_coverage = 0.8;       // fraction of the span covered by lintel segments
-  double max_slope = 2.0;          // |dy/dx| of the line between the tops
-  double min_aspect = 1.5;         // height / width
+  double corner_distance = 13;  // working px: lintel line to jamb top, and end gaps
+  double min_separation = 12;   // working px between jamb tops
+  double min_coverage = 0.8;    // fraction of the span covered by lintel segments
+  double max_slope = 2.0;       // |dy/dx| of the line between the tops
+  double min_aspect = 1.5;      // height / width
   double max_aspect = 8.0;
-  double min_jamb_ratio = 0.45;    // shorter jamb / longer jamb
-  double min_height = 0;           // working px, lintel to the lower jamb end
+  double min_jamb_ratio = 0.45;  // shorter jamb / longer jamb
+  double min_height = 0;         // working px, lintel to the lower jamb end
   double nms_iou = 0.1;
-  int image_cols = 0;              // working image width, for border jambs (0: no border jambs)
+  int image_cols = 0;  // working image width, for border jambs (0: no border jambs)
 };
 
 // Candidates with bbox and score filled in, best first.

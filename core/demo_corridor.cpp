@@ -1,22 +1,21 @@
 // Flat-shaded pinhole rendering of a corridor with doorways on both walls.
 #include "core/demo_corridor.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace lintel {
 namespace {
 
-constexpr double kFocalPx = 554.3;    // 320 / tan(30 deg): 60 degree horizontal field of view
+constexpr double kFocalPx = 554.3;  // 320 / tan(30 deg): 60 degree horizontal field of view
 constexpr double kCx = 320, kCy = 240;
 constexpr double kCameraHeightM = 1.1;
-constexpr double kHalfWidthM = 1.1;   // corridor half width
+constexpr double kHalfWidthM = 1.1;  // corridor half width
 constexpr double kCeilingM = 2.6;
-constexpr double kEndZ = 26.0;        // end wall, metres from the start
-constexpr double kStepM = 0.06;       // per frame
+constexpr double kEndZ = 26.0;   // end wall, metres from the start
+constexpr double kStepM = 0.06;  // per frame
 constexpr double kNearM = 0.25;
 
 struct Door {
@@ -66,18 +65,21 @@ cv::Mat DemoCorridor::Render(int frame) const {
   cv::Mat img(480, 640, CV_8UC3, cv::Scalar(170, 180, 185));
   // Ceiling, floor and walls as quads from the near plane to the end wall.
   const double n = kNearM;
-  FillQuad(img, {Project(-kHalfWidthM, kCeilingM, n), Project(kHalfWidthM, kCeilingM, n),
-                 Project(kHalfWidthM, kCeilingM, far), Project(-kHalfWidthM, kCeilingM, far)},
+  FillQuad(img,
+           {Project(-kHalfWidthM, kCeilingM, n), Project(kHalfWidthM, kCeilingM, n),
+            Project(kHalfWidthM, kCeilingM, far), Project(-kHalfWidthM, kCeilingM, far)},
            {215, 220, 222});
-  FillQuad(img, {Project(-kHalfWidthM, 0, n), Project(kHalfWidthM, 0, n),
-                 Project(kHalfWidthM, 0, far), Project(-kHalfWidthM, 0, far)},
+  FillQuad(img,
+           {Project(-kHalfWidthM, 0, n), Project(kHalfWidthM, 0, n), Project(kHalfWidthM, 0, far),
+            Project(-kHalfWidthM, 0, far)},
            {95, 105, 115});
   for (const double side : {-1.0, 1.0}) {
     FillQuad(img, WallRect(side, n, far, 0, kCeilingM), {175, 190, 198});
     FillQuad(img, WallRect(side, n, far, 0, 0.1), {70, 75, 80});  // skirting board
   }
-  FillQuad(img, {Project(-kHalfWidthM, 0, far), Project(-kHalfWidthM, kCeilingM, far),
-                 Project(kHalfWidthM, kCeilingM, far), Project(kHalfWidthM, 0, far)},
+  FillQuad(img,
+           {Project(-kHalfWidthM, 0, far), Project(-kHalfWidthM, kCeilingM, far),
+            Project(kHalfWidthM, kCeilingM, far), Project(kHalfWidthM, 0, far)},
            {160, 170, 180});
   // Doors, far to near so nearer ones overdraw.
   for (auto it = kDoors.rbegin(); it != kDoors.rend(); ++it) {
@@ -110,7 +112,8 @@ std::vector<cv::Rect2f> DemoCorridor::DoorBoxes(int frame) const {
     const auto q = WallRect(d.side, z0, z1, 0, d.height);
     float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
     for (const auto& p : q) {
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+      y1 = std::max(y1, p.y);
     }
     const cv::Rect2f box = cv::Rect2f(x0, y0, x1 - x0, y1 - y0) & image;
     if (box.area() > 0) boxes.push_back(box);

@@ -1,15 +1,14 @@
 // Composite drawing in the thesis's layout (its Figure 5.1).
 #include "core/draw.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <array>
+#include <opencv2/imgproc.hpp>
 
 namespace lintel {
 namespace {
 
-const std::array<cv::Scalar, 6> kPalette = {{{0, 0, 255}, {0, 255, 0}, {255, 128, 0},
-                                             {0, 255, 255}, {0, 128, 255}, {255, 0, 255}}};
+const std::array<cv::Scalar, 6> kPalette = {
+    {{0, 0, 255}, {0, 255, 0}, {255, 128, 0}, {0, 255, 255}, {0, 128, 255}, {255, 0, 255}}};
 
 cv::Point2f Scale(cv::Point2f p, double k) { return p * static_cast<float>(k); }
 
@@ -39,8 +38,8 @@ cv::Mat DrawDoors(const cv::Mat& frame, const FrameResult& r) {
     const cv::Point2f lb = Scale(d.left_jamb.a, k), lt = Scale(d.left_jamb.b, k);
     const cv::Point2f rt = Scale(d.right_jamb.b, k), rb = Scale(d.right_jamb.a, k);
     const float bottom = std::max(lb.y, rb.y);  // as the thesis draws: down to the lower end
-    std::array<cv::Point, 4> poly = {cv::Point(cvRound(lb.x), cvRound(bottom)), cv::Point(lt), cv::Point(rt),
-                                     cv::Point(cvRound(rb.x), cvRound(bottom))};
+    std::array<cv::Point, 4> poly = {cv::Point(cvRound(lb.x), cvRound(bottom)), cv::Point(lt),
+                                     cv::Point(rt), cv::Point(cvRound(rb.x), cvRound(bottom))};
     cv::fillConvexPoly(overlay, poly.data(), 4, cv::Scalar(0, 0, 255), cv::LINE_AA);
   }
   cv::addWeighted(overlay, 0.35, out, 0.65, 0, out);

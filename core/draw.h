@@ -1,9 +1,9 @@
 // Drawing of stage results for the runner's composites (and, later, the GUI panes).
 #pragma once
 
-#include "core/pipeline.h"
-
 #include <opencv2/core.hpp>
+
+#include "core/pipeline.h"
 
 namespace lintel {
 

@@ -1,10 +1,9 @@
 // Edge images for jambs (vertical edges) and lintels (horizontal edges).
 #include "core/edges.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cstdlib>
+#include <opencv2/imgproc.hpp>
 
 namespace lintel {
 namespace {
@@ -16,9 +15,12 @@ cv::Mat ThinAlong(const cv::Mat& strength, int threshold, bool along_x, int row_
   cv::Mat out = cv::Mat::zeros(strength.size(), CV_8U);
   if (rows < 3 || strength.cols < 3) return out;
   const cv::Mat s = strength.rowRange(0, rows);
-  const cv::Rect mid = along_x ? cv::Rect(1, 0, s.cols - 2, rows) : cv::Rect(0, 1, s.cols, rows - 2);
-  const cv::Rect prev = along_x ? cv::Rect(0, 0, s.cols - 2, rows) : cv::Rect(0, 0, s.cols, rows - 2);
-  const cv::Rect next = along_x ? cv::Rect(2, 0, s.cols - 2, rows) : cv::Rect(0, 2, s.cols, rows - 2);
+  const cv::Rect mid =
+      along_x ? cv::Rect(1, 0, s.cols - 2, rows) : cv::Rect(0, 1, s.cols, rows - 2);
+  const cv::Rect prev =
+      along_x ? cv::Rect(0, 0, s.cols - 2, rows) : cv::Rect(0, 0, s.cols, rows - 2);
+  const cv::Rect next =
+      along_x ? cv::Rect(2, 0, s.cols - 2, rows) : cv::Rect(0, 2, s.cols, rows - 2);
   cv::Mat ge, gt, strong;
   cv::compare(s(mid), s(prev), ge, cv::CMP_GE);
   cv::compare(s(mid), s(next), gt, cv::CMP_GT);
@@ -59,8 +61,8 @@ cv::Mat VerticalEdges(const cv::Mat& grey, const Gradients* gradients, const Ver
   return out;
 }
 
-cv::Mat HorizontalEdges(const cv::Mat& grey, const Gradients* gradients,
-                        const HorizontalParams& p, int row_limit) {
+cv::Mat HorizontalEdges(const cv::Mat& grey, const Gradients* gradients, const HorizontalParams& p,
+                        int row_limit) {
   cv::Mat out;
   if (p.edge_op == HorizontalEdgeOp::kSobelYY || gradients == nullptr) {
     cv::Sobel(grey, out, CV_8U, 0, 2, 3);  // saturating 8-bit, as cvSobel in place did

@@ -1,9 +1,9 @@
 // Stages 2 and 5: vertical and horizontal edge images (8-bit, zero where no edge).
 #pragma once
 
-#include "core/params.h"
-
 #include <opencv2/core.hpp>
+
+#include "core/params.h"
 
 namespace lintel {
 
@@ -24,7 +24,7 @@ cv::Mat VerticalEdges(const cv::Mat& grey, const Gradients* gradients, const Ver
 // SobelYY: 2nd-order y Sobel saturated to 8 bit, threshold to zero (the thesis).
 // SobelY: |dy| / 4 thinned by vertical non-maximum suppression, threshold to zero, computed
 // only in rows [0, row_limit) (the lintel search region; -1 = all rows).
-cv::Mat HorizontalEdges(const cv::Mat& grey, const Gradients* gradients,
-                        const HorizontalParams& p, int row_limit = -1);
+cv::Mat HorizontalEdges(const cv::Mat& grey, const Gradients* gradients, const HorizontalParams& p,
+                        int row_limit = -1);
 
 }  // namespace lintel

@@ -1,10 +1,10 @@
 // YOLO label parsing and greedy IoU matching.
 #include "core/eval.h"
 
-#include "core/coverage_match.h"
-
 #include <fstream>
 #include <sstream>
+
+#include "core/coverage_match.h"
 
 namespace lintel {
 
@@ -31,10 +31,10 @@ std::optional<std::vector<LabelBox>> LoadYoloLabels(const std::string& path, cv:
                ": expected '<class> <x_center> <y_center> <width> <height>' normalised to 0..1";
       return std::nullopt;
     }
-    boxes.push_back({cls, cv::Rect2f(static_cast<float>((cx - w / 2) * size.width),
-                                     static_cast<float>((cy - h / 2) * size.height),
-                                     static_cast<float>(w * size.width),
-                                     static_cast<float>(h * size.height))});
+    boxes.push_back(
+        {cls, cv::Rect2f(static_cast<float>((cx - w / 2) * size.width),
+                         static_cast<float>((cy - h / 2) * size.height),
+                         static_cast<float>(w * size.width), static_cast<float>(h * size.height))});
   }
   return boxes;
 }

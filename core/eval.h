@@ -3,7 +3,6 @@
 #pragma once
 
 #include <opencv2/core.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,7 +19,7 @@ std::optional<std::vector<LabelBox>> LoadYoloLabels(const std::string& path, cv:
                                                     std::string* error);
 
 struct ImageScore {
-  int doors = 0;          // class 0 boxes
+  int doors = 0;  // class 0 boxes
   int detections = 0;
   int true_positives = 0;
   int false_positives = 0;

@@ -1,14 +1,13 @@
 // Video (OpenCV FFmpeg backend), image folder, single image and demo sources.
 #include "core/frame_source.h"
 
-#include "core/demo_corridor.h"
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <algorithm>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <system_error>
+
+#include "core/demo_corridor.h"
 
 namespace lintel {
 namespace fs = std::filesystem;
@@ -16,7 +15,8 @@ namespace {
 
 bool IsImageFile(const fs::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".bmp" || ext == ".tif" ||
          ext == ".tiff";
 }
@@ -68,8 +68,10 @@ class VideoSource : public FrameSource {
       // The container's frame count tells a clean end from a truncated or corrupt stream.
       if (frame_count_ > 0 && next_ < frame_count_ - 1) {
         r.status = FrameRead::Status::kError;
-        r.error = path_ + ": frame " + std::to_string(next_) + ": cannot decode (file truncated or "
-                  "corrupt; container says " + std::to_string(frame_count_) + " frames)";
+        r.error = path_ + ": frame " + std::to_string(next_) +
+                  ": cannot decode (file truncated or "
+                  "corrupt; container says " +
+                  std::to_string(frame_count_) + " frames)";
       }
       return r;
     }
@@ -110,7 +112,8 @@ std::vector<std::string> ListImages(const std::string& dir) {
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.is_regular_file() && IsImageFile(entry.path())) files.push_back(entry.path().string());
+    if (entry.is_regular_file() && IsImageFile(entry.path()))
+      files.push_back(entry.path().string());
   }
   std::sort(files.begin(), files.end());
   return files;

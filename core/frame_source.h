@@ -2,9 +2,8 @@
 // generated demo corridor. Read failures are values, not exceptions.
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,10 +13,10 @@ namespace lintel {
 struct FrameRead {
   enum class Status { kFrame, kEnd, kError };
   Status status = Status::kEnd;
-  cv::Mat image;        // 8-bit BGR
-  int index = 0;        // frame number in the source, from 0
-  std::string name;     // image file name, or "" for video frames
-  std::string error;    // kError: what went wrong, naming file and frame
+  cv::Mat image;      // 8-bit BGR
+  int index = 0;      // frame number in the source, from 0
+  std::string name;   // image file name, or "" for video frames
+  std::string error;  // kError: what went wrong, naming file and frame
 };
 
 class FrameSource {

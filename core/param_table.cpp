@@ -10,22 +10,22 @@ namespace lintel {
 namespace {
 
 // Each entry binds a key to one struct field through two capture-free lambdas.
-#define LINTEL_PARAM(KEY, TYPE, FIELD, DEF, THESIS, LO, HI, STEP, UNIT, HELP, ...)        \
-  ParamSpec {                                                                              \
-    KEY, ParamType::TYPE, DEF, THESIS, LO, HI, STEP, UNIT, HELP, {__VA_ARGS__},            \
-        [](const DetectorParams& p) { return static_cast<double>(p.FIELD); },              \
-        [](DetectorParams& p, double v) {                                                  \
-          p.FIELD = static_cast<decltype(p.FIELD)>(                                        \
-              static_cast<std::conditional_t<std::is_enum_v<decltype(p.FIELD)>, int,      \
-                                             decltype(p.FIELD)>>(                          \
-                  std::is_floating_point_v<decltype(p.FIELD)> ? v : std::round(v)));       \
-        }                                                                                  \
+#define LINTEL_PARAM(KEY, TYPE, FIELD, DEF, THESIS, LO, HI, STEP, UNIT, HELP, ...)                \
+  ParamSpec {                                                                                     \
+    KEY, ParamType::TYPE, DEF, THESIS, LO, HI, STEP, UNIT, HELP, {__VA_ARGS__},                   \
+        [](const DetectorParams& p) { return static_cast<double>(p.FIELD); },                     \
+        [](DetectorParams& p, double v) {                                                         \
+          p.FIELD = static_cast<decltype(p.FIELD)>(                                               \
+              static_cast<                                                                        \
+                  std::conditional_t<std::is_enum_v<decltype(p.FIELD)>, int, decltype(p.FIELD)>>( \
+                  std::is_floating_point_v<decltype(p.FIELD)> ? v : std::round(v)));              \
+        }                                                                                         \
   }
 
 const std::vector<ParamSpec>& Table() {
   static const std::vector<ParamSpec> table = {
-      LINTEL_PARAM("geometry.scale_with_image", kBool, geometry.scale_with_image, 1, 0, 0, 1, 1,
-                   "", "Scale px240 lengths by working rows / 240 (thesis: raw pixels)"),
+      LINTEL_PARAM("geometry.scale_with_image", kBool, geometry.scale_with_image, 1, 0, 0, 1, 1, "",
+                   "Scale px240 lengths by working rows / 240 (thesis: raw pixels)"),
 
       LINTEL_PARAM("vertical.edge_op", kEnum, vertical.edge_op, 1, 0, 0, 1, 1, "",
                    "Vertical-edge operator: 3x3 Laplacian (thesis) or absolute d/dx Sobel with "
@@ -39,33 +39,34 @@ const std::vector<ParamSpec>& Table() {
                    "hough", "chain"),
       LINTEL_PARAM("vertical.hough_min_votes", kInt, vertical.hough_min_votes, 40, 40, 1, 200, 1,
                    "votes", "HoughLinesP accumulator threshold (hough extractor only)"),
-      LINTEL_PARAM("vertical.min_length", kDouble, vertical.min_length, 36, 40, 5, 240, 1,
-                   "px240", "Shortest vertical segment kept"),
+      LINTEL_PARAM("vertical.min_length", kDouble, vertical.min_length, 36, 40, 5, 240, 1, "px240",
+                   "Shortest vertical segment kept"),
       LINTEL_PARAM("vertical.max_gap", kDouble, vertical.max_gap, 4, 4, 0, 30, 1, "px240",
                    "Largest gap bridged inside one vertical segment"),
-      LINTEL_PARAM("vertical.max_x_drift", kDouble, vertical.max_x_drift, 4, 4, 0, 30, 1,
-                   "px240", "Hough extractor: largest |x_top - x_bottom| (VERT_ENOUGH)"),
-      LINTEL_PARAM("vertical.max_tilt_deg", kDouble, vertical.max_tilt_deg, 6, 6, 0, 30, 0.5,
-                   "deg", "Chain extractor: largest tilt of a jamb from vertical"),
+      LINTEL_PARAM("vertical.max_x_drift", kDouble, vertical.max_x_drift, 4, 4, 0, 30, 1, "px240",
+                   "Hough extractor: largest |x_top - x_bottom| (VERT_ENOUGH)"),
+      LINTEL_PARAM("vertical.max_tilt_deg", kDouble, vertical.max_tilt_deg, 6, 6, 0, 30, 0.5, "deg",
+                   "Chain extractor: largest tilt of a jamb from vertical"),
 
       LINTEL_PARAM("vmerge.method", kEnum, vmerge.method, 1, 0, 0, 1, 1, "",
-                   "Vertical merge: the thesis's neighbour rules or collinear union",
-                   "thesis", "collinear"),
+                   "Vertical merge: the thesis's neighbour rules or collinear union", "thesis",
+                   "collinear"),
       LINTEL_PARAM("vmerge.hgap", kDouble, vmerge.hgap, 2, 2, 0, 20, 1, "px240",
                    "Columns apart that still count as the same vertical line (HGAP)"),
       LINTEL_PARAM("vmerge.vgap", kDouble, vmerge.vgap, 7, 7, 0, 60, 1, "px240",
                    "Rows of gap still joined into one vertical line (VGAP)"),
-      LINTEL_PARAM("vmerge.max_top_row", kDouble, vmerge.max_top_row, 110, 85, 0, 240, 1,
-                   "px240", "Jambs whose top lies below this row are dropped (MIN_VLINE_TOP)"),
-      LINTEL_PARAM("vmerge.thesis_lowest_top", kBool, vmerge.thesis_lowest_top, 0, 1, 0, 1, 1,
-                   "", "Reproduce the thesis defect: lowestTop read from a stale line"),
+      LINTEL_PARAM("vmerge.max_top_row", kDouble, vmerge.max_top_row, 110, 85, 0, 240, 1, "px240",
+                   "Jambs whose top lies below this row are dropped (MIN_VLINE_TOP)"),
+      LINTEL_PARAM("vmerge.thesis_lowest_top", kBool, vmerge.thesis_lowest_top, 0, 1, 0, 1, 1, "",
+                   "Reproduce the thesis defect: lowestTop read from a stale line"),
 
-      LINTEL_PARAM("horizontal.edge_op", kEnum, horizontal.edge_op, 1, 0, 0, 1, 1, "",
-                   "Horizontal-edge operator: 2nd-order y Sobel (thesis) or absolute d/dy Sobel with "
-                   "vertical non-maximum suppression",
-                   "sobel_yy", "sobel_y"),
-      LINTEL_PARAM("horizontal.edge_threshold", kInt, horizontal.edge_threshold, 12, 32, 0, 255,
-                   1, "8-bit", "Horizontal-edge strength below this is set to zero"),
+      LINTEL_PARAM(
+          "horizontal.edge_op", kEnum, horizontal.edge_op, 1, 0, 0, 1, 1, "",
+          "Horizontal-edge operator: 2nd-order y Sobel (thesis) or absolute d/dy Sobel with "
+          "vertical non-maximum suppression",
+          "sobel_yy", "sobel_y"),
+      LINTEL_PARAM("horizontal.edge_threshold", kInt, horizontal.edge_threshold, 12, 32, 0, 255, 1,
+                   "8-bit", "Horizontal-edge strength below this is set to zero"),
       LINTEL_PARAM("horizontal.extractor", kEnum, horizontal.extractor, 1, 0, 0, 1, 1, "",
                    "Segment finder: probabilistic Hough (thesis) or a chain tracer over "
                    "slopes up to horizontal.max_slope",
@@ -96,8 +97,8 @@ const std::vector<ParamSpec>& Table() {
                    "thesis", "coverage"),
       LINTEL_PARAM("match.corner_distance", kDouble, match.corner_distance, 13, 13, 1, 60, 1,
                    "px240", "Largest distance from a lintel end to a jamb top (CORNER_DISTANCE)"),
-      LINTEL_PARAM("match.min_jamb_separation", kDouble, match.min_jamb_separation, 12, 12, 1,
-                   240, 1, "px240", "Jamb tops must be further apart than this (JAMB_DISTANCE)"),
+      LINTEL_PARAM("match.min_jamb_separation", kDouble, match.min_jamb_separation, 12, 12, 1, 240,
+                   1, "px240", "Jamb tops must be further apart than this (JAMB_DISTANCE)"),
       LINTEL_PARAM("match.min_lintel_coverage", kDouble, match.min_lintel_coverage, 0.8, 0, 0, 1,
                    0.05, "fraction", "Part of the span between jamb tops covered by lintel edges"),
       LINTEL_PARAM("match.min_aspect", kDouble, match.min_aspect, 1.5, 0, 0, 20, 0.1, "h/w",
@@ -108,8 +109,9 @@ const std::vector<ParamSpec>& Table() {
                    "fraction", "Shorter jamb length / longer jamb length"),
       LINTEL_PARAM("match.nms_iou", kDouble, match.nms_iou, 0.1, 1, 0, 1, 0.05, "IoU",
                    "A candidate overlapping a better one by more than this is dropped (1: off)"),
-      LINTEL_PARAM("match.min_height", kDouble, match.min_height, 100, 0, 0, 240, 1, "px240",
-                   "Shortest candidate, lintel to the lower jamb end (doors within range are tall)"),
+      LINTEL_PARAM(
+          "match.min_height", kDouble, match.min_height, 100, 0, 0, 240, 1, "px240",
+          "Shortest candidate, lintel to the lower jamb end (doors within range are tall)"),
       LINTEL_PARAM("match.border_jambs", kBool, match.border_jambs, 1, 0, 0, 1, 1, "",
                    "A lintel reaching the image border may use the border as its second jamb "
                    "(near doors cut by the frame; coverage matching only)"),
@@ -277,7 +279,7 @@ std::string ParamTableMarkdown() {
     out << "| `" << spec.key << "` | " << spec.Format(spec.default_value) << " | "
         << spec.Format(spec.thesis_value) << " | " << range << " | "
         << (spec.type == ParamType::kEnum || spec.type == ParamType::kBool ? std::string("")
-                                                                            : spec.Format(spec.step))
+                                                                           : spec.Format(spec.step))
         << " | " << spec.unit << " | " << spec.help << " |\n";
   }
   return out.str();
@@ -287,9 +289,12 @@ std::string ParamDocs() {
   return "# Detector parameters\n\n"
          "Generated by `lintel --param-docs` from the parameter table (core/param_table.cpp);\n"
          "a test fails when this file and the table disagree.\n\n"
-         "Set a value in a config file (`{\"lintel_config_version\": 1, \"params\": {\"vertical\":\n"
-         "{\"edge_threshold\": 20}}}`) or on the command line (`--set vertical.edge_threshold=20`).\n"
-         "Order: the preset (`--preset`, or the file's `preset` key), then the file, then each `--set`.\n"
+         "Set a value in a config file (`{\"lintel_config_version\": 1, \"params\": "
+         "{\"vertical\":\n"
+         "{\"edge_threshold\": 20}}}`) or on the command line (`--set "
+         "vertical.edge_threshold=20`).\n"
+         "Order: the preset (`--preset`, or the file's `preset` key), then the file, then each "
+         "`--set`.\n"
          "Lengths in px240 are working-image pixels at a 240-row working image (half of a 480-row\n"
          "frame), scaled with the image when `geometry.scale_with_image` is true.\n\n" +
          ParamTableMarkdown();

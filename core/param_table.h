@@ -2,28 +2,28 @@
 // `--dump-config` and docs/parameters.md are all generated from it.
 #pragma once
 
-#include "core/params.h"
-
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/params.h"
+
 namespace lintel {
 
 enum class ParamType { kInt, kDouble, kBool, kEnum };
 
 struct ParamSpec {
-  std::string_view key;    // "group.name", e.g. "vertical.hough_min_votes"
+  std::string_view key;  // "group.name", e.g. "vertical.hough_min_votes"
   ParamType type;
-  double default_value;    // the `default` preset
-  double thesis_value;     // the `thesis` preset (seed Appendix A)
+  double default_value;  // the `default` preset
+  double thesis_value;   // the `thesis` preset (seed Appendix A)
   double min;
   double max;
-  double step;             // slider step
+  double step;  // slider step
   std::string_view unit;
-  std::string_view help;   // one line
+  std::string_view help;                     // one line
   std::vector<std::string_view> enum_names;  // kEnum only: value i is enum_names[i]
   double (*get)(const DetectorParams&);
   void (*set)(DetectorParams&, double);

@@ -23,51 +23,51 @@ struct GeometryParams {
 
 struct VerticalParams {
   VerticalEdgeOp edge_op = VerticalEdgeOp::kSobelX;  // Laplacian (thesis) or |d/dx|
-  int edge_threshold = 12;     // edge strength below this is zeroed, 8-bit units [0, 255]
+  int edge_threshold = 12;  // edge strength below this is zeroed, 8-bit units [0, 255]
   Extractor extractor = Extractor::kChain;  // HoughLinesP (thesis) or chain tracer
-  int hough_min_votes = 40;    // HoughLinesP accumulator threshold, votes (hough only)
-  double min_length = 36;      // shortest segment kept, px240
-  double max_gap = 4;          // largest gap bridged inside a segment, px240
-  double max_x_drift = 4;      // hough: |x_top - x_bottom| allowed, px240 (VERT_ENOUGH)
-  double max_tilt_deg = 6;     // chain: largest tilt from vertical, degrees (camera pitch/roll)
+  int hough_min_votes = 40;                 // HoughLinesP accumulator threshold, votes (hough only)
+  double min_length = 36;                   // shortest segment kept, px240
+  double max_gap = 4;                       // largest gap bridged inside a segment, px240
+  double max_x_drift = 4;   // hough: |x_top - x_bottom| allowed, px240 (VERT_ENOUGH)
+  double max_tilt_deg = 6;  // chain: largest tilt from vertical, degrees (camera pitch/roll)
 };
 
 struct VerticalMergeParams {
   MergeMethod method = MergeMethod::kCollinear;
-  double hgap = 2;             // columns apart still the same line, px240
-  double vgap = 7;             // rows of gap still joined, px240
-  double max_top_row = 110;    // jambs whose top is below this row are dropped, px240
+  double hgap = 2;                 // columns apart still the same line, px240
+  double vgap = 7;                 // rows of gap still joined, px240
+  double max_top_row = 110;        // jambs whose top is below this row are dropped, px240
   bool thesis_lowest_top = false;  // reproduce the thesis's lowestTop bug (wrong variable)
 };
 
 struct HorizontalParams {
   HorizontalEdgeOp edge_op = HorizontalEdgeOp::kSobelY;  // d2/dy2 (thesis) or |d/dy|
-  int edge_threshold = 12;     // 8-bit units [0, 255]
+  int edge_threshold = 12;                               // 8-bit units [0, 255]
   Extractor extractor = Extractor::kChain;
-  int hough_min_votes = 10;    // HoughLinesP accumulator threshold, votes (hough only)
-  double min_length = 12;      // px240
-  double max_gap = 3;          // px240
-  double max_slope = 2.0;      // |dy/dx| allowed; perspective lintels slope steeply
-  double roi_margin = 13;      // rows searched below the lowest jamb top, px240
+  int hough_min_votes = 10;  // HoughLinesP accumulator threshold, votes (hough only)
+  double min_length = 12;    // px240
+  double max_gap = 3;        // px240
+  double max_slope = 2.0;    // |dy/dx| allowed; perspective lintels slope steeply
+  double roi_margin = 13;    // rows searched below the lowest jamb top, px240
 };
 
 struct HorizontalMergeParams {
   MergeMethod method = MergeMethod::kCollinear;
-  double hgap = 5;             // px240
-  double vgap = 3;             // distance from the other's line still collinear, px240
+  double hgap = 5;  // px240
+  double vgap = 3;  // distance from the other's line still collinear, px240
 };
 
 struct MatchParams {
   MatchMethod method = MatchMethod::kCoverage;
-  double corner_distance = 13;     // lintel end to jamb top, px240
-  double min_jamb_separation = 12; // px240
+  double corner_distance = 13;       // lintel end to jamb top, px240
+  double min_jamb_separation = 12;   // px240
   double min_lintel_coverage = 0.8;  // fraction of the span between jamb tops with lintel edge
-  double min_aspect = 1.5;         // door height / width in the image
+  double min_aspect = 1.5;           // door height / width in the image
   double max_aspect = 8.0;
-  double min_jamb_ratio = 0.45;    // shorter jamb / longer jamb
-  double nms_iou = 0.1;            // candidates overlapping a better one this much are dropped
-  double min_height = 100;          // shortest candidate (lintel to lower jamb end), px240
-  bool border_jambs = true;        // a lintel reaching the image border may use it as a jamb
+  double min_jamb_ratio = 0.45;  // shorter jamb / longer jamb
+  double nms_iou = 0.1;          // candidates overlapping a better one this much are dropped
+  double min_height = 100;       // shortest candidate (lintel to lower jamb end), px240
+  bool border_jambs = true;      // a lintel reaching the image border may use it as a jamb
 };
 
 struct DetectorParams {

@@ -1,15 +1,15 @@
 // Wires the stages together and times each one.
 #include "core/pipeline.h"
 
+#include <chrono>
+#include <cmath>
+
 #include "core/chain_segments.h"
 #include "core/collinear_merge.h"
 #include "core/coverage_match.h"
 #include "core/edges.h"
 #include "core/preprocess.h"
 #include "core/thesis_stages.h"
-
-#include <chrono>
-#include <cmath>
 
 namespace lintel {
 namespace {
@@ -35,9 +35,8 @@ class StageTimer {
 
 const std::vector<const char*>& StageNames() {
   static const std::vector<const char*> names = {
-      "preprocess",          "vertical_edges",   "vertical_segments",
-      "vertical_merge",      "horizontal_edges", "horizontal_segments",
-      "horizontal_merge",    "match"};
+      "preprocess",       "vertical_edges",      "vertical_segments", "vertical_merge",
+      "horizontal_edges", "horizontal_segments", "horizontal_merge",  "match"};
   return names;
 }
 
@@ -80,9 +79,9 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
         vertical_hough.emplace_back(cvRound(s.a.x), cvRound(s.a.y), cvRound(s.b.x), cvRound(s.b.y));
       }
     }
-    VerticalStage v = ThesisVerticals(vertical_hough, ipx(p.vertical.max_x_drift), ipx(p.vmerge.hgap),
-                                      ipx(p.vmerge.vgap), ipx(p.vmerge.max_top_row),
-                                      p.vmerge.thesis_lowest_top);
+    VerticalStage v =
+        ThesisVerticals(vertical_hough, ipx(p.vertical.max_x_drift), ipx(p.vmerge.hgap),
+                        ipx(p.vmerge.vgap), ipx(p.vmerge.max_top_row), p.vmerge.thesis_lowest_top);
     if (p.vmerge.method == MergeMethod::kCollinear) {
       v.merged = MergeVerticalCollinear(v.raw, px(p.vmerge.hgap), px(p.vmerge.vgap));
     }
@@ -91,7 +90,8 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
     r.lowest_top = v.lowest_top;
     if (p.vmerge.method == MergeMethod::kCollinear) r.lowest_top = -2;  // recomputed below
   } else {
-    r.merged_vertical = MergeVerticalCollinear(r.raw_vertical, px(p.vmerge.hgap), px(p.vmerge.vgap));
+    r.merged_vertical =
+        MergeVerticalCollinear(r.raw_vertical, px(p.vmerge.hgap), px(p.vmerge.vgap));
     r.lowest_top = -2;
   }
   if (r.lowest_top == -2) {
@@ -164,7 +164,8 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
     }
     timer.Lap("match");
   } else {
-    for (const char* stage : {"horizontal_edges", "horizontal_segments", "horizontal_merge", "match"}) {
+    for (const char* stage :
+         {"horizontal_edges", "horizontal_segments", "horizontal_merge", "match"}) {
       timer.Lap(stage);
     }
   }

@@ -1,12 +1,11 @@
 // The doorway candidate search: all stages, with every intermediate result and its timing.
 #pragma once
 
+#include <opencv2/core.hpp>
+#include <vector>
+
 #include "core/params.h"
 #include "core/types.h"
-
-#include <opencv2/core.hpp>
-
-#include <vector>
 
 namespace lintel {
 
@@ -16,16 +15,16 @@ namespace lintel {
 struct FrameResult {
   cv::Size frame_size;
   double working_to_frame = 2.0;
-  cv::Mat working;            // grey, half resolution (8-bit)
-  cv::Mat vertical_edges;     // 8-bit, 0 = no edge
-  cv::Mat horizontal_edges;   // 8-bit, empty when fewer than two jambs were found
+  cv::Mat working;           // grey, half resolution (8-bit)
+  cv::Mat vertical_edges;    // 8-bit, 0 = no edge
+  cv::Mat horizontal_edges;  // 8-bit, empty when fewer than two jambs were found
   Segments raw_vertical;
   Segments merged_vertical;
   Segments raw_horizontal;
   Segments merged_horizontal;
-  int lowest_top = -1;        // working row of the lowest jamb top (-1: none)
-  int horizontal_rows = 0;    // rows [0, horizontal_rows) were searched for lintels
-  DoorCandidates doors;       // best first
+  int lowest_top = -1;      // working row of the lowest jamb top (-1: none)
+  int horizontal_rows = 0;  // rows [0, horizontal_rows) were searched for lintels
+  DoorCandidates doors;     // best first
   std::vector<StageTime> timings;
   double total_ms = 0.0;
 };

@@ -1,9 +1,9 @@
 // Stage 1: greyscale and Gaussian pyramid step down.
 #include "core/preprocess.h"
 
-#include "core/error.h"
-
 #include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
 
 namespace lintel {
 

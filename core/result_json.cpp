@@ -23,7 +23,8 @@ std::vector<cv::Rect2f> DoorBoxesInSource(const FrameResult& r, const SourceScal
   std::vector<cv::Rect2f> boxes;
   for (const DoorCandidate& d : r.doors) {
     boxes.emplace_back(static_cast<float>(d.bbox.x * kx), static_cast<float>(d.bbox.y * ky),
-                       static_cast<float>(d.bbox.width * kx), static_cast<float>(d.bbox.height * ky));
+                       static_cast<float>(d.bbox.width * kx),
+                       static_cast<float>(d.bbox.height * ky));
   }
   return boxes;
 }
@@ -37,11 +38,12 @@ nlohmann::json FrameResultJson(const FrameResult& r, const std::string& source, 
     const DoorCandidate& d = r.doors[i];
     const cv::Rect2f& b = boxes[i];
     // Jambs are written top end first, as the thesis stores them bottom-first internally.
-    doors.push_back({{"bbox", {Round2(b.x), Round2(b.y), Round2(b.x + b.width), Round2(b.y + b.height)}},
-                     {"left_jamb", SegmentJson({d.left_jamb.b, d.left_jamb.a}, kx, ky)},
-                     {"right_jamb", SegmentJson({d.right_jamb.b, d.right_jamb.a}, kx, ky)},
-                     {"lintel", SegmentJson(d.lintel, kx, ky)},
-                     {"score", Round2(d.score)}});
+    doors.push_back(
+        {{"bbox", {Round2(b.x), Round2(b.y), Round2(b.x + b.width), Round2(b.y + b.height)}},
+         {"left_jamb", SegmentJson({d.left_jamb.b, d.left_jamb.a}, kx, ky)},
+         {"right_jamb", SegmentJson({d.right_jamb.b, d.right_jamb.a}, kx, ky)},
+         {"lintel", SegmentJson(d.lintel, kx, ky)},
+         {"score", Round2(d.score)}});
   }
   nlohmann::json timings = nlohmann::json::object();
   for (const StageTime& t : r.timings) timings[t.stage] = std::round(t.ms * 1000.0) / 1000.0;

@@ -1,11 +1,10 @@
 // The runner's JSON line for one frame; coordinates in the source image's pixels.
 #pragma once
 
-#include "core/pipeline.h"
-
 #include <nlohmann/json.hpp>
-
 #include <string>
+
+#include "core/pipeline.h"
 
 namespace lintel {
 

@@ -1,12 +1,11 @@
 // Faithful port of the thesis's segment stages; comments mark where the original misbehaves.
 #include "core/thesis_stages.h"
 
-#include "core/thesis_seq.h"
-
-#include <opencv2/imgproc.hpp>
-
 #include <array>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/thesis_seq.h"
 
 namespace lintel {
 namespace {

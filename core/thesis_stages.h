@@ -2,12 +2,11 @@
 // HoughLinesP, the VERT_ENOUGH / HORZ_ENOUGH filters, both merges and matchEm.
 #pragma once
 
+#include <opencv2/core.hpp>
+#include <vector>
+
 #include "core/params.h"
 #include "core/types.h"
-
-#include <opencv2/core.hpp>
-
-#include <vector>
 
 namespace lintel {
 
@@ -17,9 +16,9 @@ using HoughLines = std::vector<cv::Vec4i>;
 HoughLines HoughSegments(const cv::Mat& edges, int min_votes, double min_length, double max_gap);
 
 struct VerticalStage {
-  Segments raw;        // after the verticality filter, bottom end first
-  Segments merged;     // after the merge and the "top too low" filter
-  int lowest_top = -1; // row bounding the horizontal search (-1: none)
+  Segments raw;         // after the verticality filter, bottom end first
+  Segments merged;      // after the merge and the "top too low" filter
+  int lowest_top = -1;  // row bounding the horizontal search (-1: none)
 };
 
 // detectVerticalLines + mergeVerticalLines. `max_drift`, `hgap`, `vgap`, `max_top_row` are in

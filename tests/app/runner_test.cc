@@ -1,20 +1,19 @@
 // The headless runner end to end: the real binary in a child process.
-#include "tests/core/test_scenes.h"
-
+#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "tests/core/test_scenes.h"
 
 namespace lintel {
 namespace {
@@ -37,8 +36,9 @@ std::string ReadFile(const fs::path& p) {
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lintel_run_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("lintel_run_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -88,7 +88,8 @@ TEST_F(RunnerTest, ImageFolderGivesOneLinePerImageInSourcePixels) {
   cv::imwrite((dir_ / "a.png").string(), big);
   cv::imwrite((dir_ / "b.png").string(), door.frame);
   const fs::path results = dir_ / "r.jsonl";
-  const Outcome r = Lintel({"--no-gui", "--source", dir_.string(), "--out", results.string(), "--quiet"});
+  const Outcome r =
+      Lintel({"--no-gui", "--source", dir_.string(), "--out", results.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = JsonLines(ReadFile(results));
   ASSERT_EQ(lines.size(), 2u);
@@ -105,8 +106,8 @@ TEST_F(RunnerTest, ImageFolderGivesOneLinePerImageInSourcePixels) {
 
 TEST_F(RunnerTest, VideoThroughFfmpegWithComposites) {
   const fs::path frames = dir_ / "frames";
-  const Outcome r = Lintel({"--no-gui", "--source", DoorVideo(10), "--save-every", "5", "--save-dir",
-                        frames.string(), "--quiet"});
+  const Outcome r = Lintel({"--no-gui", "--source", DoorVideo(10), "--save-every", "5",
+                            "--save-dir", frames.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = JsonLines(r.out);
   ASSERT_EQ(lines.size(), 10u);
@@ -132,13 +133,14 @@ TEST_F(RunnerTest, TruncatedVideoKeepsResultsAndExits3) {
 
 TEST_F(RunnerTest, BadConfigIsRefusedWithFileAndKey) {
   const fs::path config = dir_ / "bad.json";
-  std::ofstream(config) << R"({"lintel_config_version": 1, "params": {"match": {"corner_dist": 3}}})";
+  std::ofstream(config)
+      << R"({"lintel_config_version": 1, "params": {"match": {"corner_dist": 3}}})";
   const fs::path results = dir_ / "r.jsonl";
   std::ofstream(results) << "previous good results\n";
   const Outcome r = Lintel({"--no-gui", "--config", config.string(), "--out", results.string()});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(config.string() + ": params.match.corner_dist: unknown parameter (did you "
-                       "mean 'match.corner_distance'?)"),
+                                         "mean 'match.corner_distance'?)"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(ReadFile(results), "previous good results\n");
@@ -156,8 +158,8 @@ TEST_F(RunnerTest, MissingSourceExits2AndUnknownFlagExits1) {
 }
 
 TEST_F(RunnerTest, DumpedConfigLoadsBackIdentically) {
-  const Outcome dump = Lintel({"--no-gui", "--preset", "thesis", "--set", "vertical.min_length=44",
-                           "--dump-config"});
+  const Outcome dump = Lintel(
+      {"--no-gui", "--preset", "thesis", "--set", "vertical.min_length=44", "--dump-config"});
   ASSERT_EQ(dump.exit_code, 0) << dump.err;
   const fs::path config = dir_ / "c.json";
   std::ofstream(config) << dump.out;
@@ -230,8 +232,8 @@ TEST_F(RunnerTest, EvalOnFixtureCountsDoorsAndHardNegatives) {
   std::ofstream(labels / "door.txt") << "0 0.5 0.552 0.3125 0.729\n";
   cv::imwrite((images / "cabinet.png").string(), door.frame);
   std::ofstream(labels / "cabinet.txt") << "2 0.5 0.552 0.3125 0.729\n";
-  const Outcome r = Lintel({"--no-gui", "eval", "--images", images.string(), "--labels",
-                        labels.string(), "--quiet"});
+  const Outcome r = Lintel(
+      {"--no-gui", "eval", "--images", images.string(), "--labels", labels.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("images 2  doors 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("recall 1.000"), std::string::npos) << r.out;

@@ -1,20 +1,20 @@
 // Google Benchmark of the candidate search, whole and per stage, single thread, on real
 // frames: ../shared/data/doors resized to fit 640x480 (aspect kept), or the demo corridor
 // when that folder is absent.
-#include "core/camera_frame.h"
-#include "core/demo_corridor.h"
-#include "core/frame_source.h"
-#include "core/param_table.h"
-#include "core/pipeline.h"
-
 #include <benchmark/benchmark.h>
-#include <opencv2/core/utility.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/camera_frame.h"
+#include "core/demo_corridor.h"
+#include "core/frame_source.h"
+#include "core/param_table.h"
+#include "core/pipeline.h"
 
 namespace lintel {
 namespace {
@@ -30,8 +30,10 @@ const std::vector<cv::Mat>& Frames() {
       }
       std::fprintf(stderr, "lintel_bench: %zu frames from %s\n", out.size(), dir.c_str());
     } else {
-      std::fprintf(stderr, "lintel_bench: %s not found; SKIPPING real frames, using the demo "
-                   "corridor instead\n", dir.c_str());
+      std::fprintf(stderr,
+                   "lintel_bench: %s not found; SKIPPING real frames, using the demo "
+                   "corridor instead\n",
+                   dir.c_str());
       DemoCorridor demo;
       for (int i = 0; i < demo.FrameCount(); ++i) out.push_back(demo.Render(i));
     }
@@ -57,10 +59,14 @@ void BM_Pipeline(benchmark::State& state, Preset preset) {
   state.SetItemsProcessed(static_cast<int64_t>(n));
 }
 
-BENCHMARK_CAPTURE(BM_Pipeline, thesis, Preset::kThesis)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_Pipeline, default, Preset::kDefault)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_Pipeline, thesis, Preset::kThesis)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_Pipeline, default, Preset::kDefault)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 // Per-frame median: each iteration runs the whole set once and reports the median frame.
 void BM_PerFrameMedian(benchmark::State& state, Preset preset) {

@@ -1,14 +1,13 @@
 // Config JSON: round trip, every error kind, atomic save.
 #include "core/config.h"
 
-#include "core/param_table.h"
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
+#include "core/param_table.h"
 
 namespace lintel {
 namespace {
@@ -31,9 +30,9 @@ TEST(Config, RoundTripKeepsEveryValue) {
 }
 
 TEST(Config, UnknownKeySuggestsTheRightOne) {
-  const auto load = ParseConfig(
-      R"({"lintel_config_version": 1, "params": {"vertical": {"hough_min_vote": 30}}})", "a.json",
-      Config{});
+  const auto load =
+      ParseConfig(R"({"lintel_config_version": 1, "params": {"vertical": {"hough_min_vote": 30}}})",
+                  "a.json", Config{});
   EXPECT_FALSE(load.config);
   EXPECT_NE(Joined(load).find("a.json: params.vertical.hough_min_vote: unknown parameter (did you "
                               "mean 'vertical.hough_min_votes'?)"),
@@ -49,17 +48,20 @@ TEST(Config, WrongTypeAndOutOfRangeAreAllReported) {
   EXPECT_FALSE(load.config);
   const std::string all = Joined(load);
   EXPECT_NE(all.find("b.json: params.vertical.edge_threshold: expected an integer, got string"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("params.vertical.min_length: value 1000 is out of range [5, 240]"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("params.match.border_jambs: expected a boolean"), std::string::npos) << all;
 }
 
 TEST(Config, SyntaxErrorNamesLineAndColumn) {
-  const auto load = ParseConfig("{\n  \"lintel_config_version\": 1,\n  \"params\": {,}\n}", "c.json",
-                                Config{});
+  const auto load =
+      ParseConfig("{\n  \"lintel_config_version\": 1,\n  \"params\": {,}\n}", "c.json", Config{});
   EXPECT_FALSE(load.config);
-  EXPECT_NE(Joined(load).find("c.json: not valid JSON at line 3"), std::string::npos) << Joined(load);
+  EXPECT_NE(Joined(load).find("c.json: not valid JSON at line 3"), std::string::npos)
+      << Joined(load);
 }
 
 TEST(Config, VersionAndUnknownTopLevelKeys) {
@@ -97,7 +99,8 @@ TEST(Config, OverrideIsCheckedAndLeavesParamsOnError) {
 }
 
 TEST(Config, SaveIsAtomicAndFailureKeepsTheOldFile) {
-  const auto dir = std::filesystem::temp_directory_path() / ("lintel_cfg_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("lintel_cfg_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "config.json").string();
   Config config;

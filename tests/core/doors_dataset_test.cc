@@ -1,15 +1,15 @@
 // Detection quality on the shared DoorDetect development set (skipped when it is absent).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
 #include "core/camera_frame.h"
 #include "core/eval.h"
 #include "core/frame_source.h"
 #include "core/param_table.h"
 #include "core/pipeline.h"
 #include "core/result_json.h"
-
-#include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
-
-#include <filesystem>
 
 namespace lintel {
 namespace {
@@ -28,7 +28,8 @@ EvalSummary Evaluate(Preset preset) {
     if (!labels) continue;
     const CameraFrame camera = ToCameraFrame(image, FrameFit::kFit);
     const FrameResult r = DetectDoorways(camera.image, MakePreset(preset));
-    summary.Add(ScoreImage(DoorBoxesInSource(r, {camera.to_source_x, camera.to_source_y}), *labels, 0.3));
+    summary.Add(
+        ScoreImage(DoorBoxesInSource(r, {camera.to_source_x, camera.to_source_y}), *labels, 0.3));
   }
   return summary;
 }

@@ -1,16 +1,16 @@
 // Frame sources: video through OpenCV's FFmpeg backend, image folders, bad inputs.
-#include "core/demo_corridor.h"
 #include "core/frame_source.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include <filesystem>
-#include <fstream>
-
-#include <unistd.h>
+#include "core/demo_corridor.h"
 
 namespace lintel {
 namespace {
@@ -20,8 +20,9 @@ namespace fs = std::filesystem;
 class FrameSourceTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lintel_src_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("lintel_src_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }

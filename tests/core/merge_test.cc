@@ -1,9 +1,9 @@
 // Merge rules: the thesis's cases (and defects) and the collinear replacements.
+#include <gtest/gtest.h>
+
 #include "core/collinear_merge.h"
 #include "core/thesis_seq.h"
 #include "core/thesis_stages.h"
-
-#include <gtest/gtest.h>
 
 namespace lintel {
 namespace {
@@ -40,9 +40,9 @@ TEST(ThesisVerticals, DominatedLineIsAbsorbed) {
 
 TEST(ThesisVerticals, CloseLinesAreJoinedAndFarOnesAreNot) {
   // Gap of 6 rows (joined, VGAP 7), then a pair with a gap of 20 rows (kept apart).
-  const auto v = ThesisVerticals({L(40, 10, 40, 100), L(41, 106, 41, 200), L(150, 10, 150, 60),
-                                  L(151, 80, 151, 200)},
-                                 4, 2, 7, 240, false);
+  const auto v = ThesisVerticals(
+      {L(40, 10, 40, 100), L(41, 106, 41, 200), L(150, 10, 150, 60), L(151, 80, 151, 200)}, 4, 2, 7,
+      240, false);
   ASSERT_EQ(v.merged.size(), 3u);
   EXPECT_EQ(v.merged[0].b.y, 10);
   EXPECT_EQ(v.merged[0].a.y, 200);
@@ -59,8 +59,8 @@ TEST(ThesisVerticals, LowestTopBugReadsTheStaleSlot) {
   // The stale pointer is the last slot of the filtered sequence, which after sorting holds
   // the rightmost line (top 100, itself dropped as too low): lowestTop becomes 100 rather
   // than 70. With the line at x=200 high instead, the bug would be invisible.
-  const auto buggy = ThesisVerticals({L(40, 30, 40, 200), L(120, 70, 120, 220), L(200, 100, 200, 230)},
-                                     4, 2, 7, 85, true);
+  const auto buggy = ThesisVerticals(
+      {L(40, 30, 40, 200), L(120, 70, 120, 220), L(200, 100, 200, 230)}, 4, 2, 7, 85, true);
   EXPECT_EQ(buggy.lowest_top, 100);
 }
 

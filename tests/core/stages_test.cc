@@ -1,13 +1,14 @@
 // Each stage on drawn doorways with known jambs and lintel.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
 #include "core/chain_segments.h"
 #include "core/edges.h"
 #include "core/param_table.h"
 #include "core/pipeline.h"
 #include "core/preprocess.h"
 #include "tests/core/test_scenes.h"
-
-#include <gtest/gtest.h>
-#include <opencv2/imgproc.hpp>
 
 namespace lintel {
 namespace {
@@ -18,7 +19,8 @@ constexpr float kTolerancePx = 2.0f;  // frame pixels
 float NearestEnd(const Segments& segs, cv::Point2f p, double k) {
   float best = 1e9f;
   for (const Segment& s : segs) {
-    best = std::min({best, float(cv::norm(s.a * float(k) - p)), float(cv::norm(s.b * float(k) - p))});
+    best =
+        std::min({best, float(cv::norm(s.a * float(k) - p)), float(cv::norm(s.b * float(k) - p))});
   }
   return best;
 }
@@ -111,7 +113,8 @@ TEST_P(PresetTest, FindsDrawnFrontalDoorWithin2Px) {
   for (size_t i = 0; i < r.timings.size(); ++i) EXPECT_EQ(r.timings[i].stage, StageNames()[i]);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothPresets, PresetTest, ::testing::Values(Preset::kDefault, Preset::kThesis),
+INSTANTIATE_TEST_SUITE_P(BothPresets, PresetTest,
+                         ::testing::Values(Preset::kDefault, Preset::kThesis),
                          [](const auto& info) {
                            return info.param == Preset::kDefault ? "Default" : "Thesis";
                          });

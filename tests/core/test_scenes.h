@@ -6,7 +6,7 @@
 namespace lintel::test {
 
 struct DrawnDoor {
-  cv::Mat frame;            // 640x480 BGR
+  cv::Mat frame;                                               // 640x480 BGR
   cv::Point2f left_top, left_bottom, right_top, right_bottom;  // frame pixels (inner edges)
 };
 
