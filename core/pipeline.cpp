@@ -88,13 +88,12 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
     r.raw_vertical = std::move(v.raw);
     r.merged_vertical = std::move(v.merged);
     r.lowest_top = v.lowest_top;
-    if (p.vmerge.method == MergeMethod::kCollinear) r.lowest_top = -2;  // recomputed below
   } else {
     r.merged_vertical =
         MergeVerticalCollinear(r.raw_vertical, px(p.vmerge.hgap), px(p.vmerge.vgap));
-    r.lowest_top = -2;
   }
-  if (r.lowest_top == -2) {
+  // The collinear merge has no top filter of its own (the thesis merge applies it inside).
+  if (p.vmerge.method == MergeMethod::kCollinear) {
     // Drop jambs whose top is too low for a doorway, then the lowest remaining top.
     const float max_top = static_cast<float>(px(p.vmerge.max_top_row));
     Segments kept;

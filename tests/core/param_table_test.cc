@@ -28,7 +28,9 @@ TEST(ParamTable, KeysAreUniqueGroupedAndDefaultsInRange) {
     EXPECT_LE(spec.default_value, spec.max) << spec.key;
     EXPECT_GE(spec.thesis_value, spec.min) << spec.key;
     EXPECT_LE(spec.thesis_value, spec.max) << spec.key;
-    if (spec.type == ParamType::kEnum) EXPECT_EQ(spec.max + 1, spec.enum_names.size()) << spec.key;
+    if (spec.type == ParamType::kEnum) {
+      EXPECT_EQ(spec.max + 1, spec.enum_names.size()) << spec.key;
+    }
   }
   EXPECT_TRUE(Validate(MakePreset(Preset::kDefault)).empty());
   EXPECT_TRUE(Validate(MakePreset(Preset::kThesis)).empty());

@@ -115,8 +115,8 @@ TEST_P(PresetTest, FindsDrawnFrontalDoorWithin2Px) {
 
 INSTANTIATE_TEST_SUITE_P(BothPresets, PresetTest,
                          ::testing::Values(Preset::kDefault, Preset::kThesis),
-                         [](const auto& info) {
-                           return info.param == Preset::kDefault ? "Default" : "Thesis";
+                         [](const auto& param_info) {
+                           return param_info.param == Preset::kDefault ? "Default" : "Thesis";
                          });
 
 TEST(Pipeline, PerspectiveLintelBeyondThesisSlopeFoundOnlyByDefault) {
