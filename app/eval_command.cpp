@@ -80,14 +80,15 @@ int RunEval(const CliOptions& o, const Config& config) {
     const CameraFrame camera = ToCameraFrame(image, o.frame_fit);
     const FrameResult result = DetectDoorways(camera.image, config.detector);
     const SourceScale scale{camera.to_source_x, camera.to_source_y};
+    const std::vector<cv::Rect2f> detections = DoorBoxesInSource(result, scale);
     const ImageScore score =
-        ScoreImage(DoorBoxesInSource(result, scale), *labels, o.min_iou, o.hard_negative_iou);
+        ScoreImage(detections, *labels, o.min_iou, o.hard_negative_iou);
     summary.Add(score);
     if (!o.save_dir.empty()) {
       std::error_code ec;
       fs::create_directories(o.save_dir, ec);
       SaveEvalImage((fs::path(o.save_dir) / (fs::path(path).stem().string() + ".png")).string(),
-                    camera.image, scale, *labels, DoorBoxesInSource(result, scale), o.min_iou);
+                    camera.image, scale, *labels, detections, o.min_iou);
     }
     if (details) {
       nlohmann::json line =
