@@ -1,6 +1,7 @@
 # app: the `lintel` executable (headless runner now; the GUI joins it in a later issue).
 lintel_add_library(lintel_app_lib
-  SOURCES cli.cpp eval_command.cpp interrupt.cpp progress.cpp run_command.cpp
+  SOURCES cli.cpp eval_command.cpp interrupt.cpp progress.cpp run_command.cpp sheet_command.cpp
+          sim_eval_command.cpp sim_report.cpp
   PUBLIC_DEPS lintel_core
   PRIVATE_DEPS opencv_imgcodecs)
 
@@ -8,3 +9,8 @@ add_executable(lintel main.cpp)
 target_link_libraries(lintel PRIVATE lintel_app_lib lintel_core)
 target_compile_definitions(lintel PRIVATE LINTEL_VERSION="${PROJECT_VERSION}")
 lintel_set_common(lintel)
+
+# The simulated controller and glove on pseudo-terminals.
+add_executable(lintel-sim-devices sim_devices_main.cpp)
+target_link_libraries(lintel-sim-devices PRIVATE lintel_sim)
+lintel_set_common(lintel-sim-devices)

@@ -26,8 +26,12 @@ std::string UsageText() {
 Without --no-gui, lintel opens the tuning bench (GUI). With --no-gui it runs headless.
 
 Commands (headless):
-  run                 detect doorways in a source (the default command)
-  eval                score detections against YOLO labels
+  run                 detect doorways in a source (the default command); on a sim:
+                      source each frame is also scored against the ground truth
+  eval                score detections against YOLO labels (--images, --labels) or
+                      against a sim: source's ground truth (--source sim:SCENE)
+  sheet               contact sheet of every built-in scene: laser off, laser on, and
+                      detections with ground truth (--out FILE.png, --sheet-time S)
 
 Configuration (all commands):
   --config FILE       JSON config (as the GUI exports it)
@@ -40,9 +44,18 @@ Configuration (all commands):
                       (default fit: scaled to fit 640x480 with the aspect ratio kept,
                       as an undistorting camera delivers; stretch: exactly 640x480)
 
+Synthetic world (sources named sim:SCENE; see docs/sim-scenes.md):
+  --scenes            list the built-in scenes and exit
+  --dump-scene NAME   print a scene's JSON (a starting point for your own) and exit
+  --sim-seed N        texture and noise seed (default: the scene's)
+  --sim-speed X       chair speed in m/s (default: the scene's, 0.8)
+  --sim-laser MODE    off | on | alternate (on for odd frames); default off
+  --sim-link DIR      take pan/tilt/laser from a running lintel-sim-devices
+  --truth FILE        write the ground truth of every frame as JSON lines
+
 run:
-  --source PATH       video file, image file, folder of images, or demo:corridor
-                      (default: demo:corridor, a generated corridor clip)
+  --source PATH       video file, image file, folder of images, or sim:SCENE
+                      (default: sim:corridor, the built-in synthetic corridor)
   --out FILE          JSON lines, one per frame (default: standard output)
   --save-every N      save a composite image every N frames into --save-dir
   --save-dir DIR
@@ -89,6 +102,43 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.param_docs = true;
     } else if (a == "--quiet") {
       o.quiet = true;
+    } else if (a == "--scenes") {
+      o.list_scenes = true;
+    } else if (a == "--sim-seed") {
+      if (!(v = need(i, a))) return std::nullopt;
+      int n = 0;
+      if (!ParseInt(*v, &n) || n <= 0) {
+        *error = "--sim-seed: expected a positive integer, got '" + *v + "'";
+        return std::nullopt;
+      }
+      o.sim.sim_seed = static_cast<unsigned>(n);
+    } else if (a == "--sim-speed" || a == "--sheet-time") {
+      if (!(v = need(i, a))) return std::nullopt;
+      double x = 0;
+      const double hi = a == "--sim-speed" ? 3.0 : 600.0;
+      if (!ParseDouble(*v, &x) || !(x > 0) || x > hi) {
+        *error =
+            a + ": expected a number in (0, " + std::to_string(int(hi)) + "], got '" + *v + "'";
+        return std::nullopt;
+      }
+      (a == "--sim-speed" ? o.sim.sim_speed : o.sheet_time_s) = x;
+    } else if (a == "--sim-laser") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (*v == "off")
+        o.sim.sim_laser = SimLaser::kOff;
+      else if (*v == "on")
+        o.sim.sim_laser = SimLaser::kOn;
+      else if (*v == "alternate")
+        o.sim.sim_laser = SimLaser::kAlternate;
+      else {
+        *error = "--sim-laser: expected off, on or alternate, got '" + *v + "'";
+        return std::nullopt;
+      }
+    } else if (a == "--sim-link" || a == "--truth" || a == "--dump-scene") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (a == "--sim-link") o.sim.sim_link = *v;
+      if (a == "--truth") o.truth_out = *v;
+      if (a == "--dump-scene") o.dump_scene = *v;
     } else if (a == "--config" || a == "--preset" || a == "--set" || a == "--source" ||
                a == "--out" || a == "--save-dir" || a == "--save-config" || a == "--images" ||
                a == "--labels" || a == "--frame-fit") {
@@ -125,7 +175,7 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         *error = a + ": expected a number in (0, 1], got '" + *v + "'";
         return std::nullopt;
       }
-    } else if (!command_seen && (a == "run" || a == "eval")) {
+    } else if (!command_seen && (a == "run" || a == "eval" || a == "sheet")) {
       o.command = a;
       command_seen = true;
     } else {
@@ -141,9 +191,14 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
     *error = "--save-every needs --save-dir";
     return std::nullopt;
   }
-  if (o.command == "eval" && !o.help && !o.dump_config && o.save_config.empty() &&
+  const bool sim_eval = o.source.rfind("sim:", 0) == 0 && o.images_dir.empty();
+  if (o.command == "eval" && !o.help && !o.dump_config && o.save_config.empty() && !sim_eval &&
       (o.images_dir.empty() || o.labels_dir.empty())) {
-    *error = "eval needs --images DIR and --labels DIR";
+    *error = "eval needs --images DIR and --labels DIR, or --source sim:SCENE";
+    return std::nullopt;
+  }
+  if (o.command == "sheet" && o.out.empty()) {
+    *error = "sheet needs --out FILE.png";
     return std::nullopt;
   }
   return o;

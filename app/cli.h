@@ -7,6 +7,7 @@
 
 #include "core/camera_frame.h"
 #include "core/config.h"
+#include "core/frame_source.h"
 
 namespace lintel {
 
@@ -20,24 +21,30 @@ enum ExitCode : int {
 };
 
 struct CliOptions {
-  std::string command = "run";  // run | eval
+  std::string command = "run";  // run | eval | sheet
   bool no_gui = false;
   bool help = false;
   bool version = false;
   bool dump_config = false;
   bool param_docs = false;
+  bool list_scenes = false;
+  std::string dump_scene;  // print this scene's JSON and exit
   std::string save_config;
   std::string config_file;
   std::string preset = "default";
   std::vector<std::string> overrides;
   FrameFit frame_fit = FrameFit::kFit;
   // run
-  std::string source = "demo:corridor";
+  std::string source = "sim:corridor";
   std::string out;  // "" = stdout
   int save_every = 0;
   std::string save_dir;
   int max_frames = -1;
   bool quiet = false;
+  // synthetic world (sim: sources)
+  SourceOptions sim;
+  std::string truth_out;  // ground-truth JSON lines of a sim: source
+  double sheet_time_s = 4.0;
   // eval
   std::string images_dir;
   std::string labels_dir;

@@ -11,4 +11,10 @@ int RunDetect(const CliOptions& options, const Config& config);
 // Scores the detector against YOLO labels and prints recall, precision and hard negatives.
 int RunEval(const CliOptions& options, const Config& config);
 
+// Scores the detector on a sim: source against its ground truth, per trap type.
+int RunSimEval(const CliOptions& options, const Config& config);
+
+// A PNG contact sheet of every built-in scene (laser off, laser on, detections and truth).
+int RunSheet(const CliOptions& options, const Config& config);
+
 }  // namespace lintel

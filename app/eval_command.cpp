@@ -43,6 +43,7 @@ void SaveEvalImage(const std::string& path, const cv::Mat& camera_image, const S
 
 int RunEval(const CliOptions& o, const Config& config) {
   namespace fs = std::filesystem;
+  if (o.images_dir.empty()) return RunSimEval(o, config);
   const std::vector<std::string> images = ListImages(o.images_dir);
   if (images.empty()) {
     std::cerr << "lintel: " << o.images_dir << ": no images found\n";
@@ -81,8 +82,7 @@ int RunEval(const CliOptions& o, const Config& config) {
     const FrameResult result = DetectDoorways(camera.image, config.detector);
     const SourceScale scale{camera.to_source_x, camera.to_source_y};
     const std::vector<cv::Rect2f> detections = DoorBoxesInSource(result, scale);
-    const ImageScore score =
-        ScoreImage(detections, *labels, o.min_iou, o.hard_negative_iou);
+    const ImageScore score = ScoreImage(detections, *labels, o.min_iou, o.hard_negative_iou);
     summary.Add(score);
     if (!o.save_dir.empty()) {
       std::error_code ec;

@@ -7,6 +7,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "core/param_table.h"
+#include "core/sim/scene_json.h"
 
 #ifndef LINTEL_VERSION
 #define LINTEL_VERSION "0.0.0"
@@ -35,6 +36,7 @@ int Headless(const lintel::CliOptions& options) {
     return lintel::kExitOk;
   }
   if (options.command == "eval") return lintel::RunEval(options, *config);
+  if (options.command == "sheet") return lintel::RunSheet(options, *config);
   return lintel::RunDetect(options, *config);
 }
 
@@ -53,6 +55,20 @@ int main(int argc, char** argv) {
   }
   if (options->param_docs) {
     std::cout << lintel::ParamDocs();
+    return lintel::kExitOk;
+  }
+  if (options->list_scenes) {
+    for (const std::string& name : lintel::sim::BuiltinSceneNames())
+      std::cout << name << "\t" << lintel::sim::BuiltinScene(name)->description << "\n";
+    return lintel::kExitOk;
+  }
+  if (!options->dump_scene.empty()) {
+    const lintel::sim::SceneLoad load = lintel::sim::ResolveScene(options->dump_scene);
+    if (!load.scene) {
+      for (const std::string& e : load.errors) std::cerr << "lintel: " << e << "\n";
+      return lintel::kExitUsage;
+    }
+    std::cout << lintel::sim::SceneToJson(*load.scene);
     return lintel::kExitOk;
   }
   if (options->version) {

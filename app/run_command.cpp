@@ -8,20 +8,26 @@
 #include "app/commands.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
+#include "app/sim_report.h"
 #include "core/atomic_file.h"
 #include "core/draw.h"
 #include "core/frame_source.h"
 #include "core/pipeline.h"
 #include "core/result_json.h"
+#include "core/sim_source.h"
 
 namespace lintel {
 
 int RunDetect(const CliOptions& o, const Config& config) {
   std::string error;
-  std::unique_ptr<FrameSource> source = OpenFrameSource(o.source, &error);
+  std::unique_ptr<FrameSource> source = OpenFrameSource(o.source, &error, o.sim);
   if (!source) {
     std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;
+  }
+  if (!o.truth_out.empty() && !dynamic_cast<SimSource*>(source.get())) {
+    std::cerr << "lintel: --truth needs a sim: source (" << o.source << " has no ground truth)\n";
+    return kExitUsage;
   }
   if (!o.save_dir.empty()) {
     std::error_code ec;
@@ -44,9 +50,24 @@ int RunDetect(const CliOptions& o, const Config& config) {
     }
   }
   std::ostream& out = partial.empty() ? std::cout : file;
+  // A synthetic source is scored against its ground truth; the readable report goes to
+  // standard output when the JSON lines go to a file, else to standard error.
+  SimSource* sim = dynamic_cast<SimSource*>(source.get());
+  std::FILE* report = o.out.empty() ? stderr : stdout;
+  const SimScoreRules rules{o.min_iou, o.hard_negative_iou};
+  SimEvalSummary summary;
+  std::ofstream truth_file;
+  const std::string truth_partial = o.truth_out.empty() ? "" : o.truth_out + ".partial";
+  if (!o.truth_out.empty()) {
+    truth_file.open(truth_partial, std::ios::trunc);
+    if (!truth_file) {
+      std::cerr << "lintel: " << truth_partial << ": cannot open for writing\n";
+      return kExitCannotOpen;
+    }
+  }
 
   InstallInterruptHandlers();
-  Progress progress(source->FrameCount(), !o.quiet);
+  Progress progress(source->FrameCount(), !o.quiet && !sim);
   int exit_code = kExitOk;
   int frames = 0, errors = 0;
   while (!InterruptRequested() && (o.max_frames < 0 || frames < o.max_frames)) {
@@ -61,10 +82,21 @@ int RunDetect(const CliOptions& o, const Config& config) {
     }
     const CameraFrame camera = ToCameraFrame(read.image, o.frame_fit);
     const FrameResult result = DetectDoorways(camera.image, config.detector);
-    out << FrameResultJson(result, source->Description(), read.index, read.name,
-                           {camera.to_source_x, camera.to_source_y})
-               .dump()
-        << "\n";
+    nlohmann::json line = FrameResultJson(result, source->Description(), read.index, read.name,
+                                          {camera.to_source_x, camera.to_source_y});
+    if (sim) {
+      const auto boxes = DoorBoxesInSource(result, {camera.to_source_x, camera.to_source_y});
+      const SimFrameScore score = ScoreSimFrame(boxes, sim->LastTruth(), rules);
+      summary.Add(score, sim->LastTruth());
+      line["eval"] = {{"doors", score.required},
+                      {"true_positives", score.true_positives},
+                      {"false_positives", score.false_positives},
+                      {"trap_hits", score.trap_hits}};
+      if (!o.quiet)
+        std::fprintf(report, "%s\n", SimFrameLine(sim->LastTruth(), score, boxes).c_str());
+      if (truth_file) truth_file << sim::TruthToJson(sim->LastTruth()).dump() << "\n";
+    }
+    out << line.dump() << "\n";
     out.flush();
     if (o.save_every > 0 && read.index % o.save_every == 0) {
       char name[32];
@@ -78,6 +110,13 @@ int RunDetect(const CliOptions& o, const Config& config) {
     progress.Update(frames);
   }
   progress.Finish(frames);
+  if (sim && !o.quiet) PrintSimSummary(report, source->Description(), summary, rules);
+  if (truth_file) {
+    truth_file.close();
+    std::error_code ec;
+    std::filesystem::rename(truth_partial, o.truth_out, ec);
+    if (ec) std::cerr << "lintel: " << o.truth_out << ": " << ec.message() << "\n";
+  }
   if (!partial.empty()) {
     file.close();
     std::error_code ec;

@@ -1,4 +1,4 @@
-// Video (OpenCV FFmpeg backend), image folder, single image and demo sources.
+// Video (OpenCV FFmpeg backend), image folder, single image and synthetic sources.
 #include "core/frame_source.h"
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <opencv2/videoio.hpp>
 #include <system_error>
 
-#include "core/demo_corridor.h"
+#include "core/sim_source.h"
 
 namespace lintel {
 namespace fs = std::filesystem;
@@ -88,24 +88,6 @@ class VideoSource : public FrameSource {
   bool ended_ = false;
 };
 
-class DemoSource : public FrameSource {
- public:
-  std::string Description() const override { return "demo:corridor"; }
-  int FrameCount() const override { return corridor_.FrameCount(); }
-  FrameRead Read() override {
-    FrameRead r;
-    r.index = next_;
-    if (next_ >= corridor_.FrameCount()) return r;
-    r.image = corridor_.Render(next_++);
-    r.status = FrameRead::Status::kFrame;
-    return r;
-  }
-
- private:
-  DemoCorridor corridor_;
-  int next_ = 0;
-};
-
 }  // namespace
 
 std::vector<std::string> ListImages(const std::string& dir) {
@@ -119,8 +101,9 @@ std::vector<std::string> ListImages(const std::string& dir) {
   return files;
 }
 
-std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::string* error) {
-  if (spec == "demo:corridor") return std::make_unique<DemoSource>();
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::string* error,
+                                             const SourceOptions& options) {
+  if (spec.rfind("sim:", 0) == 0) return OpenSimSource(spec, options, error);
   std::error_code ec;
   if (!fs::exists(spec, ec)) {
     *error = spec + ": no such file or directory";

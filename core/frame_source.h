@@ -1,5 +1,5 @@
 // Frame sources behind one interface: a video file, a folder of images, one image, and the
-// generated demo corridor. Read failures are values, not exceptions.
+// synthetic world (`sim:SCENE`). Read failures are values, not exceptions.
 #pragma once
 
 #include <memory>
@@ -22,16 +22,30 @@ struct FrameRead {
 class FrameSource {
  public:
   virtual ~FrameSource() = default;
-  virtual std::string Description() const = 0;  // path or "demo:corridor"
+  virtual std::string Description() const = 0;  // path or "sim:corridor"
   virtual FrameRead Read() = 0;
   virtual int FrameCount() const { return -1; }  // -1: unknown
+  // Random access: the next Read() returns frame `index` exactly.
+  virtual bool CanSeek() const { return false; }
+  virtual bool Seek(int /*index*/) { return false; }
   // kError reads after which the source cannot continue (video) vs. can (image folder).
   virtual bool CanContinueAfterError() const { return false; }
 };
 
-// Opens `spec`: a video file, an image file, a directory of images, or "demo:corridor".
-// nullopt-like failure is reported through *error with the reason.
-std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::string* error);
+// How the synthetic world's laser behaves when no device simulator drives it.
+enum class SimLaser { kOff, kOn, kAlternate /* on for odd frames */ };
+
+struct SourceOptions {
+  unsigned sim_seed = 0;  // 0: the scene's own seed
+  double sim_speed = 0;   // m/s; 0: the scene's path speed
+  SimLaser sim_laser = SimLaser::kOff;
+  std::string sim_link;  // directory of a running device simulator's link ("" = none)
+};
+
+// Opens `spec`: a video file, an image file, a directory of images, or "sim:SCENE" (a
+// built-in scene name or a scene file). On failure returns nullptr with *error set.
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::string* error,
+                                             const SourceOptions& options = {});
 
 // Image files in a directory, sorted by name (jpg, jpeg, png, bmp, tif, tiff; any case).
 std::vector<std::string> ListImages(const std::string& dir);

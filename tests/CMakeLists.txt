@@ -1,3 +1,5 @@
+add_subdirectory(protocol)
+add_subdirectory(sim)
 add_subdirectory(core)
 add_subdirectory(app)
 if(LINTEL_BUILD_BENCHMARKS)

@@ -169,15 +169,49 @@ TEST_F(RunnerTest, DumpedConfigLoadsBackIdentically) {
   EXPECT_NE(dump.out.find("\"min_length\": 44"), std::string::npos);
 }
 
-TEST_F(RunnerTest, DefaultInputIsTheDemoCorridor) {
-  const Outcome r = Lintel({"--no-gui", "--max-frames", "40", "--quiet"});
+TEST_F(RunnerTest, DefaultInputIsTheSyntheticCorridorScoredAgainstTruth) {
+  const Outcome r = Lintel({"--no-gui", "--max-frames", "60"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = JsonLines(r.out);
-  ASSERT_EQ(lines.size(), 40u);
-  EXPECT_EQ(lines[0]["source"], "demo:corridor");
-  int doors = 0;
-  for (const auto& l : lines) doors += static_cast<int>(l["doors"].size());
+  ASSERT_EQ(lines.size(), 60u);
+  EXPECT_EQ(lines[0]["source"], "sim:corridor");
+  int doors = 0, found = 0;
+  for (const auto& l : lines) {
+    doors += static_cast<int>(l["doors"].size());
+    found += l["eval"]["true_positives"].get<int>();
+  }
   EXPECT_GT(doors, 10);
+  EXPECT_GT(found, 5);
+  // The readable report (on stderr here, since the JSON lines went to stdout).
+  EXPECT_NE(r.err.find("frame   59"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("found door"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sim:corridor: 60 frames"), std::string::npos) << r.err;
+}
+
+TEST_F(RunnerTest, SimEvalReportsTrapHitsAndTruthFileRoundTrips) {
+  const Outcome e = Lintel({"--no-gui", "eval", "--source", "sim:cabinet", "--quiet"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_NE(e.out.find("trap cabinet"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("recall"), std::string::npos) << e.out;
+  const auto truth = (dir_ / "truth.jsonl").string();
+  const Outcome r =
+      Lintel({"--no-gui", "--source", "sim:stripe", "--max-frames", "5", "--quiet", "--sim-laser",
+              "on", "--truth", truth, "--out", (dir_ / "r.jsonl").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(truth);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["frame"], n);
+    EXPECT_TRUE(j["rig"]["laser_on"].get<bool>());
+    EXPECT_EQ(j["laser"]["row"].size(), 640u);
+    ++n;
+  }
+  EXPECT_EQ(n, 5);
+  const Outcome bad = Lintel({"--no-gui", "--source", "sim:nowhere"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("no such built-in scene"), std::string::npos) << bad.err;
 }
 
 TEST_F(RunnerTest, SigintFinishesTheFrameFlushesAndExits130) {

@@ -11,10 +11,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/camera_frame.h"
-#include "core/demo_corridor.h"
 #include "core/frame_source.h"
 #include "core/param_table.h"
 #include "core/pipeline.h"
+#include "core/sim_source.h"
 
 namespace lintel {
 namespace {
@@ -31,11 +31,13 @@ const std::vector<cv::Mat>& Frames() {
       std::fprintf(stderr, "lintel_bench: %zu frames from %s\n", out.size(), dir.c_str());
     } else {
       std::fprintf(stderr,
-                   "lintel_bench: %s not found; SKIPPING real frames, using the demo "
-                   "corridor instead\n",
+                   "lintel_bench: %s not found; SKIPPING real frames, using sim:corridor "
+                   "instead\n",
                    dir.c_str());
-      DemoCorridor demo;
-      for (int i = 0; i < demo.FrameCount(); ++i) out.push_back(demo.Render(i));
+      std::string error;
+      auto sim = OpenSimSource("sim:corridor", {}, &error);
+      for (int i = 0; i < sim->FrameCount(); i += 4)
+        out.push_back(sim->RenderFrame(i, false, nullptr));
     }
     return out;
   }();

@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "core/demo_corridor.h"
+#include "core/sim_source.h"
 
 namespace lintel {
 namespace {
@@ -97,11 +97,17 @@ TEST_F(FrameSourceTest, MissingAndNonVideoFilesSayWhy) {
   EXPECT_FALSE(OpenFrameSource(dir_.string(), &error));  // empty directory
 }
 
-TEST(DemoCorridor, IsDeterministicAndHasDoorsInView) {
-  DemoCorridor demo;
-  const cv::Mat a = demo.Render(10), b = demo.Render(10);
-  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0);
-  EXPECT_GE(demo.DoorBoxes(10).size(), 3u);
+TEST(SimSourceSpec, OpensBuiltinScenesAndExplainsUnknownOnes) {
+  std::string error;
+  auto source = OpenFrameSource("sim:corridor", &error);
+  ASSERT_TRUE(source) << error;
+  EXPECT_EQ(source->Description(), "sim:corridor");
+  EXPECT_TRUE(source->CanSeek());
+  EXPECT_FALSE(OpenFrameSource("sim:coridor", &error));
+  EXPECT_NE(error.find("no such built-in scene"), std::string::npos) << error;
+  EXPECT_NE(error.find("corridor"), std::string::npos) << error;
+  EXPECT_FALSE(OpenFrameSource("sim:/nonexistent/scene.json", &error));
+  EXPECT_NE(error.find("cannot open scene file"), std::string::npos) << error;
 }
 
 }  // namespace

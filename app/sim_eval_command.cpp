@@ -1,0 +1,73 @@
+// `lintel --no-gui eval --source sim:SCENE`: recall, false positives and trap hits against
+// the synthetic world's ground truth.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/commands.h"
+#include "app/interrupt.h"
+#include "app/progress.h"
+#include "app/sim_report.h"
+#include "core/pipeline.h"
+#include "core/result_json.h"
+#include "core/sim_source.h"
+
+namespace lintel {
+
+int RunSimEval(const CliOptions& o, const Config& config) {
+  std::string error;
+  std::unique_ptr<SimSource> source = OpenSimSource(o.source, o.sim, &error);
+  if (!source) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::ofstream details;
+  if (!o.out.empty()) {
+    details.open(o.out, std::ios::trunc);
+    if (!details) {
+      std::cerr << "lintel: " << o.out << ": cannot open for writing\n";
+      return kExitCannotOpen;
+    }
+  }
+  if (!o.save_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.save_dir, ec);
+  }
+  InstallInterruptHandlers();
+  const SimScoreRules rules{o.min_iou, o.hard_negative_iou};
+  SimEvalSummary summary;
+  const int total =
+      o.max_frames >= 0 ? std::min(o.max_frames, source->FrameCount()) : source->FrameCount();
+  Progress progress(total, !o.quiet);
+  for (int done = 0; done < total && !InterruptRequested(); ++done) {
+    const FrameRead read = source->Read();
+    if (read.status != FrameRead::Status::kFrame) break;
+    const FrameResult result = DetectDoorways(read.image, config.detector);
+    const auto boxes = DoorBoxesInSource(result, {});
+    const SimFrameScore score = ScoreSimFrame(boxes, source->LastTruth(), rules);
+    summary.Add(score, source->LastTruth());
+    if (details) {
+      nlohmann::json line = FrameResultJson(result, source->Description(), read.index, "", {});
+      line["eval"] = {{"doors", score.required},
+                      {"true_positives", score.true_positives},
+                      {"false_positives", score.false_positives},
+                      {"trap_hits", score.trap_hits},
+                      {"line", SimFrameLine(source->LastTruth(), score, boxes)}};
+      details << line.dump() << "\n";
+    }
+    if (!o.save_dir.empty() && (o.save_every <= 0 || read.index % o.save_every == 0)) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%06d.png", read.index);
+      cv::imwrite((std::filesystem::path(o.save_dir) / name).string(),
+                  DrawSimTruth(read.image, source->LastTruth(), score, boxes));
+    }
+    progress.Update(done + 1);
+  }
+  progress.Finish(summary.frames);
+  PrintSimSummary(stdout, source->Description(), summary, rules);
+  return InterruptRequested() ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace lintel

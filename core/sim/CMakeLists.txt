@@ -1,0 +1,8 @@
+# sim: the synthetic corridor world (scenes, renderer, ground truth, device link). Below
+# lintel_core: it knows nothing of the detector. The device server is POSIX (pty, poll).
+lintel_add_library(lintel_sim
+  SOURCES
+    builtin_scenes.cpp camera.cpp controller_sim.cpp device_server.cpp link.cpp renderer.cpp
+    scene_json.cpp truth.cpp world.cpp
+  PUBLIC_DEPS lintel_protocol opencv_core nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)

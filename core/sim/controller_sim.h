@@ -1,0 +1,65 @@
+// The main controller as a model: it takes command packets, slews the pan/tilt servos at a
+// finite rate within their mechanical limits, switches the laser after a delay, and reports
+// servo positions, laser state, 9 sonar ranges (cast in the world from the chair's pose),
+// gyroscope and accelerometer at a fixed rate. Time is passed in, so it is deterministic and
+// testable without a clock; DeviceServer puts it on a pseudo-terminal.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "core/protocol/controller_protocol.h"
+#include "core/sim/link.h"
+#include "core/sim/world.h"
+
+namespace lintel::sim {
+
+struct ControllerSimParams {
+  double slew_deg_s = 90;         // servo speed under load
+  double laser_delay_s = 0.030;   // from command to light (driver and diode warm-up)
+  double report_period_s = 0.05;  // 20 Hz sensor and position reports
+  // Mechanical limits in protocol degrees (pan 180 / tilt 90 = straight ahead, level).
+  double pan_min = 90, pan_max = 270, tilt_min = 60, tilt_max = 120;
+  double sonar_height_m = 0.40;
+};
+
+// Sonar i points at kSonarBearingDeg[i] from the chair's heading, positive to the left.
+inline constexpr double kSonarBearingDeg[9] = {0, 40, -40, 80, -80, 120, -120, 160, -160};
+
+class ControllerSim {
+ public:
+  ControllerSim(const World& world, const ControllerSimParams& params, unsigned seed = 1);
+
+  void Receive(std::span<const uint8_t> bytes, double now_s);
+  // Moves the servos and laser to `now_s`; returns the bytes the controller sends.
+  std::vector<uint8_t> Advance(double now_s);
+  void SetChair(const LinkChair& chair) { chair_ = chair; }
+  LinkRig Rig() const;  // pan/tilt relative to straight ahead, for the renderer
+
+  // Sonar range in cm (645 = no echo) for sonar `i` from the current chair pose.
+  int SonarCm(int i) const;
+  double pan() const { return pan_; }  // protocol degrees
+  double tilt() const { return tilt_; }
+  bool laser_on() const { return laser_; }
+  const protocol::StreamParser& parser() const { return parser_; }
+  int rejected_commands() const { return rejected_; }
+
+ private:
+  void Apply(const protocol::Packet& p, double now_s);
+  void Report(std::vector<uint8_t>* out);
+
+  const World& world_;
+  ControllerSimParams params_;
+  protocol::StreamParser parser_;
+  std::mt19937 rng_;
+  LinkChair chair_;
+  double pan_ = 180, tilt_ = 90, pan_target_ = 180, tilt_target_ = 90, pan_rate_ = 0;
+  bool laser_ = false, laser_target_ = false;
+  double laser_switch_at_ = -1;
+  double last_ = -1, next_report_ = 0;
+  int rejected_ = 0;
+};
+
+}  // namespace lintel::sim

@@ -1,0 +1,81 @@
+// The simulated main controller and glove on pseudo-terminals: the host opens
+// DIR/controller and DIR/glove (symlinks to /dev/pts/N) exactly as it opens real serial
+// devices. The controller's pan/tilt and laser go to DIR/link.bin for the simulated camera;
+// the chair's pose comes back from it for the sonars.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/protocol/glove_protocol.h"
+#include "core/sim/controller_sim.h"
+#include "core/sim/link.h"
+#include "core/sim/world.h"
+
+namespace lintel::sim {
+
+struct DeviceServerOptions {
+  std::string dir;  // where the symlinks and the link live
+  Scene scene;      // the world the sonars see
+  ControllerSimParams controller;
+  std::string glove_log;  // JSON lines of every pattern received ("" = none)
+};
+
+struct ReceivedPattern {
+  double time_s = 0;  // since the server started
+  protocol::GlovePattern pattern;
+};
+
+class DeviceServer {
+ public:
+  static std::unique_ptr<DeviceServer> Start(const DeviceServerOptions& options,
+                                             std::string* error);
+  ~DeviceServer();  // stops, closes the ptys, removes the symlinks
+  DeviceServer(const DeviceServer&) = delete;
+  DeviceServer& operator=(const DeviceServer&) = delete;
+
+  const std::string& controller_path() const { return controller_link_; }  // DIR/controller
+  const std::string& glove_path() const { return glove_link_; }
+  const std::string& controller_pty() const { return controller_pty_; }  // /dev/pts/N
+  const std::string& glove_pty() const { return glove_pty_; }
+  std::string link_dir() const { return options_.dir; }
+
+  // Like pulling the USB cable: the controller's pty disappears (its symlink too), and
+  // Replug() creates a new one behind the same symlink.
+  void Unplug();
+  bool Replug(std::string* error);
+
+  std::vector<ReceivedPattern> Patterns() const;
+  LinkRig Rig() const;
+  size_t garbage_bytes() const;
+
+ private:
+  explicit DeviceServer(const DeviceServerOptions& options);
+  void Loop();
+
+  struct Pty {
+    int master = -1, held_slave = -1;
+    std::string name;
+  };
+  static bool OpenPty(Pty* pty, const std::string& link, std::string* error);
+  static void ClosePty(Pty* pty);
+
+  DeviceServerOptions options_;
+  World world_;
+  std::unique_ptr<Link> link_;
+  mutable std::mutex mu_;
+  ControllerSim controller_;
+  protocol::GloveDecoder glove_;
+  std::vector<ReceivedPattern> patterns_;
+  Pty ctl_, glv_;
+  std::string controller_link_, glove_link_, controller_pty_, glove_pty_;
+  int wake_[2] = {-1, -1};
+  bool stop_ = false;
+  double t0_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace lintel::sim

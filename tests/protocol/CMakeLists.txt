@@ -1,0 +1,1 @@
+lintel_add_test(lintel_protocol_tests SOURCES protocol_test.cc DEPS lintel_protocol)

@@ -1,0 +1,229 @@
+// The simulated controller and glove over real pseudo-terminals, as the app will use them.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/protocol/glove_protocol.h"
+#include "core/sim/device_server.h"
+#include "core/sim/scene_json.h"
+#include "core/sim_source.h"
+
+namespace lintel::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using protocol::Packet;
+using Clock = std::chrono::steady_clock;
+
+// One end of a serial line, opened like the app opens /dev/ttyACM0.
+class Port {
+ public:
+  // `glove`: frame 4-byte packets without the controller's type check.
+  explicit Port(const std::string& path, bool glove = false) : glove_(glove) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
+    if (fd_ >= 0) {
+      termios t{};
+      ::tcgetattr(fd_, &t);
+      ::cfmakeraw(&t);
+      ::tcsetattr(fd_, TCSANOW, &t);
+      ::tcflush(fd_, TCIFLUSH);
+    }
+  }
+  ~Port() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  bool ok() const { return fd_ >= 0; }
+  void Send(const std::vector<uint8_t>& bytes) {
+    ASSERT_EQ(::write(fd_, bytes.data(), bytes.size()), ssize_t(bytes.size()));
+  }
+  void Send(const Packet& p) {
+    const auto b = protocol::Encode(p);
+    Send(std::vector<uint8_t>(b.begin(), b.end()));
+  }
+  // Reads packets until `want` accepts one or the deadline passes; the wait is poll(), so
+  // the test is as fast as the device and fails only if the answer never comes.
+  template <typename F>
+  std::optional<Packet> WaitFor(F want, std::chrono::milliseconds deadline) {
+    const auto end = Clock::now() + deadline;
+    std::vector<protocol::StreamParser::Event> events;
+    while (Clock::now() < end) {
+      for (const auto& e : events)
+        if (e.kind == protocol::StreamParser::Event::Kind::kPacket && want(e.packet))
+          return e.packet;
+      events.clear();
+      pollfd p{fd_, POLLIN, 0};
+      const int ms =
+          int(std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count());
+      if (::poll(&p, 1, std::max(ms, 0)) <= 0) break;
+      uint8_t buf[256];
+      const ssize_t n = ::read(fd_, buf, sizeof(buf));
+      if (n <= 0) continue;
+      if (!glove_) {
+        parser_.Feed({buf, size_t(n)}, &events);
+        continue;
+      }
+      for (ssize_t i = 0; i < n; ++i) {
+        if (frame_.empty() && buf[i] != protocol::kHeader) continue;
+        frame_.push_back(buf[i]);
+        if (frame_.size() < 4) continue;
+        protocol::StreamParser::Event e;
+        e.packet = {frame_[1], uint16_t((frame_[2] << 8) | frame_[3])};
+        events.push_back(e);
+        frame_.clear();
+      }
+    }
+    for (const auto& e : events)
+      if (e.kind == protocol::StreamParser::Event::Kind::kPacket && want(e.packet)) return e.packet;
+    return std::nullopt;
+  }
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+  bool glove_ = false;
+  std::vector<uint8_t> frame_;
+  protocol::StreamParser parser_;
+};
+
+class DeviceServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("lintel_dev_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    std::string error;
+    server_ = DeviceServer::Start({dir_.string(), *BuiltinScene("corridor"), {}, ""}, &error);
+    ASSERT_TRUE(server_) << error;
+  }
+  void TearDown() override {
+    server_.reset();
+    fs::remove_all(dir_);
+  }
+  fs::path dir_;
+  std::unique_ptr<DeviceServer> server_;
+};
+
+TEST_F(DeviceServerTest, CreatesStableSymlinksToPseudoTerminals) {
+  EXPECT_TRUE(fs::is_symlink(server_->controller_path()));
+  EXPECT_EQ(fs::read_symlink(server_->controller_path()).string(), server_->controller_pty());
+  EXPECT_EQ(server_->controller_pty().rfind("/dev/pts/", 0), 0u);
+  EXPECT_TRUE(fs::is_symlink(server_->glove_path()));
+  const std::string link = server_->controller_path();
+  server_.reset();
+  EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
+}
+
+TEST_F(DeviceServerTest, LaserAnswersAfterItsSwitchingDelayAndNotBefore) {
+  Port port(server_->controller_path());
+  ASSERT_TRUE(port.ok());
+  const auto sent = Clock::now();
+  port.Send(protocol::Laser(true));
+  const auto on = port.WaitFor([](const Packet& p) { return p == protocol::Laser(true); },
+                               std::chrono::milliseconds(2000));
+  const double elapsed = std::chrono::duration<double>(Clock::now() - sent).count();
+  ASSERT_TRUE(on) << "no laser report";
+  EXPECT_GE(elapsed, ControllerSimParams().laser_delay_s);  // modelled delay: 30 ms
+  std::printf("laser on reported after %.1f ms (modelled delay 30 ms)\n", elapsed * 1000);
+  EXPECT_TRUE(server_->Rig().laser_on);
+  port.Send(protocol::Laser(false));
+  EXPECT_TRUE(port.WaitFor([](const Packet& p) { return p == protocol::Laser(false); },
+                           std::chrono::milliseconds(2000)));
+}
+
+TEST_F(DeviceServerTest, PanSlewsAtItsRateAndDrivesTheSimulatedCamera) {
+  Port port(server_->controller_path());
+  ASSERT_TRUE(port.ok());
+  const auto sent = Clock::now();
+  port.Send(protocol::PanFixed(200));  // 20 degrees left
+  int last = 180, reports = 0;
+  const auto reached = port.WaitFor(
+      [&](const Packet& p) {
+        if (p.type != uint8_t(protocol::PacketType::kPanFixed)) return false;
+        EXPECT_GE(p.payload, last);  // moves one way, no overshoot
+        last = p.payload;
+        ++reports;
+        return p.payload == 200;
+      },
+      std::chrono::milliseconds(3000));
+  ASSERT_TRUE(reached);
+  const double elapsed = std::chrono::duration<double>(Clock::now() - sent).count();
+  EXPECT_GE(elapsed, 20.0 / ControllerSimParams().slew_deg_s - 0.06);  // one report period
+  EXPECT_GE(reports, 3);
+  // The camera now looks 20 degrees to the left.
+  std::string error;
+  SourceOptions options;
+  options.sim_link = dir_.string();
+  auto linked = OpenSimSource("sim:corridor", options, &error);
+  ASSERT_TRUE(linked) << error;
+  auto fixed = OpenSimSource("sim:corridor", {}, &error);
+  FrameTruth truth;
+  const cv::Mat panned = linked->RenderFrame(10, false, &truth);
+  EXPECT_DOUBLE_EQ(truth.rig.pan_deg, 20.0);
+  EXPECT_GT(cv::norm(panned, fixed->RenderFrame(10, false, nullptr), cv::NORM_L1), 1e6);
+  // Commands beyond the mechanical limit stop at it.
+  port.Send(protocol::PanFixed(360));
+  EXPECT_TRUE(port.WaitFor([](const Packet& p) { return p == protocol::PanFixed(270); },
+                           std::chrono::milliseconds(5000)));
+}
+
+TEST_F(DeviceServerTest, SonarsSeeTheWallsAndGarbageIsSkipped) {
+  Port port(server_->controller_path());
+  ASSERT_TRUE(port.ok());
+  // Sonar 3 points 80 degrees left; the chair is on the axis of a 2.2 m corridor.
+  const auto sonar =
+      port.WaitFor([](const Packet& p) { return p.type == 9; }, std::chrono::milliseconds(2000));
+  ASSERT_TRUE(sonar);
+  EXPECT_NEAR(sonar->payload, 110, 5);
+  port.Send(std::vector<uint8_t>{0x00, 0xFF, 0x42, 0x81, 0x77});  // noise, a bad type
+  port.Send(protocol::TiltFixed(100));
+  EXPECT_TRUE(port.WaitFor([](const Packet& p) { return p == protocol::TiltFixed(100); },
+                           std::chrono::milliseconds(3000)));
+  EXPECT_GE(server_->garbage_bytes(), 3u);
+}
+
+TEST_F(DeviceServerTest, GloveRecordsPatternsAndAcknowledges) {
+  Port glove(server_->glove_path(), true);
+  ASSERT_TRUE(glove.ok());
+  protocol::GlovePattern p;
+  protocol::GloveFrame f;
+  f.intensity[3] = 200;
+  f.duration_ms = 120;
+  p.frames = {f};
+  p.repeats = 2;
+  glove.Send(protocol::PatternBytes(p));
+  const auto ack = glove.WaitFor([](const Packet& k) { return k.type == 0x2C; },
+                                 std::chrono::milliseconds(2000));
+  ASSERT_TRUE(ack);
+  EXPECT_EQ(ack->payload, 1);
+  const auto patterns = server_->Patterns();
+  ASSERT_EQ(patterns.size(), 1u);
+  EXPECT_EQ(patterns[0].pattern, p);
+}
+
+TEST_F(DeviceServerTest, UnplugRemovesThePortAndReplugRestoresIt) {
+  {
+    Port port(server_->controller_path());
+    ASSERT_TRUE(port.ok());
+    server_->Unplug();
+    EXPECT_FALSE(fs::exists(fs::symlink_status(server_->controller_path())));
+    pollfd p{port.fd(), POLLIN, 0};
+    ASSERT_EQ(::poll(&p, 1, 2000), 1);
+    EXPECT_TRUE(p.revents & (POLLHUP | POLLERR)) << p.revents;  // the host sees the unplug
+  }
+  std::string error;
+  ASSERT_TRUE(server_->Replug(&error)) << error;
+  Port again(server_->controller_path());
+  ASSERT_TRUE(again.ok());
+  again.Send(protocol::Laser(true));
+  EXPECT_TRUE(again.WaitFor([](const Packet& k) { return k == protocol::Laser(true); },
+                            std::chrono::milliseconds(2000)));
+}
+
+}  // namespace
+}  // namespace lintel::sim

@@ -1,0 +1,204 @@
+// The renderer against hand-computed geometry, the laser against triangulation, ground truth
+// round trips, determinism and exact random access.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/sim/renderer.h"
+#include "core/sim/scene_json.h"
+#include "core/sim/world.h"
+#include "core/sim_source.h"
+
+namespace lintel::sim {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180;
+const double kF = 320.0 / std::tan(30 * kDeg);  // 554.256 px at 60 degrees
+const double kCx = 319.5, kCy = 239.5;
+
+// A corridor with nothing moving or noisy, so pixels can be predicted by hand.
+Scene QuietScene() {
+  Scene s;
+  s.name = "quiet";
+  s.camera.noise_sigma = 0;
+  s.camera.motion_blur = false;
+  s.path.wobble_pitch_deg = s.path.wobble_roll_deg = 0;
+  s.path.start = 0.5;
+  s.rig.laser_pitch_deg = 0;
+  return s;
+}
+
+cv::Mat Render(const Scene& scene, double time_s, bool laser, FrameTruth* truth) {
+  Renderer renderer(BuildWorld(scene));
+  RenderRequest req;
+  req.chair = ChairAt(scene, time_s);
+  req.rig.laser_on = laser;
+  req.pose = MakeCameraPose(scene.rig, req.chair, req.rig);
+  return renderer.Render(req, truth);
+}
+
+TEST(Renderer, DoorAtKnownDistanceProjectsToHandComputedPixels) {
+  Scene s = QuietScene();
+  Doorway d;
+  d.wall = Wall::kLeft;
+  d.at = 5.0;
+  d.width = 0.9;
+  d.trim_width = 0;  // so the wall's own corner is the visible edge
+  s.doors.push_back(d);
+  FrameTruth truth;
+  const cv::Mat img = Render(s, 0.0, false, &truth);
+  // Camera at (0, 0.8 + 0.305, 0.5), level; the near jamb is 4.5 m ahead and 1.1 m left.
+  const double u_near = kCx - kF * 1.1 / 4.5;                // 184.015
+  const double v_floor = kCy + kF * 1.105 / 4.5;             // 375.601
+  const double u_far = kCx - kF * 1.1 / 5.4;                 // 206.596
+  const double v_top_far = kCy - kF * (2.03 - 1.105) / 5.4;  // 144.560
+  ASSERT_EQ(truth.objects.size(), 1u);
+  const ObjectTruth& o = truth.objects[0];
+  EXPECT_NEAR(o.left_bottom.x, u_near, 1.0);
+  EXPECT_NEAR(o.left_bottom.y, v_floor, 1.0);
+  EXPECT_NEAR(o.right_top.x, u_far, 1.0);
+  EXPECT_NEAR(o.right_top.y, v_top_far, 1.0);
+  // Distance and bearing are to the middle of the threshold, 4.95 m ahead.
+  EXPECT_NEAR(o.distance_m, std::hypot(1.1, 4.95), 1e-6);
+  EXPECT_NEAR(o.bearing_deg, std::atan2(1.1, 4.95) / kDeg, 1e-6);  // to the left: positive
+  EXPECT_EQ(o.wall, "left");
+  EXPECT_DOUBLE_EQ(o.visible_fraction, 1.0);
+  // And the picture agrees: the wall-to-leaf edge on row 300 sits at the near jamb.
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  const double wall = grey.at<uchar>(300, 172), leaf = grey.at<uchar>(300, 196);
+  ASSERT_GT(wall - leaf, 40) << "wall " << wall << " leaf " << leaf;
+  double edge = -1;
+  for (int x = 172; x < 196; ++x) {
+    const double a = grey.at<uchar>(300, x), b = grey.at<uchar>(300, x + 1),
+                 mid = (wall + leaf) / 2;
+    if (a >= mid && b < mid) edge = x + (a - mid) / (a - b);
+  }
+  EXPECT_NEAR(edge, u_near, 1.0);
+}
+
+TEST(Renderer, LaserStripeLandsOnTheTriangulatedRowOfAFlatWall) {
+  for (const double pitch : {0.0, 0.5, 1.5}) {
+    for (const double distance : {1.0, 2.0, 3.5}) {
+      Scene s = QuietScene();
+      s.corridor.length = 1.0 + distance;  // end wall `distance` ahead of the laser
+      s.path.start = 1.0;
+      s.path.end = 1.5;
+      s.rig.laser_pitch_deg = pitch;
+      FrameTruth truth;
+      const cv::Mat on = Render(s, 0.0, true, &truth);
+      const cv::Mat off = Render(s, 0.0, false, nullptr);
+      // Camera 0.305 m above the laser sheet, pitched down by `pitch` relative to it.
+      const double v = kCy + kF * std::tan(std::atan(0.305 / distance) - pitch * kDeg);
+      ASSERT_EQ(truth.laser.row.size(), 640u);
+      for (int x = 170; x <= 470; x += 50) {  // columns that see the end wall at 3.5 m
+        EXPECT_NEAR(truth.laser.row[x], v, 0.05) << "column " << x << " at " << distance << " m";
+        EXPECT_NEAR(truth.laser.z_m[x], distance, 1e-3);
+        // The drawn stripe: centroid of the red difference around the expected row.
+        double sum = 0, moment = 0;
+        for (int y = int(v) - 5; y <= int(v) + 5; ++y) {
+          const double r = std::max(0, on.at<cv::Vec3b>(y, x)[2] - off.at<cv::Vec3b>(y, x)[2]);
+          sum += r;
+          moment += r * y;
+        }
+        ASSERT_GT(sum, 50) << "no stripe in column " << x;
+        EXPECT_NEAR(moment / sum, v, 0.3) << "column " << x << " at " << distance << " m";
+      }
+      // Nothing is red with the laser off.
+      EXPECT_EQ(cv::norm(off, Render(s, 0.0, false, nullptr), cv::NORM_INF), 0);
+    }
+  }
+}
+
+TEST(Renderer, StripeMatchesItsGroundTruthAtDefaultNoise) {
+  std::string error;
+  auto source = OpenSimSource("sim:corridor", {}, &error);
+  ASSERT_TRUE(source) << error;
+  FrameTruth truth;
+  const cv::Mat on = source->RenderFrame(60, true, &truth);
+  const cv::Mat off = source->RenderFrame(60, false, nullptr);
+  double sq = 0;
+  int n = 0;
+  for (int x = 0; x < 640; ++x) {
+    const float v = truth.laser.row[x];
+    if (!std::isfinite(v) || v < 6 || v > 473) continue;
+    double sum = 0, moment = 0, peak = 0;
+    for (int y = int(std::lround(v)) - 4; y <= int(std::lround(v)) + 4; ++y) {
+      const double r = std::max(0, on.at<cv::Vec3b>(y, x)[2] - off.at<cv::Vec3b>(y, x)[2] - 4);
+      sum += r, moment += r * y, peak = std::max(peak, r);
+    }
+    if (peak < 20) continue;  // washed out or too dim: issue 5's extractor rejects these
+    sq += std::pow(moment / sum - v, 2);
+    ++n;
+  }
+  ASSERT_GT(n, 300);
+  EXPECT_LT(std::sqrt(sq / n), 0.3) << n << " columns";
+}
+
+TEST(Renderer, GroundTruthRoundTripsThroughJson) {
+  std::string error;
+  auto source = OpenSimSource("sim:corridor", {}, &error);
+  ASSERT_TRUE(source) << error;
+  FrameTruth truth;
+  source->RenderFrame(75, true, &truth);
+  ASSERT_GE(truth.objects.size(), 8u);
+  const std::string text = TruthToJson(truth).dump();
+  const auto back = TruthFromJson(nlohmann::json::parse(text), &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_TRUE(*back == truth);
+  EXPECT_EQ(TruthToJson(*back).dump(), text);
+  FrameTruth changed = *back;
+  changed.objects[2].bbox.x += 0.5;
+  EXPECT_FALSE(changed == truth);
+  EXPECT_FALSE(TruthFromJson(nlohmann::json::parse(R"({"frame": 1})"), &error));
+  EXPECT_NE(error.find("not a ground-truth record"), std::string::npos);
+}
+
+TEST(Renderer, IsDeterministicPerSeedAndFrame) {
+  std::string error;
+  auto a = OpenSimSource("sim:corridor", {}, &error);
+  auto b = OpenSimSource("sim:corridor", {}, &error);
+  SourceOptions other;
+  other.sim_seed = 99;
+  auto c = OpenSimSource("sim:corridor", other, &error);
+  const cv::Mat fa = a->RenderFrame(40, false, nullptr);
+  EXPECT_EQ(cv::norm(fa, b->RenderFrame(40, false, nullptr), cv::NORM_INF), 0);
+  EXPECT_GT(cv::norm(fa, c->RenderFrame(40, false, nullptr), cv::NORM_L1), 0);
+  EXPECT_GT(cv::norm(fa, a->RenderFrame(41, false, nullptr), cv::NORM_L1), 0);
+}
+
+TEST(SimSource, SeekingGivesTheSamePixelsAsReadingInOrder) {
+  std::string error;
+  auto source = OpenSimSource("sim:elevator", {}, &error);
+  ASSERT_TRUE(source) << error;
+  cv::Mat sequential;
+  for (int i = 0; i <= 30; ++i) sequential = source->Read().image;
+  ASSERT_TRUE(source->Seek(30));
+  const FrameRead again = source->Read();
+  EXPECT_EQ(again.index, 30);
+  EXPECT_EQ(cv::norm(sequential, again.image, cv::NORM_INF), 0);
+  EXPECT_FALSE(source->Seek(source->FrameCount()));
+}
+
+TEST(SimSource, TrapsAndDoorsAreInTheTruthWithTheirTypes) {
+  std::string error;
+  auto source = OpenSimSource("sim:cabinet", {}, &error);
+  ASSERT_TRUE(source) << error;
+  source->Read();
+  int cabinets = 0, doors = 0;
+  for (const ObjectTruth& o : source->LastTruth().objects) {
+    if (o.kind == ObjectKind::kTrap && o.type == "cabinet" && o.Seen()) ++cabinets;
+    if (o.kind == ObjectKind::kDoor) ++doors;
+  }
+  EXPECT_GE(cabinets, 2);
+  EXPECT_EQ(doors, 1);
+  // Frame count follows the path: (12.5 - 0.5) m at 0.8 m/s and 15 fps, plus frame 0.
+  EXPECT_EQ(source->FrameCount(), 226);
+  SourceOptions fast;
+  fast.sim_speed = 1.6;
+  EXPECT_EQ(OpenSimSource("sim:cabinet", fast, &error)->FrameCount(), 113);
+}
+
+}  // namespace
+}  // namespace lintel::sim
