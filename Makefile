@@ -13,16 +13,19 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Runs the headless runner on the embedded default input (a generated corridor clip).
+# Runs the headless runner on the embedded default input, the synthetic corridor
+# (sim:corridor), printing each frame's detections against the ground truth and a summary.
 run: build
+	mkdir -p $(BUILD)/run
 	$(BUILD)/app/lintel --no-gui --out $(BUILD)/run/results.jsonl \
-	  --save-every 10 --save-dir $(BUILD)/run/frames
+	  --truth $(BUILD)/run/truth.jsonl --save-every 10 --save-dir $(BUILD)/run/frames
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 bench: build
 	$(BUILD)/tests/bench/lintel_bench --benchmark_min_time=0.2
+	$(BUILD)/tests/bench/lintel_sim_bench --benchmark_min_time=0.2
 
 clean:
 	rm -rf $(BUILD)

@@ -47,6 +47,7 @@ Configuration (all commands):
 Synthetic world (sources named sim:SCENE; see docs/sim-scenes.md):
   --scenes            list the built-in scenes and exit
   --dump-scene NAME   print a scene's JSON (a starting point for your own) and exit
+  --scene-docs        print the scene file reference (docs/sim-scenes.md) and exit
   --sim-seed N        texture and noise seed (default: the scene's)
   --sim-speed X       chair speed in m/s (default: the scene's, 0.8)
   --sim-laser MODE    off | on | alternate (on for odd frames); default off
@@ -104,6 +105,8 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.quiet = true;
     } else if (a == "--scenes") {
       o.list_scenes = true;
+    } else if (a == "--scene-docs") {
+      o.scene_docs = true;
     } else if (a == "--sim-seed") {
       if (!(v = need(i, a))) return std::nullopt;
       int n = 0;

@@ -28,6 +28,7 @@ struct CliOptions {
   bool dump_config = false;
   bool param_docs = false;
   bool list_scenes = false;
+  bool scene_docs = false;
   std::string dump_scene;  // print this scene's JSON and exit
   std::string save_config;
   std::string config_file;

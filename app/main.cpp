@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
     std::cout << lintel::ParamDocs();
     return lintel::kExitOk;
   }
+  if (options->scene_docs) {
+    std::cout << lintel::sim::SceneDocs();
+    return lintel::kExitOk;
+  }
   if (options->list_scenes) {
     for (const std::string& name : lintel::sim::BuiltinSceneNames())
       std::cout << name << "\t" << lintel::sim::BuiltinScene(name)->description << "\n";

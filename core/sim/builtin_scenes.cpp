@@ -176,7 +176,7 @@ Scene Stripe() {
 Scene StoreDoor() {
   Scene s = Base("store_door",
                  "A hardware store: free-standing door units on display, with no wall on either "
-                 "side (the thesis's door in the store), then a real door in the back wall.",
+                 "side (the thesis's door in the store), then a real door in the side wall.",
                  23);
   s.corridor.width = 9.0;
   s.corridor.height = 3.6;

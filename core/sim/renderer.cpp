@@ -137,10 +137,15 @@ struct Renderer::Impl {
   static constexpr int kMips = 6;
   std::array<std::array<cv::Mat, kMips>, kTextureCount> tex;
   std::array<float, kTextureCount> texel{};
-  // Light tables: walls by (z, y), floor and ceiling by (z, x); cell size kCell.
+  // A light map per quad: the light (exposure and light_scale folded in) on a grid of
+  // kCell-sized cells over its surface, for each side that can be seen. Light is smooth, so
+  // this replaces per-pixel sums over the ceiling panels by one lookup.
   static constexpr double kCell = 0.05;
-  int nz = 0, ny = 0, nx = 0;
-  std::vector<float> light_left, light_right, light_floor, light_ceiling;
+  struct LightMap {
+    int nu = 0, nv = 0;
+    std::vector<float> front, back;
+  };
+  std::vector<LightMap> maps;
   double light_k = 1;                 // normalises panel irradiance
   std::vector<float> spec_z, spec_x;  // light panel coverage for floor/glass reflections
   double spec_cell = 0.02;
@@ -221,40 +226,46 @@ struct Renderer::Impl {
   void BuildLightTables() {
     const Scene& s = world.scene;
     const Corridor& c = s.corridor;
-    nz = static_cast<int>(c.length / kCell) + 2;
-    ny = static_cast<int>(c.height / kCell) + 2;
-    nx = static_cast<int>(c.width / kCell) + 2;
     auto irradiance = [&](const cv::Vec3d& p, const cv::Vec3d& n) {
       double e = 0;
       for (const Light& l : world.lights) e += PanelIrradiance(p, n, l.centre);
       return e;
     };
-    // Normalise so that the floor under the middle light receives (1 - ambient) at power 1.
+    // Normalise so that the floor under the middle light receives 0.65 at power 1.
     const cv::Vec3d mid = world.lights.empty() ? cv::Vec3d(0, c.height, c.length / 2)
                                                : world.lights[world.lights.size() / 2].centre;
     const double e_ref = irradiance({mid[0], 0, mid[2]}, {0, 1, 0});
-    light_k = e_ref > 0 ? (1.0 - 0.35) / e_ref : 0;
+    light_k = e_ref > 0 ? 0.65 / e_ref : 0;
     const double amb = s.lighting.ambient, power = s.lighting.light_power * light_k;
-    light_left.resize(size_t(nz) * ny);
-    light_right.resize(size_t(nz) * ny);
-    light_floor.resize(size_t(nz) * nx);
-    light_ceiling.resize(size_t(nz) * nx);
-    for (int iz = 0; iz < nz; ++iz) {
-      const double z = iz * kCell;
-      for (int iy = 0; iy < ny; ++iy) {
-        const double y = iy * kCell;
-        light_left[size_t(iz) * ny + iy] =
-            float(amb + power * irradiance({-c.width / 2 + 0.01, y, z}, {1, 0, 0}));
-        light_right[size_t(iz) * ny + iy] =
-            float(amb + power * irradiance({c.width / 2 - 0.01, y, z}, {-1, 0, 0}));
+    const double exposure = s.lighting.exposure * 255.0;
+    const double emissive = 255.0 * std::clamp(0.35 + 0.8 * s.lighting.light_power, 0.0, 1.0);
+    auto light = [&](const Quad& q, const cv::Vec3d& p, const cv::Vec3d& n) {
+      if (q.shade == Shade::kEmissive) return emissive;
+      if (q.shade == Shade::kRoom)
+        return s.lighting.room_light * (0.75 + 0.25 * p[1] / c.height) * q.light_scale * exposure;
+      double l;
+      if (n[1] < -0.9) {  // a ceiling sees the panels only by their bounce off the floor
+        l = amb * 1.1 + 0.3 * power * irradiance({p[0], 0, p[2]}, {0, 1, 0});
+      } else {
+        l = amb + power * irradiance(p, n);
       }
-      for (int ix = 0; ix < nx; ++ix) {
-        const double x = -c.width / 2 + ix * kCell;
-        const double e = irradiance({x, 0, z}, {0, 1, 0});
-        light_floor[size_t(iz) * nx + ix] = float(amb + power * e);
-        // The ceiling sees the lights only by their bounce off the floor and walls.
-        light_ceiling[size_t(iz) * nx + ix] = float(amb * 1.1 + 0.3 * power * e);
-      }
+      return l * q.light_scale * exposure;
+    };
+    maps.resize(world.quads.size());
+    for (size_t i = 0; i < world.quads.size(); ++i) {
+      const Quad& q = world.quads[i];
+      LightMap& m = maps[i];
+      m.nu = std::max(1, static_cast<int>(std::ceil(q.lu / kCell)));
+      m.nv = std::max(1, static_cast<int>(std::ceil(q.lv / kCell)));
+      m.front.resize(size_t(m.nu) * m.nv);
+      if (q.two_sided) m.back.resize(m.front.size());
+      for (int a = 0; a < m.nu; ++a)
+        for (int b = 0; b < m.nv; ++b) {
+          const cv::Vec3d p = q.p0 + q.u * std::min(q.lu, (a + 0.5) * kCell) +
+                              q.v * std::min(q.lv, (b + 0.5) * kCell);
+          m.front[size_t(a) * m.nv + b] = float(light(q, p, q.n));
+          if (q.two_sided) m.back[size_t(a) * m.nv + b] = float(light(q, p, -q.n));
+        }
     }
     // Soft panel coverage along z and x, for mirror-like reflections.
     const int sz = static_cast<int>((c.length + 4) / spec_cell);
@@ -281,28 +292,6 @@ struct Renderer::Impl {
               ix = static_cast<int>((x + 2 + world.scene.corridor.width / 2) / spec_cell);
     if (iz < 0 || iz >= int(spec_z.size()) || ix < 0 || ix >= int(spec_x.size())) return 0.f;
     return spec_z[iz] * spec_x[ix];
-  }
-
-  float TableAt(const std::vector<float>& t, int stride, int limit, double z, double a) const {
-    const int iz = std::clamp(static_cast<int>(z / kCell + 0.5), 0, nz - 1);
-    const int ia = std::clamp(static_cast<int>(a / kCell + 0.5), 0, limit - 1);
-    return t[size_t(iz) * stride + ia];
-  }
-
-  // Light on a point of a lit (corridor) surface with normal n.
-  float Lit(const cv::Vec3f& p, const cv::Vec3f& n) const {
-    const Corridor& c = world.scene.corridor;
-    if (n[0] > 0.9f) return TableAt(light_left, ny, ny, p[2], p[1]);
-    if (n[0] < -0.9f) return TableAt(light_right, ny, ny, p[2], p[1]);
-    if (n[1] > 0.9f) return TableAt(light_floor, nx, nx, p[2], p[0] + c.width / 2);
-    if (n[1] < -0.9f) return TableAt(light_ceiling, nx, nx, p[2], p[0] + c.width / 2);
-    // Any other orientation: the nearest panels directly.
-    const Lighting& l = world.scene.lighting;
-    double e = 0;
-    const int i = static_cast<int>((p[2] - l.light_spacing / 2) / l.light_spacing + 0.5);
-    for (int j = std::max(0, i - 2); j <= i + 2 && j < int(world.lights.size()); ++j)
-      e += PanelIrradiance(cv::Vec3d(p), cv::Vec3d(n), world.lights[j].centre);
-    return float(l.ambient + l.light_power * light_k * e);
   }
 
   // Ray direction through canvas pixel (x, y): d = d0 + x dx + y dy, with unit camera depth.
@@ -397,13 +386,18 @@ struct Renderer::Impl {
   void Shade(const CameraPose& pose, cv::Mat* out) const {
     const Scene& s = world.scene;
     const float exposure = float(s.lighting.exposure) * 255.f;
-    const float emissive = 255.f * float(std::clamp(0.35 + 0.8 * s.lighting.light_power, 0.0, 1.0));
-    const float room = float(s.lighting.room_light), height = float(s.corridor.height);
+    const float height = float(s.corridor.height);
     const float spec = float(s.lighting.specular_floor * s.lighting.light_power);
     cv::Vec3d d0, dx, dy;
     Rays(pose, &d0, &dx, &dy);
-    const cv::Vec3d cc = pose.centre;
     const float inv_f = float(1.0 / canvas.fx);  // metres per pixel at unit depth
+    const float inv_cell = float(1.0 / kCell);
+    // Which side of each two-sided quad faces the camera, once per frame.
+    std::vector<uint8_t> back(world.quads.size(), 0);
+    for (size_t i = 0; i < world.quads.size(); ++i) {
+      const Quad& q = world.quads[i];
+      back[i] = q.two_sided && q.n.dot(pose.centre - q.p0) < 0;
+    }
     for (int y = 0; y < ch; ++y) {
       cv::Vec3b* row = out->ptr<cv::Vec3b>(y);
       for (int x = 0; x < cw; ++x) {
@@ -415,13 +409,11 @@ struct Renderer::Impl {
         }
         const Quad& q = world.quads[qi];
         const Material& m = world.materials[q.material];
-        if (q.shade == Shade::kEmissive) {
-          row[x] = cv::Vec3b(cv::saturate_cast<uchar>(emissive), cv::saturate_cast<uchar>(emissive),
-                             cv::saturate_cast<uchar>(emissive * 0.97f));
-          continue;
-        }
         const float u = gu[i], v = gv[i];
-        const cv::Vec3f p = cv::Vec3f(q.p0) + u * cv::Vec3f(q.u) + v * cv::Vec3f(q.v);
+        const LightMap& lm = maps[qi];
+        const int iu = std::min(lm.nu - 1, int(u * inv_cell));
+        const int iv = std::min(lm.nv - 1, int(v * inv_cell));
+        const float light = (back[qi] ? lm.back : lm.front)[size_t(iu) * lm.nv + iv];
         float t = 1.f;
         const int ti = int(m.texture);
         if (m.texture != Texture::kFlat) {
@@ -435,20 +427,13 @@ struct Renderer::Impl {
           const int ty = int((float(q.tex_v0) + v) * inv + 65536.f) & mask;
           t = tex[ti][level].at<float>(ty, tx);
         }
-        float light;
-        cv::Vec3f n(q.n);
-        if (q.two_sided && q.n.dot(cc - q.p0) < 0) n = -n;
-        if (q.shade == Shade::kRoom) {
-          light = room * (0.75f + 0.25f * p[1] / height);
-        } else {
-          light = Lit(p, n);
-        }
-        light *= q.light_scale * t * exposure;
-        float b = m.albedo[0] * light, g = m.albedo[1] * light, r = m.albedo[2] * light;
-        if (spec > 0 && n[1] > 0.9f && q.shade == Shade::kLit) {
+        const float lt = light * t;
+        float b = m.albedo[0] * lt, g = m.albedo[1] * lt, r = m.albedo[2] * lt;
+        if (spec > 0 && q.n[1] > 0.9 && q.shade == Shade::kLit) {
           // Mirror the view ray in the floor and look the lights up where it meets the ceiling.
           const cv::Vec3d d = d0 + double(x) * dx + double(y) * dy;
           if (d[1] < -1e-6) {
+            const cv::Vec3d p = q.p0 + double(u) * q.u + double(v) * q.v;
             const double tc = height / -d[1];
             const float h = spec * SpecAt(p[0] + tc * d[0], p[2] + tc * d[2]) * exposure;
             b += h, g += h, r += h;

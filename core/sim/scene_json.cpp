@@ -38,8 +38,10 @@ std::string Number(double v) {
 // unknown keys (with the closest known key) when the object is finished.
 class Io {
  public:
-  Io(json* node, std::string path, std::vector<std::string>* errors, bool writing)
-      : node_(node), path_(std::move(path)), errors_(errors), writing_(writing) {}
+  // `doc`: while writing, also collect one Markdown table row per field (the reference).
+  Io(json* node, std::string path, std::vector<std::string>* errors, bool writing,
+     std::vector<std::string>* doc = nullptr)
+      : node_(node), path_(std::move(path)), errors_(errors), writing_(writing), doc_(doc) {}
   ~Io() {
     if (writing_ || !node_->is_object()) return;
     for (const auto& [key, value] : node_->items()) {
@@ -55,11 +57,20 @@ class Io {
     }
   }
   bool writing() const { return writing_; }
+  std::vector<std::string>* doc() const { return doc_; }
+  void Row(const char* key, const std::string& type, const std::string& range,
+           const std::string& value) {
+    if (doc_)
+      doc_->push_back("| `" + Path(key) + "` | " + type + " | " + range + " | " + value + " |");
+  }
 
   void Num(const char* key, double* v, double lo, double hi, const char* unit) {
     known_.insert(key);
     if (writing_) {
       (*node_)[key] = *v;
+      if (!int_field_)
+        Row(key, "number",
+            Number(lo) + " to " + Number(hi) + (*unit ? std::string(" ") + unit : ""), Number(*v));
       return;
     }
     if (!node_->contains(key)) return;
@@ -76,8 +87,13 @@ class Io {
     known_.insert(key);
     if (!writing_ && node_->contains(key) && !(*node_)[key].is_number_integer())
       return Error(key, "expected an integer, got " + (*node_)[key].dump());
+    int_field_ = true;
     Num(key, &d, lo, hi, "");
-    if (writing_) (*node_)[key] = *v;
+    int_field_ = false;
+    if (writing_) {
+      (*node_)[key] = *v;
+      Row(key, "integer", std::to_string(lo) + " to " + std::to_string(hi), std::to_string(*v));
+    }
     *v = static_cast<int>(d);
   }
   void Unsigned(const char* key, unsigned* v) {
@@ -85,14 +101,20 @@ class Io {
     known_.insert(key);
     if (!writing_ && node_->contains(key) && !(*node_)[key].is_number_unsigned())
       return Error(key, "expected a non-negative integer, got " + (*node_)[key].dump());
+    int_field_ = true;
     Num(key, &d, 0, 4294967295.0, "");
-    if (writing_) (*node_)[key] = *v;
+    int_field_ = false;
+    if (writing_) {
+      (*node_)[key] = *v;
+      Row(key, "integer", "0 to 4294967295", std::to_string(*v));
+    }
     *v = static_cast<unsigned>(d);
   }
   void Bool(const char* key, bool* v) {
     known_.insert(key);
     if (writing_) {
       (*node_)[key] = *v;
+      Row(key, "boolean", "true, false", *v ? "true" : "false");
       return;
     }
     if (!node_->contains(key)) return;
@@ -104,6 +126,7 @@ class Io {
     known_.insert(key);
     if (writing_) {
       (*node_)[key] = *v;
+      Row(key, "string", "any", v->empty() ? "\"\"" : "\"" + *v + "\"");
       return;
     }
     if (!node_->contains(key)) return;
@@ -115,6 +138,7 @@ class Io {
     known_.insert(key);
     if (writing_) {
       (*node_)[key] = *v;
+      Row(key, "colour", "[r, g, b], 0-255 each", json(*v).dump());
       return;
     }
     if (!node_->contains(key)) return;
@@ -129,8 +153,12 @@ class Io {
   void Enum(const char* key, E* v, std::initializer_list<std::pair<const char*, E>> names) {
     known_.insert(key);
     if (writing_) {
-      for (const auto& [n, e] : names)
-        if (e == *v) (*node_)[key] = n;
+      std::string all, current;
+      for (const auto& [n, e] : names) {
+        if (e == *v) (*node_)[key] = n, current = n;
+        all += (all.empty() ? "" : ", ") + std::string(n);
+      }
+      Row(key, "text", all, "\"" + current + "\"");
       return;
     }
     if (!node_->contains(key)) return;
@@ -185,6 +213,8 @@ class Io {
   std::string path_;
   std::vector<std::string>* errors_;
   bool writing_;
+  std::vector<std::string>* doc_;
+  bool int_field_ = false;
   std::set<std::string> known_;
 };
 
@@ -246,6 +276,13 @@ void VisitList(Io& io, const char* key, std::vector<T>* items) {
   json* array = io.Array(key);
   if (!array) return;
   if (io.writing()) {
+    if (io.doc()) {  // the reference documents one default item
+      json node = json::object();
+      T item;
+      Io child(&node, io.Path(key) + "[]", io.errors(), true, io.doc());
+      Visit(child, item);
+      return;
+    }
     for (T& item : *items) {
       json node = json::object();
       Io child(&node, "", io.errors(), true);
@@ -275,7 +312,7 @@ template <typename F>
 void VisitObject(Io& io, const char* key, F&& visit) {
   json* node = io.Object(key);
   if (!node) return;
-  Io child(node, io.writing() ? "" : io.Path(key), io.errors(), io.writing());
+  Io child(node, io.Path(key), io.errors(), io.writing(), io.doc());
   visit(child);
 }
 
@@ -491,6 +528,43 @@ std::string SceneToJson(const Scene& scene) {
     Visit(io, copy);
   }
   return root.dump(2) + "\n";
+}
+
+std::string SceneDocs() {
+  std::vector<std::string> rows, unused;
+  json root = json::object();
+  Scene defaults;
+  {
+    Io io(&root, "", &unused, true, &rows);
+    Visit(io, defaults);
+  }
+  std::string md =
+      "# Scene files for the synthetic world\n\n"
+      "<!-- Generated by `lintel --scene-docs`; a test keeps this file equal to its output. -->\n\n"
+      "A `sim:` source renders a scene: `sim:NAME` for a built-in one, `sim:path/to/scene.json` "
+      "for your own. `lintel --dump-scene NAME` prints a built-in scene as JSON to start from. "
+      "Every key is optional except `lintel_scene_version`; what is left out keeps the default "
+      "below. A scene that is wrong is refused with every problem and where it is "
+      "(`doors[1].width: 3.5 is outside [0.5, 2.5] m`, unknown keys with a suggestion).\n\n"
+      "World frame: x to the right of the corridor's axis, y up from the floor, z along the "
+      "corridor from its start; metres, degrees, colours RGB. `at` places an item along its "
+      "wall: z of its near edge on the left and right walls, x of its left edge on the end "
+      "wall. The camera is a 640x480 web camera with a 60 degree horizontal field of view "
+      "(fx = fy = 554.26 px, principal point at the image centre), 0.305 m (12 in) above the "
+      "laser on the pan/tilt unit; the laser sheet is the unit's horizontal plane and the "
+      "camera is pitched `rig.laser_pitch_deg` down from it, so a flat wall Z metres ahead "
+      "puts the stripe on row v = cy + fy tan(atan(0.305 / Z) - pitch).\n\n"
+      "## Built-in scenes\n\n| name | what it shows |\n|---|---|\n";
+  for (const std::string& name : BuiltinSceneNames())
+    md += "| `" + name + "` | " + BuiltinScene(name)->description + " |\n";
+  md +=
+      "\n![Every built-in scene: laser off, laser on, candidates over ground "
+      "truth](images/sim-scenes.jpg)\n\n"
+      "Regenerate the contact sheet with `lintel --no-gui sheet --out "
+      "docs/images/sim-scenes.jpg`.\n\n"
+      "## Keys\n\n| key | type | allowed | default |\n|---|---|---|---|\n";
+  for (const std::string& row : rows) md += row + "\n";
+  return md;
 }
 
 SceneLoad ResolveScene(const std::string& name_or_path) {

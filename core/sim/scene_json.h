@@ -24,6 +24,8 @@ std::string SceneToJson(const Scene& scene);
 // Built-in scenes by name ("corridor", "cabinet", ...), in display order.
 std::vector<std::string> BuiltinSceneNames();
 std::optional<Scene> BuiltinScene(const std::string& name);
+// docs/sim-scenes.md: the built-in scenes and a reference of every key with its range.
+std::string SceneDocs();
 // A built-in name or a path to a scene file.
 SceneLoad ResolveScene(const std::string& name_or_path);
 

@@ -4,3 +4,7 @@ target_link_libraries(lintel_bench PRIVATE lintel_core opencv_imgcodecs benchmar
 target_compile_definitions(lintel_bench PRIVATE
   LINTEL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 lintel_set_common(lintel_bench)
+
+add_executable(lintel_sim_bench sim_bench.cc)
+target_link_libraries(lintel_sim_bench PRIVATE lintel_core benchmark::benchmark benchmark::benchmark_main)
+lintel_set_common(lintel_sim_bench)

@@ -78,6 +78,49 @@ TEST(Renderer, DoorAtKnownDistanceProjectsToHandComputedPixels) {
   EXPECT_NEAR(edge, u_near, 1.0);
 }
 
+TEST(Renderer, RadialDistortionBendsTheImageAndTheTruthAlike) {
+  Scene s = QuietScene();
+  s.camera.k1 = -0.15;  // barrel
+  Doorway d;
+  d.at = 5.0;
+  d.width = 0.9;
+  d.trim_width = 0;
+  s.doors.push_back(d);
+  FrameTruth truth;
+  const cv::Mat img = Render(s, 0.0, false, &truth);
+  const Intrinsics k = MakeIntrinsics(s.camera);
+  const cv::Point2d corner = Distort(k, {kCx - kF * 1.1 / 4.5, kCy + kF * 1.105 / 4.5});
+  EXPECT_NEAR(truth.objects[0].left_bottom.x, corner.x, 0.01);
+  EXPECT_NEAR(truth.objects[0].left_bottom.y, corner.y, 0.01);
+  EXPECT_GT(corner.x, kCx - kF * 1.1 / 4.5 + 2);  // pulled towards the centre (2.4 px)
+  // The wall-to-leaf edge where the distorted jamb crosses a row.
+  const cv::Point2d mid = Distort(k, {kCx - kF * 1.1 / 4.5, 300});
+  const int row = int(std::lround(mid.y));
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  const int x0 = int(mid.x) - 12, x1 = int(mid.x) + 12;
+  const double wall = grey.at<uchar>(row, x0), leaf = grey.at<uchar>(row, x1),
+               half = (wall + leaf) / 2;
+  double edge = -1;
+  for (int x = x0; x < x1; ++x) {
+    const double a = grey.at<uchar>(row, x), b = grey.at<uchar>(row, x + 1);
+    if (a >= half && b < half) edge = x + (a - half) / (a - b);
+  }
+  EXPECT_NEAR(edge, mid.x, 1.0);
+}
+
+TEST(Renderer, JpegArtefactsAreOptional) {
+  Scene s = QuietScene();
+  Doorway d;
+  d.at = 4.0;
+  s.doors.push_back(d);
+  const cv::Mat clean = Render(s, 0.0, false, nullptr);
+  s.camera.jpeg_quality = 40;
+  const cv::Mat jpeg = Render(s, 0.0, false, nullptr);
+  EXPECT_GT(cv::norm(clean, jpeg, cv::NORM_L1), 0);
+  EXPECT_GT(cv::PSNR(clean, jpeg), 28);  // the same picture, compressed
+}
+
 TEST(Renderer, LaserStripeLandsOnTheTriangulatedRowOfAFlatWall) {
   for (const double pitch : {0.0, 0.5, 1.5}) {
     for (const double distance : {1.0, 2.0, 3.5}) {

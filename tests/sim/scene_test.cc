@@ -1,6 +1,9 @@
 // Scene files: validation with precise messages, and the built-in scenes.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "core/sim/scene_json.h"
 
 namespace lintel::sim {
@@ -79,6 +82,16 @@ TEST(SceneJson, MissingVersionAndUnknownBuiltinAreReported) {
   const SceneLoad unknown = ResolveScene("coridor");
   ASSERT_FALSE(unknown.scene);
   EXPECT_NE(Errors(unknown).find("no such built-in scene"), std::string::npos);
+}
+
+TEST(SceneDocs, CheckedInReferenceMatchesTheFormat) {
+  std::ifstream in(std::string(LINTEL_FIXTURES_DIR) + "/../../docs/sim-scenes.md");
+  ASSERT_TRUE(in) << "docs/sim-scenes.md missing: regenerate with lintel --scene-docs";
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), SceneDocs()) << "regenerate: lintel --scene-docs > docs/sim-scenes.md";
+  EXPECT_NE(SceneDocs().find("| `doors[].width` | number | 0.5 to 2.5 m | 0.91 |"),
+            std::string::npos);
 }
 
 }  // namespace
