@@ -26,6 +26,7 @@ test: build
 bench: build
 	$(BUILD)/tests/bench/lintel_bench --benchmark_min_time=0.2
 	$(BUILD)/tests/bench/lintel_sim_bench --benchmark_min_time=0.2
+	QT_QPA_PLATFORM=offscreen $(BUILD)/tests/bench/lintel_gui_bench
 
 clean:
 	rm -rf $(BUILD)

@@ -1,12 +1,20 @@
 # app: the `lintel` executable (headless runner now; the GUI joins it in a later issue).
 lintel_add_library(lintel_app_lib
-  SOURCES cli.cpp eval_command.cpp interrupt.cpp progress.cpp run_command.cpp sheet_command.cpp
+  SOURCES check_command.cpp cli.cpp eval_command.cpp interrupt.cpp progress.cpp run_command.cpp sheet_command.cpp
           sim_eval_command.cpp sim_report.cpp
   PUBLIC_DEPS lintel_core
   PRIVATE_DEPS opencv_imgcodecs)
 
+# The tuning bench (Qt 6 Widgets).
+lintel_add_library(lintel_gui_lib
+  SOURCES gui/bookmarks_snapshots.cpp gui/gui_main.cpp gui/main_window.cpp gui/panes.cpp
+          gui/pipeline_worker.cpp
+  PUBLIC_DEPS lintel_app_lib lintel_widgets Qt6::Widgets)
+set_target_properties(lintel_gui_lib PROPERTIES AUTOMOC ON)
+target_compile_definitions(lintel_gui_lib PRIVATE LINTEL_VERSION="${PROJECT_VERSION}")
+
 add_executable(lintel main.cpp)
-target_link_libraries(lintel PRIVATE lintel_app_lib lintel_core)
+target_link_libraries(lintel PRIVATE lintel_gui_lib lintel_app_lib lintel_core)
 target_compile_definitions(lintel PRIVATE LINTEL_VERSION="${PROJECT_VERSION}")
 lintel_set_common(lintel)
 

@@ -25,11 +25,19 @@ std::string UsageText() {
 
 Without --no-gui, lintel opens the tuning bench (GUI). With --no-gui it runs headless.
 
+GUI options: --source SPEC (else the last session's), --config FILE, --preset NAME,
+  --set KEY=VALUE, --frame N, --theme system|light|dark, --fresh (do not restore the
+  last session),
+  --screenshot FILE (grab the window once the first frame is painted, then exit)
+
 Commands (headless):
   run                 detect doorways in a source (the default command); on a sim:
                       source each frame is also scored against the ground truth
   eval                score detections against YOLO labels (--images, --labels) or
                       against a sim: source's ground truth (--source sim:SCENE)
+  check               re-run the frames of a bookmarks file (File > Export bookmarks in
+                      the GUI) and say per bookmark whether its note still holds
+                      (--bookmarks FILE); exit 4 when a frame marked correct changed
   sheet               contact sheet of every built-in scene: laser off, laser on, and
                       detections with ground truth (--out FILE.png, --sheet-time S)
 
@@ -74,7 +82,8 @@ eval:
                       yellow, false positives red, cabinet and fridge boxes grey
 
 Exit codes: 0 ok, 1 bad usage or config, 2 cannot open input or output,
-3 some frames or images unreadable (results so far kept), 130 interrupted.
+3 some frames or images unreadable (results so far kept), 4 check found a regression,
+130 interrupted.
 )";
 }
 
@@ -107,6 +116,24 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.list_scenes = true;
     } else if (a == "--scene-docs") {
       o.scene_docs = true;
+    } else if (a == "--fresh") {
+      o.gui_fresh = true;
+    } else if (a == "--theme") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (*v != "system" && *v != "light" && *v != "dark") {
+        *error = "--theme: expected system, light or dark, got '" + *v + "'";
+        return std::nullopt;
+      }
+      o.theme = *v;
+    } else if (a == "--screenshot") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.screenshot = *v;
+    } else if (a == "--frame") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (!ParseInt(*v, &o.start_frame) || o.start_frame < 0) {
+        *error = "--frame: expected a non-negative integer, got '" + *v + "'";
+        return std::nullopt;
+      }
     } else if (a == "--sim-seed") {
       if (!(v = need(i, a))) return std::nullopt;
       int n = 0;
@@ -137,8 +164,9 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         *error = "--sim-laser: expected off, on or alternate, got '" + *v + "'";
         return std::nullopt;
       }
-    } else if (a == "--sim-link" || a == "--truth" || a == "--dump-scene") {
+    } else if (a == "--sim-link" || a == "--truth" || a == "--dump-scene" || a == "--bookmarks") {
       if (!(v = need(i, a))) return std::nullopt;
+      if (a == "--bookmarks") o.bookmarks_file = *v;
       if (a == "--sim-link") o.sim.sim_link = *v;
       if (a == "--truth") o.truth_out = *v;
       if (a == "--dump-scene") o.dump_scene = *v;
@@ -149,7 +177,7 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       if (a == "--config") o.config_file = *v;
       if (a == "--preset") o.preset = *v;
       if (a == "--set") o.overrides.push_back(*v);
-      if (a == "--source") o.source = *v;
+      if (a == "--source") o.source = *v, o.source_given = true;
       if (a == "--out") o.out = *v;
       if (a == "--save-dir") o.save_dir = *v;
       if (a == "--save-config") o.save_config = *v;
@@ -178,7 +206,7 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         *error = a + ": expected a number in (0, 1], got '" + *v + "'";
         return std::nullopt;
       }
-    } else if (!command_seen && (a == "run" || a == "eval" || a == "sheet")) {
+    } else if (!command_seen && (a == "run" || a == "eval" || a == "sheet" || a == "check")) {
       o.command = a;
       command_seen = true;
     } else {
@@ -198,6 +226,10 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
   if (o.command == "eval" && !o.help && !o.dump_config && o.save_config.empty() && !sim_eval &&
       (o.images_dir.empty() || o.labels_dir.empty())) {
     *error = "eval needs --images DIR and --labels DIR, or --source sim:SCENE";
+    return std::nullopt;
+  }
+  if (o.command == "check" && o.bookmarks_file.empty() && !o.help) {
+    *error = "check needs --bookmarks FILE";
     return std::nullopt;
   }
   if (o.command == "sheet" && o.out.empty()) {

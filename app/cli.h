@@ -17,11 +17,12 @@ enum ExitCode : int {
   kExitUsage = 1,         // bad flag, bad config file or bad --set
   kExitCannotOpen = 2,    // source, labels or output cannot be opened
   kExitPartial = 3,       // some frames or images could not be read; results so far kept
+  kExitCheckFailed = 4,   // check: a bookmark marked correct no longer gives its detections
   kExitInterrupted = 130  // SIGINT or SIGTERM; the frame in hand was finished and flushed
 };
 
 struct CliOptions {
-  std::string command = "run";  // run | eval | sheet
+  std::string command = "run";  // run | eval | sheet | check
   bool no_gui = false;
   bool help = false;
   bool version = false;
@@ -46,6 +47,14 @@ struct CliOptions {
   SourceOptions sim;
   std::string truth_out;  // ground-truth JSON lines of a sim: source
   double sheet_time_s = 4.0;
+  // check
+  std::string bookmarks_file;
+  // GUI
+  bool source_given = false;  // --source on the command line (else the last one is restored)
+  bool gui_fresh = false;     // --fresh: do not restore the last session
+  std::string screenshot;     // --screenshot FILE: grab the window once painted, then exit
+  int start_frame = 0;        // --frame N
+  std::string theme;          // --theme system|light|dark (else the saved choice)
   // eval
   std::string images_dir;
   std::string labels_dir;

@@ -14,6 +14,9 @@ int RunEval(const CliOptions& options, const Config& config);
 // Scores the detector on a sim: source against its ground truth, per trap type.
 int RunSimEval(const CliOptions& options, const Config& config);
 
+// Re-checks the bookmarks of a regression file under the current configuration.
+int RunCheck(const CliOptions& options, const Config& config);
+
 // A PNG contact sheet of every built-in scene (laser off, laser on, detections and truth).
 int RunSheet(const CliOptions& options, const Config& config);
 

@@ -4,6 +4,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/gui/gui_main.h"
 #include "core/config.h"
 #include "core/error.h"
 #include "core/param_table.h"
@@ -37,6 +38,7 @@ int Headless(const lintel::CliOptions& options) {
   }
   if (options.command == "eval") return lintel::RunEval(options, *config);
   if (options.command == "sheet") return lintel::RunSheet(options, *config);
+  if (options.command == "check") return lintel::RunCheck(options, *config);
   return lintel::RunDetect(options, *config);
 }
 
@@ -80,9 +82,13 @@ int main(int argc, char** argv) {
     return lintel::kExitOk;
   }
   if (!options->no_gui) {
-    std::cerr << "lintel: this build has no GUI yet (the tuning bench is issue #4); "
-                 "run with --no-gui\n";
-    return lintel::kExitUsage;
+    std::vector<std::string> errors;
+    const auto config = lintel::ResolveConfig(*options, &errors);
+    if (!config) {
+      for (const std::string& e : errors) std::cerr << "lintel: " << e << "\n";
+      return lintel::kExitUsage;
+    }
+    return lintel::RunGui(argc, argv, *options, &*config);
   }
   try {
     return Headless(*options);

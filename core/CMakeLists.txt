@@ -5,7 +5,7 @@ add_subdirectory(sim)
 lintel_add_library(lintel_core
   SOURCES
     atomic_file.cpp camera_frame.cpp chain_segments.cpp collinear_merge.cpp config.cpp
-    coverage_match.cpp draw.cpp edges.cpp eval.cpp frame_source.cpp
+    bookmarks.cpp coverage_match.cpp draw.cpp edges.cpp eval.cpp frame_cache.cpp frame_source.cpp
     param_table.cpp pipeline.cpp preprocess.cpp result_json.cpp sim_eval.cpp sim_source.cpp
     thesis_stages.cpp
   PUBLIC_DEPS lintel_sim opencv_core opencv_imgproc nlohmann_json::nlohmann_json

@@ -13,6 +13,10 @@ std::optional<FrameFit> FrameFitFromString(const std::string& name) {
   return std::nullopt;
 }
 
+const char* ToString(FrameFit fit) {
+  return fit == FrameFit::kStretch ? "stretch" : fit == FrameFit::kFit ? "fit" : "native";
+}
+
 CameraFrame ToCameraFrame(const cv::Mat& source, FrameFit fit) {
   constexpr int kW = 640, kH = 480;
   CameraFrame out;

@@ -13,6 +13,7 @@ enum class FrameFit {
   kNative,   // leave the image as it is
 };
 std::optional<FrameFit> FrameFitFromString(const std::string& name);
+const char* ToString(FrameFit fit);
 
 struct CameraFrame {
   cv::Mat image;

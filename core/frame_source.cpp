@@ -28,6 +28,12 @@ class ImageListSource : public FrameSource {
   std::string Description() const override { return description_; }
   int FrameCount() const override { return static_cast<int>(files_.size()); }
   bool CanContinueAfterError() const override { return true; }
+  bool CanSeek() const override { return true; }
+  bool Seek(int index) override {
+    if (index < 0 || index >= static_cast<int>(files_.size())) return false;
+    next_ = static_cast<size_t>(index);
+    return true;
+  }
   FrameRead Read() override {
     FrameRead r;
     if (next_ >= files_.size()) return r;

@@ -8,3 +8,8 @@ lintel_set_common(lintel_bench)
 add_executable(lintel_sim_bench sim_bench.cc)
 target_link_libraries(lintel_sim_bench PRIVATE lintel_core benchmark::benchmark benchmark::benchmark_main)
 lintel_set_common(lintel_sim_bench)
+
+add_executable(lintel_gui_bench gui_latency_bench.cc)
+target_link_libraries(lintel_gui_bench PRIVATE lintel_gui_lib benchmark::benchmark)
+target_compile_definitions(lintel_gui_bench PRIVATE LINTEL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+lintel_set_common(lintel_gui_bench)

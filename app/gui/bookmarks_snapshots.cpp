@@ -1,0 +1,97 @@
+// Bookmarks (a regression file for `lintel --no-gui check`) and snapshots of all panes.
+#include <QDateTime>
+#include <QFile>
+#include <QFileInfo>
+#include <QListWidget>
+#include <QPainter>
+#include <nlohmann/json.hpp>
+
+#include "app/gui/main_window.h"
+#include "core/atomic_file.h"
+#include "core/result_json.h"
+
+#ifndef LINTEL_VERSION
+#define LINTEL_VERSION "0.0.0"
+#endif
+
+namespace lintel {
+
+void MainWindow::AddBookmark(const QString& note, BookmarkKind kind) {
+  Bookmark b;
+  b.frame = frame_;
+  b.note = note.toStdString();
+  b.kind = kind;
+  if (shown_ && shown_->frame == frame_ && shown_->read.status == FrameRead::Status::kFrame)
+    b.detections = DoorBoxesInSource(shown_->result, {});
+  bookmarks_.push_back(b);
+  bookmark_list_->addItem(QString("frame %1  %2  (%3, %4 detections)")
+                              .arg(b.frame)
+                              .arg(note.isEmpty() ? "(no note)" : note)
+                              .arg(ToString(kind))
+                              .arg(b.detections.size()));
+}
+
+bool MainWindow::ExportBookmarks(const QString& path, QString* error) {
+  if (source_.isEmpty()) {
+    *error = "No source is open, so the bookmarks have no frames to refer to";
+    return false;
+  }
+  BookmarkFile f;
+  f.source =
+      (source_.startsWith("sim:") ? source_ : QFileInfo(source_).absoluteFilePath()).toStdString();
+  f.frame_fit = options_.frame_fit;
+  f.sim = options_.sim;
+  f.sim.sim_link.clear();
+  f.bookmarks = bookmarks_;
+  std::string e;
+  if (!WriteFileAtomically(path.toStdString(), BookmarksToJson(f), &e)) {
+    *error = QString::fromStdString(e);
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::SaveSnapshot(const QString& png_path, QString* error) {
+  if (!shown_ || shown_->read.status != FrameRead::Status::kFrame) {
+    *error = "Nothing to snapshot: no frame is shown";
+    return false;
+  }
+  const QImage first = RenderPane(0);
+  QImage sheet(first.width() * 2, first.height() * 2, QImage::Format_RGB888);
+  QPainter p(&sheet);
+  for (int i = 0; i < 4; ++i)
+    p.drawImage((i % 2) * first.width(), (i / 2) * first.height(), i ? RenderPane(i) : first);
+  p.end();
+  // PNG and sidecar are written to temporary names and renamed, so neither is ever partial.
+  const QString tmp = png_path + ".partial.png";
+  if (!sheet.save(tmp, "PNG")) {
+    *error = png_path + ": cannot write the image";
+    return false;
+  }
+  nlohmann::json side = {
+      {"program", "lintel"},
+      {"version", LINTEL_VERSION},
+      {"time", QDateTime::currentDateTime().toString(Qt::ISODate).toStdString()},
+      {"source", source_.toStdString()},
+      {"frame", shown_->frame},
+      {"frame_fit", ToString(options_.frame_fit)},
+      {"panes", {"Original", "Edges", "Lines", "Doors"}},
+      {"config", nlohmann::json::parse(ConfigToJson(config_))},
+      {"result", FrameResultJson(shown_->result, source_.toStdString(), shown_->frame, "", {})}};
+  std::string e;
+  const QString json_path =
+      QFileInfo(png_path).path() + "/" + QFileInfo(png_path).completeBaseName() + ".json";
+  if (!WriteFileAtomically(json_path.toStdString(), side.dump(2) + "\n", &e)) {
+    QFile::remove(tmp);
+    *error = QString::fromStdString(e);
+    return false;
+  }
+  QFile::remove(png_path);
+  if (!QFile::rename(tmp, png_path)) {
+    *error = png_path + ": cannot rename the image into place";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace lintel

@@ -1,0 +1,61 @@
+#include "app/gui/gui_main.h"
+
+#include <QApplication>
+#include <QTimer>
+#include <iostream>
+
+#include "app/gui/main_window.h"
+#include "core/param_table.h"
+
+namespace lintel {
+
+int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("lintel");
+  QApplication::setApplicationName("lintel");
+  QApplication::setApplicationVersion(LINTEL_VERSION);
+  MainWindowOptions options;
+  options.restore_settings = !o.gui_fresh && o.screenshot.empty();
+  options.frame_fit = o.frame_fit;
+  options.sim = o.sim;
+  MainWindow window(options);
+  if (!o.theme.empty()) ApplyTheme(QString::fromStdString(o.theme));
+  if (config && (!o.config_file.empty() || !o.overrides.empty() || o.preset != "default")) {
+    for (const ParamSpec& spec : ParamTable()) {
+      const double v = spec.get(config->detector);
+      if (v != spec.get(window.params()))
+        window.SetParam(QString::fromUtf8(spec.key.data(), qsizetype(spec.key.size())), v);
+    }
+    window.undo_stack()->setClean();
+  }
+  if (o.source_given || window.source().isEmpty())
+    window.OpenSource(QString::fromStdString(o.source));
+  if (o.start_frame > 0) {
+    QObject::connect(
+        &window, &MainWindow::sourceOpened, &window,
+        [&window, f = o.start_frame](bool ok) {
+          if (ok) window.GoToFrame(f);
+        },
+        Qt::SingleShotConnection);
+  }
+  window.show();
+  if (!o.screenshot.empty()) {
+    const QString path = QString::fromStdString(o.screenshot);
+    QObject::connect(&window, &MainWindow::repainted, &window, [&window, path] {
+      QTimer::singleShot(100, &window, [&window, path] {
+        if (!window.grab().save(path))
+          std::cerr << "lintel: " << path.toStdString() << ": cannot write\n";
+        QApplication::exit(0);
+      });
+    });
+    QObject::connect(&window, &MainWindow::sourceOpened, &window, [&window, path](bool ok) {
+      if (!ok) {
+        window.grab().save(path);
+        QApplication::exit(2);
+      }
+    });
+  }
+  return app.exec();
+}
+
+}  // namespace lintel

@@ -1,0 +1,900 @@
+// The main window: construction, sources, transport, parameters and configuration.
+// Pane drawing is in panes.cpp, bookmarks and snapshots in bookmarks_snapshots.cpp.
+#include "app/gui/main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCheckBox>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTableWidget>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "app/gui/param_command.h"
+#include "core/param_table.h"
+#include "core/sim/scene_json.h"
+#include "widgets/image_view.h"
+#include "widgets/param_panel.h"
+#include "widgets/view_sync.h"
+
+namespace lintel {
+namespace {
+
+double Ms(SteadyTime a, SteadyTime b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+}  // namespace
+
+// The system palette (Qt follows the desktop's light or dark scheme through its platform
+// theme), or Fusion with a fixed light or dark palette.
+void ApplyTheme(const QString& theme) {
+  static const QPalette system = QApplication::palette();
+  static const QString system_style = QApplication::style()->name();
+  if (theme == "system") {
+    QApplication::setStyle(system_style);
+    QApplication::setPalette(system);
+    return;
+  }
+  QApplication::setStyle("Fusion");
+  if (theme == "light") {
+    QApplication::setPalette(QApplication::style()->standardPalette());
+    return;
+  }
+  QPalette p;
+  p.setColor(QPalette::Window, QColor(45, 45, 48));
+  p.setColor(QPalette::WindowText, QColor(230, 230, 230));
+  p.setColor(QPalette::Base, QColor(30, 30, 32));
+  p.setColor(QPalette::AlternateBase, QColor(45, 45, 48));
+  p.setColor(QPalette::Text, QColor(230, 230, 230));
+  p.setColor(QPalette::Button, QColor(55, 55, 58));
+  p.setColor(QPalette::ButtonText, QColor(230, 230, 230));
+  p.setColor(QPalette::Highlight, QColor(42, 130, 218));
+  p.setColor(QPalette::HighlightedText, Qt::white);
+  p.setColor(QPalette::ToolTipBase, QColor(55, 55, 58));
+  p.setColor(QPalette::ToolTipText, QColor(230, 230, 230));
+  p.setColor(QPalette::Disabled, QPalette::Text, QColor(120, 120, 120));
+  p.setColor(QPalette::Disabled, QPalette::ButtonText, QColor(120, 120, 120));
+  QApplication::setPalette(p);
+}
+
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
+    : QMainWindow(parent), options_(options) {
+  config_.detector = MakePreset(Preset::kDefault);
+  setAcceptDrops(true);
+  resize(1400, 900);
+  BuildPanes();
+  BuildDocks();
+  BuildMenus();
+  play_timer_ = new QTimer(this);
+  play_timer_->setTimerType(Qt::PreciseTimer);
+  connect(play_timer_, &QTimer::timeout, this, &MainWindow::PlayTick);
+  connect(&undo_, &QUndoStack::cleanChanged, this, [this] { UpdateTitle(); });
+  // Worker callbacks arrive on the worker thread; re-post them to this (the UI) thread.
+  worker_ = std::make_unique<PipelineWorker>(
+      [this](std::shared_ptr<WorkResult> r) {
+        QMetaObject::invokeMethod(
+            this, [this, r] { OnResult(r); }, Qt::QueuedConnection);
+      },
+      [this](OpenResult r) {
+        QMetaObject::invokeMethod(
+            this, [this, r] { OnOpened(r); }, Qt::QueuedConnection);
+      });
+  RefreshPresets();
+  if (options_.restore_settings) {
+    ApplyTheme(QSettings().value("theme", "system").toString());
+    RestoreSettings();
+  }
+  UpdateTitle();
+  UpdateTransport();
+}
+
+MainWindow::~MainWindow() { worker_.reset(); }
+
+// --- layout -----------------------------------------------------------------------------
+
+void MainWindow::BuildPanes() {
+  auto* central = new QWidget(this);
+  auto* v = new QVBoxLayout(central);
+  v->setContentsMargins(4, 4, 4, 4);
+  banner_ = new QLabel(central);
+  banner_->setObjectName("error-banner");
+  banner_->setWordWrap(true);
+  banner_->setStyleSheet(
+      "QLabel { background: #b3261e; color: white; padding: 6px; border-radius: 3px; }");
+  banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  banner_->hide();
+  v->addWidget(banner_);
+  sync_ = new ViewSync(this);
+  auto* grid = new QGridLayout();
+  grid->setSpacing(4);
+  const char* names[] = {"Original", "Edges", "Lines", "Doors"};
+  for (int i = 0; i < 4; ++i) {
+    auto* pane = new ImageView(names[i], sync_, central);
+    panes_.push_back(pane);
+    grid->addWidget(pane, i / 2, i % 2);
+    connect(pane, &ImageView::hovered, this, &MainWindow::Inspect);
+    connect(pane, &ImageView::left, this, [this] { inspector_->clear(); });
+    connect(pane, &ImageView::painted, this, &MainWindow::OnPainted);
+  }
+  v->addLayout(grid, 1);
+  BuildTransport(central);
+  setCentralWidget(central);
+  inspector_ = new QLabel(this);
+  inspector_->setObjectName("inspector");
+  inspector_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  statusBar()->addPermanentWidget(inspector_, 1);
+}
+
+void MainWindow::BuildTransport(QWidget* parent) {
+  auto* bar = new QWidget(parent);
+  auto* h = new QHBoxLayout(bar);
+  h->setContentsMargins(0, 0, 0, 0);
+  auto button = [&](const QString& text, const QString& tip, auto slot) {
+    auto* b = new QToolButton(bar);
+    b->setText(text);
+    b->setToolTip(tip);
+    b->setAutoRaise(true);
+    connect(b, &QToolButton::clicked, this, slot);
+    h->addWidget(b);
+    return b;
+  };
+  button("|<", "First frame (Home)", [this] { GoToFrame(0); });
+  button("-100", "Back 100 frames (Page Up)", [this] { Step(-100); });
+  button("-10", "Back 10 frames (Shift+Left)", [this] { Step(-10); });
+  button("<", "Previous frame (Left)", [this] { Step(-1); });
+  play_button_ = button("Play", "Play / pause (Space)", [this] { SetPlaying(!playing_); });
+  play_button_->setObjectName("play");
+  button(">", "Next frame (Right)", [this] { Step(1); });
+  button("+10", "Forward 10 frames (Shift+Right)", [this] { Step(10); });
+  button("+100", "Forward 100 frames (Page Down)", [this] { Step(100); });
+  button(">|", "Last frame (End)", [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
+  timeline_ = new QSlider(Qt::Horizontal, bar);
+  timeline_->setObjectName("timeline");
+  timeline_->setFocusPolicy(Qt::NoFocus);
+  h->addWidget(timeline_, 1);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
+    if (v != frame_) GoToFrame(v);
+  });
+  goto_ = new QSpinBox(bar);
+  goto_->setObjectName("goto");
+  goto_->setToolTip("Go to frame N");
+  goto_->setKeyboardTracking(false);
+  connect(goto_, &QSpinBox::valueChanged, this, [this](int v) {
+    if (v != frame_) GoToFrame(v);
+  });
+  h->addWidget(goto_);
+  frame_label_ = new QLabel(bar);
+  h->addWidget(frame_label_);
+  speed_ = new QComboBox(bar);
+  speed_->setToolTip("Playback speed");
+  for (const char* s : {"0.25x", "0.5x", "1x", "2x", "4x", "max"}) speed_->addItem(s);
+  speed_->setCurrentText("1x");
+  connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
+    if (playing_) SetPlaying(true);
+  });
+  h->addWidget(speed_);
+  loop_ = new QCheckBox("Loop", bar);
+  h->addWidget(loop_);
+  parent->layout()->addWidget(bar);
+}
+
+void MainWindow::BuildDocks() {
+  auto* params = new QDockWidget("Parameters", this);
+  params->setObjectName("dock-parameters");
+  panel_ = new ParamPanel(params);
+  params->setWidget(panel_);
+  addDockWidget(Qt::RightDockWidgetArea, params);
+  connect(panel_, &ParamPanel::liveChange, this, [this](const QString& key, double v) {
+    DetectorParams p = config_.detector;
+    FindParam(key.toStdString())->set(p, v);
+    config_.detector = p;
+    Request();
+  });
+  connect(panel_, &ParamPanel::committed, this, [this](const QString& key, double old, double now) {
+    undo_.push(new ParamCommand(key, old, now, [this](const QString& k, double v) {
+      DetectorParams p = config_.detector;
+      FindParam(k.toStdString())->set(p, v);
+      ApplyParams(p);
+    }));
+  });
+  connect(panel_, &ParamPanel::resetAllRequested, this, [this] {
+    undo_.push(new ParamsCommand<DetectorParams>(
+        "reset all", config_.detector, MakePreset(Preset::kDefault),
+        [this](const DetectorParams& p) { ApplyParams(p); }));
+  });
+  connect(panel_, &ParamPanel::presetRequested, this, [this](const QString& name) {
+    DetectorParams p;
+    if (auto builtin = PresetFromString(name.toStdString())) {
+      p = MakePreset(*builtin);
+    } else {
+      const ConfigLoad load =
+          LoadConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_);
+      if (!load.config) {
+        ShowError(QString::fromStdString(load.errors.empty() ? "cannot load preset"
+                                                             : load.errors.front()));
+        return;
+      }
+      p = load.config->detector;
+    }
+    undo_.push(
+        new ParamsCommand<DetectorParams>("preset " + name, config_.detector, p,
+                                          [this](const DetectorParams& q) { ApplyParams(q); }));
+  });
+  connect(panel_, &ParamPanel::savePresetRequested, this, [this] {
+    bool ok = false;
+    const QString name =
+        QInputDialog::getText(this, "Save preset", "Name:", QLineEdit::Normal, "", &ok).trimmed();
+    if (!ok || name.isEmpty()) return;
+    if (name == "default" || name == "thesis" || name.contains('/')) {
+      ShowError("A preset cannot be called \"" + name + "\"");
+      return;
+    }
+    QDir().mkpath(PresetDir());
+    std::string error;
+    if (!SaveConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_, &error)) {
+      ShowError(QString::fromStdString(error));
+      return;
+    }
+    RefreshPresets();
+    statusBar()->showMessage("Saved preset " + name, 4000);
+  });
+
+  auto* timing = new QDockWidget("Timing", this);
+  timing->setObjectName("dock-timing");
+  timing_ = new QTableWidget(timing);
+  timing_->setColumnCount(2);
+  timing_->setHorizontalHeaderLabels({"stage", "ms"});
+  timing_->verticalHeader()->hide();
+  timing_->horizontalHeader()->setStretchLastSection(true);
+  timing_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  timing->setWidget(timing_);
+  addDockWidget(Qt::LeftDockWidgetArea, timing);
+
+  auto* marks = new QDockWidget("Bookmarks", this);
+  marks->setObjectName("dock-bookmarks");
+  auto* box = new QWidget(marks);
+  auto* v = new QVBoxLayout(box);
+  v->setContentsMargins(2, 2, 2, 2);
+  bookmark_list_ = new QListWidget(box);
+  bookmark_list_->setObjectName("bookmarks");
+  v->addWidget(bookmark_list_, 1);
+  auto* row = new QHBoxLayout();
+  auto* add = new QPushButton("Add...", box);
+  auto* remove = new QPushButton("Remove", box);
+  auto* exp = new QPushButton("Export...", box);
+  row->addWidget(add);
+  row->addWidget(remove);
+  row->addWidget(exp);
+  v->addLayout(row);
+  marks->setWidget(box);
+  addDockWidget(Qt::LeftDockWidgetArea, marks);
+  tabifyDockWidget(timing, marks);  // one column for both, the panes get the room
+  timing->raise();
+  resizeDocks({timing, params}, {260, 380}, Qt::Horizontal);
+  connect(bookmark_list_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+    GoToFrame(bookmarks_[size_t(bookmark_list_->row(item))].frame);
+  });
+  connect(add, &QPushButton::clicked, this, [this] {
+    QDialog dialog(this);
+    dialog.setWindowTitle("Bookmark frame " + QString::number(frame_));
+    auto* form = new QVBoxLayout(&dialog);
+    auto* note = new QLineEdit(&dialog);
+    note->setPlaceholderText("missed door, false positive on the cabinet, ...");
+    auto* kind = new QComboBox(&dialog);
+    kind->addItems({"detections are correct", "a door is missed", "a detection is false"});
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    form->addWidget(new QLabel("Note:", &dialog));
+    form->addWidget(note);
+    form->addWidget(kind);
+    form->addWidget(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const BookmarkKind kinds[] = {BookmarkKind::kCorrect, BookmarkKind::kMissedDoor,
+                                  BookmarkKind::kFalsePositive};
+    AddBookmark(note->text(), kinds[kind->currentIndex()]);
+  });
+  connect(remove, &QPushButton::clicked, this, [this] {
+    const int i = bookmark_list_->currentRow();
+    if (i < 0) return;
+    bookmarks_.erase(bookmarks_.begin() + i);
+    delete bookmark_list_->takeItem(i);
+  });
+  connect(exp, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Export bookmarks", "bookmarks.json", "JSON (*.json)");
+    if (path.isEmpty()) return;
+    QString error;
+    if (!ExportBookmarks(path, &error))
+      ShowError(error);
+    else
+      statusBar()->showMessage("Check them with: lintel --no-gui check --bookmarks " + path, 10000);
+  });
+}
+
+void MainWindow::BuildMenus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("Open &video...", QKeySequence::Open, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(
+        this, "Open video", {}, "Video (*.mp4 *.avi *.mkv *.mov *.webm);;All files (*)");
+    if (!p.isEmpty()) OpenSource(p);
+  });
+  file->addAction("Open &image...", this, [this] {
+    const QString p = QFileDialog::getOpenFileName(
+        this, "Open image", {}, "Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)");
+    if (!p.isEmpty()) OpenSource(p);
+  });
+  file->addAction("Open &folder of images...", this, [this] {
+    const QString p = QFileDialog::getExistingDirectory(this, "Open folder of images");
+    if (!p.isEmpty()) OpenSource(p);
+  });
+  QMenu* scenes = file->addMenu("Open &synthetic scene");
+  for (const std::string& name : sim::BuiltinSceneNames()) {
+    const QString spec = "sim:" + QString::fromStdString(name);
+    scenes->addAction(QString::fromStdString(name), this, [this, spec] { OpenSource(spec); });
+  }
+  scenes->addSeparator();
+  scenes->addAction("Scene file...", this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, "Open scene", {}, "Scene (*.json)");
+    if (!p.isEmpty()) OpenSource("sim:" + p);
+  });
+  recent_menu_ = file->addMenu("&Recent sources");
+  RebuildRecentMenu();
+  file->addSeparator();
+  file->addAction("Open &config...", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
+    if (!MaybeSave()) return;
+    const QString p = QFileDialog::getOpenFileName(this, "Open config", {}, "Config (*.json)");
+    QString error;
+    if (!p.isEmpty() && !LoadConfig(p, &error)) ShowError(error);
+  });
+  file->addAction("&Save config", QKeySequence::Save, this, [this] {
+    QString path = config_path_;
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, "Save config", "lintel.json", "Config (*.json)");
+    QString error;
+    if (!path.isEmpty() && !SaveConfig(path, &error)) ShowError(error);
+  });
+  file->addAction("Save config &as...", QKeySequence::SaveAs, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Save config", "lintel.json", "Config (*.json)");
+    QString error;
+    if (!path.isEmpty() && !SaveConfig(path, &error)) ShowError(error);
+  });
+  file->addAction("&Export for headless...", QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Export config for lintel --no-gui",
+                                                      "lintel.json", "Config (*.json)");
+    if (path.isEmpty()) return;
+    QString command, error;
+    if (!ExportForHeadless(path, &command, &error)) {
+      ShowError(error);
+      return;
+    }
+    QDialog dialog(this);
+    dialog.setWindowTitle("Run the same configuration headless");
+    auto* v = new QVBoxLayout(&dialog);
+    v->addWidget(new QLabel("This command reproduces what the bench shows:", &dialog));
+    auto* line = new QLineEdit(command, &dialog);
+    line->setReadOnly(true);
+    line->setMinimumWidth(700);
+    v->addWidget(line);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+    auto* copy = buttons->addButton("Copy", QDialogButtonBox::ActionRole);
+    connect(copy, &QPushButton::clicked, &dialog,
+            [command] { QApplication::clipboard()->setText(command); });
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    v->addWidget(buttons);
+    dialog.exec();
+  });
+  file->addAction("Snapshot of all panes...", QKeySequence(Qt::Key_F12), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, "Snapshot", QString("lintel_frame_%1.png").arg(frame_), "PNG (*.png)");
+    QString error;
+    if (!path.isEmpty() && !SaveSnapshot(path, &error)) ShowError(error);
+  });
+  file->addSeparator();
+  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = undo_.createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_.createRedoAction(this, "&Redo");
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addAction("Add &bookmark...", QKeySequence(Qt::CTRL | Qt::Key_B), this,
+                  [this] { bookmark_list_->parentWidget()->findChild<QPushButton*>()->click(); });
+
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction("&Fit", QKeySequence(Qt::Key_F), this, [this] { sync_->Fit(panes_[0]->size()); });
+  view->addAction("&1:1", QKeySequence(Qt::Key_1), this, [this] { sync_->OneToOne(); });
+  view->addAction("Zoom &in", QKeySequence::ZoomIn, this,
+                  [this] { sync_->ZoomAt(1.25, sync_->centre()); });
+  view->addAction("Zoom &out", QKeySequence::ZoomOut, this,
+                  [this] { sync_->ZoomAt(0.8, sync_->centre()); });
+  view->addSeparator();
+  auto toggle = [&](const QString& text, bool on) {
+    QAction* a = view->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(on);
+    connect(a, &QAction::toggled, this, [this] { UpdatePanes(); });
+    return a;
+  };
+  show_raw_ = toggle("Raw segments", true);
+  show_merged_ = toggle("Merged segments", true);
+  show_region_ = toggle("Lintel search region", true);
+  show_doors_ = toggle("Candidates", true);
+  show_truth_ = toggle("Ground truth (sim)", true);
+  QMenu* edges = view->addMenu("Edges pane");
+  edges_mode_ = new QComboBox(this);  // the state; the menu drives it
+  edges_mode_->addItems({"Vertical and horizontal", "Vertical", "Horizontal"});
+  edges_mode_->hide();
+  for (int i = 0; i < 3; ++i) {
+    edges->addAction(edges_mode_->itemText(i), this, [this, i] {
+      edges_mode_->setCurrentIndex(i);
+      UpdatePanes();
+    });
+  }
+  view->addSeparator();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  view->addSeparator();
+  QMenu* theme = view->addMenu("&Theme");
+  auto* themes = new QActionGroup(this);
+  const QString current = QSettings().value("theme", "system").toString();
+  for (const QString& t : {QString("system"), QString("light"), QString("dark")}) {
+    QAction* a = theme->addAction(t == "system"  ? "Follow the system"
+                                  : t == "light" ? "Light"
+                                                 : "Dark");
+    a->setCheckable(true);
+    a->setChecked(t == current);
+    themes->addAction(a);
+    connect(a, &QAction::triggered, this, [t] {
+      QSettings().setValue("theme", t);
+      ApplyTheme(t);
+    });
+  }
+
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&Keyboard shortcuts", QKeySequence::HelpContents, this,
+                  &MainWindow::ShowShortcuts);
+
+  // Transport keys work wherever the focus is, except in text fields.
+  auto key = [&](QKeySequence seq, auto fn) {
+    auto* a = new QAction(this);
+    a->setShortcut(seq);
+    a->setShortcutContext(Qt::WindowShortcut);
+    connect(a, &QAction::triggered, this, fn);
+    addAction(a);
+  };
+  key(Qt::Key_Space, [this] { SetPlaying(!playing_); });
+  key(Qt::Key_Right, [this] { Step(1); });
+  key(Qt::Key_Left, [this] { Step(-1); });
+  key(QKeySequence(Qt::SHIFT | Qt::Key_Right), [this] { Step(10); });
+  key(QKeySequence(Qt::SHIFT | Qt::Key_Left), [this] { Step(-10); });
+  key(Qt::Key_PageDown, [this] { Step(100); });
+  key(Qt::Key_PageUp, [this] { Step(-100); });
+  key(Qt::Key_Home, [this] { GoToFrame(0); });
+  key(Qt::Key_End, [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
+}
+
+void MainWindow::ShowShortcuts() {
+  QMessageBox::information(this, "Keyboard shortcuts",
+                           "Space\tplay / pause\n"
+                           "Left / Right\tprevious / next frame\n"
+                           "Shift+Left / Shift+Right\tback / forward 10 frames\n"
+                           "Page Up / Page Down\tback / forward 100 frames\n"
+                           "Home / End\tfirst / last frame\n"
+                           "Ctrl+Z / Ctrl+Shift+Z\tundo / redo a parameter change\n"
+                           "Ctrl+B\tbookmark this frame\n"
+                           "F / 1\tfit / 1:1 zoom (wheel zooms, drag pans, double-click fits)\n"
+                           "Ctrl+S\tsave config, Ctrl+E export for headless\n"
+                           "F12\tsnapshot of all panes");
+}
+
+// --- sources and transport ----------------------------------------------------------------
+
+void MainWindow::OpenSource(const QString& spec) {
+  SetPlaying(false);
+  pending_source_ = spec;
+  statusBar()->showMessage("Opening " + spec + "...");
+  worker_->Open(spec.toStdString(), options_.sim);
+}
+
+void MainWindow::OnOpened(const OpenResult& r) {
+  const QString spec = QString::fromStdString(r.spec);
+  if (!r.ok) {
+    // The old source (if any) stays open and usable.
+    ShowError("Cannot open " + spec + ": " + QString::fromStdString(r.error));
+    statusBar()->clearMessage();
+    emit sourceOpened(false);
+    Request();  // the worker kept the previous source; show its frame again
+    return;
+  }
+  if (spec != source_) frame_ = 0;
+  source_ = spec;
+  frame_count_ = r.frame_count;
+  fps_ = 15;
+  if (spec.startsWith("sim:")) {
+    if (auto scene = sim::ResolveScene(spec.mid(4).toStdString()).scene) fps_ = scene->camera.fps;
+  }
+  ClearError();
+  RememberRecent(spec);
+  statusBar()->showMessage("Opened " + QString::fromStdString(r.description), 4000);
+  UpdateTitle();
+  UpdateTransport();
+  emit sourceOpened(true);
+  Request();
+}
+
+void MainWindow::GoToFrame(int frame) {
+  if (frame_count_ > 0) frame = std::clamp(frame, 0, frame_count_ - 1);
+  frame = std::max(0, frame);
+  if (frame == frame_ && shown_ && shown_->frame == frame) return;
+  frame_ = frame;
+  UpdateTransport();
+  Request();
+}
+
+void MainWindow::SetPlaying(bool playing) {
+  playing_ = playing;
+  play_button_->setText(playing ? "Pause" : "Play");
+  if (!playing) {
+    play_timer_->stop();
+    return;
+  }
+  const QString s = speed_->currentText();
+  const double speed = s == "max" ? 0 : s.chopped(1).toDouble();
+  play_timer_->start(speed > 0 ? int(1000.0 / (fps_ * speed)) : 0);
+}
+
+void MainWindow::PlayTick() {
+  if (!idle()) return;  // pace to the pipeline: never skip a frame while playing
+  if (frame_count_ > 0 && frame_ >= frame_count_ - 1) {
+    if (loop_->isChecked()) {
+      GoToFrame(0);
+    } else {
+      SetPlaying(false);
+    }
+    return;
+  }
+  GoToFrame(frame_ + 1);
+}
+
+void MainWindow::UpdateTransport() {
+  const int last = std::max(0, frame_count_ - 1);
+  {
+    const QSignalBlocker a(timeline_), b(goto_);
+    timeline_->setRange(0, last);
+    timeline_->setValue(frame_);
+    goto_->setRange(0, frame_count_ > 0 ? last : 1 << 30);
+    goto_->setValue(frame_);
+  }
+  frame_label_->setText(frame_count_ > 0 ? QString("/ %1").arg(last) : "/ ?");
+}
+
+void MainWindow::Request() {
+  if (source_.isEmpty()) return;
+  WorkRequest r;
+  r.serial = next_serial_++;
+  r.frame = frame_;
+  r.params = config_.detector;
+  r.fit = options_.frame_fit;
+  r.requested = std::chrono::steady_clock::now();
+  requested_serial_ = r.serial;
+  requested_at_ = r.requested;
+  worker_->Submit(r);
+}
+
+bool MainWindow::idle() const {
+  return !worker_->busy() && shown_ && shown_->serial == requested_serial_;
+}
+
+void MainWindow::OnResult(std::shared_ptr<WorkResult> r) {
+  if (r->serial < (shown_ ? shown_->serial : 0)) return;  // an older answer overtaken
+  if (r->read.status != FrameRead::Status::kFrame) {
+    if (r->read.status == FrameRead::Status::kEnd && r->frame_count >= 0) {
+      frame_count_ = r->frame_count;  // the video was shorter than its header said
+      if (frame_ >= frame_count_) {
+        frame_ = std::max(0, frame_count_ - 1);
+        UpdateTransport();
+        Request();
+        return;
+      }
+    }
+    ShowError(
+        QString("Frame %1: %2")
+            .arg(r->frame)
+            .arg(r->read.error.empty() ? "no such frame" : QString::fromStdString(r->read.error)));
+    SetPlaying(false);
+    shown_ = r;
+    emit resultShown(r->serial);
+    return;
+  }
+  if (frame_count_ != r->frame_count && r->frame_count >= 0) {
+    frame_count_ = r->frame_count;
+    UpdateTransport();
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (last_shown_ != SteadyTime{}) {
+    intervals_.push_back(Ms(last_shown_, now));
+    if (intervals_.size() > 30) intervals_.erase(intervals_.begin());
+  }
+  last_shown_ = now;
+  shown_ = r;
+  if (!banner_->isHidden() && banner_->text().startsWith("Frame ")) ClearError();
+  UpdatePanes();
+  UpdateTiming();
+  emit resultShown(r->serial);
+}
+
+void MainWindow::OnPainted(quint64 serial) {
+  if (!shown_ || serial != shown_->serial || reported_serial_ == serial) return;
+  for (ImageView* p : panes_)
+    if (p->paint_serial() != serial) return;
+  // Every pane shows this result: the latency from the request to here is what a user sees.
+  reported_serial_ = serial;
+  last_latency_ms_ = Ms(shown_->requested, std::chrono::steady_clock::now());
+  latencies_.push_back(last_latency_ms_);
+  if (latencies_.size() > 50) latencies_.erase(latencies_.begin());
+  UpdateTiming();
+  emit repainted(serial, last_latency_ms_);
+}
+
+void MainWindow::UpdateTiming() {
+  if (!shown_) return;
+  const auto& t = shown_->result.timings;
+  timing_->setRowCount(int(t.size()) + 4);
+  int row = 0;
+  auto put = [&](const QString& name, double ms, int decimals = 2) {
+    timing_->setItem(row, 0, new QTableWidgetItem(name));
+    timing_->setItem(row, 1, new QTableWidgetItem(QString::number(ms, 'f', decimals)));
+    ++row;
+  };
+  for (const StageTime& s : t) put(QString::fromStdString(s.stage), s.ms);
+  put("pipeline total", shown_->result.total_ms);
+  put("request to result", Ms(shown_->requested, shown_->done));
+  put("slider to repaint (median)", Median(latencies_));
+  const double interval = Median(intervals_);
+  put("frames per second", interval > 0 ? 1000.0 / interval : 0, 1);
+}
+
+// --- parameters and configuration ---------------------------------------------------------
+
+void MainWindow::ApplyParams(const DetectorParams& params) {
+  config_.detector = params;
+  panel_->SetParams(params);
+  Request();
+}
+
+void MainWindow::SetParam(const QString& key, double value) {
+  const ParamSpec* spec = FindParam(key.toStdString());
+  if (!spec) return;
+  const double old = spec->get(config_.detector);
+  if (old == value) return;
+  DetectorParams p = config_.detector;
+  spec->set(p, value);
+  ApplyParams(p);
+  undo_.push(new ParamCommand(key, old, value, [this](const QString& k, double v) {
+    DetectorParams q = config_.detector;
+    FindParam(k.toStdString())->set(q, v);
+    ApplyParams(q);
+  }));
+}
+
+bool MainWindow::LoadConfig(const QString& path, QString* error) {
+  Config base;
+  base.detector = MakePreset(Preset::kDefault);
+  const ConfigLoad load = LoadConfigFile(path.toStdString(), base);
+  if (!load.config) {
+    QStringList all;
+    for (const std::string& e : load.errors) all << QString::fromStdString(e);
+    *error = all.join("\n");
+    return false;
+  }
+  undo_.push(new ParamsCommand<DetectorParams>(
+      "open " + QFileInfo(path).fileName(), config_.detector, load.config->detector,
+      [this](const DetectorParams& p) { ApplyParams(p); }));
+  config_path_ = path;
+  undo_.setClean();
+  UpdateTitle();
+  return true;
+}
+
+bool MainWindow::SaveConfig(const QString& path, QString* error) {
+  std::string e;
+  if (!SaveConfigFile(path.toStdString(), config_, &e)) {
+    *error = QString::fromStdString(e);
+    return false;
+  }
+  config_path_ = path;
+  undo_.setClean();
+  UpdateTitle();
+  statusBar()->showMessage("Saved " + path, 4000);
+  return true;
+}
+
+bool MainWindow::ExportForHeadless(const QString& config_path, QString* command, QString* error) {
+  if (!SaveConfig(config_path, error)) return false;
+  auto quote = [](const QString& s) {
+    static const QRegularExpression plain("^[A-Za-z0-9_./:=+-]+$");
+    return plain.match(s).hasMatch() ? s : "'" + QString(s).replace("'", "'\\''") + "'";
+  };
+  QString c = "lintel --no-gui --config " + quote(QFileInfo(config_path).absoluteFilePath());
+  if (!source_.isEmpty()) {
+    const QString src =
+        source_.startsWith("sim:") ? source_ : QFileInfo(source_).absoluteFilePath();
+    c += " --source " + quote(src);
+  }
+  c += QString(" --frame-fit ") + ToString(options_.frame_fit);
+  if (options_.sim.sim_seed) c += " --sim-seed " + QString::number(options_.sim.sim_seed);
+  if (options_.sim.sim_speed > 0) c += " --sim-speed " + QString::number(options_.sim.sim_speed);
+  c += " --out results.jsonl";
+  *command = c;
+  return true;
+}
+
+void MainWindow::UpdateTitle() {
+  const QString name =
+      config_path_.isEmpty() ? "untitled config" : QFileInfo(config_path_).fileName();
+  setWindowModified(!undo_.isClean());
+  setWindowTitle(
+      QString("%1[*] - %2 - lintel").arg(name, source_.isEmpty() ? "no source" : source_));
+}
+
+bool MainWindow::MaybeSave() {
+  if (undo_.isClean()) return true;
+  const auto answer =
+      QMessageBox::question(this, "Unsaved parameters",
+                            "The parameters have changed since the config was saved. Save them?",
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Discard) return true;
+  QString path = config_path_;
+  if (path.isEmpty())
+    path = QFileDialog::getSaveFileName(this, "Save config", "lintel.json", "Config (*.json)");
+  if (path.isEmpty()) return false;
+  QString error;
+  if (!SaveConfig(path, &error)) {
+    ShowError(error);
+    return false;
+  }
+  return true;
+}
+
+QString MainWindow::PresetDir() const {
+  return QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + "/presets";
+}
+
+void MainWindow::RefreshPresets() {
+  QStringList names;
+  for (const QFileInfo& f : QDir(PresetDir()).entryInfoList({"*.json"}, QDir::Files, QDir::Name))
+    names << f.completeBaseName();
+  panel_->SetUserPresets(names);
+}
+
+// --- errors, recent, settings, drag and drop ------------------------------------------
+
+void MainWindow::ShowError(const QString& message) {
+  banner_->setText(message);
+  banner_->show();
+}
+
+void MainWindow::ClearError() {
+  banner_->clear();
+  banner_->hide();
+}
+
+QString MainWindow::error_text() const { return banner_->isHidden() ? QString() : banner_->text(); }
+
+void MainWindow::RememberRecent(const QString& spec) {
+  QSettings s;
+  QStringList recent = s.value("recent").toStringList();
+  recent.removeAll(spec);
+  recent.prepend(spec);
+  while (recent.size() > 10) recent.removeLast();
+  s.setValue("recent", recent);
+  RebuildRecentMenu();
+}
+
+void MainWindow::RebuildRecentMenu() {
+  recent_menu_->clear();
+  for (const QString& spec : QSettings().value("recent").toStringList())
+    recent_menu_->addAction(spec, this, [this, spec] { OpenSource(spec); });
+  recent_menu_->setEnabled(!recent_menu_->isEmpty());
+}
+
+void MainWindow::SaveSettings() {
+  QSettings s;
+  s.setValue("geometry", saveGeometry());
+  s.setValue("state", saveState());
+  s.setValue("source", source_);
+  s.setValue("frame", frame_);
+  s.setValue("config", QString::fromStdString(ConfigToJson(config_)));
+  s.setValue("config_path", config_path_);
+}
+
+void MainWindow::RestoreSettings() {
+  QSettings s;
+  restoreGeometry(s.value("geometry").toByteArray());
+  restoreState(s.value("state").toByteArray());
+  const QString json = s.value("config").toString();
+  if (!json.isEmpty()) {
+    const ConfigLoad load = ParseConfig(json.toStdString(), "saved settings", config_);
+    if (load.config) {
+      config_ = *load.config;
+      panel_->SetParams(config_.detector);
+    }
+  }
+  config_path_ = s.value("config_path").toString();
+  const QString source = s.value("source").toString();
+  if (!source.isEmpty()) {
+    OpenSource(source);
+    frame_ = s.value("frame").toInt();
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!MaybeSave()) {
+    e->ignore();
+    return;
+  }
+  if (options_.restore_settings) SaveSettings();
+  e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  const QList<QUrl> urls = e->mimeData()->urls();
+  if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+  const QString path = urls.front().toLocalFile();
+  if (path.endsWith(".json", Qt::CaseInsensitive)) {
+    QString error;
+    if (!LoadConfig(path, &error)) ShowError(error);
+  } else {
+    OpenSource(path);
+  }
+}
+
+}  // namespace lintel

@@ -1,0 +1,161 @@
+// The tuning bench: four stage panes sharing zoom and pan, the generated parameter panel
+// with undo, sources with exact frame stepping, bookmarks, snapshots, timing and the
+// configuration the headless runner reads.
+#pragma once
+
+#include <QMainWindow>
+#include <QUndoStack>
+#include <memory>
+#include <optional>
+
+#include "app/gui/pipeline_worker.h"
+#include "core/bookmarks.h"
+#include "core/config.h"
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QMenu;
+class QSlider;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+class QToolButton;
+
+namespace lintel {
+
+class ImageView;
+class ParamPanel;
+class ViewSync;
+
+// "system", "light" or "dark".
+void ApplyTheme(const QString& theme);
+
+struct MainWindowOptions {
+  bool restore_settings = true;  // last layout, source, frame and parameters
+  FrameFit frame_fit = FrameFit::kFit;
+  SourceOptions sim;
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(const MainWindowOptions& options = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Sources: a video, image, folder or sim:SCENE. Failure shows in the window.
+  void OpenSource(const QString& spec);
+  QString source() const { return source_; }
+  void GoToFrame(int frame);
+  void Step(int delta) { GoToFrame(frame_ + delta); }
+  int frame() const { return frame_; }
+  int frame_count() const { return frame_count_; }
+  void SetPlaying(bool playing);
+  bool playing() const { return playing_; }
+
+  // Parameters and configuration.
+  const DetectorParams& params() const { return config_.detector; }
+  void SetParam(const QString& key, double value);  // one undo step, like a field edit
+  bool LoadConfig(const QString& path, QString* error);
+  bool SaveConfig(const QString& path, QString* error);
+  // Writes the config and returns the command line that reproduces the GUI's results.
+  bool ExportForHeadless(const QString& config_path, QString* command, QString* error);
+  QUndoStack* undo_stack() { return &undo_; }
+  ParamPanel* param_panel() { return panel_; }
+
+  // Bookmarks and snapshots.
+  void AddBookmark(const QString& note, BookmarkKind kind);
+  const std::vector<Bookmark>& bookmarks() const { return bookmarks_; }
+  bool ExportBookmarks(const QString& path, QString* error);
+  bool SaveSnapshot(const QString& png_path, QString* error);
+
+  // What is on screen.
+  const WorkResult* shown() const { return shown_.get(); }
+  QString error_text() const;
+  bool idle() const;  // nothing requested that is not yet shown
+  double last_latency_ms() const { return last_latency_ms_; }
+  std::vector<ImageView*> panes() const { return panes_; }
+
+ signals:
+  void resultShown(quint64 serial);
+  void repainted(quint64 serial, double latency_ms);  // every pane painted that result
+  void sourceOpened(bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+ private:
+  void BuildMenus();
+  void BuildPanes();
+  void BuildTransport(QWidget* parent);
+  void BuildDocks();
+  void Request();
+  void ApplyParams(const DetectorParams& params);  // no undo step
+  void OnOpened(const OpenResult& r);
+  void OnResult(std::shared_ptr<WorkResult> r);
+  void UpdatePanes();
+  void UpdateTransport();
+  void UpdateTitle();
+  void UpdateTiming();
+  void ShowError(const QString& message);
+  void ClearError();
+  void Inspect(QPointF frame_point);
+  void OnPainted(quint64 serial);
+  void PlayTick();
+  void RememberRecent(const QString& spec);
+  void RebuildRecentMenu();
+  void RefreshPresets();
+  QString PresetDir() const;
+  bool MaybeSave();
+  QImage RenderPane(int index) const;
+  void SaveSettings();
+  void RestoreSettings();
+  void ShowShortcuts();
+
+  MainWindowOptions options_;
+  Config config_;
+  QString config_path_;
+  QUndoStack undo_;
+  std::unique_ptr<PipelineWorker> worker_;
+  QString source_, pending_source_;
+  int frame_ = 0, frame_count_ = -1;
+  double fps_ = 15;
+  uint64_t next_serial_ = 1, requested_serial_ = 0;
+  SteadyTime requested_at_{};
+  std::shared_ptr<WorkResult> shown_;
+  uint64_t reported_serial_ = 0;
+  double last_latency_ms_ = 0;
+  std::vector<double> latencies_;
+  std::vector<double> intervals_;
+  SteadyTime last_shown_{};
+  std::vector<Bookmark> bookmarks_;
+  bool playing_ = false;
+
+  ViewSync* sync_ = nullptr;
+  std::vector<ImageView*> panes_;
+  ParamPanel* panel_ = nullptr;
+  QLabel* banner_ = nullptr;
+  QLabel* inspector_ = nullptr;
+  QLabel* frame_label_ = nullptr;
+  QSlider* timeline_ = nullptr;
+  QSpinBox* goto_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QComboBox* edges_mode_ = nullptr;
+  QCheckBox* loop_ = nullptr;
+  QToolButton* play_button_ = nullptr;
+  QTimer* play_timer_ = nullptr;
+  QTableWidget* timing_ = nullptr;
+  QListWidget* bookmark_list_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction* show_raw_ = nullptr;
+  QAction* show_merged_ = nullptr;
+  QAction* show_region_ = nullptr;
+  QAction* show_doors_ = nullptr;
+  QAction* show_truth_ = nullptr;
+};
+
+}  // namespace lintel

@@ -1,0 +1,165 @@
+// What each pane draws, and the pixel inspector.
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QPainter>
+#include <QPainterPath>
+#include <opencv2/imgproc.hpp>
+
+#include "app/gui/main_window.h"
+#include "widgets/image_view.h"
+#include "widgets/qt_image.h"
+#include "widgets/view_sync.h"
+
+namespace lintel {
+namespace {
+
+// Distinct colours for neighbouring segments (each segment its own colour).
+QColor SegmentColour(size_t i) {
+  static const QColor palette[] = {
+      QColor(255, 80, 80),   QColor(80, 220, 80), QColor(80, 160, 255), QColor(255, 220, 0),
+      QColor(255, 120, 255), QColor(0, 230, 230), QColor(255, 160, 40), QColor(170, 120, 255)};
+  return palette[i % 8];
+}
+
+void DrawSegments(QPainter& p, const Segments& segments, double k, double width, size_t* colour) {
+  for (const Segment& s : segments) {
+    QPen pen(SegmentColour((*colour)++), width);
+    pen.setCosmetic(true);
+    p.setPen(pen);
+    p.drawLine(QPointF(s.a.x * k, s.a.y * k), QPointF(s.b.x * k, s.b.y * k));
+  }
+}
+
+void DrawCandidates(QPainter& p, const FrameResult& r) {
+  const double k = r.working_to_frame;
+  for (const DoorCandidate& d : r.doors) {
+    QPainterPath path;
+    const float bottom = std::max(d.left_jamb.a.y, d.right_jamb.a.y);
+    path.moveTo(d.left_jamb.a.x * k, bottom * k);
+    path.lineTo(d.left_jamb.b.x * k, d.left_jamb.b.y * k);
+    path.lineTo(d.right_jamb.b.x * k, d.right_jamb.b.y * k);
+    path.lineTo(d.right_jamb.a.x * k, bottom * k);
+    path.closeSubpath();
+    p.fillPath(path, QColor(255, 40, 40, 80));
+    QPen pen(QColor(255, 230, 0), 2.0);
+    pen.setCosmetic(true);
+    p.setPen(pen);
+    for (const Segment* s : {&d.left_jamb, &d.right_jamb, &d.lintel})
+      p.drawLine(QPointF(s->a.x * k, s->a.y * k), QPointF(s->b.x * k, s->b.y * k));
+    p.drawText(QPointF(d.bbox.x * k, d.bbox.y * k - 3), QString::number(d.score, 'f', 2));
+  }
+}
+
+void DrawTruth(QPainter& p, const sim::FrameTruth& t) {
+  for (const sim::ObjectTruth& o : t.objects) {
+    if (!o.Seen()) continue;
+    const QColor c = o.kind == sim::ObjectKind::kTrap       ? QColor(200, 200, 200)
+                     : o.kind == sim::ObjectKind::kJunction ? QColor(0, 200, 200)
+                                                            : QColor(0, 220, 0);
+    QPen pen(c, 1.0, Qt::DashLine);
+    pen.setCosmetic(true);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(QRectF(o.bbox.x, o.bbox.y, o.bbox.width, o.bbox.height));
+    p.drawText(QPointF(o.bbox.x + 2, o.bbox.y + o.bbox.height - 3),
+               QString::fromStdString(o.label));
+  }
+}
+
+}  // namespace
+
+void MainWindow::UpdatePanes() {
+  if (!shown_ || shown_->read.status != FrameRead::Status::kFrame) return;
+  const WorkResult& w = *shown_;
+  const FrameResult& r = w.result;
+  const double k = r.working_to_frame;
+  sync_->SetFrameSize(QSizeF(w.camera.image.cols, w.camera.image.rows));
+  for (ImageView* p : panes_) p->SetSerial(w.serial);
+  const bool truth = show_truth_->isChecked() && w.truth.has_value();
+  auto result = shown_;  // overlays keep the result alive
+  // Original.
+  panes_[0]->SetImage(ToQImage(w.camera.image));
+  panes_[0]->SetOverlay([result, truth](QPainter& p) {
+    if (truth) DrawTruth(p, *result->truth);
+  });
+  // Edges: vertical in cyan, horizontal in magenta, or one of them in grey.
+  const int mode = edges_mode_->currentIndex();
+  cv::Mat edges;
+  if (mode == 0) {
+    cv::Mat h = r.horizontal_edges.empty() ? cv::Mat::zeros(r.vertical_edges.size(), CV_8U)
+                                           : r.horizontal_edges;
+    cv::merge(std::vector<cv::Mat>{cv::max(r.vertical_edges, h), r.vertical_edges, h}, edges);
+  } else {
+    edges = mode == 1 ? r.vertical_edges : r.horizontal_edges;
+    if (edges.empty()) edges = cv::Mat::zeros(r.vertical_edges.size(), CV_8U);
+  }
+  panes_[1]->SetImage(ToQImage(edges), k);
+  panes_[1]->SetOverlay({});
+  // Lines: segments over the dimmed edges, the lintel search region as a band.
+  cv::Mat dim = r.vertical_edges.clone();
+  if (!r.horizontal_edges.empty()) cv::max(dim, r.horizontal_edges, dim);
+  dim = dim / 3;
+  panes_[2]->SetImage(ToQImage(dim), k);
+  const bool raw = show_raw_->isChecked(), merged = show_merged_->isChecked(),
+             region = show_region_->isChecked();
+  panes_[2]->SetOverlay([result, k, raw, merged, region](QPainter& p) {
+    const FrameResult& fr = result->result;
+    if (region && fr.horizontal_rows > 0) {
+      p.fillRect(QRectF(0, 0, fr.working.cols * k, fr.horizontal_rows * k),
+                 QColor(80, 160, 255, 35));
+    }
+    size_t colour = 0;
+    if (raw) {
+      DrawSegments(p, fr.raw_vertical, k, 1.0, &colour);
+      DrawSegments(p, fr.raw_horizontal, k, 1.0, &colour);
+    }
+    if (merged) {
+      DrawSegments(p, fr.merged_vertical, k, 2.5, &colour);
+      DrawSegments(p, fr.merged_horizontal, k, 2.5, &colour);
+    }
+  });
+  // Doors: candidates over the original.
+  panes_[3]->SetImage(ToQImage(w.camera.image));
+  const bool doors = show_doors_->isChecked();
+  panes_[3]->SetOverlay([result, doors, truth](QPainter& p) {
+    if (truth) DrawTruth(p, *result->truth);
+    if (doors) DrawCandidates(p, result->result);
+  });
+  panes_[3]->SetMessage(
+      QString("%1 candidate%2").arg(r.doors.size()).arg(r.doors.size() == 1 ? "" : "s"));
+}
+
+void MainWindow::Inspect(QPointF f) {
+  if (!shown_ || shown_->read.status != FrameRead::Status::kFrame) return;
+  const WorkResult& w = *shown_;
+  const int x = int(std::floor(f.x())), y = int(std::floor(f.y()));
+  const cv::Mat& img = w.camera.image;
+  if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) {
+    inspector_->setText(QString("x %1 y %2 (outside the frame)").arg(x).arg(y));
+    return;
+  }
+  const cv::Vec3b bgr = img.at<cv::Vec3b>(y, x);
+  const FrameResult& r = w.result;
+  const int wx = int(x / r.working_to_frame), wy = int(y / r.working_to_frame);
+  QString text =
+      QString("x %1 y %2 | RGB %3 %4 %5").arg(x).arg(y).arg(bgr[2]).arg(bgr[1]).arg(bgr[0]);
+  if (wx < r.working.cols && wy < r.working.rows) {
+    text += QString(" | working (%1, %2) grey %3 | vertical edge %4")
+                .arg(wx)
+                .arg(wy)
+                .arg(r.working.at<uchar>(wy, wx))
+                .arg(r.vertical_edges.at<uchar>(wy, wx));
+    if (!r.horizontal_edges.empty())
+      text += QString(" | horizontal edge %1").arg(r.horizontal_edges.at<uchar>(wy, wx));
+  }
+  text += QString(" | zoom %1%").arg(int(std::lround(sync_->zoom() * 100)));
+  inspector_->setText(text);
+}
+
+// The pane's content at frame resolution, whatever the zoom on screen.
+QImage MainWindow::RenderPane(int index) const {
+  return panes_[size_t(index)]->Render(sync_->frame_size());
+}
+
+}  // namespace lintel

@@ -1,0 +1,103 @@
+#include "app/gui/pipeline_worker.h"
+
+#include "core/sim_source.h"
+
+namespace lintel {
+
+PipelineWorker::PipelineWorker(std::function<void(std::shared_ptr<WorkResult>)> on_result,
+                               std::function<void(OpenResult)> on_open)
+    : on_result_(std::move(on_result)), on_open_(std::move(on_open)) {
+  thread_ = std::thread([this] { Loop(); });
+}
+
+PipelineWorker::~PipelineWorker() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void PipelineWorker::Open(const std::string& spec, const SourceOptions& options) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    open_ = std::make_pair(spec, options);
+    pending_.reset();  // requests were for the old source
+  }
+  cv_.notify_all();
+}
+
+void PipelineWorker::Submit(const WorkRequest& request) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    pending_ = request;  // the latest wins
+  }
+  cv_.notify_all();
+}
+
+bool PipelineWorker::busy() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return working_ || pending_ || open_;
+}
+
+void PipelineWorker::Loop() {
+  for (;;) {
+    std::optional<std::pair<std::string, SourceOptions>> open;
+    std::optional<WorkRequest> request;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      working_ = false;
+      cv_.wait(lock, [&] { return stop_ || open_ || pending_; });
+      if (stop_) return;
+      working_ = true;
+      if (open_) {
+        open.swap(open_);
+      } else {
+        request.swap(pending_);
+      }
+    }
+    if (open) {
+      OpenResult r;
+      r.spec = open->first;
+      auto frames = FrameCache::Open(open->first, open->second, &r.error);
+      if (frames) {
+        frames_ = std::move(frames);
+        r.ok = true;
+        r.description = frames_->Description();
+        r.frame_count = frames_->FrameCount();
+      }
+      on_open_(r);
+      continue;
+    }
+    auto out = std::make_shared<WorkResult>();
+    out->serial = request->serial;
+    out->frame = request->frame;
+    out->params = request->params;
+    out->requested = request->requested;
+    if (!frames_) {
+      out->read.status = FrameRead::Status::kError;
+      out->read.error = "no source open";
+    } else {
+      out->read = frames_->Get(request->frame);
+      out->frame_count = frames_->FrameCount();
+      if (out->read.status == FrameRead::Status::kFrame) {
+        out->camera = ToCameraFrame(out->read.image, request->fit);
+        out->result = DetectDoorways(out->camera.image, request->params);
+        if (auto* sim = dynamic_cast<SimSource*>(&frames_->source())) {
+          if (sim->LastTruth().frame == request->frame) {
+            out->truth = sim->LastTruth();
+          } else {  // the frame came from the cache: its truth is one render away
+            sim::FrameTruth truth;
+            sim->RenderFrame(request->frame, false, &truth);
+            out->truth = truth;
+          }
+        }
+      }
+    }
+    out->done = std::chrono::steady_clock::now();
+    on_result_(out);
+  }
+}
+
+}  // namespace lintel

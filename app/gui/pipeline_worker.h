@@ -1,0 +1,74 @@
+// The GUI's processing thread. Opening a source and running the pipeline happen here, never
+// on the UI thread. Requests coalesce: while one frame is processed, newer requests replace
+// older ones, so the latest slider position always wins and nothing queues up.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "core/camera_frame.h"
+#include "core/frame_cache.h"
+#include "core/params.h"
+#include "core/pipeline.h"
+#include "core/sim/truth.h"
+
+namespace lintel {
+
+using SteadyTime = std::chrono::steady_clock::time_point;
+
+struct WorkRequest {
+  uint64_t serial = 0;
+  int frame = 0;
+  DetectorParams params;
+  FrameFit fit = FrameFit::kFit;
+  SteadyTime requested{};
+};
+
+struct WorkResult {
+  uint64_t serial = 0;
+  int frame = 0;
+  int frame_count = -1;
+  FrameRead read;  // kFrame, or kEnd / kError with a message
+  CameraFrame camera;
+  FrameResult result;
+  DetectorParams params;
+  std::optional<sim::FrameTruth> truth;  // sim: sources
+  SteadyTime requested{}, done{};
+};
+
+struct OpenResult {
+  bool ok = false;
+  std::string spec, description, error;
+  int frame_count = -1;
+};
+
+class PipelineWorker {
+ public:
+  // Callbacks run on the worker thread; the GUI re-posts them to its own thread.
+  PipelineWorker(std::function<void(std::shared_ptr<WorkResult>)> on_result,
+                 std::function<void(OpenResult)> on_open);
+  ~PipelineWorker();
+  void Open(const std::string& spec, const SourceOptions& options);
+  void Submit(const WorkRequest& request);
+  bool busy() const;
+
+ private:
+  void Loop();
+  std::function<void(std::shared_ptr<WorkResult>)> on_result_;
+  std::function<void(OpenResult)> on_open_;
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  std::optional<std::pair<std::string, SourceOptions>> open_;
+  std::optional<WorkRequest> pending_;
+  bool working_ = false, stop_ = false;
+  std::unique_ptr<FrameCache> frames_;  // worker thread only
+  std::thread thread_;
+};
+
+}  // namespace lintel

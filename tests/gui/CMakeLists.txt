@@ -1,0 +1,10 @@
+# QtTest on the offscreen platform: the real main window, its worker thread and the runner.
+add_executable(lintel_gui_tests main_window_test.cc ../core/test_scenes.cc)
+set_target_properties(lintel_gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(lintel_gui_tests PRIVATE lintel_gui_lib Qt6::Test opencv_imgcodecs opencv_videoio)
+target_compile_definitions(lintel_gui_tests PRIVATE LINTEL_BINARY_PATH="$<TARGET_FILE:lintel>")
+lintel_set_common(lintel_gui_tests)
+add_dependencies(lintel_gui_tests lintel)
+add_test(NAME lintel_gui_tests COMMAND lintel_gui_tests)
+set_tests_properties(lintel_gui_tests PROPERTIES TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false")

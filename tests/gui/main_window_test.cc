@@ -1,0 +1,275 @@
+// The tuning bench as a user drives it, on the offscreen platform: sliders, undo, exact
+// stepping over a real video, config export checked against the runner, bad sources,
+// bookmarks checked by the runner, snapshots.
+#include "app/gui/main_window.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/param_table.h"
+#include "core/result_json.h"
+#include "tests/core/test_scenes.h"
+#include "widgets/param_panel.h"
+
+using namespace lintel;
+
+namespace {
+
+// Waits (running the event loop, not sleeping) until the window shows `frame` with nothing
+// pending.
+bool WaitShown(MainWindow& w, int frame, int timeout_ms = 20000) {
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < timeout_ms) {
+    if (w.idle() && w.shown() && w.shown()->frame == frame) return true;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return false;
+}
+
+struct Run {
+  int exit_code = -1;
+  QString out, err;
+};
+
+Run Lintel(const QStringList& args) {
+  QProcess p;
+  p.start(LINTEL_BINARY_PATH, args);
+  p.waitForFinished(120000);
+  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  QString door_image_, video_;
+  std::vector<cv::Mat> video_frames_;  // decoded sequentially, the reference
+  MainWindowOptions Options() {
+    MainWindowOptions o;
+    o.restore_settings = false;
+    return o;
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    qputenv("XDG_CONFIG_HOME", dir_.filePath("config").toUtf8());  // keep QSettings in the sandbox
+    QStandardPaths::setTestModeEnabled(true);
+    door_image_ = dir_.filePath("door.png");
+    QVERIFY(cv::imwrite(door_image_.toStdString(), test::DrawDoor().frame));
+    // A video whose frames all differ (a moving door and the index as a bar code), MPEG-4
+    // part 2 with the encoder's keyframe interval, through OpenCV's FFmpeg backend.
+    video_ = dir_.filePath("walk.avi");
+    cv::VideoWriter writer(video_.toStdString(), cv::CAP_FFMPEG,
+                           cv::VideoWriter::fourcc('X', 'V', 'I', 'D'), 15, cv::Size(640, 480));
+    QVERIFY(writer.isOpened());
+    for (int i = 0; i < 75; ++i) {
+      cv::Mat f = test::DrawDoor(200 + i, 400 + i).frame;
+      for (int b = 0; b < 7; ++b)
+        cv::rectangle(f, cv::Rect(20 + b * 30, 20, 24, 24), cv::Scalar::all((i >> b) & 1 ? 255 : 0),
+                      cv::FILLED);
+      writer.write(f);
+    }
+    writer.release();
+    cv::VideoCapture cap(video_.toStdString(), cv::CAP_FFMPEG);
+    cv::Mat f;
+    while (cap.read(f)) video_frames_.push_back(f.clone());
+    QCOMPARE(int(video_frames_.size()), 75);
+  }
+
+  void sliderChangesTheParameterAndTheResultAndUndoRestoresIt() {
+    MainWindow w(Options());
+    w.show();
+    w.OpenSource(door_image_);
+    QVERIFY(WaitShown(w, 0));
+    QVERIFY(w.shown()->result.doors.size() >= 1);
+    const double before = w.params().match.min_height;
+    auto* slider = w.param_panel()->findChild<QSlider*>("slider:match.min_height");
+    QVERIFY(slider);
+    slider->setValue(slider->maximum());  // a keyboard-like change: one step
+    QVERIFY(w.params().match.min_height > before);
+    QVERIFY(WaitShown(w, 0));
+    QCOMPARE(int(w.shown()->result.doors.size()), 0);  // no door is that tall
+    QCOMPARE(w.undo_stack()->count(), 1);
+    QVERIFY(w.isWindowModified());
+    w.undo_stack()->undo();
+    QCOMPARE(w.params().match.min_height, before);
+    const ParamSpec* spec = FindParam("match.min_height");
+    QCOMPARE(slider->value(), int(std::lround((before - spec->min) / spec->step)));
+    QVERIFY(WaitShown(w, 0));
+    QVERIFY(w.shown()->result.doors.size() >= 1);
+    QVERIFY(!w.isWindowModified());
+    w.undo_stack()->redo();
+    QVERIFY(w.params().match.min_height > before);
+  }
+
+  void oneSliderDragIsOneUndoStep() {
+    MainWindow w(Options());
+    w.OpenSource(door_image_);
+    QVERIFY(WaitShown(w, 0));
+    auto* slider = w.param_panel()->findChild<QSlider*>("slider:vertical.edge_threshold");
+    QVERIFY(slider);
+    const int start = w.params().vertical.edge_threshold;
+    slider->setSliderDown(true);  // the user grabs the handle...
+    for (int i = 1; i <= 12; ++i) slider->setValue(slider->value() + 1);  // ...drags...
+    QVERIFY(w.params().vertical.edge_threshold > start);                  // live while dragging
+    QCOMPARE(w.undo_stack()->count(), 0);
+    slider->setSliderDown(false);  // ...and lets go
+    QCOMPARE(w.undo_stack()->count(), 1);
+    w.undo_stack()->undo();
+    QCOMPARE(w.params().vertical.edge_threshold, start);
+  }
+
+  void steppingBackAndForthShowsExactlyTheSequentiallyDecodedFrames() {
+    MainWindow w(Options());
+    w.OpenSource(video_);
+    QVERIFY(WaitShown(w, 0));
+    const int path[] = {1, 2, 3, 13, 12, 11, 40, 39, 74, 73, 5, 4, 0, 30, 31, 29, 60, 10, 61};
+    for (int f : path) {
+      w.GoToFrame(f);
+      QVERIFY2(WaitShown(w, f), qPrintable(QString("frame %1").arg(f)));
+      QCOMPARE(cv::norm(w.shown()->read.image, video_frames_[size_t(f)], cv::NORM_INF), 0.0);
+    }
+    QCOMPARE(w.frame_count(), 75);
+  }
+
+  void syntheticScenesStepExactlyAndCarryTheirTruth() {
+    MainWindow w(Options());
+    w.OpenSource("sim:cabinet");
+    QVERIFY(WaitShown(w, 0));
+    w.GoToFrame(50);
+    QVERIFY(WaitShown(w, 50));
+    const cv::Mat a = w.shown()->read.image.clone();
+    QVERIFY(w.shown()->truth.has_value());
+    QCOMPARE(w.shown()->truth->frame, 50);
+    w.GoToFrame(49);
+    QVERIFY(WaitShown(w, 49));
+    w.GoToFrame(50);
+    QVERIFY(WaitShown(w, 50));
+    QCOMPARE(cv::norm(a, w.shown()->read.image, cv::NORM_INF), 0.0);
+  }
+
+  void exportedConfigGivesTheRunnerTheSameDetections() {
+    MainWindow w(Options());
+    w.OpenSource("sim:corridor");
+    QVERIFY(WaitShown(w, 0));
+    w.GoToFrame(90);
+    w.SetParam("vertical.edge_threshold", 10);
+    w.SetParam("match.min_height", 80);
+    QVERIFY(WaitShown(w, 90));
+    const auto gui = DoorBoxesInSource(w.shown()->result, {});
+    QVERIFY(!gui.empty());
+    QString command, error;
+    const QString config = dir_.filePath("exported.json");
+    QVERIFY2(w.ExportForHeadless(config, &command, &error), qPrintable(error));
+    QVERIFY(command.contains("--config " + config));
+    QVERIFY(command.contains("--source sim:corridor"));
+    QVERIFY(!w.isWindowModified());
+    // Run what the dialog shows (up to frame 90) and compare that frame's detections.
+    QStringList args = QProcess::splitCommand(command).mid(1);
+    args.removeLast();
+    args.removeLast();  // --out results.jsonl: read standard output instead
+    args << "--max-frames"
+         << "91"
+         << "--quiet";
+    const Run r = Lintel(args);
+    QCOMPARE(r.exit_code, 0);
+    const QStringList lines = r.out.split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 91);
+    const QJsonObject last = QJsonDocument::fromJson(lines.last().toUtf8()).object();
+    QCOMPARE(last["frame"].toInt(), 90);
+    const QJsonArray doors = last["doors"].toArray();
+    QCOMPARE(doors.size(), qsizetype(gui.size()));
+    for (qsizetype i = 0; i < doors.size(); ++i) {
+      const QJsonArray b = doors[i].toObject()["bbox"].toArray();  // [x0, y0, x1, y1]
+      QVERIFY(std::abs(b[0].toDouble() - gui[size_t(i)].x) < 0.01);
+      QVERIFY(std::abs(b[3].toDouble() - (gui[size_t(i)].y + gui[size_t(i)].height)) < 0.01);
+    }
+  }
+
+  void aBadSourceShowsWhyAndTheWindowStaysUsable() {
+    MainWindow w(Options());
+    w.OpenSource(door_image_);
+    QVERIFY(WaitShown(w, 0));
+    QSignalSpy opened(&w, &MainWindow::sourceOpened);
+    w.OpenSource(dir_.filePath("no-such-video.mp4"));
+    QVERIFY(opened.wait(10000));
+    QCOMPARE(opened.takeFirst().at(0).toBool(), false);
+    QVERIFY(w.error_text().contains("Cannot open"));
+    QVERIFY(w.error_text().contains("no such file"));
+    QCOMPARE(w.source(), door_image_);  // the previous source is still there
+    QFile garbage(dir_.filePath("garbage.mp4"));
+    QVERIFY(garbage.open(QIODevice::WriteOnly));
+    garbage.write(QByteArray(4096, 'x'));
+    garbage.close();
+    w.OpenSource(garbage.fileName());
+    QVERIFY(opened.wait(10000));
+    QVERIFY(w.error_text().contains("cannot open as video"));
+    w.SetParam("match.min_height", 60);  // still usable
+    QVERIFY(WaitShown(w, 0));
+    w.OpenSource("sim:elevator");
+    QVERIFY(opened.wait(10000));
+    QVERIFY(WaitShown(w, 0));
+    QVERIFY(w.error_text().isEmpty());
+  }
+
+  void bookmarksExportAndTheRunnerChecksThem() {
+    MainWindow w(Options());
+    w.OpenSource("sim:corridor");
+    QVERIFY(WaitShown(w, 0));
+    w.GoToFrame(90);
+    QVERIFY(WaitShown(w, 90));
+    QVERIFY(!w.shown()->result.doors.empty());
+    w.AddBookmark("both doors found", BookmarkKind::kCorrect);
+    w.GoToFrame(30);
+    QVERIFY(WaitShown(w, 30));
+    w.AddBookmark("door 2 missed", BookmarkKind::kMissedDoor);
+    const QString file = dir_.filePath("bookmarks.json");
+    QString error;
+    QVERIFY2(w.ExportBookmarks(file, &error), qPrintable(error));
+    Run ok = Lintel({"--no-gui", "check", "--bookmarks", file});
+    QCOMPARE(ok.exit_code, 0);
+    QVERIFY2(ok.out.contains("frame    90  \"both doors found\" (correct): as noted"),
+             qPrintable(ok.out));
+    QVERIFY(ok.out.contains("2 bookmarks"));
+    // A configuration that finds nothing breaks the frame marked correct.
+    Run bad = Lintel({"--no-gui", "check", "--bookmarks", file, "--set", "match.min_height=240"});
+    QCOMPARE(bad.exit_code, 4);
+    QVERIFY2(bad.out.contains("regressed"), qPrintable(bad.out));
+  }
+
+  void snapshotWritesAllPanesAndASidecar() {
+    MainWindow w(Options());
+    w.OpenSource(door_image_);
+    QVERIFY(WaitShown(w, 0));
+    const QString png = dir_.filePath("snap.png");
+    QString error;
+    QVERIFY2(w.SaveSnapshot(png, &error), qPrintable(error));
+    const QImage image(png);
+    QCOMPARE(image.size(), QSize(1280, 960));
+    QFile side(dir_.filePath("snap.json"));
+    QVERIFY(side.open(QIODevice::ReadOnly));
+    const QJsonObject j = QJsonDocument::fromJson(side.readAll()).object();
+    QCOMPARE(j["frame"].toInt(), 0);
+    QCOMPARE(j["source"].toString(), door_image_);
+    QVERIFY(j["config"].toObject()["params"].toObject().contains("match"));
+    QVERIFY(!j["version"].toString().isEmpty());
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"

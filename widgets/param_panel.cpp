@@ -1,0 +1,197 @@
+#include "widgets/param_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "core/param_table.h"
+
+namespace lintel {
+
+struct ParamPanel::Row {
+  const ParamSpec* spec = nullptr;
+  QLabel* name = nullptr;
+  QSlider* slider = nullptr;
+  QDoubleSpinBox* spin = nullptr;
+  QCheckBox* check = nullptr;
+  QComboBox* combo = nullptr;
+  QToolButton* reset = nullptr;
+  double value = 0;
+  double drag_start = 0;  // value when the slider was pressed
+  int ToSlider(double v) const { return int(std::lround((v - spec->min) / spec->step)); }
+  double FromSlider(int i) const { return spec->min + i * spec->step; }
+};
+
+ParamPanel::ParamPanel(QWidget* parent) : QWidget(parent) { Build(); }
+
+void ParamPanel::Build() {
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(4, 4, 4, 4);
+  auto* top = new QHBoxLayout();
+  presets_ = new QComboBox(this);
+  presets_->setObjectName("presets");
+  presets_->setToolTip("Load a preset: the built-in default and thesis, or one you saved");
+  presets_->addItems({"default", "thesis"});
+  auto* save = new QPushButton("Save preset...", this);
+  auto* reset_all = new QPushButton("Reset all", this);
+  reset_all->setObjectName("reset-all");
+  reset_all->setToolTip("Every parameter back to the default preset");
+  top->addWidget(new QLabel("Preset", this));
+  top->addWidget(presets_, 1);
+  top->addWidget(save);
+  top->addWidget(reset_all);
+  outer->addLayout(top);
+  connect(presets_, &QComboBox::activated, this,
+          [this](int i) { emit presetRequested(presets_->itemText(i)); });
+  connect(save, &QPushButton::clicked, this, &ParamPanel::savePresetRequested);
+  connect(reset_all, &QPushButton::clicked, this, &ParamPanel::resetAllRequested);
+
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  auto* inner = new QWidget(scroll);
+  auto* groups = new QVBoxLayout(inner);
+  QString group;
+  QFormLayout* form = nullptr;
+  for (const ParamSpec& spec : ParamTable()) {
+    const QString g = QString::fromUtf8(spec.Group().data(), qsizetype(spec.Group().size()));
+    if (g != group) {
+      group = g;
+      auto* box = new QGroupBox(g, inner);
+      form = new QFormLayout(box);
+      form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+      groups->addWidget(box);
+    }
+    auto* row = new Row;
+    row->spec = &spec;
+    const QString key = QString::fromUtf8(spec.key.data(), qsizetype(spec.key.size()));
+    rows_.insert(key, row);
+    const QString name = key.mid(key.indexOf('.') + 1);
+    row->name = new QLabel(name, inner);
+    QString tip = QString::fromUtf8(spec.help.data(), qsizetype(spec.help.size())) + "\n\n" + key +
+                  "\ndefault " + QString::fromStdString(spec.Format(spec.default_value)) +
+                  ", thesis " + QString::fromStdString(spec.Format(spec.thesis_value));
+    if (spec.type == ParamType::kInt || spec.type == ParamType::kDouble)
+      tip += QString("\nrange %1 to %2 %3")
+                 .arg(spec.min)
+                 .arg(spec.max)
+                 .arg(QString::fromUtf8(spec.unit.data(), qsizetype(spec.unit.size())));
+    row->name->setToolTip(tip);
+    auto* field = new QWidget(inner);
+    auto* h = new QHBoxLayout(field);
+    h->setContentsMargins(0, 0, 0, 0);
+    if (spec.type == ParamType::kBool) {
+      row->check = new QCheckBox(field);
+      row->check->setObjectName("check:" + key);
+      h->addWidget(row->check, 1);
+      connect(row->check, &QCheckBox::toggled, this,
+              [this, row](bool on) { Emit(*row, on ? 1 : 0, true); });
+    } else if (spec.type == ParamType::kEnum) {
+      row->combo = new QComboBox(field);
+      row->combo->setObjectName("combo:" + key);
+      for (const auto& e : spec.enum_names)
+        row->combo->addItem(QString::fromUtf8(e.data(), qsizetype(e.size())));
+      h->addWidget(row->combo, 1);
+      connect(row->combo, &QComboBox::currentIndexChanged, this,
+              [this, row](int i) { Emit(*row, i, true); });
+    } else {
+      row->slider = new QSlider(Qt::Horizontal, field);
+      row->slider->setObjectName("slider:" + key);
+      row->slider->setRange(0, row->ToSlider(spec.max));
+      row->spin = new QDoubleSpinBox(field);
+      row->spin->setObjectName("spin:" + key);
+      row->spin->setRange(spec.min, spec.max);
+      row->spin->setSingleStep(spec.step);
+      const int decimals = spec.type == ParamType::kInt
+                               ? 0
+                               : std::max(0, int(std::ceil(-std::log10(spec.step) - 1e-9)));
+      row->spin->setDecimals(decimals);
+      row->spin->setKeyboardTracking(false);
+      row->spin->setSuffix(
+          spec.unit.empty()
+              ? QString()
+              : " " + QString::fromUtf8(spec.unit.data(), qsizetype(spec.unit.size())));
+      h->addWidget(row->slider, 1);
+      h->addWidget(row->spin);
+      connect(row->slider, &QSlider::sliderPressed, this, [row] { row->drag_start = row->value; });
+      connect(row->slider, &QSlider::valueChanged, this, [this, row](int i) {
+        // While dragging: live only; the release commits the whole drag as one step.
+        Emit(*row, row->FromSlider(i), !row->slider->isSliderDown());
+      });
+      connect(row->slider, &QSlider::sliderReleased, this, [this, row] {
+        if (row->value != row->drag_start)
+          emit committed(QString::fromUtf8(row->spec->key.data(), qsizetype(row->spec->key.size())),
+                         row->drag_start, row->value);
+      });
+      connect(row->spin, &QDoubleSpinBox::valueChanged, this,
+              [this, row](double v) { Emit(*row, v, true); });
+    }
+    row->reset = new QToolButton(field);
+    row->reset->setText("\u21BA");
+    row->reset->setObjectName("reset:" + key);
+    row->reset->setToolTip("Back to the default, " +
+                           QString::fromStdString(spec.Format(spec.default_value)));
+    h->addWidget(row->reset);
+    connect(row->reset, &QToolButton::clicked, this,
+            [this, row] { Emit(*row, row->spec->default_value, true); });
+    form->addRow(row->name, field);
+  }
+  groups->addStretch(1);
+  scroll->setWidget(inner);
+  outer->addWidget(scroll, 1);
+  SetParams(shown_);
+}
+
+void ParamPanel::Emit(Row& row, double value, bool final) {
+  if (row.spec->type == ParamType::kInt) value = std::round(value);
+  if (value == row.value) {
+    return;
+  }
+  const double old = row.value;
+  Show(row, value);
+  const QString key = QString::fromUtf8(row.spec->key.data(), qsizetype(row.spec->key.size()));
+  emit liveChange(key, value);
+  if (final) emit committed(key, old, value);
+}
+
+void ParamPanel::Show(Row& row, double value) {
+  row.value = value;
+  const QSignalBlocker b1(row.slider), b2(row.spin), b3(row.check), b4(row.combo);
+  if (row.slider && !row.slider->isSliderDown()) row.slider->setValue(row.ToSlider(value));
+  if (row.spin) row.spin->setValue(value);
+  if (row.check) row.check->setChecked(value != 0);
+  if (row.combo) row.combo->setCurrentIndex(int(value));
+  // Changed from the default: bold name with a dot.
+  const bool changed = value != row.spec->default_value;
+  QFont f = row.name->font();
+  f.setBold(changed);
+  row.name->setFont(f);
+  const QString key = QString::fromUtf8(row.spec->key.data(), qsizetype(row.spec->key.size()));
+  const QString name = key.mid(key.indexOf('.') + 1);
+  row.name->setText(changed ? "\u25CF " + name : name);
+  row.reset->setEnabled(changed);
+}
+
+void ParamPanel::SetParams(const DetectorParams& params) {
+  shown_ = params;
+  for (Row* row : rows_) Show(*row, row->spec->get(params));
+}
+
+void ParamPanel::SetUserPresets(const QStringList& names) {
+  const QSignalBlocker block(presets_);
+  while (presets_->count() > 2) presets_->removeItem(2);
+  presets_->addItems(names);
+}
+
+}  // namespace lintel
