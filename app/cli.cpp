@@ -2,6 +2,7 @@
 #include "app/cli.h"
 
 #include <charconv>
+#include <sstream>
 
 #include "core/param_table.h"
 
@@ -38,6 +39,12 @@ Commands (headless):
   check               re-run the frames of a bookmarks file (File > Export bookmarks in
                       the GUI) and say per bookmark whether its note still holds
                       (--bookmarks FILE); exit 4 when a frame marked correct changed
+  calibrate           fit the laser range finder (--samples FILE, or --sim-distances
+                      0.8,1.2,... to capture them from the synthetic world); prints
+                      the fit, residuals, leave-one-out error and gates;
+                      --save-calibration CONFIG writes it only if accepted (exit 4 if not)
+  verify              laser verification over a sim: scene against its ground truth
+                      (--source sim:SCENE); exit 4 if anything false was verified
   sheet               contact sheet of every built-in scene: laser off, laser on, and
                       detections with ground truth (--out FILE.png, --sheet-time S)
 
@@ -112,6 +119,8 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.param_docs = true;
     } else if (a == "--quiet") {
       o.quiet = true;
+    } else if (a == "--verbose") {
+      o.verbose = true;
     } else if (a == "--scenes") {
       o.list_scenes = true;
     } else if (a == "--scene-docs") {
@@ -164,6 +173,21 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         *error = "--sim-laser: expected off, on or alternate, got '" + *v + "'";
         return std::nullopt;
       }
+    } else if (a == "--samples" || a == "--save-calibration") {
+      if (!(v = need(i, a))) return std::nullopt;
+      (a == "--samples" ? o.samples_file : o.save_calibration) = *v;
+    } else if (a == "--sim-distances") {
+      if (!(v = need(i, a))) return std::nullopt;
+      std::string item;
+      std::stringstream list(*v);
+      while (std::getline(list, item, ',')) {
+        double d = 0;
+        if (!ParseDouble(item, &d)) {
+          *error = "--sim-distances: '" + item + "' is not a number (metres, comma separated)";
+          return std::nullopt;
+        }
+        o.sim_distances.push_back(d);
+      }
     } else if (a == "--sim-link" || a == "--truth" || a == "--dump-scene" || a == "--bookmarks") {
       if (!(v = need(i, a))) return std::nullopt;
       if (a == "--bookmarks") o.bookmarks_file = *v;
@@ -206,7 +230,8 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         *error = a + ": expected a number in (0, 1], got '" + *v + "'";
         return std::nullopt;
       }
-    } else if (!command_seen && (a == "run" || a == "eval" || a == "sheet" || a == "check")) {
+    } else if (!command_seen && (a == "run" || a == "eval" || a == "sheet" || a == "check" ||
+                                 a == "calibrate" || a == "verify")) {
       o.command = a;
       command_seen = true;
     } else {
@@ -230,6 +255,10 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
   }
   if (o.command == "check" && o.bookmarks_file.empty() && !o.help) {
     *error = "check needs --bookmarks FILE";
+    return std::nullopt;
+  }
+  if (o.command == "calibrate" && o.samples_file.empty() && o.sim_distances.empty() && !o.help) {
+    *error = "calibrate needs --samples FILE or --sim-distances LIST";
     return std::nullopt;
   }
   if (o.command == "sheet" && o.out.empty()) {

@@ -22,7 +22,7 @@ enum ExitCode : int {
 };
 
 struct CliOptions {
-  std::string command = "run";  // run | eval | sheet | check
+  std::string command = "run";  // run | eval | sheet | check | calibrate | verify
   bool no_gui = false;
   bool help = false;
   bool version = false;
@@ -43,12 +43,17 @@ struct CliOptions {
   std::string save_dir;
   int max_frames = -1;
   bool quiet = false;
+  bool verbose = false;
   // synthetic world (sim: sources)
   SourceOptions sim;
   std::string truth_out;  // ground-truth JSON lines of a sim: source
   double sheet_time_s = 4.0;
   // check
   std::string bookmarks_file;
+  // calibrate
+  std::string samples_file;
+  std::vector<double> sim_distances;
+  std::string save_calibration;  // --save-calibration CONFIG
   // GUI
   bool source_given = false;  // --source on the command line (else the last one is restored)
   bool gui_fresh = false;     // --fresh: do not restore the last session

@@ -1,6 +1,9 @@
 // The headless sub-commands of `lintel --no-gui`.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "app/cli.h"
 
 namespace lintel {
@@ -16,6 +19,15 @@ int RunSimEval(const CliOptions& options, const Config& config);
 
 // Re-checks the bookmarks of a regression file under the current configuration.
 int RunCheck(const CliOptions& options, const Config& config);
+
+// Fits the laser model (samples file or captured from the synthetic world); saves it into a
+// config only when it passes its gates.
+int RunCalibrate(const CliOptions& options, const Config& config);
+// The calibration the synthetic camera gets when the config has none (nullopt if it fails).
+std::optional<LaserCalibration> SimCalibration(const DetectorParams& params, std::string* report);
+
+// Laser verification over a synthetic scene against its ground truth.
+int RunVerify(const CliOptions& options, const Config& config);
 
 // A PNG contact sheet of every built-in scene (laser off, laser on, detections and truth).
 int RunSheet(const CliOptions& options, const Config& config);

@@ -39,6 +39,8 @@ int Headless(const lintel::CliOptions& options) {
   if (options.command == "eval") return lintel::RunEval(options, *config);
   if (options.command == "sheet") return lintel::RunSheet(options, *config);
   if (options.command == "check") return lintel::RunCheck(options, *config);
+  if (options.command == "calibrate") return lintel::RunCalibrate(options, *config);
+  if (options.command == "verify") return lintel::RunVerify(options, *config);
   return lintel::RunDetect(options, *config);
 }
 

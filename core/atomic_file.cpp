@@ -15,7 +15,10 @@ bool WriteFileAtomically(const std::string& path, std::string_view contents, std
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+  // Built with append: GCC 12 warns falsely (-Wrestrict) on "." + std::string temporaries.
+  std::string name(".");
+  name.append(target.filename().string()).append(".tmp.XXXXXX");
+  std::string tmpl = (dir / name).string();
   auto fail = [&](const std::string& what) {
     if (error) *error = path + ": " + what + ": " + std::strerror(errno);
     return false;

@@ -65,7 +65,56 @@ std::optional<double> ReadValue(const ParamSpec& spec, const json& value, std::s
   return std::nullopt;
 }
 
+constexpr double kDeg = 3.14159265358979323846 / 180;
+
 }  // namespace
+
+json CalibrationToJson(const LaserCalibration& c) {
+  json samples = json::array();
+  for (const auto& s : c.samples)
+    samples.push_back({{"distance_m", s.distance_m}, {"row", s.row}, {"columns", s.columns}});
+  return {{"date", c.date},
+          {"model",
+           {{"fx", c.model.fx},
+            {"fy", c.model.fy},
+            {"cx", c.model.cx},
+            {"cy", c.model.cy},
+            {"theta_deg", c.model.theta / kDeg},
+            {"baseline_m", c.model.baseline}}},
+          {"covariance_fy_cy_theta", c.covariance},
+          {"rms_px", c.rms_px},
+          {"loo_rms_mm", c.loo_rms_mm},
+          {"samples", samples}};
+}
+
+std::optional<LaserCalibration> CalibrationFromJson(const json& j, std::string* error) {
+  try {
+    LaserCalibration c;
+    c.date = j.value("date", "");
+    const json& m = j.at("model");
+    c.model.fx = m.at("fx").get<double>();
+    c.model.fy = m.at("fy").get<double>();
+    c.model.cx = m.at("cx").get<double>();
+    c.model.cy = m.at("cy").get<double>();
+    c.model.theta = m.at("theta_deg").get<double>() * kDeg;
+    c.model.baseline = m.at("baseline_m").get<double>();
+    const json& cov = j.at("covariance_fy_cy_theta");
+    if (!cov.is_array() || cov.size() != 9)
+      throw std::runtime_error("covariance_fy_cy_theta: expected 9 numbers");
+    for (size_t i = 0; i < 9; ++i) c.covariance[i] = cov[i].get<double>();
+    c.rms_px = j.value("rms_px", 0.0);
+    c.loo_rms_mm = j.value("loo_rms_mm", 0.0);
+    for (const json& s : j.value("samples", json::array()))
+      c.samples.push_back(
+          {s.at("distance_m").get<double>(), s.at("row").get<double>(), s.value("columns", 0)});
+    if (!(c.model.fy > 0 && c.model.fx > 0 && c.model.baseline > 0))
+      throw std::runtime_error("model: fx, fy and baseline_m must be positive");
+    return c;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return std::nullopt;
+  }
+}
 
 ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const Config& base) {
   ConfigLoad load;
@@ -105,7 +154,9 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
     }
   }
   for (const auto& [key, value] : root.items()) {
-    if (key == "lintel_config_version" || key == "preset" || key == "params") continue;
+    if (key == "lintel_config_version" || key == "preset" || key == "params" ||
+        key == "calibration")
+      continue;
     problem(key, "unknown key" + (key == "param" ? std::string(" (did you mean 'params'?)") : ""));
   }
   if (root.contains("params")) {
@@ -140,6 +191,14 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
         }
       }
     }
+  }
+  if (root.contains("calibration")) {
+    std::string error;
+    auto c = CalibrationFromJson(root["calibration"], &error);
+    if (!c)
+      problem("calibration", error);
+    else
+      config.calibration = *c;
   }
   for (const std::string& message : Validate(config.detector)) problem("params", message);
   if (load.errors.empty()) load.config = config;
@@ -180,6 +239,7 @@ std::string ConfigToJson(const Config& config) {
     }
   }
   json root = {{"lintel_config_version", kConfigVersion}, {"params", params}};
+  if (config.calibration) root["calibration"] = CalibrationToJson(*config.calibration);
   return root.dump(2) + "\n";
 }
 

@@ -1,10 +1,12 @@
 // The versioned JSON configuration file: load with precise errors, save atomically.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/laser/laser_model.h"
 #include "core/params.h"
 
 namespace lintel {
@@ -13,6 +15,7 @@ inline constexpr int kConfigVersion = 1;
 
 struct Config {
   DetectorParams detector;
+  std::optional<LaserCalibration> calibration;  // the laser range finder's, once accepted
 };
 
 // Result of loading: a config, or every problem found (each "file: key.path: message").
@@ -28,6 +31,10 @@ ConfigLoad LoadConfigFile(const std::string& path, const Config& base);
 
 std::string ConfigToJson(const Config& config);
 bool SaveConfigFile(const std::string& path, const Config& config, std::string* error);
+
+// The "calibration" section of the config.
+nlohmann::json CalibrationToJson(const LaserCalibration& c);
+std::optional<LaserCalibration> CalibrationFromJson(const nlohmann::json& j, std::string* error);
 
 // Applies one "key=value" override to `params`; false with *error set (params untouched).
 bool ApplyOverride(const std::string& assignment, DetectorParams* params, std::string* error);

@@ -115,6 +115,37 @@ const std::vector<ParamSpec>& Table() {
       LINTEL_PARAM("match.border_jambs", kBool, match.border_jambs, 1, 0, 0, 1, 1, "",
                    "A lintel reaching the image border may use the border as its second jamb "
                    "(near doors cut by the frame; coverage matching only)"),
+      LINTEL_PARAM("stripe.min_peak", kDouble, stripe.min_peak, 14, 14, 1, 255, 1, "8-bit",
+                   "Weakest laser stripe accepted, as background-free redness R - max(G, B)"),
+      LINTEL_PARAM("stripe.saturation", kDouble, stripe.saturation, 250, 250, 100, 255, 1,
+                   "8-bit", "A red value this high at the peak is clipped: its centre is unknown"),
+      LINTEL_PARAM("stripe.ambiguity", kDouble, stripe.ambiguity, 0.5, 0.5, 0.05, 1, 0.05,
+                   "ratio", "A second peak this strong relative to the first is a reflection"),
+      LINTEL_PARAM("stripe.continuity_px", kDouble, stripe.continuity_px, 3, 3, 0.5, 20, 0.5,
+                   "px", "Rows of neighbouring columns closer than this count as one stripe"),
+      LINTEL_PARAM("stripe.single_frame_confidence", kDouble, stripe.single_frame_confidence,
+                   0.5, 0.5, 0.05, 1, 0.05, "factor",
+                   "Confidence factor when no laser-off frame is available"),
+      LINTEL_PARAM("verify.wall_min_length", kDouble, verify.wall_min_length, 0.25, 0.25, 0.05,
+                   2, 0.05, "m", "Wall seen on each side of the opening, at least"),
+      LINTEL_PARAM("verify.max_angle_deg", kDouble, verify.max_angle_deg, 8, 8, 0.5, 45, 0.5,
+                   "deg", "The wall lines left and right of the opening are this close to parallel"),
+      LINTEL_PARAM("verify.max_offset", kDouble, verify.max_offset, 0.05, 0.05, 0.005, 0.5, 0.005,
+                   "m", "The right wall lies this close to the left wall's line"),
+      LINTEL_PARAM("verify.min_width", kDouble, verify.min_width, 0.70, 0.70, 0.3, 3, 0.01, "m",
+                   "Narrowest opening accepted (ADA clear width is 0.815 m)"),
+      LINTEL_PARAM("verify.max_width", kDouble, verify.max_width, 1.20, 1.20, 0.3, 4, 0.01, "m",
+                   "Widest opening accepted"),
+      LINTEL_PARAM("verify.min_setback", kDouble, verify.min_setback, 0.05, 0.05, 0.01, 1, 0.01,
+                   "m", "A closed leaf or the room behind lies at least this far behind the wall"),
+      LINTEL_PARAM("verify.min_proud", kDouble, verify.min_proud, 0.05, 0.05, 0.01, 1, 0.01, "m",
+                   "A surface this far in front of the wall line is furniture, not an opening"),
+      LINTEL_PARAM("verify.min_coverage", kDouble, verify.min_coverage, 0.3, 0.3, 0, 1, 0.05,
+                   "fraction", "Share of the opening's columns that must have a laser return"),
+      LINTEL_PARAM("verify.split_tolerance", kDouble, verify.split_tolerance, 0.03, 0.03, 0.005,
+                   0.3, 0.005, "m", "Split-and-merge: a point this far off a line splits it"),
+      LINTEL_PARAM("verify.max_range", kDouble, verify.max_range, 6, 6, 0.5, 12, 0.5, "m",
+                   "Candidates farther than this are not verified"),
   };
   return table;
 }
@@ -246,6 +277,9 @@ std::vector<std::string> Validate(const DetectorParams& params) {
                          " is out of range [" + spec.Format(spec.min) + ", " +
                          spec.Format(spec.max) + "]");
     }
+  }
+  if (params.verify.min_width > params.verify.max_width) {
+    problems.push_back("verify.min_width: must not exceed verify.max_width");
   }
   if (params.match.min_aspect > params.match.max_aspect) {
     problems.push_back("match.min_aspect: must not exceed match.max_aspect");

@@ -70,6 +70,29 @@ struct MatchParams {
   bool border_jambs = true;      // a lintel reaching the image border may use it as a jamb
 };
 
+// Laser stripe extraction (issue 5; the thesis never built it, so thesis = default).
+struct StripeParams {
+  double min_peak = 14;      // 8-bit: weakest stripe accepted (background-free redness)
+  double saturation = 250;   // 8-bit: a red value this high at the peak is clipped
+  double ambiguity = 0.5;    // a second peak this strong (vs the first) means a reflection
+  double continuity_px = 3;  // a row may differ this much from a neighbouring column's
+  double single_frame_confidence = 0.5;  // confidence factor without a laser-off frame
+};
+
+// Doorway verification in the laser plane (metres, degrees).
+struct VerifyParams {
+  double wall_min_length = 0.25;  // wall seen on each side of the opening, at least
+  double max_angle_deg = 8;       // the two wall lines are this close to parallel
+  double max_offset = 0.05;       // and the right one lies this close to the left one's line
+  double min_width = 0.70;        // opening width accepted
+  double max_width = 1.20;
+  double min_setback = 0.05;      // a leaf or the room behind lies at least this far behind
+  double min_proud = 0.05;        // a surface this far in front of the wall is furniture
+  double min_coverage = 0.3;      // share of the opening's columns that must have a return
+  double split_tolerance = 0.03;  // split-and-merge: points this far off a line split it
+  double max_range = 6.0;         // verify only candidates this close
+};
+
 struct DetectorParams {
   GeometryParams geometry;
   VerticalParams vertical;
@@ -77,6 +100,8 @@ struct DetectorParams {
   HorizontalParams horizontal;
   HorizontalMergeParams hmerge;
   MatchParams match;
+  StripeParams stripe;
+  VerifyParams verify;
 };
 
 // Working-image pixels for a px240 length at `rows` working rows.

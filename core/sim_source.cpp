@@ -29,6 +29,18 @@ bool SimSource::LaserFor(int index) const {
   return false;
 }
 
+cv::Mat SimSource::RenderFrame(int index, bool laser_on, double pan_deg, double tilt_deg,
+                               sim::FrameTruth* truth) {
+  sim::RenderRequest req;
+  req.frame = index;
+  req.chair = sim::ChairAt(scene_, index / scene_.camera.fps);
+  req.rig.pan_deg = pan_deg;
+  req.rig.tilt_deg = tilt_deg;
+  req.rig.laser_on = laser_on;
+  req.pose = sim::MakeCameraPose(scene_.rig, req.chair, req.rig);
+  return renderer_->Render(req, truth);
+}
+
 cv::Mat SimSource::RenderFrame(int index, bool laser_on, sim::FrameTruth* truth) {
   sim::RenderRequest req;
   req.frame = index;

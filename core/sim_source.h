@@ -26,6 +26,10 @@ class SimSource : public FrameSource {
   // Renders frame `index` with the given laser state (the verification stage grabs laser-on
   // and laser-off frames of the same pose this way).
   cv::Mat RenderFrame(int index, bool laser_on, sim::FrameTruth* truth);
+  // The same pose with the pan/tilt unit turned (degrees, left and up positive), as the
+  // verification step does to centre a candidate.
+  cv::Mat RenderFrame(int index, bool laser_on, double pan_deg, double tilt_deg,
+                      sim::FrameTruth* truth);
   // Takes pan/tilt/laser from the device simulator's link in `dir` from now on.
   bool AttachLink(const std::string& dir, std::string* error);
   // Ground truth of the frame the last Read() returned.

@@ -760,7 +760,8 @@ struct Renderer::Impl {
       }
     }
     if (!noise_pos.empty()) {
-      const size_t i = static_cast<size_t>(req.frame * 5 + 3) % noise_pos.size();
+      // A laser-on and a laser-off frame of the same pose are two exposures: their noise differs.
+      const size_t i = static_cast<size_t>(req.frame * 5 + 3 + (req.rig.laser_on ? 4 : 0)) % noise_pos.size();
       cv::add(*img, noise_pos[i], *img);
       cv::subtract(*img, noise_neg[(i + 3) % noise_neg.size()], *img);
     }

@@ -259,7 +259,7 @@ class Builder {
                          : d.leaf == LeafState::kOpen ? 90.0
                                                       : d.ajar_deg;
     const bool open = d.leaf != LeafState::kClosed;
-    const double plane = -(elevator ? 0.05 : d.leaf_setback);
+    const double plane = -(elevator ? 0.08 : d.leaf_setback);  // lift doors sit 8 cm in
     const int leaf = elevator ? Material({185, 188, 192}, Texture::kMetal, false, 0.8f)
                               : Material(d.leaf_colour, Texture::kWood);
     const int metal = Material({200, 195, 170}, Texture::kMetal);

@@ -276,3 +276,53 @@ TEST_F(RunnerTest, EvalOnFixtureCountsDoorsAndHardNegatives) {
 
 }  // namespace
 }  // namespace lintel
+
+namespace lintel {
+namespace {
+
+// Laser verification over whole synthetic scenes, through the real binary: no trap and no
+// candidate that is not a doorway is ever verified, and the doorways within 3 m are.
+class VerifyScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(VerifyScene, NothingFalseIsVerifiedAndNearDoorwaysAre) {
+  const std::string scene = GetParam();
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(fds[1], 1);
+    close(fds[0]);
+    execl(LINTEL_BINARY_PATH, "lintel", "--no-gui", "verify", "--source", ("sim:" + scene).c_str(),
+          "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string out;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof(buf))) > 0;) out.append(buf, size_t(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;  // 4 would mean something false was verified
+  EXPECT_NE(out.find("traps verified 0\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("of which not a doorway 0\n"), std::string::npos) << out;
+  const size_t at = out.find("doorways within 3 m");
+  ASSERT_NE(at, std::string::npos) << out;
+  int doors = 0, verified = 0;
+  ASSERT_EQ(std::sscanf(out.c_str() + at,
+                        "doorways within 3 m (in view, width in range): %d, verified %d", &doors,
+                        &verified),
+            2);
+  if (doors > 0 &&
+      scene != "dark") {  // the dark corridor's noise costs a few (reported in the README)
+    EXPECT_GE(verified, 0.95 * doors) << out;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllScenes, VerifyScene,
+                         ::testing::Values("corridor", "elevator", "junction", "cabinet", "stripe",
+                                           "store_door", "bulletin_board", "glass_wall", "dark"));
+
+}  // namespace
+}  // namespace lintel

@@ -1,0 +1,126 @@
+// `lintel --no-gui calibrate`: fit the laser model from samples (a file, or captured from the
+// synthetic world), print the report, and save the calibration into a config only when it
+// passes its gates.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "app/commands.h"
+#include "calibration/laser_calibration.h"
+#include "core/atomic_file.h"
+#include "core/laser/laser_frame.h"
+
+namespace lintel {
+namespace {
+
+using nlohmann::json;
+
+std::optional<std::vector<LaserCalibration::Sample>> LoadSamples(const std::string& path,
+                                                                 std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot open";
+    return std::nullopt;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    const json root = json::parse(text.str());
+    const json& list = root.is_array() ? root : root.at("samples");
+    std::vector<LaserCalibration::Sample> out;
+    for (size_t i = 0; i < list.size(); ++i) {
+      LaserCalibration::Sample s;
+      s.distance_m = list[i].at("distance_m").get<double>();
+      s.row = list[i].at("row").is_number() ? list[i]["row"].get<double>() : std::nan("");
+      s.columns = list[i].value("columns", 1);
+      out.push_back(s);
+    }
+    return out;
+  } catch (const std::exception& e) {
+    *error = path + ": " + e.what() +
+             " (expected {\"samples\": [{\"distance_m\": 1.0, \"row\": 312.4}, ...]})";
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::optional<LaserCalibration> SimCalibration(const DetectorParams& params, std::string* report) {
+  std::vector<LaserCalibration::Sample> samples;
+  unsigned seed = 100;
+  for (double d : {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6, 4.2}) {
+    std::string error;
+    const auto s = CaptureSimSample(d, seed++, params.stripe, &error);
+    if (s && !calibration::SampleProblem(*s, samples)) samples.push_back(*s);
+  }
+  calibration::Options options;
+  options.initial = SimTrueModel();
+  options.initial.theta = 0;  // start from the nominal mount, not the truth
+  options.initial.fy = options.initial.fx * 1.05;
+  const calibration::Report r = calibration::Calibrate(samples, options);
+  if (report) *report = r.Text();
+  if (!r.accepted) return std::nullopt;
+  return r.calibration;
+}
+
+int RunCalibrate(const CliOptions& o, const Config& config) {
+  std::vector<LaserCalibration::Sample> samples;
+  std::string error;
+  if (!o.samples_file.empty()) {
+    auto loaded = LoadSamples(o.samples_file, &error);
+    if (!loaded) {
+      std::cerr << "lintel: " << error << "\n";
+      return kExitCannotOpen;
+    }
+    samples = *loaded;
+  } else {
+    unsigned seed = o.sim.sim_seed ? o.sim.sim_seed : 100;
+    for (double d : o.sim_distances) {
+      auto s = CaptureSimSample(d, seed++, config.detector.stripe, &error);
+      if (!s) {
+        std::cerr << "lintel: sample at " << d << " m: " << error << "\n";
+        continue;
+      }
+      samples.push_back(*s);
+    }
+  }
+  // Bad samples are named and left out; they never reach the fit.
+  std::vector<LaserCalibration::Sample> good;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (auto problem = calibration::SampleProblem(samples[i], good)) {
+      std::printf("sample %zu (%.3f m) left out: %s\n", i, samples[i].distance_m, problem->c_str());
+      continue;
+    }
+    good.push_back(samples[i]);
+  }
+  if (!o.out.empty()) {
+    json list = json::array();
+    for (const auto& s : good)
+      list.push_back({{"distance_m", s.distance_m}, {"row", s.row}, {"columns", s.columns}});
+    if (!WriteFileAtomically(o.out, json{{"samples", list}}.dump(2) + "\n", &error))
+      std::cerr << "lintel: " << error << "\n";
+  }
+  calibration::Options options;
+  options.initial = config.calibration ? config.calibration->model : SimTrueModel();
+  if (!config.calibration) options.initial.theta = 0;
+  const calibration::Report r = calibration::Calibrate(good, options);
+  std::fputs(r.Text().c_str(), stdout);
+  if (!o.save_calibration.empty()) {
+    if (!r.accepted) {
+      std::printf("calibration not saved: it did not pass its gates; %s is unchanged\n",
+                  o.save_calibration.c_str());
+      return kExitCheckFailed;
+    }
+    Config out = config;
+    out.calibration = r.calibration;
+    if (!SaveConfigFile(o.save_calibration, out, &error)) {
+      std::cerr << "lintel: " << error << "\n";
+      return kExitCannotOpen;
+    }
+    std::printf("saved into %s\n", o.save_calibration.c_str());
+  }
+  return r.accepted ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace lintel

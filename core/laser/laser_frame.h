@@ -1,0 +1,34 @@
+// One laser measurement: the stripe of a laser-on/laser-off pair, its range profile and the
+// wall segments in it, and the verification of candidates against it.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/laser/laser_model.h"
+#include "core/laser/stripe.h"
+#include "core/laser/verify.h"
+#include "core/params.h"
+
+namespace lintel {
+
+struct LaserFrame {
+  StripeProfile stripe;
+  RangeProfile range;
+  std::vector<WallSegment> walls;
+};
+
+LaserFrame AnalyseLaser(const cv::Mat& on, const cv::Mat& off, const LaserModel& model,
+                        const DetectorParams& params);
+
+// A calibration sample from the synthetic world: the chair standing still, facing a flat
+// wall `distance_m` ahead of the laser. The row is the median stripe row over the central
+// columns. `seed` varies the sensor noise between samples.
+std::optional<LaserCalibration::Sample> CaptureSimSample(double distance_m, unsigned seed,
+                                                         const StripeParams& params,
+                                                         std::string* error);
+
+// The true model of the synthetic camera (for comparing a calibration with the truth).
+LaserModel SimTrueModel();
+
+}  // namespace lintel

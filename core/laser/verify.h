@@ -1,0 +1,58 @@
+// Doorway verification from the laser's range profile: the columns' stripe rows become points
+// in the laser plane, split-and-merge cuts them into straight segments, and a candidate is a
+// doorway only if a wall line runs on both sides of it, the two sides are collinear, the gap
+// between them is door-wide, and what lies in the gap is behind the wall (an open door's far
+// return or a closed leaf set back in its frame), not in front of it (a cabinet) and not
+// flush with it (a painted door, a bulletin board).
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/laser/laser_model.h"
+#include "core/laser/stripe.h"
+#include "core/params.h"
+
+namespace lintel {
+
+struct RangePoint {
+  int column = 0;
+  double x = 0, z = 0;  // m in the laser plane: lateral (+ right) and forward
+  double sigma = 0;     // m, range uncertainty from the row's sub-pixel error
+};
+
+struct RangeProfile {
+  std::vector<RangePoint> points;  // ordered by column; columns without a return are absent
+  std::vector<int> column_status;  // StripeStatus per column (as int), for display
+  int width = 0;
+};
+
+RangeProfile ToRange(const StripeProfile& stripe, const LaserModel& model,
+                     double row_sigma_px = 0.3);
+
+struct WallSegment {
+  int first = 0, last = 0;     // indices into RangeProfile::points
+  double a = 0, b = 0, c = 0;  // line a x + b z + c = 0, (a, b) unit, oriented towards the camera
+  cv::Point2d p0, p1;          // end points (m)
+  double Length() const { return cv::norm(p1 - p0); }
+};
+
+// Split-and-merge over the ordered points; a jump between neighbours also splits.
+std::vector<WallSegment> SplitAndMerge(const RangeProfile& range, double tolerance_m,
+                                       double jump_m = 0.15);
+
+struct Verification {
+  bool verified = false;
+  std::string reason;  // why (also when verified: "opening 0.91 m, leaf set back 0.10 m")
+  double width_m = 0, distance_m = 0, bearing_deg = 0;
+  double behind_m = 0;  // median depth of the opening's returns behind the wall line
+};
+
+// Verifies the candidate seen between frame columns [u0, u1].
+// `model` maps columns to rays (to place the jambs between columns).
+Verification VerifyOpening(const RangeProfile& range, const std::vector<WallSegment>& walls,
+                           double u0, double u1, const VerifyParams& params,
+                           const LaserModel& model);
+
+}  // namespace lintel
