@@ -7,9 +7,9 @@ lintel_add_library(lintel_app_lib
 
 # The tuning bench (Qt 6 Widgets).
 lintel_add_library(lintel_gui_lib
-  SOURCES gui/bookmarks_snapshots.cpp gui/gui_main.cpp gui/main_window.cpp gui/panes.cpp
-          gui/pipeline_worker.cpp
-  PUBLIC_DEPS lintel_app_lib lintel_widgets Qt6::Widgets)
+  SOURCES gui/bookmarks_snapshots.cpp gui/calibration_page.cpp gui/gui_main.cpp
+          gui/main_window.cpp gui/panes.cpp gui/pipeline_worker.cpp
+  PUBLIC_DEPS lintel_app_lib lintel_widgets lintel_calibration Qt6::Widgets Qt6::Charts)
 set_target_properties(lintel_gui_lib PROPERTIES AUTOMOC ON)
 target_compile_definitions(lintel_gui_lib PRIVATE LINTEL_VERSION="${PROJECT_VERSION}")
 

@@ -29,7 +29,8 @@ Without --no-gui, lintel opens the tuning bench (GUI). With --no-gui it runs hea
 GUI options: --source SPEC (else the last session's), --config FILE, --preset NAME,
   --set KEY=VALUE, --frame N, --theme system|light|dark, --fresh (do not restore the
   last session),
-  --screenshot FILE (grab the window once the first frame is painted, then exit)
+  --screenshot FILE (grab the window once the first frame is painted, then exit),
+  --calibration-demo (capture samples of the synthetic target at 0.8-4.2 m and fit them)
 
 Commands (headless):
   run                 detect doorways in a source (the default command); on a sim:
@@ -125,6 +126,8 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.list_scenes = true;
     } else if (a == "--scene-docs") {
       o.scene_docs = true;
+    } else if (a == "--calibration-demo") {
+      o.calibration_demo = true;
     } else if (a == "--fresh") {
       o.gui_fresh = true;
     } else if (a == "--theme") {

@@ -55,11 +55,12 @@ struct CliOptions {
   std::vector<double> sim_distances;
   std::string save_calibration;  // --save-calibration CONFIG
   // GUI
-  bool source_given = false;  // --source on the command line (else the last one is restored)
-  bool gui_fresh = false;     // --fresh: do not restore the last session
-  std::string screenshot;     // --screenshot FILE: grab the window once painted, then exit
-  int start_frame = 0;        // --frame N
-  std::string theme;          // --theme system|light|dark (else the saved choice)
+  bool source_given = false;      // --source on the command line (else the last one is restored)
+  bool gui_fresh = false;         // --fresh: do not restore the last session
+  std::string screenshot;         // --screenshot FILE: grab the window once painted, then exit
+  bool calibration_demo = false;  // --calibration-demo: capture synthetic samples and fit
+  int start_frame = 0;            // --frame N
+  std::string theme;              // --theme system|light|dark (else the saved choice)
   // eval
   std::string images_dir;
   std::string labels_dir;

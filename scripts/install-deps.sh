@@ -6,7 +6,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libopencv-dev nlohmann-json3-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  qt6-base-dev qt6-qpa-plugins libgl1-mesa-dev fonts-dejavu-core
+  qt6-base-dev qt6-charts-dev qt6-qpa-plugins libgl1-mesa-dev fonts-dejavu-core
+  libceres-dev
   xvfb xauth
 )
 

@@ -1,9 +1,11 @@
 #include "app/gui/gui_main.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QTimer>
 #include <iostream>
 
+#include "app/gui/calibration_page.h"
 #include "app/gui/main_window.h"
 #include "core/param_table.h"
 
@@ -39,9 +41,24 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
         Qt::SingleShotConnection);
   }
   window.show();
-  if (!o.screenshot.empty()) {
+  if (o.calibration_demo) {
+    CalibrationPage* page = window.calibration_page();
+    for (double d : {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6, 4.2}) page->Capture(d);
+    if (auto* dock = window.findChild<QDockWidget*>("dock-calibration")) dock->raise();
+    page->Fit();
+    if (!o.screenshot.empty()) {
+      const QString path = QString::fromStdString(o.screenshot);
+      QObject::connect(page, &CalibrationPage::fitted, &window, [&window, path] {
+        QTimer::singleShot(300, &window, [&window, path] {
+          window.grab().save(path);
+          QApplication::exit(0);
+        });
+      });
+    }
+  } else if (!o.screenshot.empty()) {
     const QString path = QString::fromStdString(o.screenshot);
-    QObject::connect(&window, &MainWindow::repainted, &window, [&window, path] {
+    QObject::connect(&window, &MainWindow::repainted, &window, [&window, path, f = o.start_frame] {
+      if (!window.idle() || (f > 0 && window.shown()->frame != f)) return;  // the frame asked for
       QTimer::singleShot(100, &window, [&window, path] {
         if (!window.grab().save(path))
           std::cerr << "lintel: " << path.toStdString() << ": cannot write\n";

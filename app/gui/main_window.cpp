@@ -39,11 +39,13 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "app/gui/calibration_page.h"
 #include "app/gui/param_command.h"
 #include "core/param_table.h"
 #include "core/sim/scene_json.h"
 #include "widgets/image_view.h"
 #include "widgets/param_panel.h"
+#include "widgets/range_plot.h"
 #include "widgets/view_sync.h"
 
 namespace lintel {
@@ -279,6 +281,28 @@ void MainWindow::BuildDocks() {
     statusBar()->showMessage("Saved preset " + name, 4000);
   });
 
+  auto* cal = new QDockWidget("Calibration", this);
+  cal->setObjectName("dock-calibration");
+  calibration_page_ = new CalibrationPage(cal);
+  cal->setWidget(calibration_page_);
+  addDockWidget(Qt::RightDockWidgetArea, cal);
+  tabifyDockWidget(params, cal);
+  params->raise();
+  connect(calibration_page_, &CalibrationPage::saveRequested, this,
+          [this](const LaserCalibration& c) {
+            config_.calibration = c;
+            calibration_dirty_ = true;
+            UpdateTitle();
+            statusBar()->showMessage(
+                "Calibration saved into the config (File > Save config writes it to disk)", 8000);
+            Request();
+          });
+  auto* range = new QDockWidget("Range", this);
+  range->setObjectName("dock-range");
+  range_ = new RangePlot(range);
+  range->setWidget(range_);
+  addDockWidget(Qt::BottomDockWidgetArea, range);
+
   auto* timing = new QDockWidget("Timing", this);
   timing->setObjectName("dock-timing");
   timing_ = new QTableWidget(timing);
@@ -464,6 +488,8 @@ void MainWindow::BuildMenus() {
   show_region_ = toggle("Lintel search region", true);
   show_doors_ = toggle("Candidates", true);
   show_truth_ = toggle("Ground truth (sim)", true);
+  use_laser_ = toggle("Laser verification (sim)", true);
+  connect(use_laser_, &QAction::toggled, this, [this] { Request(); });
   QMenu* edges = view->addMenu("Edges pane");
   edges_mode_ = new QComboBox(this);  // the state; the menu drives it
   edges_mode_->addItems({"Vertical and horizontal", "Vertical", "Horizontal"});
@@ -618,6 +644,8 @@ void MainWindow::Request() {
   r.frame = frame_;
   r.params = config_.detector;
   r.fit = options_.frame_fit;
+  if (use_laser_->isChecked() && source_.startsWith("sim:"))
+    r.laser = config_.calibration ? config_.calibration->model : SimTrueModel();
   r.requested = std::chrono::steady_clock::now();
   requested_serial_ = r.serial;
   requested_at_ = r.requested;
@@ -747,6 +775,7 @@ bool MainWindow::SaveConfig(const QString& path, QString* error) {
   }
   config_path_ = path;
   undo_.setClean();
+  calibration_dirty_ = false;
   UpdateTitle();
   statusBar()->showMessage("Saved " + path, 4000);
   return true;
@@ -775,13 +804,13 @@ bool MainWindow::ExportForHeadless(const QString& config_path, QString* command,
 void MainWindow::UpdateTitle() {
   const QString name =
       config_path_.isEmpty() ? "untitled config" : QFileInfo(config_path_).fileName();
-  setWindowModified(!undo_.isClean());
+  setWindowModified(!undo_.isClean() || calibration_dirty_);
   setWindowTitle(
       QString("%1[*] - %2 - lintel").arg(name, source_.isEmpty() ? "no source" : source_));
 }
 
 bool MainWindow::MaybeSave() {
-  if (undo_.isClean()) return true;
+  if (undo_.isClean() && !calibration_dirty_) return true;
   const auto answer =
       QMessageBox::question(this, "Unsaved parameters",
                             "The parameters have changed since the config was saved. Save them?",

@@ -26,8 +26,10 @@ class QToolButton;
 
 namespace lintel {
 
+class CalibrationPage;
 class ImageView;
 class ParamPanel;
+class RangePlot;
 class ViewSync;
 
 // "system", "light" or "dark".
@@ -64,6 +66,8 @@ class MainWindow : public QMainWindow {
   bool ExportForHeadless(const QString& config_path, QString* command, QString* error);
   QUndoStack* undo_stack() { return &undo_; }
   ParamPanel* param_panel() { return panel_; }
+  CalibrationPage* calibration_page() { return calibration_page_; }
+  const Config& config() const { return config_; }
 
   // Bookmarks and snapshots.
   void AddBookmark(const QString& note, BookmarkKind kind);
@@ -156,6 +160,10 @@ class MainWindow : public QMainWindow {
   QAction* show_region_ = nullptr;
   QAction* show_doors_ = nullptr;
   QAction* show_truth_ = nullptr;
+  QAction* use_laser_ = nullptr;
+  RangePlot* range_ = nullptr;
+  CalibrationPage* calibration_page_ = nullptr;
+  bool calibration_dirty_ = false;  // a calibration saved into the config, not yet to disk
 };
 
 }  // namespace lintel

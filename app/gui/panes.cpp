@@ -7,8 +7,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/gui/main_window.h"
+#include "core/result_json.h"
 #include "widgets/image_view.h"
 #include "widgets/qt_image.h"
+#include "widgets/range_plot.h"
 #include "widgets/view_sync.h"
 
 namespace lintel {
@@ -31,9 +33,11 @@ void DrawSegments(QPainter& p, const Segments& segments, double k, double width,
   }
 }
 
-void DrawCandidates(QPainter& p, const FrameResult& r) {
+void DrawCandidates(QPainter& p, const FrameResult& r, const std::vector<Verification>& verdicts) {
   const double k = r.working_to_frame;
-  for (const DoorCandidate& d : r.doors) {
+  for (size_t i = 0; i < r.doors.size(); ++i) {
+    const DoorCandidate& d = r.doors[i];
+    const Verification* v = i < verdicts.size() ? &verdicts[i] : nullptr;
     QPainterPath path;
     const float bottom = std::max(d.left_jamb.a.y, d.right_jamb.a.y);
     path.moveTo(d.left_jamb.a.x * k, bottom * k);
@@ -41,13 +45,19 @@ void DrawCandidates(QPainter& p, const FrameResult& r) {
     path.lineTo(d.right_jamb.b.x * k, d.right_jamb.b.y * k);
     path.lineTo(d.right_jamb.a.x * k, bottom * k);
     path.closeSubpath();
-    p.fillPath(path, QColor(255, 40, 40, 80));
-    QPen pen(QColor(255, 230, 0), 2.0);
+    // Green once the laser verified it, red when it refused, yellow while camera-only.
+    p.fillPath(path, v ? (v->verified ? QColor(40, 200, 60, 90) : QColor(255, 40, 40, 60))
+                       : QColor(255, 40, 40, 80));
+    QPen pen(v ? (v->verified ? QColor(40, 230, 80) : QColor(255, 80, 60)) : QColor(255, 230, 0),
+             2.0);
     pen.setCosmetic(true);
     p.setPen(pen);
     for (const Segment* s : {&d.left_jamb, &d.right_jamb, &d.lintel})
       p.drawLine(QPointF(s->a.x * k, s->a.y * k), QPointF(s->b.x * k, s->b.y * k));
-    p.drawText(QPointF(d.bbox.x * k, d.bbox.y * k - 3), QString::number(d.score, 'f', 2));
+    QString label = QString::number(d.score, 'f', 2);
+    if (v)
+      label += v->verified ? QString("  verified %1 m").arg(v->width_m, 0, 'f', 2) : "  refused";
+    p.drawText(QPointF(d.bbox.x * k, d.bbox.y * k - 3), label);
   }
 }
 
@@ -82,6 +92,14 @@ void MainWindow::UpdatePanes() {
   panes_[0]->SetImage(ToQImage(w.camera.image));
   panes_[0]->SetOverlay([result, truth](QPainter& p) {
     if (truth) DrawTruth(p, *result->truth);
+    if (result->laser) {  // the stripe as extracted from the laser-on frame
+      p.setPen(Qt::NoPen);
+      p.setBrush(QColor(255, 40, 40));
+      const auto& st = result->laser->stripe;
+      for (size_t x = 0; x < st.row.size(); ++x)
+        if (st.status[x] == StripeStatus::kFound)
+          p.drawEllipse(QPointF(double(x) + 0.5, st.row[x] + 0.5), 0.9, 0.9);
+    }
   });
   // Edges: vertical in cyan, horizontal in magenta, or one of them in grey.
   const int mode = edges_mode_->currentIndex();
@@ -124,10 +142,26 @@ void MainWindow::UpdatePanes() {
   const bool doors = show_doors_->isChecked();
   panes_[3]->SetOverlay([result, doors, truth](QPainter& p) {
     if (truth) DrawTruth(p, *result->truth);
-    if (doors) DrawCandidates(p, result->result);
+    if (doors) DrawCandidates(p, result->result, result->verifications);
   });
+  int verified = 0;
+  for (const Verification& v : w.verifications) verified += v.verified;
   panes_[3]->SetMessage(
-      QString("%1 candidate%2").arg(r.doors.size()).arg(r.doors.size() == 1 ? "" : "s"));
+      QString("%1 candidate%2").arg(r.doors.size()).arg(r.doors.size() == 1 ? "" : "s") +
+      (w.laser ? QString(", %1 verified").arg(verified) : QString()));
+  // Range pane.
+  if (w.laser) {
+    std::vector<RangeCandidate> spans;
+    const auto boxes = DoorBoxesInSource(r, {});
+    for (size_t i = 0; i < boxes.size() && i < w.verifications.size(); ++i)
+      spans.push_back({boxes[i].x, boxes[i].x + boxes[i].width, w.verifications[i]});
+    range_->SetData(w.laser, spans, w.camera.image.cols);
+  } else {
+    range_->SetMessage(
+        source_.startsWith("sim:")
+            ? "laser verification is off (View)"
+            : "no laser on this source (synthetic scenes have one; devices come next)");
+  }
 }
 
 void MainWindow::Inspect(QPointF f) {

@@ -1,5 +1,6 @@
 #include "app/gui/pipeline_worker.h"
 
+#include "core/result_json.h"
 #include "core/sim_source.h"
 
 namespace lintel {
@@ -91,6 +92,15 @@ void PipelineWorker::Loop() {
             sim::FrameTruth truth;
             sim->RenderFrame(request->frame, false, &truth);
             out->truth = truth;
+          }
+          if (request->laser) {  // the laser-on exposure of the same pose, then verify
+            out->laser_on = sim->RenderFrame(request->frame, true, nullptr);
+            out->laser =
+                AnalyseLaser(out->laser_on, out->read.image, *request->laser, request->params);
+            for (const cv::Rect2f& b : DoorBoxesInSource(out->result, {}))
+              out->verifications.push_back(VerifyOpening(out->laser->range, out->laser->walls, b.x,
+                                                         b.x + b.width, request->params.verify,
+                                                         *request->laser));
           }
         }
       }

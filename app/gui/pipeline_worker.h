@@ -14,6 +14,7 @@
 
 #include "core/camera_frame.h"
 #include "core/frame_cache.h"
+#include "core/laser/laser_frame.h"
 #include "core/params.h"
 #include "core/pipeline.h"
 #include "core/sim/truth.h"
@@ -27,6 +28,7 @@ struct WorkRequest {
   int frame = 0;
   DetectorParams params;
   FrameFit fit = FrameFit::kFit;
+  std::optional<LaserModel> laser;  // verify with the laser (sim: sources)
   SteadyTime requested{};
 };
 
@@ -39,6 +41,11 @@ struct WorkResult {
   FrameResult result;
   DetectorParams params;
   std::optional<sim::FrameTruth> truth;  // sim: sources
+  // sim: sources with a laser model: the laser-on frame of the same pose, its range profile
+  // and each candidate's verification (in candidate order).
+  std::optional<LaserFrame> laser;
+  cv::Mat laser_on;
+  std::vector<Verification> verifications;
   SteadyTime requested{}, done{};
 };
 

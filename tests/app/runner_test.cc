@@ -326,3 +326,41 @@ INSTANTIATE_TEST_SUITE_P(AllScenes, VerifyScene,
 
 }  // namespace
 }  // namespace lintel
+
+namespace lintel {
+namespace {
+
+TEST_F(RunnerTest, CalibrateSavesOnlyAnAcceptedCalibrationAndBadSamplesAreNamed) {
+  const std::string config = (dir_ / "cal.json").string();
+  // Accepted: saved into the config with its samples and statistics.
+  const Outcome good = Lintel({"--no-gui", "calibrate", "--sim-distances", "0.8,1.2,1.6,2.0,2.5,3.0,3.6",
+                               "--save-calibration", config, "--out", (dir_ / "samples.json").string()});
+  ASSERT_EQ(good.exit_code, 0) << good.out << good.err;
+  EXPECT_NE(good.out.find("accepted"), std::string::npos) << good.out;
+  const auto saved = nlohmann::json::parse(std::ifstream(config));
+  ASSERT_TRUE(saved.contains("calibration"));
+  EXPECT_EQ(saved["calibration"]["samples"].size(), 7u);
+  EXPECT_NEAR(saved["calibration"]["model"]["fy"].get<double>(), 554.26, 2.0);
+  std::stringstream before;
+  before << std::ifstream(config).rdbuf();
+  // Refused: too few distances, one typed in centimetres, one duplicate. Nothing is written.
+  std::ofstream(dir_ / "bad.json") << R"({"samples": [{"distance_m": 1.0, "row": 375.0},
+      {"distance_m": 150, "row": 300.0}, {"distance_m": 1.0, "row": 375.1},
+      {"distance_m": 2.0, "row": 319.0}]})";
+  const Outcome bad = Lintel({"--no-gui", "--config", config, "calibrate", "--samples", (dir_ / "bad.json").string(),
+                              "--save-calibration", config});
+  EXPECT_EQ(bad.exit_code, 4) << bad.out;
+  EXPECT_NE(bad.out.find("(150.000 m) left out: distance 150 m is outside"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("exists already"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("calibration not saved"), std::string::npos) << bad.out;
+  std::stringstream after;
+  after << std::ifstream(config).rdbuf();
+  EXPECT_EQ(before.str(), after.str());
+  // The saved calibration is read back with the config.
+  const Outcome dump = Lintel({"--no-gui", "--config", config, "--dump-config"});
+  ASSERT_EQ(dump.exit_code, 0) << dump.err;
+  EXPECT_NE(dump.out.find("\"calibration\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lintel

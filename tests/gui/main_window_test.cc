@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -16,6 +17,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "app/gui/calibration_page.h"
 #include "core/param_table.h"
 #include "core/result_json.h"
 #include "tests/core/test_scenes.h"
@@ -161,6 +163,47 @@ class MainWindowTest : public QObject {
     w.GoToFrame(50);
     QVERIFY(WaitShown(w, 50));
     QCOMPARE(cv::norm(a, w.shown()->read.image, cv::NORM_INF), 0.0);
+  }
+
+  void syntheticScenesAreVerifiedWithTheLaserAndShownInTheRangePane() {
+    MainWindow w(Options());
+    w.OpenSource("sim:cabinet");
+    QVERIFY(WaitShown(w, 0));
+    w.GoToFrame(40);
+    QVERIFY(WaitShown(w, 40));
+    QVERIFY(w.shown()->laser.has_value());
+    QVERIFY(w.shown()->laser->stripe.found() > 300);
+    QCOMPARE(w.shown()->verifications.size(), w.shown()->result.doors.size());
+    for (const Verification& v : w.shown()->verifications)
+      QVERIFY2(!v.verified, v.reason.c_str());  // cabinets only
+  }
+
+  void calibrationPageCapturesFitsAndRestoresThePreviousFit() {
+    MainWindow w(Options());
+    CalibrationPage* page = w.calibration_page();
+    QVERIFY(!page->Capture(0.0));  // typed as 0
+    QVERIFY(page->message().contains("outside 0.3 to 10 m"));
+    QVERIFY(!page->Capture(150.0));  // typed in centimetres
+    for (double d : {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6}) QVERIFY(page->Capture(d));
+    QVERIFY(!page->Capture(2.0));  // a duplicate
+    QVERIFY(page->message().contains("exists already"));
+    QSignalSpy fitted(page, &CalibrationPage::fitted);
+    page->Fit();
+    QVERIFY(fitted.wait(30000));
+    QVERIFY(page->report() && page->report()->accepted);
+    const double fy7 = page->report()->calibration.model.fy;
+    QVERIFY(page->Capture(4.2));
+    page->Fit();
+    QVERIFY(fitted.wait(30000));
+    QCOMPARE(int(page->report()->calibration.samples.size()), 8);
+    page->DeleteSample(7);  // the last one: the 7-sample fit comes back
+    QVERIFY(page->report());
+    QCOMPARE(page->report()->calibration.model.fy, fy7);
+    QSignalSpy saved(page, &CalibrationPage::saveRequested);
+    page->findChild<QPushButton*>(QString(), Qt::FindChildrenRecursively);
+    emit page->saveRequested(page->report()->calibration);
+    QVERIFY(w.config().calibration.has_value());
+    QVERIFY(w.isWindowModified());
   }
 
   void exportedConfigGivesTheRunnerTheSameDetections() {

@@ -1,0 +1,76 @@
+#include "widgets/range_plot.h"
+
+#include <QPainter>
+#include <algorithm>
+
+namespace lintel {
+
+RangePlot::RangePlot(QWidget* parent) : QWidget(parent) {
+  setObjectName("range-plot");
+  setMinimumHeight(140);
+}
+
+void RangePlot::SetData(const std::optional<LaserFrame>& laser,
+                        std::vector<RangeCandidate> candidates, int width) {
+  laser_ = laser;
+  candidates_ = std::move(candidates);
+  width_ = std::max(1, width);
+  message_.clear();
+  update();
+}
+
+void RangePlot::SetMessage(const QString& message) {
+  message_ = message;
+  laser_.reset();
+  candidates_.clear();
+  update();
+}
+
+void RangePlot::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), palette().color(QPalette::Base));
+  const QRectF plot = QRectF(rect()).adjusted(44, 8, -8, -22);
+  const double zmax = 6.0;  // m shown
+  auto X = [&](double column) { return plot.left() + column / width_ * plot.width(); };
+  auto Y = [&](double z) { return plot.bottom() - std::clamp(z / zmax, 0.0, 1.0) * plot.height(); };
+  p.setPen(palette().color(QPalette::Mid));
+  for (int m = 0; m <= 6; ++m) {
+    p.drawLine(QPointF(plot.left(), Y(m)), QPointF(plot.right(), Y(m)));
+    p.drawText(QRectF(0, Y(m) - 8, 40, 16), Qt::AlignRight | Qt::AlignVCenter,
+               QString("%1 m").arg(m));
+  }
+  p.drawText(QRectF(plot.left(), plot.bottom() + 4, plot.width(), 16), Qt::AlignCenter,
+             "image column; forward range of the laser return");
+  if (!message_.isEmpty() || !laser_) {
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(plot, Qt::AlignCenter, message_.isEmpty() ? "no laser data" : message_);
+    return;
+  }
+  // Candidates: green verified, red refused, with the reason.
+  for (const RangeCandidate& c : candidates_) {
+    const QColor colour = c.verdict.verified ? QColor(40, 180, 60, 60) : QColor(220, 50, 40, 50);
+    const QRectF span(QPointF(X(c.u0), plot.top()), QPointF(X(c.u1), plot.bottom()));
+    p.fillRect(span, colour);
+    p.setPen(c.verdict.verified ? QColor(30, 140, 40) : QColor(190, 40, 30));
+    const QString text = c.verdict.verified ? QString("verified %1 m wide at %2 m")
+                                                  .arg(c.verdict.width_m, 0, 'f', 2)
+                                                  .arg(c.verdict.distance_m, 0, 'f', 1)
+                                            : QString::fromStdString(c.verdict.reason);
+    p.drawText(span.adjusted(2, 2, 300, 0), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, text);
+  }
+  // Returns.
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(230, 40, 40));
+  for (const RangePoint& q : laser_->range.points)
+    p.drawEllipse(QPointF(X(q.column), Y(q.z)), 1.6, 1.6);
+  // Wall segments as lines through their end points.
+  QPen seg(QColor(40, 120, 255), 2.5);
+  p.setPen(seg);
+  for (const WallSegment& s : laser_->walls) {
+    const RangePoint& a = laser_->range.points[size_t(s.first)];
+    const RangePoint& b = laser_->range.points[size_t(s.last)];
+    p.drawLine(QPointF(X(a.column), Y(a.z)), QPointF(X(b.column), Y(b.z)));
+  }
+}
+
+}  // namespace lintel
