@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/edit_distance.h"
+
 namespace lintel {
 namespace {
 
@@ -117,19 +119,19 @@ const std::vector<ParamSpec>& Table() {
                    "(near doors cut by the frame; coverage matching only)"),
       LINTEL_PARAM("stripe.min_peak", kDouble, stripe.min_peak, 14, 14, 1, 255, 1, "8-bit",
                    "Weakest laser stripe accepted, as background-free redness R - max(G, B)"),
-      LINTEL_PARAM("stripe.saturation", kDouble, stripe.saturation, 250, 250, 100, 255, 1,
-                   "8-bit", "A red value this high at the peak is clipped: its centre is unknown"),
-      LINTEL_PARAM("stripe.ambiguity", kDouble, stripe.ambiguity, 0.5, 0.5, 0.05, 1, 0.05,
-                   "ratio", "A second peak this strong relative to the first is a reflection"),
-      LINTEL_PARAM("stripe.continuity_px", kDouble, stripe.continuity_px, 3, 3, 0.5, 20, 0.5,
-                   "px", "Rows of neighbouring columns closer than this count as one stripe"),
-      LINTEL_PARAM("stripe.single_frame_confidence", kDouble, stripe.single_frame_confidence,
-                   0.5, 0.5, 0.05, 1, 0.05, "factor",
+      LINTEL_PARAM("stripe.saturation", kDouble, stripe.saturation, 250, 250, 100, 255, 1, "8-bit",
+                   "A red value this high at the peak is clipped: its centre is unknown"),
+      LINTEL_PARAM("stripe.ambiguity", kDouble, stripe.ambiguity, 0.5, 0.5, 0.05, 1, 0.05, "ratio",
+                   "A second peak this strong relative to the first is a reflection"),
+      LINTEL_PARAM("stripe.continuity_px", kDouble, stripe.continuity_px, 3, 3, 0.5, 20, 0.5, "px",
+                   "Rows of neighbouring columns closer than this count as one stripe"),
+      LINTEL_PARAM("stripe.single_frame_confidence", kDouble, stripe.single_frame_confidence, 0.5,
+                   0.5, 0.05, 1, 0.05, "factor",
                    "Confidence factor when no laser-off frame is available"),
-      LINTEL_PARAM("verify.wall_min_length", kDouble, verify.wall_min_length, 0.25, 0.25, 0.05,
-                   2, 0.05, "m", "Wall seen on each side of the opening, at least"),
-      LINTEL_PARAM("verify.max_angle_deg", kDouble, verify.max_angle_deg, 8, 8, 0.5, 45, 0.5,
-                   "deg", "The wall lines left and right of the opening are this close to parallel"),
+      LINTEL_PARAM("verify.wall_min_length", kDouble, verify.wall_min_length, 0.25, 0.25, 0.05, 2,
+                   0.05, "m", "Wall seen on each side of the opening, at least"),
+      LINTEL_PARAM("verify.max_angle_deg", kDouble, verify.max_angle_deg, 8, 8, 0.5, 45, 0.5, "deg",
+                   "The wall lines left and right of the opening are this close to parallel"),
       LINTEL_PARAM("verify.max_offset", kDouble, verify.max_offset, 0.05, 0.05, 0.005, 0.5, 0.005,
                    "m", "The right wall lies this close to the left wall's line"),
       LINTEL_PARAM("verify.min_width", kDouble, verify.min_width, 0.70, 0.70, 0.3, 3, 0.01, "m",
@@ -151,21 +153,6 @@ const std::vector<ParamSpec>& Table() {
 }
 
 #undef LINTEL_PARAM
-
-size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
 
 }  // namespace
 
