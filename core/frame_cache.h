@@ -1,14 +1,17 @@
 // Exact random access over any frame source: frame N is always the N-th decoded frame,
 // however it was reached. Seekable sources (sim:, image folders) jump directly; a video is
-// decoded forward, recent frames are kept in an LRU cache, and a step back beyond the cache
-// re-decodes from the start rather than trusting a container seek
-// (CAP_PROP_POS_FRAMES lands on a keyframe or off by a few frames for some codecs).
+// decoded forward and recent frames are kept in an LRU cache. A step back beyond the cache
+// seeks by the frame's presentation time, recorded when it was first decoded (the decoder
+// starts from the keyframe before it), and checks the timestamp of the frame it lands on;
+// only if that does not match does it decode again from the first frame. A frame count from
+// CAP_PROP_POS_FRAMES is never trusted: it lands off by a few frames for some codecs.
 #pragma once
 
 #include <list>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/frame_source.h"
 
@@ -26,6 +29,8 @@ class FrameCache {
   std::string Description() const { return source_->Description(); }
   FrameSource& source() { return *source_; }
   int decoded_frames() const { return decoded_; }  // frames decoded so far (cost of seeking)
+  int timestamp_seeks() const { return timestamp_seeks_; }  // backward jumps served by a seek
+  int restarts() const { return restarts_; }  // backward jumps that decoded from the start
 
  private:
   FrameCache() = default;
@@ -37,7 +42,10 @@ class FrameCache {
   size_t capacity_ = 160;
   int next_ = 0;  // index the source reads next
   int frame_count_ = -1;
-  int decoded_ = 0;
+  int decoded_ = 0, timestamp_seeks_ = 0, restarts_ = 0;
+  std::vector<double> times_;  // presentation time (ms) of each frame decoded in order, or NaN
+  bool SeekByTime(int index);
+  int IndexOfTime(double ms) const;
   std::map<int, FrameRead> cache_;
   std::list<int> lru_;  // most recent first
 };

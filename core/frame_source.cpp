@@ -82,8 +82,14 @@ class VideoSource : public FrameSource {
       return r;
     }
     r.status = FrameRead::Status::kFrame;
+    r.timestamp_ms = capture_.get(cv::CAP_PROP_POS_MSEC);
     ++next_;
     return r;
+  }
+  bool SeekTime(double ms) override {
+    if (!capture_.set(cv::CAP_PROP_POS_MSEC, ms)) return false;
+    ended_ = false;
+    return true;
   }
 
  private:

@@ -13,10 +13,11 @@ namespace lintel {
 struct FrameRead {
   enum class Status { kFrame, kEnd, kError };
   Status status = Status::kEnd;
-  cv::Mat image;      // 8-bit BGR
-  int index = 0;      // frame number in the source, from 0
-  std::string name;   // image file name, or "" for video frames
-  std::string error;  // kError: what went wrong, naming file and frame
+  cv::Mat image;             // 8-bit BGR
+  int index = 0;             // frame number in the source, from 0
+  std::string name;          // image file name, or "" for video frames
+  std::string error;         // kError: what went wrong, naming file and frame
+  double timestamp_ms = -1;  // video: the frame's presentation time (-1 unknown)
 };
 
 class FrameSource {
@@ -28,6 +29,9 @@ class FrameSource {
   // Random access: the next Read() returns frame `index` exactly.
   virtual bool CanSeek() const { return false; }
   virtual bool Seek(int /*index*/) { return false; }
+  // Video: repositions near a presentation time; the next Read() tells by its timestamp
+  // which frame it landed on (the index it reports is not trusted after this).
+  virtual bool SeekTime(double /*ms*/) { return false; }
   // kError reads after which the source cannot continue (video) vs. can (image folder).
   virtual bool CanContinueAfterError() const { return false; }
 };
