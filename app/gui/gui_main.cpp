@@ -12,6 +12,13 @@
 namespace lintel {
 
 int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
+  // Without a display Qt would abort with a terse message; say what to do instead.
+  if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+      qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    std::cerr << "lintel: no display for the tuning bench (DISPLAY and WAYLAND_DISPLAY are unset); "
+                 "run headless with --no-gui, or set QT_QPA_PLATFORM=offscreen\n";
+    return kExitUsage;
+  }
   QApplication app(argc, argv);
   QApplication::setOrganizationName("lintel");
   QApplication::setApplicationName("lintel");
