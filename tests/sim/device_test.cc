@@ -227,3 +227,103 @@ TEST_F(DeviceServerTest, UnplugRemovesThePortAndReplugRestoresIt) {
 
 }  // namespace
 }  // namespace lintel::sim
+
+// The host side's safety interlocks (core/devices/controller.h) against the simulated
+// controller over the same pseudo-terminal.
+#include "core/devices/controller.h"
+
+namespace lintel::sim {
+namespace {
+
+double Seconds() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+// Ticks until `done` holds or the deadline passes (each Tick waits on the tty, no sleeps).
+template <typename F>
+bool TickUntil(devices::Controller& c, F done, double deadline_s) {
+  const double end = Seconds() + deadline_s;
+  while (Seconds() < end) {
+    c.Tick(Seconds(), 10);
+    if (done()) return true;
+  }
+  return false;
+}
+
+TEST_F(DeviceServerTest, TheLaserTurnsItselfOffAtItsLimitWithoutBeingTold) {
+  std::string error;
+  devices::SafetyLimits limits;
+  limits.laser_max_on_s = 0.3;
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), limits);
+  ASSERT_TRUE(c.link_ok()) << error;
+  const double start = Seconds();
+  c.SetLaser(true, start);
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().laser == std::optional<bool>(true); }, 3));
+  // Nobody says "off": the interlock does, and the controller reports it.
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().laser == std::optional<bool>(false); }, 3));
+  EXPECT_GE(Seconds() - start, 0.3);
+  EXPECT_FALSE(c.laser_commanded());
+  EXPECT_FALSE(server_->Rig().laser_on);
+}
+
+TEST_F(DeviceServerTest, ServoCommandsAreClampedAndRateLimitedWithTheLatestWinning) {
+  std::string error;
+  devices::SafetyLimits limits;
+  limits.pan_max = 220;
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), limits);
+  ASSERT_TRUE(c.link_ok()) << error;
+  const double t = Seconds();
+  c.Tick(t);
+  for (int d = 181; d <= 400; ++d) c.SetPan(d);  // a slider dragged far past the limit
+  c.Tick(t + 0.001);                             // still inside the 50 ms interval: nothing
+  c.Tick(t + 0.06);                              // one command, the latest, clamped
+  int pan_commands = 0;
+  for (const auto& e : c.log())
+    if (e.sent && e.packet.type == uint8_t(protocol::PacketType::kPanFixed)) {
+      ++pan_commands;
+      EXPECT_EQ(e.packet.payload, 220);
+    }
+  EXPECT_EQ(pan_commands, 1);
+  EXPECT_TRUE(TickUntil(
+      c, [&] { return c.state().pan == std::optional<int>(220); }, 5));
+}
+
+TEST_F(DeviceServerTest, QuittingAndUnpluggingLeaveTheLaserOff) {
+  std::string error;
+  {
+    devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {});
+    c.SetLaser(true, Seconds());
+    ASSERT_TRUE(TickUntil(
+        c, [&] { return c.state().laser == std::optional<bool>(true); }, 3));
+  }  // the controller object goes away: it says "laser off" first
+  Port port(server_->controller_path());
+  EXPECT_TRUE(port.WaitFor([](const Packet& p) { return p == protocol::Laser(false); },
+                           std::chrono::milliseconds(3000)));
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {});
+  c.SetLaser(true, Seconds());
+  server_->Unplug();
+  EXPECT_TRUE(TickUntil(
+      c, [&] { return !c.link_ok(); }, 3));
+  EXPECT_FALSE(c.laser_commanded());
+  EXPECT_FALSE(c.last_error().empty());
+}
+
+TEST_F(DeviceServerTest, EmergencyStopTurnsTheLaserOffAndHoldsTheServos) {
+  std::string error;
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {});
+  c.SetLaser(true, Seconds());
+  c.SetPan(260);
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().pan && *c.state().pan > 190; }, 3));
+  c.EmergencyStop(Seconds());
+  const int held = *c.state().pan;
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().laser == std::optional<bool>(false); }, 3));
+  TickUntil(
+      c, [] { return false; }, 0.3);               // let the servo settle on the hold command
+  EXPECT_LE(std::abs(*c.state().pan - held), 10);  // it stopped near where it was, not at 260
+  EXPECT_LT(*c.state().pan, 255);
+}
+
+}  // namespace
+}  // namespace lintel::sim

@@ -1,0 +1,176 @@
+#include "core/devices/controller.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+namespace lintel::devices {
+namespace {
+
+class PosixSerial : public Transport {
+ public:
+  explicit PosixSerial(int fd) : fd_(fd) {}
+  ~PosixSerial() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  bool Write(std::span<const uint8_t> bytes) override {
+    size_t done = 0;
+    while (fd_ >= 0 && done < bytes.size()) {
+      const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return Fail("write");
+      done += size_t(n);
+    }
+    return fd_ >= 0;
+  }
+  std::vector<uint8_t> Read(int timeout_ms) override {
+    std::vector<uint8_t> out;
+    if (fd_ < 0) return out;
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) <= 0) return out;
+    if (p.revents & (POLLHUP | POLLERR | POLLNVAL)) {
+      Fail("the device went away");
+      return out;
+    }
+    uint8_t buf[512];
+    const ssize_t n = ::read(fd_, buf, sizeof(buf));
+    if (n > 0)
+      out.assign(buf, buf + n);
+    else if (n == 0 || (errno != EAGAIN && errno != EINTR))
+      Fail("read");
+    return out;
+  }
+  bool IsOpen() const override { return fd_ >= 0; }
+  std::string error() const override { return error_; }
+
+ private:
+  bool Fail(const char* what) {
+    error_ = std::string(what) + (errno ? std::string(": ") + std::strerror(errno) : std::string());
+    ::close(fd_);
+    fd_ = -1;
+    return false;
+  }
+  int fd_;
+  std::string error_;
+};
+
+}  // namespace
+
+std::unique_ptr<Transport> OpenSerial(const std::string& path, std::string* error) {
+  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    *error = path + ": " + std::strerror(errno);
+    return nullptr;
+  }
+  termios t{};
+  if (::tcgetattr(fd, &t) != 0) {
+    *error = path + ": not a serial device";
+    ::close(fd);
+    return nullptr;
+  }
+  ::cfmakeraw(&t);
+  ::cfsetspeed(&t, B115200);
+  ::tcsetattr(fd, TCSANOW, &t);
+  return std::make_unique<PosixSerial>(fd);
+}
+
+Controller::Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits)
+    : link_(std::move(link)), limits_(limits) {}
+
+Controller::~Controller() {
+  if (link_ && link_->IsOpen()) Send(protocol::Laser(false), now_s_);  // never left on
+}
+
+void Controller::Send(const protocol::Packet& p, double now_s) {
+  log_.push_back({now_s, true, p, protocol::Describe(p)});
+  if (log_.size() > 2000) log_.pop_front();
+  const auto bytes = protocol::Encode(p);
+  if (!link_ || !link_->Write(bytes)) {
+    failed_ = true;
+    error_ = link_ ? link_->error() : "no link";
+  }
+}
+
+void Controller::SetPan(int degrees) {
+  pending_pan_ = std::clamp(degrees, limits_.pan_min, limits_.pan_max);
+}
+void Controller::SetTilt(int degrees) {
+  pending_tilt_ = std::clamp(degrees, limits_.tilt_min, limits_.tilt_max);
+}
+
+void Controller::SetLaser(bool on, double now_s) {
+  if (on && !laser_on_) laser_since_s_ = now_s;
+  laser_on_ = on;
+  Send(protocol::Laser(on), now_s);
+}
+
+void Controller::EmergencyStop(double now_s) {
+  laser_on_ = false;
+  Send(protocol::Laser(false), now_s);
+  // Hold the servos: drop what is pending and command where they are now.
+  pending_pan_.reset();
+  pending_tilt_.reset();
+  if (state_.pan) Send(protocol::PanFixed(*state_.pan), now_s);
+  if (state_.tilt) Send(protocol::TiltFixed(*state_.tilt), now_s);
+}
+
+double Controller::laser_remaining_s(double now_s) const {
+  return laser_on_ ? std::max(0.0, limits_.laser_max_on_s - (now_s - laser_since_s_)) : 0.0;
+}
+
+void Controller::Tick(double now_s, int read_timeout_ms) {
+  now_s_ = now_s;
+  // The on-time interlock: whatever the caller does or forgets, the laser goes off.
+  if (laser_on_ && now_s - laser_since_s_ >= limits_.laser_max_on_s) SetLaser(false, now_s);
+  if (now_s - last_servo_s_ >= limits_.servo_interval_s && (pending_pan_ || pending_tilt_)) {
+    if (pending_pan_) Send(protocol::PanFixed(*pending_pan_), now_s);
+    if (pending_tilt_) Send(protocol::TiltFixed(*pending_tilt_), now_s);
+    pending_pan_.reset();
+    pending_tilt_.reset();
+    last_servo_s_ = now_s;
+  }
+  if (!link_ || !link_->IsOpen()) {
+    failed_ = true;
+    laser_on_ = false;  // the controller loses the laser with the link (and the host forgets it)
+    return;
+  }
+  const std::vector<uint8_t> bytes = link_->Read(read_timeout_ms);
+  if (!link_->IsOpen()) {
+    failed_ = true;
+    error_ = link_->error();
+    laser_on_ = false;
+    return;
+  }
+  std::vector<protocol::StreamParser::Event> events;
+  parser_.Feed(bytes, &events);
+  state_.garbage_bytes = parser_.garbage_bytes();
+  state_.bad_packets = parser_.errors();
+  state_.packets = parser_.packets();
+  for (const auto& e : events) {
+    if (e.kind != protocol::StreamParser::Event::Kind::kPacket) continue;
+    const protocol::Packet& p = e.packet;
+    log_.push_back({now_s, false, p, protocol::Describe(p)});
+    if (log_.size() > 2000) log_.pop_front();
+    using protocol::PacketType;
+    const auto type = static_cast<PacketType>(p.type);
+    if (type == PacketType::kPanFixed)
+      state_.pan = p.payload;
+    else if (type == PacketType::kTiltFixed)
+      state_.tilt = p.payload;
+    else if (type == PacketType::kLaser)
+      state_.laser = p.payload == 1;
+    else if (type == PacketType::kGyroscope)
+      state_.gyro_deg_s = protocol::Signed(p.payload) / 100.0;
+    else if (type == PacketType::kAccelerometer)
+      state_.accel_mm_s2 = protocol::Signed(p.payload);
+    else if (p.type >= uint8_t(PacketType::kSonar0) && p.type <= uint8_t(PacketType::kSonar8))
+      state_.sonar_cm[size_t(p.type - uint8_t(PacketType::kSonar0))] = p.payload;
+  }
+}
+
+}  // namespace lintel::devices

@@ -1,0 +1,93 @@
+// The main controller as the host drives it, with safety interlocks that no caller can
+// bypass: the laser switches itself off after a maximum on-time and whenever the link is
+// closed or fails; pan and tilt commands are clamped to configured limits and sent at a
+// limited rate with the latest value winning; an emergency stop turns the laser off and
+// holds the servos where they are. Time is passed in (Tick), so the logic is deterministic;
+// the byte link is a small interface (a POSIX tty here; Qt SerialPort in the app later).
+// Groundwork for issue 6.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/protocol/controller_protocol.h"
+
+namespace lintel::devices {
+
+class Transport {
+ public:
+  virtual ~Transport() = default;
+  virtual bool Write(std::span<const uint8_t> bytes) = 0;
+  // Bytes that arrived, waiting up to timeout_ms for the first; empty on timeout or error.
+  virtual std::vector<uint8_t> Read(int timeout_ms) = 0;
+  virtual bool IsOpen() const = 0;
+  virtual std::string error() const = 0;
+};
+
+// A serial device (or a pseudo-terminal) in raw mode at 115200 baud.
+std::unique_ptr<Transport> OpenSerial(const std::string& path, std::string* error);
+
+struct SafetyLimits {
+  double laser_max_on_s = 2.0;        // the laser runs intermittently: power and heat
+  int pan_min = 90, pan_max = 270;    // protocol degrees (180 straight ahead)
+  int tilt_min = 60, tilt_max = 120;  // (90 level)
+  double servo_interval_s = 0.05;     // at most 20 servo commands a second
+};
+
+struct ControllerState {
+  std::optional<int> pan, tilt;  // as last reported by the controller
+  std::optional<bool> laser;     // as last reported
+  std::array<std::optional<int>, protocol::kSonarCount> sonar_cm;
+  std::optional<double> gyro_deg_s, accel_mm_s2;
+  size_t garbage_bytes = 0, bad_packets = 0, packets = 0;
+};
+
+struct PacketLogEntry {
+  double time_s = 0;
+  bool sent = false;
+  protocol::Packet packet;
+  std::string text;  // decoded
+};
+
+class Controller {
+ public:
+  Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits);
+  ~Controller();  // the laser goes off before the link closes
+
+  void SetPan(int degrees);  // clamped; sent at the next allowed Tick
+  void SetTilt(int degrees);
+  void SetLaser(bool on, double now_s);
+  void EmergencyStop(double now_s);
+  // Sends what is due, enforces the laser's on-time, reads and parses reports.
+  void Tick(double now_s, int read_timeout_ms = 0);
+
+  const ControllerState& state() const { return state_; }
+  bool laser_commanded() const { return laser_on_; }
+  double laser_remaining_s(double now_s) const;
+  const std::deque<PacketLogEntry>& log() const { return log_; }
+  bool link_ok() const { return link_ && link_->IsOpen() && !failed_; }
+  std::string last_error() const { return error_; }
+
+ private:
+  void Send(const protocol::Packet& p, double now_s);
+  std::unique_ptr<Transport> link_;
+  SafetyLimits limits_;
+  protocol::StreamParser parser_;
+  ControllerState state_;
+  std::optional<int> pending_pan_, pending_tilt_;
+  double last_servo_s_ = -1e9;
+  bool laser_on_ = false;
+  double laser_since_s_ = 0;
+  bool failed_ = false;
+  std::string error_;
+  std::deque<PacketLogEntry> log_;
+  double now_s_ = 0;
+};
+
+}  // namespace lintel::devices
