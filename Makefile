@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: deps configure build run test bench clean
+.PHONY: deps configure build run test bench fuzz clean
 
 deps:
 	./scripts/install-deps.sh
@@ -27,6 +27,10 @@ bench: build
 	$(BUILD)/tests/bench/lintel_bench --benchmark_min_time=0.2
 	$(BUILD)/tests/bench/lintel_sim_bench --benchmark_min_time=0.2
 	QT_QPA_PLATFORM=offscreen $(BUILD)/tests/bench/lintel_gui_bench
+
+# The protocol parsers under libFuzzer with ASan and UBSan, for FUZZ_SECONDS each.
+fuzz: deps
+	./scripts/fuzz.sh
 
 clean:
 	rm -rf $(BUILD)

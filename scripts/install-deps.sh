@@ -7,7 +7,7 @@ packages=(
   libopencv-dev nlohmann-json3-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   qt6-base-dev qt6-charts-dev qt6-qpa-plugins libgl1-mesa-dev fonts-dejavu-core
-  libceres-dev
+  libceres-dev clang libclang-rt-14-dev
   xvfb xauth
 )
 
