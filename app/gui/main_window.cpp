@@ -38,6 +38,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <utility>
 
 #include "app/gui/calibration_page.h"
 #include "app/gui/param_command.h"
@@ -575,7 +576,7 @@ void MainWindow::OnOpened(const OpenResult& r) {
     Request();  // the worker kept the previous source; show its frame again
     return;
   }
-  if (spec != source_) frame_ = 0;
+  if (spec != source_) frame_ = std::exchange(restore_frame_, 0);  // the saved frame, once
   source_ = spec;
   frame_count_ = r.frame_count;
   fps_ = 15;
@@ -896,8 +897,8 @@ void MainWindow::RestoreSettings() {
   config_path_ = s.value("config_path").toString();
   const QString source = s.value("source").toString();
   if (!source.isEmpty()) {
+    restore_frame_ = std::max(0, s.value("frame").toInt());
     OpenSource(source);
-    frame_ = s.value("frame").toInt();
   }
 }
 

@@ -127,6 +127,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<PipelineWorker> worker_;
   QString source_, pending_source_;
   int frame_ = 0, frame_count_ = -1;
+  int restore_frame_ = 0;  // the last session's frame, for the source it reopens
   double fps_ = 15;
   uint64_t next_serial_ = 1, requested_serial_ = 0;
   SteadyTime requested_at_{};

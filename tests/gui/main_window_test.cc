@@ -9,6 +9,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -71,6 +72,9 @@ class MainWindowTest : public QObject {
     QVERIFY(dir_.isValid());
     qputenv("XDG_CONFIG_HOME", dir_.filePath("config").toUtf8());  // keep QSettings in the sandbox
     QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("lintel-tests");
+    QCoreApplication::setApplicationName("lintel-tests");
+    QSettings().clear();
     door_image_ = dir_.filePath("door.png");
     QVERIFY(cv::imwrite(door_image_.toStdString(), test::DrawDoor().frame));
     // A video whose frames all differ (a moving door and the index as a bar code), MPEG-4
@@ -293,6 +297,29 @@ class MainWindowTest : public QObject {
     Run bad = Lintel({"--no-gui", "check", "--bookmarks", file, "--set", "match.min_height=240"});
     QCOMPARE(bad.exit_code, 4);
     QVERIFY2(bad.out.contains("regressed"), qPrintable(bad.out));
+  }
+
+  void theNextStartRestoresSourceFrameAndParameters() {
+    QSettings().clear();
+    MainWindowOptions o;
+    o.restore_settings = true;
+    {
+      MainWindow w(o);
+      w.OpenSource("sim:junction");
+      QVERIFY(WaitShown(w, 0));
+      w.GoToFrame(33);
+      w.SetParam("match.min_height", 90);
+      QVERIFY(WaitShown(w, 33));
+      QString error;
+      QVERIFY2(w.SaveConfig(dir_.filePath("restore.json"), &error),
+               qPrintable(error));  // clean: no prompt
+      QVERIFY(w.close());
+    }
+    MainWindow again(o);
+    QVERIFY(WaitShown(again, 33));
+    QCOMPARE(again.source(), QString("sim:junction"));
+    QCOMPARE(again.params().match.min_height, 90.0);
+    QVERIFY(!again.isWindowModified());
   }
 
   void snapshotWritesAllPanesAndASidecar() {
