@@ -49,7 +49,7 @@ std::optional<std::vector<LaserCalibration::Sample>> LoadSamples(const std::stri
 std::optional<LaserCalibration> SimCalibration(const DetectorParams& params, std::string* report) {
   std::vector<LaserCalibration::Sample> samples;
   unsigned seed = 100;
-  for (double d : {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6, 4.2}) {
+  for (double d : kSimCalibrationDistances) {
     std::string error;
     const auto s = CaptureSimSample(d, seed++, params.stripe, &error);
     if (s && !calibration::SampleProblem(*s, samples)) samples.push_back(*s);

@@ -7,6 +7,7 @@
 
 #include "app/gui/calibration_page.h"
 #include "app/gui/main_window.h"
+#include "core/laser/laser_frame.h"
 #include "core/param_table.h"
 
 namespace lintel {
@@ -50,7 +51,7 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
   window.show();
   if (o.calibration_demo) {
     CalibrationPage* page = window.calibration_page();
-    for (double d : {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6, 4.2}) page->Capture(d);
+    for (double d : kSimCalibrationDistances) page->Capture(d);
     if (auto* dock = window.findChild<QDockWidget*>("dock-calibration")) dock->raise();
     page->Fit();
     if (!o.screenshot.empty()) {

@@ -339,26 +339,7 @@ void MainWindow::BuildDocks() {
   connect(bookmark_list_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
     GoToFrame(bookmarks_[size_t(bookmark_list_->row(item))].frame);
   });
-  connect(add, &QPushButton::clicked, this, [this] {
-    QDialog dialog(this);
-    dialog.setWindowTitle("Bookmark frame " + QString::number(frame_));
-    auto* form = new QVBoxLayout(&dialog);
-    auto* note = new QLineEdit(&dialog);
-    note->setPlaceholderText("missed door, false positive on the cabinet, ...");
-    auto* kind = new QComboBox(&dialog);
-    kind->addItems({"detections are correct", "a door is missed", "a detection is false"});
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-    form->addWidget(new QLabel("Note:", &dialog));
-    form->addWidget(note);
-    form->addWidget(kind);
-    form->addWidget(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    if (dialog.exec() != QDialog::Accepted) return;
-    const BookmarkKind kinds[] = {BookmarkKind::kCorrect, BookmarkKind::kMissedDoor,
-                                  BookmarkKind::kFalsePositive};
-    AddBookmark(note->text(), kinds[kind->currentIndex()]);
-  });
+  connect(add, &QPushButton::clicked, this, &MainWindow::AddBookmarkDialog);
   connect(remove, &QPushButton::clicked, this, [this] {
     const int i = bookmark_list_->currentRow();
     if (i < 0) return;
@@ -467,7 +448,7 @@ void MainWindow::BuildMenus() {
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addAction("Add &bookmark...", QKeySequence(Qt::CTRL | Qt::Key_B), this,
-                  [this] { bookmark_list_->parentWidget()->findChild<QPushButton*>()->click(); });
+                  &MainWindow::AddBookmarkDialog);
 
   QMenu* view = menuBar()->addMenu("&View");
   view->addAction("&Fit", QKeySequence(Qt::Key_F), this, [this] { sync_->Fit(panes_[0]->size()); });
@@ -541,6 +522,27 @@ void MainWindow::BuildMenus() {
   key(Qt::Key_PageUp, [this] { Step(-100); });
   key(Qt::Key_Home, [this] { GoToFrame(0); });
   key(Qt::Key_End, [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
+}
+
+void MainWindow::AddBookmarkDialog() {
+  QDialog dialog(this);
+  dialog.setWindowTitle("Bookmark frame " + QString::number(frame_));
+  auto* form = new QVBoxLayout(&dialog);
+  auto* note = new QLineEdit(&dialog);
+  note->setPlaceholderText("missed door, false positive on the cabinet, ...");
+  auto* kind = new QComboBox(&dialog);
+  kind->addItems({"detections are correct", "a door is missed", "a detection is false"});
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  form->addWidget(new QLabel("Note:", &dialog));
+  form->addWidget(note);
+  form->addWidget(kind);
+  form->addWidget(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const BookmarkKind kinds[] = {BookmarkKind::kCorrect, BookmarkKind::kMissedDoor,
+                                BookmarkKind::kFalsePositive};
+  AddBookmark(note->text(), kinds[kind->currentIndex()]);
 }
 
 void MainWindow::ShowShortcuts() {

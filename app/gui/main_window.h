@@ -119,6 +119,7 @@ class MainWindow : public QMainWindow {
   void SaveSettings();
   void RestoreSettings();
   void ShowShortcuts();
+  void AddBookmarkDialog();  // asks for the note and kind, then AddBookmark
 
   MainWindowOptions options_;
   Config config_;

@@ -64,6 +64,7 @@ void PipelineWorker::Loop() {
       auto frames = FrameCache::Open(open->first, open->second, &r.error);
       if (frames) {
         frames_ = std::move(frames);
+        sim_frame_ = -1;
         r.ok = true;
         r.description = frames_->Description();
         r.frame_count = frames_->FrameCount();
@@ -86,15 +87,21 @@ void PipelineWorker::Loop() {
         out->camera = ToCameraFrame(out->read.image, request->fit);
         out->result = DetectDoorways(out->camera.image, request->params);
         if (auto* sim = dynamic_cast<SimSource*>(&frames_->source())) {
-          if (sim->LastTruth().frame == request->frame) {
-            out->truth = sim->LastTruth();
-          } else {  // the frame came from the cache: its truth is one render away
-            sim::FrameTruth truth;
-            sim->RenderFrame(request->frame, false, &truth);
-            out->truth = truth;
+          // A sim frame's truth and laser-on exposure depend on the frame alone: render them
+          // once per frame, not again on every slider move.
+          if (sim_frame_ != request->frame) {
+            sim_frame_ = request->frame;
+            sim_laser_on_.release();
+            if (sim->LastTruth().frame == request->frame)
+              sim_truth_ = sim->LastTruth();
+            else
+              sim->RenderFrame(request->frame, false, &sim_truth_);  // it came from the cache
           }
+          out->truth = sim_truth_;
           if (request->laser) {  // the laser-on exposure of the same pose, then verify
-            out->laser_on = sim->RenderFrame(request->frame, true, nullptr);
+            if (sim_laser_on_.empty())
+              sim_laser_on_ = sim->RenderFrame(request->frame, true, nullptr);
+            out->laser_on = sim_laser_on_;
             out->laser =
                 AnalyseLaser(out->laser_on, out->read.image, *request->laser, request->params);
             for (const cv::Rect2f& b : DoorBoxesInSource(out->result, {}))

@@ -75,6 +75,9 @@ class PipelineWorker {
   std::optional<WorkRequest> pending_;
   bool working_ = false, stop_ = false;
   std::unique_ptr<FrameCache> frames_;  // worker thread only
+  int sim_frame_ = -1;                  // the sim frame sim_truth_ and sim_laser_on_ belong to
+  sim::FrameTruth sim_truth_;
+  cv::Mat sim_laser_on_;
   std::thread thread_;
 };
 

@@ -28,6 +28,10 @@ std::optional<LaserCalibration::Sample> CaptureSimSample(double distance_m, unsi
                                                          const StripeParams& params,
                                                          std::string* error);
 
+// The distances (m) at which the synthetic calibration captures its samples: 0.8 to 4.2 m,
+// closer together near the chair where the range changes fastest with the row.
+inline constexpr double kSimCalibrationDistances[] = {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6, 4.2};
+
 // The true model of the synthetic camera (for comparing a calibration with the truth).
 LaserModel SimTrueModel();
 

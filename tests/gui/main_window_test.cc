@@ -203,8 +203,6 @@ class MainWindowTest : public QObject {
     page->DeleteSample(7);  // the last one: the 7-sample fit comes back
     QVERIFY(page->report());
     QCOMPARE(page->report()->calibration.model.fy, fy7);
-    QSignalSpy saved(page, &CalibrationPage::saveRequested);
-    page->findChild<QPushButton*>(QString(), Qt::FindChildrenRecursively);
     emit page->saveRequested(page->report()->calibration);
     QVERIFY(w.config().calibration.has_value());
     QVERIFY(w.isWindowModified());

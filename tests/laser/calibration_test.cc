@@ -12,7 +12,8 @@ namespace lintel {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
-const std::vector<double> kDistances = {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6, 4.2};
+const std::vector<double> kDistances(std::begin(kSimCalibrationDistances),
+                                     std::end(kSimCalibrationDistances));
 
 calibration::Report CalibrateSim(unsigned first_seed) {
   std::vector<LaserCalibration::Sample> samples;
