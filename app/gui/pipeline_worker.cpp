@@ -65,6 +65,7 @@ void PipelineWorker::Loop() {
       if (frames) {
         frames_ = std::move(frames);
         sim_frame_ = -1;
+        laser_cache_.reset();
         r.ok = true;
         r.description = frames_->Description();
         r.frame_count = frames_->FrameCount();
@@ -102,8 +103,16 @@ void PipelineWorker::Loop() {
             if (sim_laser_on_.empty())
               sim_laser_on_ = sim->RenderFrame(request->frame, true, nullptr);
             out->laser_on = sim_laser_on_;
-            out->laser =
-                AnalyseLaser(out->laser_on, out->read.image, *request->laser, request->params);
+            // The stripe and its walls depend only on the frame, the stripe parameters, the
+            // split tolerance and the model: a detector slider does not redo them.
+            const LaserKey key{request->frame, request->params.stripe,
+                               request->params.verify.split_tolerance, *request->laser};
+            if (!laser_cache_ || !(laser_key_ == key)) {
+              laser_cache_ =
+                  AnalyseLaser(out->laser_on, out->read.image, *request->laser, request->params);
+              laser_key_ = key;
+            }
+            out->laser = laser_cache_;
             for (const cv::Rect2f& b : DoorBoxesInSource(out->result, {}))
               out->verifications.push_back(VerifyOpening(out->laser->range, out->laser->walls, b.x,
                                                          b.x + b.width, request->params.verify,

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -78,6 +79,19 @@ class PipelineWorker {
   int sim_frame_ = -1;                  // the sim frame sim_truth_ and sim_laser_on_ belong to
   sim::FrameTruth sim_truth_;
   cv::Mat sim_laser_on_;
+  struct LaserKey {
+    int frame = -1;
+    StripeParams stripe;
+    double split_tolerance = 0;
+    LaserModel model;
+    bool operator==(const LaserKey& o) const {
+      auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; };
+      return frame == o.frame && same(stripe, o.stripe) && split_tolerance == o.split_tolerance &&
+             same(model, o.model);
+    }
+  };
+  LaserKey laser_key_;
+  std::optional<LaserFrame> laser_cache_;
   std::thread thread_;
 };
 
