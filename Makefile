@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: deps configure build run test bench fuzz clean
+.PHONY: deps configure build run test vm-test bench fuzz clean
 
 deps:
 	./scripts/install-deps.sh
@@ -22,6 +22,11 @@ run: build
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The V4L2 camera against the kernel's vivid driver, in a QEMU VM (downloads Debian's
+# kernel package once into $(BUILD)/vm).
+vm-test: build
+	./scripts/vivid-vm.sh $(BUILD)
 
 bench: build
 	$(BUILD)/tests/bench/lintel_bench --benchmark_min_time=0.2

@@ -1,5 +1,6 @@
 add_subdirectory(protocol)
 add_subdirectory(sim)
+add_subdirectory(camera)
 
 # core: the Qt-free detector, configuration, frame sources and evaluation.
 lintel_add_library(lintel_core

@@ -1,0 +1,5 @@
+# camera: V4L2 capture through the kernel API (Qt-free).
+lintel_add_library(lintel_camera
+  SOURCES controls.cpp pixel_formats.cpp v4l2_camera.cpp
+  PUBLIC_DEPS opencv_core
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)
