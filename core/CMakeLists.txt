@@ -8,7 +8,8 @@ lintel_add_library(lintel_core
     atomic_file.cpp camera_frame.cpp chain_segments.cpp collinear_merge.cpp config.cpp
     bookmarks.cpp coverage_match.cpp draw.cpp edges.cpp eval.cpp frame_cache.cpp frame_source.cpp
     param_table.cpp pipeline.cpp preprocess.cpp result_json.cpp sim_eval.cpp sim_source.cpp
-    thesis_stages.cpp devices/controller.cpp laser/laser_frame.cpp laser/laser_model.cpp laser/stripe.cpp
+    thesis_stages.cpp devices/controller.cpp devices/devices_config.cpp devices/glove.cpp
+    devices/glove_patterns.cpp v4l2_source.cpp laser/laser_frame.cpp laser/laser_model.cpp laser/stripe.cpp
     laser/verify.cpp
-  PUBLIC_DEPS lintel_sim lintel_protocol Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
+  PUBLIC_DEPS lintel_sim lintel_protocol lintel_camera Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
   PRIVATE_DEPS opencv_imgcodecs opencv_videoio)

@@ -155,7 +155,7 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
   }
   for (const auto& [key, value] : root.items()) {
     if (key == "lintel_config_version" || key == "preset" || key == "params" ||
-        key == "calibration")
+        key == "calibration" || key == "devices" || key == "glove_patterns")
       continue;
     problem(key, "unknown key" + (key == "param" ? std::string(" (did you mean 'params'?)") : ""));
   }
@@ -200,6 +200,14 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
     else
       config.calibration = *c;
   }
+  if (root.contains("devices")) {
+    for (const std::string& m : devices::DevicesFromJson(root["devices"], &config.devices))
+      load.errors.push_back(origin + ": " + m);
+  }
+  if (root.contains("glove_patterns")) {
+    for (const std::string& m : devices::GlovePatternsFromJson(root["glove_patterns"], &config.glove_patterns))
+      load.errors.push_back(origin + ": " + m);
+  }
   for (const std::string& message : Validate(config.detector)) problem("params", message);
   if (load.errors.empty()) load.config = config;
   return load;
@@ -240,6 +248,8 @@ std::string ConfigToJson(const Config& config) {
   }
   json root = {{"lintel_config_version", kConfigVersion}, {"params", params}};
   if (config.calibration) root["calibration"] = CalibrationToJson(*config.calibration);
+  root["devices"] = devices::DevicesToJson(config.devices);
+  if (!config.glove_patterns.empty()) root["glove_patterns"] = devices::GlovePatternsToJson(config.glove_patterns);
   return root.dump(2) + "\n";
 }
 

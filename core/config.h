@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/devices/devices_config.h"
 #include "core/laser/laser_model.h"
 #include "core/params.h"
 
@@ -16,6 +17,8 @@ inline constexpr int kConfigVersion = 1;
 struct Config {
   DetectorParams detector;
   std::optional<LaserCalibration> calibration;  // the laser range finder's, once accepted
+  devices::DevicesConfig devices;                // ports, camera, safety limits
+  devices::GlovePatterns glove_patterns;         // the user's own, beside the built-in ones
 };
 
 // Result of loading: a config, or every problem found (each "file: key.path: message").

@@ -116,6 +116,8 @@ std::vector<std::string> ListImages(const std::string& dir) {
 std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::string* error,
                                              const SourceOptions& options) {
   if (spec.rfind("sim:", 0) == 0) return OpenSimSource(spec, options, error);
+  if (spec.rfind("v4l2:", 0) == 0) return OpenV4l2Source(spec.substr(5), options, error);
+  if (spec.rfind("/dev/video", 0) == 0) return OpenV4l2Source(spec, options, error);
   std::error_code ec;
   if (!fs::exists(spec, ec)) {
     *error = spec + ": no such file or directory";

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/devices/devices_config.h"
+
 namespace lintel {
 
 struct FrameRead {
@@ -44,14 +46,19 @@ struct SourceOptions {
   double sim_speed = 0;   // m/s; 0: the scene's path speed
   SimLaser sim_laser = SimLaser::kOff;
   std::string sim_link;  // directory of a running device simulator's link ("" = none)
+  devices::CameraChoice camera;  // format, rate, exposure lock and controls for v4l2: sources
+  std::vector<std::string>* camera_messages = nullptr;  // where v4l2: says what it adjusted
 };
 
-// Opens `spec`: a video file, an image file, a directory of images, or "sim:SCENE" (a
-// built-in scene name or a scene file). On failure returns nullptr with *error set.
+// Opens `spec`: a video file, an image file, a directory of images, "sim:SCENE" (a
+// built-in scene name or a scene file), or a camera: "v4l2:/dev/video0" or "/dev/video0". On failure returns nullptr with *error set.
 std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::string* error,
                                              const SourceOptions& options = {});
 
 // Image files in a directory, sorted by name (jpg, jpeg, png, bmp, tif, tiff; any case).
 std::vector<std::string> ListImages(const std::string& dir);
+
+std::unique_ptr<FrameSource> OpenV4l2Source(const std::string& path, const SourceOptions& options,
+                                            std::string* error);
 
 }  // namespace lintel

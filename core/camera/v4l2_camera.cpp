@@ -106,6 +106,18 @@ bool V4l2Camera::Open(const std::string& path, const CaptureRequest& request) {
   return true;
 }
 
+bool V4l2Camera::OpenForControls(const std::string& path) {
+  Close();
+  path_ = path;
+  return OpenDevice();
+}
+
+std::vector<ControlEvent> V4l2Camera::ReadEvents() {
+  std::vector<ControlEvent> out;
+  if (fd_ >= 0) DrainEvents(&out);
+  return out;
+}
+
 bool V4l2Camera::OpenDevice() {
   fd_ = ::open(path_.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) return Fail("cannot open: " + Errno());

@@ -64,6 +64,11 @@ class V4l2Camera {
 
   // Opens, negotiates and starts streaming. False with error() on failure.
   bool Open(const std::string& path, const CaptureRequest& request = {});
+  // Opens for controls only (no streaming): a second handle beside the one that streams,
+  // as a controls panel uses. Read() reports kNotStreaming; events still arrive via fd().
+  bool OpenForControls(const std::string& path);
+  // Control events waiting on a controls-only handle (poll fd() for POLLPRI).
+  std::vector<ControlEvent> ReadEvents();
   void Close();
   bool IsOpen() const { return fd_ >= 0; }
   bool streaming() const { return streaming_; }

@@ -86,9 +86,39 @@ Controller::~Controller() {
   if (link_ && link_->IsOpen()) Send(protocol::Laser(false), now_s_);  // never left on
 }
 
-void Controller::Send(const protocol::Packet& p, double now_s) {
-  log_.push_back({now_s, true, p, protocol::Describe(p)});
+void Controller::Log(double now_s, bool sent, const protocol::Packet& p) {
+  log_.push_back({now_s, sent, p, protocol::Describe(p)});
+  ++log_serial_;
   if (log_.size() > 2000) log_.pop_front();
+}
+
+std::optional<protocol::Packet> Controller::last_sent(protocol::PacketType type) const {
+  return last_sent_[size_t(type)];
+}
+
+void Controller::Attach(std::unique_ptr<Transport> link, double now_s) {
+  link_ = std::move(link);
+  parser_ = protocol::StreamParser();
+  failed_ = false;
+  error_.clear();
+  pending_pan_.reset();
+  pending_tilt_.reset();
+  state_ = {};
+  laser_on_ = false;
+  Send(protocol::Laser(false), now_s);
+}
+
+void Controller::Detach() {
+  if (link_ && link_->IsOpen()) Send(protocol::Laser(false), now_s_);
+  link_.reset();
+  laser_on_ = false;
+  failed_ = true;
+  error_ = "disconnected";
+}
+
+void Controller::Send(const protocol::Packet& p, double now_s) {
+  Log(now_s, true, p);
+  last_sent_[p.type] = p;
   const auto bytes = protocol::Encode(p);
   if (!link_ || !link_->Write(bytes)) {
     failed_ = true;
@@ -152,10 +182,14 @@ void Controller::Tick(double now_s, int read_timeout_ms) {
   state_.bad_packets = parser_.errors();
   state_.packets = parser_.packets();
   for (const auto& e : events) {
-    if (e.kind != protocol::StreamParser::Event::Kind::kPacket) continue;
+    if (e.kind != protocol::StreamParser::Event::Kind::kPacket) {
+      log_.push_back({now_s, false, e.packet, e.message, true, e.bytes});
+      ++log_serial_;
+      if (log_.size() > 2000) log_.pop_front();
+      continue;
+    }
     const protocol::Packet& p = e.packet;
-    log_.push_back({now_s, false, p, protocol::Describe(p)});
-    if (log_.size() > 2000) log_.pop_front();
+    Log(now_s, false, p);
     using protocol::PacketType;
     const auto type = static_cast<PacketType>(p.type);
     if (type == PacketType::kPanFixed)

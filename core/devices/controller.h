@@ -3,8 +3,7 @@
 // closed or fails; pan and tilt commands are clamped to configured limits and sent at a
 // limited rate with the latest value winning; an emergency stop turns the laser off and
 // holds the servos where they are. Time is passed in (Tick), so the logic is deterministic;
-// the byte link is a small interface (a POSIX tty here; Qt SerialPort in the app later).
-// Groundwork for issue 6.
+// the byte link is a small interface (a POSIX tty here, Qt SerialPort in the app).
 #pragma once
 
 #include <array>
@@ -53,12 +52,18 @@ struct PacketLogEntry {
   bool sent = false;
   protocol::Packet packet;
   std::string text;  // decoded
+  bool problem = false;   // garbage, an unknown type or an out-of-range value
+  size_t garbage_bytes = 0;  // problem entries for skipped bytes: how many
 };
 
 class Controller {
  public:
   Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits);
   ~Controller();  // the laser goes off before the link closes
+
+  // After a reconnect: the new link starts safe (laser off, no stale servo command).
+  void Attach(std::unique_ptr<Transport> link, double now_s);
+  void Detach();  // closes the link (the controller turns its laser off when the host goes)
 
   void SetPan(int degrees);  // clamped; sent at the next allowed Tick
   void SetTilt(int degrees);
@@ -71,11 +76,18 @@ class Controller {
   bool laser_commanded() const { return laser_on_; }
   double laser_remaining_s(double now_s) const;
   const std::deque<PacketLogEntry>& log() const { return log_; }
+  uint64_t log_serial() const { return log_serial_; }  // entries ever logged (for consumers)
+  std::optional<int> pending_pan() const { return pending_pan_; }
+  std::optional<int> pending_tilt() const { return pending_tilt_; }
+  const SafetyLimits& limits() const { return limits_; }
+  // The last packet actually written, for "bytes sent" displays.
+  std::optional<protocol::Packet> last_sent(protocol::PacketType type) const;
   bool link_ok() const { return link_ && link_->IsOpen() && !failed_; }
   std::string last_error() const { return error_; }
 
  private:
   void Send(const protocol::Packet& p, double now_s);
+  void Log(double now_s, bool sent, const protocol::Packet& p);
   std::unique_ptr<Transport> link_;
   SafetyLimits limits_;
   protocol::StreamParser parser_;
@@ -87,6 +99,8 @@ class Controller {
   bool failed_ = false;
   std::string error_;
   std::deque<PacketLogEntry> log_;
+  uint64_t log_serial_ = 0;
+  std::array<std::optional<protocol::Packet>, 256> last_sent_;
   double now_s_ = 0;
 };
 

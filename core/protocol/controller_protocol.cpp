@@ -139,7 +139,7 @@ void StreamParser::Feed(std::span<const uint8_t> bytes, std::vector<Event>* even
       }
       continue;
     }
-    if (have_ == 1 && !IsKnownType(b)) {
+    if (have_ == 1 && !(known_ ? known_(b) : IsKnownType(b))) {
       // The 0x81 was probably noise: report, then rescan from this byte.
       Event e;
       e.kind = Event::Kind::kUnknownType;
@@ -156,7 +156,8 @@ void StreamParser::Feed(std::span<const uint8_t> bytes, std::vector<Event>* even
     have_ = 0;
     Event e;
     e.packet = {buf_[1], static_cast<uint16_t>((buf_[2] << 8) | buf_[3])};
-    if (auto problem = RangeProblem(e.packet)) {
+    // Ranges are the controller's; another link's filter (the glove's) checks its own.
+    if (auto problem = known_ ? std::nullopt : RangeProblem(e.packet)) {
       e.kind = Event::Kind::kOutOfRange;
       e.message = *problem;
       ++errors_;

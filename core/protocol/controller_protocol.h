@@ -66,6 +66,11 @@ class StreamParser {
     std::string message;
   };
 
+  // `known` says which type bytes are packets on this link (the controller's by default,
+  // with their range checks; the glove's link passes its own and checks values itself).
+  using TypeFilter = bool (*)(uint8_t type);
+  explicit StreamParser(TypeFilter known = nullptr) : known_(known) {}
+
   // Appends events for every complete packet or problem in `bytes`.
   void Feed(std::span<const uint8_t> bytes, std::vector<Event>* events);
   size_t garbage_bytes() const { return garbage_; }
@@ -73,6 +78,7 @@ class StreamParser {
   size_t errors() const { return errors_; }
 
  private:
+  TypeFilter known_ = nullptr;
   std::array<uint8_t, 4> buf_{};
   size_t have_ = 0;  // bytes of the current packet, header included
   size_t pending_garbage_ = 0;

@@ -131,6 +131,11 @@ bool DeviceServer::Replug(std::string* error) {
   return true;
 }
 
+void DeviceServer::InjectTowardsHost(const std::vector<uint8_t>& bytes) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (ctl_.master >= 0) WriteAll(ctl_.master, bytes);
+}
+
 std::vector<ReceivedPattern> DeviceServer::Patterns() const {
   std::lock_guard<std::mutex> lock(mu_);
   return patterns_;

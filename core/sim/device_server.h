@@ -48,6 +48,10 @@ class DeviceServer {
   void Unplug();
   bool Replug(std::string* error);
 
+  // Line noise towards the host: raw bytes written on the controller's line between its
+  // reports, as a loose connector or a second program on the port would.
+  void InjectTowardsHost(const std::vector<uint8_t>& bytes);
+
   std::vector<ReceivedPattern> Patterns() const;
   LinkRig Rig() const;
   size_t garbage_bytes() const;

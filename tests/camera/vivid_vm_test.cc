@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "core/camera/v4l2_camera.h"
+#include "core/frame_source.h"
 
 namespace lintel::camera {
 namespace {
@@ -262,6 +263,49 @@ TEST_F(Vivid, RecoversFromADisconnect) {
   EXPECT_EQ(cam.info().bus_info, bus);
   EXPECT_EQ(ReadFrames(cam, 5).size(), 5u);
   EXPECT_EQ(watcher.Poll(500).added.size(), 1u);
+}
+
+// The camera as the pipeline sees it: a frame source that applies the saved settings and
+// keeps going through a disconnect (reads fail with a reason, then frames resume).
+TEST_F(Vivid, FrameSourceAppliesSettingsAndRidesOutADisconnect) {
+  std::vector<std::string> messages;
+  SourceOptions options;
+  options.camera.controls = {{"brightness", 90}, {"contrast", 999}};
+  options.camera_messages = &messages;
+  std::string error;
+  auto source = OpenFrameSource("v4l2:" + path_, &error, options);
+  ASSERT_TRUE(source) << error;
+  for (const auto& m : messages) std::printf("  source: %s\n", m.c_str());
+  std::printf("  %s\n", source->Description().c_str());
+  EXPECT_NE(source->Description().find("YUYV 640x480"), std::string::npos);
+  bool said_contrast = false;
+  for (const auto& m : messages) said_contrast |= m.find("'contrast' = 999") != std::string::npos;
+  EXPECT_TRUE(said_contrast);
+  V4l2Camera panel;  // a controls-only handle beside the streaming one, as the GUI's panel
+  ASSERT_TRUE(panel.OpenForControls(path_)) << panel.error();
+  EXPECT_EQ(panel.FindControl("brightness")->value, 90);
+  EXPECT_EQ(panel.FindControl("contrast")->value, 255);
+  EXPECT_EQ(panel.Control(V4L2_CID_AUTOGAIN)->value, 0);  // exposure locked for laser pairs
+  int frames = 0;
+  for (int i = 0; i < 5; ++i) frames += source->Read().status == FrameRead::Status::kFrame;
+  EXPECT_EQ(frames, 5);
+  // Pull the plug from the panel's handle, then let go of it: vivid comes back once the
+  // source, recovering, closes its handle too.
+  ASSERT_TRUE(panel.SetControl(panel.FindControl("disconnect")->id, 1)) << panel.error();
+  panel.Close();
+  int errors = 0;
+  frames = 0;
+  for (int i = 0; i < 20 && frames < 5; ++i) {
+    FrameRead r = source->Read();
+    if (r.status == FrameRead::Status::kError) {
+      ++errors;
+      std::printf("  read error: %s\n", r.error.c_str());
+    } else if (r.status == FrameRead::Status::kFrame) {
+      ++frames;
+    }
+  }
+  EXPECT_GE(errors, 1);
+  EXPECT_EQ(frames, 5);
 }
 
 // Last: the driver is unloaded and loaded again, as a camera unplugged and plugged back in.

@@ -1,6 +1,6 @@
 lintel_add_test(lintel_core_tests
   SOURCES
-    config_test.cc doors_dataset_test.cc eval_test.cc frame_cache_test.cc frame_source_test.cc
+    config_test.cc devices_config_test.cc doors_dataset_test.cc eval_test.cc frame_cache_test.cc frame_source_test.cc
     merge_test.cc
     param_table_test.cc
     stages_test.cc test_scenes.cc

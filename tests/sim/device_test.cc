@@ -231,6 +231,8 @@ TEST_F(DeviceServerTest, UnplugRemovesThePortAndReplugRestoresIt) {
 // The host side's safety interlocks (core/devices/controller.h) against the simulated
 // controller over the same pseudo-terminal.
 #include "core/devices/controller.h"
+#include "core/devices/glove.h"
+#include "core/devices/glove_patterns.h"
 
 namespace lintel::sim {
 namespace {
@@ -323,6 +325,69 @@ TEST_F(DeviceServerTest, EmergencyStopTurnsTheLaserOffAndHoldsTheServos) {
       c, [] { return false; }, 0.3);               // let the servo settle on the hold command
   EXPECT_LE(std::abs(*c.state().pan - held), 10);  // it stopped near where it was, not at 260
   EXPECT_LT(*c.state().pan, 255);
+}
+
+TEST_F(DeviceServerTest, GarbageOnTheLineIsSkippedAndCountedAndReportsKeepComing) {
+  std::string error;
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {});
+  ASSERT_TRUE(c.link_ok()) << error;
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().sonar_cm[0].has_value(); }, 3));
+  // 7 bytes of noise, a header with an unknown type, and a pan report out of range.
+  server_->InjectTowardsHost({0x00, 0xFF, 0x13, 0x37, 0x42, 0x81, 0x99, 0x81, 0x01, 0x01, 0x90});
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().bad_packets >= 2; }, 3));
+  EXPECT_GE(c.state().garbage_bytes, 5u);
+  const size_t packets = c.state().packets;
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().packets > packets + 20; }, 3));  // the stream resynchronised
+  int problems = 0;
+  for (const auto& e : c.log()) problems += e.problem;
+  EXPECT_GE(problems, 3);  // noise, unknown type, out of range: each in the packet log
+  EXPECT_TRUE(c.link_ok());
+}
+
+TEST_F(DeviceServerTest, AReattachedLinkStartsWithTheLaserOff) {
+  std::string error;
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {});
+  c.SetLaser(true, Seconds());
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().laser == std::optional<bool>(true); }, 3));
+  server_->Unplug();
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return !c.link_ok(); }, 3));
+  ASSERT_TRUE(server_->Replug(&error)) << error;
+  c.Attach(devices::OpenSerial(server_->controller_path(), &error), Seconds());
+  ASSERT_TRUE(c.link_ok()) << error;
+  EXPECT_FALSE(c.laser_commanded());
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().laser == std::optional<bool>(false); }, 3));
+  c.SetPan(200);
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().pan == std::optional<int>(200); }, 5));
+  EXPECT_NEAR(server_->Rig().pan_deg, 20, 0.5);  // protocol 200 = 20 deg left of ahead
+}
+
+TEST_F(DeviceServerTest, TheHostGloveSendsBuiltInPatternsAndReadsTheAck) {
+  std::string error;
+  devices::Glove g(devices::OpenSerial(server_->glove_path(), &error));
+  ASSERT_TRUE(g.link_ok()) << error;
+  const auto sweep = devices::DirectionSweep(devices::Direction::kLeft);
+  ASSERT_TRUE(g.Play(sweep, Seconds(), &error)) << error;
+  const double end = Seconds() + 3;
+  while (!g.last_ack_frames() && Seconds() < end) g.Tick(Seconds(), 10);
+  ASSERT_TRUE(g.last_ack_frames());
+  EXPECT_EQ(*g.last_ack_frames(), int(sweep.frames.size()));
+  const auto received = server_->Patterns();
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_EQ(received[0].pattern, sweep);
+  // A pattern the protocol cannot carry is refused before anything is sent.
+  protocol::GlovePattern too_long;
+  too_long.frames.assign(40, protocol::GloveFrame{});
+  const size_t logged = g.log().size();
+  EXPECT_FALSE(g.Play(too_long, Seconds(), &error));
+  EXPECT_NE(error.find("pattern not sent"), std::string::npos) << error;
+  EXPECT_EQ(g.log().size(), logged);
 }
 
 }  // namespace
