@@ -22,7 +22,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts SerialPort Test)
 
 include(cmake/LintelHelpers.cmake)
 

@@ -5,11 +5,17 @@ lintel_add_library(lintel_app_lib
   PUBLIC_DEPS lintel_core lintel_calibration
   PRIVATE_DEPS opencv_imgcodecs)
 
+# The serial links through Qt SerialPort (Qt Core only, no widgets).
+lintel_add_library(lintel_devices_qt
+  SOURCES devices/device_hub.cpp devices/qt_serial_transport.cpp devices/serial_ports.cpp
+  PUBLIC_DEPS lintel_core Qt6::Core Qt6::SerialPort)
+set_target_properties(lintel_devices_qt PROPERTIES AUTOMOC ON)
+
 # The tuning bench (Qt 6 Widgets).
 lintel_add_library(lintel_gui_lib
   SOURCES gui/bookmarks_snapshots.cpp gui/calibration_page.cpp gui/gui_main.cpp
           gui/main_window.cpp gui/panes.cpp gui/pipeline_worker.cpp
-  PUBLIC_DEPS lintel_app_lib lintel_widgets lintel_calibration Qt6::Widgets Qt6::Charts)
+  PUBLIC_DEPS lintel_app_lib lintel_devices_qt lintel_widgets lintel_calibration Qt6::Widgets Qt6::Charts)
 set_target_properties(lintel_gui_lib PROPERTIES AUTOMOC ON)
 target_compile_definitions(lintel_gui_lib PRIVATE LINTEL_VERSION="${PROJECT_VERSION}")
 

@@ -1,0 +1,134 @@
+#include "app/devices/device_hub.h"
+
+#include "app/devices/qt_serial_transport.h"
+
+namespace lintel {
+
+namespace {
+constexpr int kTickMs = 10;    // interlocks and reports: 100 Hz
+constexpr int kRetryMs = 500;  // how often a missing device is looked for
+}  // namespace
+
+const char* LinkStatusName(LinkStatus s) {
+  switch (s) {
+    case LinkStatus::kOff: return "not connected";
+    case LinkStatus::kSearching: return "waiting for the device";
+    case LinkStatus::kConnected: return "connected";
+    case LinkStatus::kLost: return "lost, reconnecting";
+  }
+  return "?";
+}
+
+DeviceHub::DeviceHub(const devices::SafetyLimits& limits, QObject* parent)
+    : QObject(parent),
+      limits_(limits),
+      controller_(std::make_unique<devices::Controller>(nullptr, limits)),
+      glove_(std::make_unique<devices::Glove>(nullptr)) {
+  clock_.start();
+  tick_.setInterval(kTickMs);
+  connect(&tick_, &QTimer::timeout, this, &DeviceHub::Tick);
+  tick_.start();
+  retry_.setInterval(kRetryMs);
+  connect(&retry_, &QTimer::timeout, this, &DeviceHub::Retry);
+  retry_.start();
+}
+
+DeviceHub::~DeviceHub() {
+  controller_->Detach();  // sends laser off while the link is still there
+  glove_->Detach();
+}
+
+void DeviceHub::SetStatus(Link* link, LinkStatus s, const QString& message) {
+  const bool changed = link->status != s || link->message != message;
+  link->status = s;
+  link->message = message;
+  if (changed) emit statusChanged();
+}
+
+void DeviceHub::SetLimits(const devices::SafetyLimits& limits) { limits_ = limits; }
+
+bool DeviceHub::TryOpen(Link* link, bool is_controller) {
+  const PortResolution where = ResolvePort(QString::fromStdString(link->choice->port), ListPorts(extra_ports_));
+  if (where.path.isEmpty()) {
+    SetStatus(link, link->status == LinkStatus::kLost ? LinkStatus::kLost : LinkStatus::kSearching, where.message);
+    return false;
+  }
+  std::string error;
+  auto transport = QtSerialTransport::Open(where.path, link->choice->baud, &error);
+  if (!transport) {
+    SetStatus(link, link->status == LinkStatus::kLost ? LinkStatus::kLost : LinkStatus::kSearching,
+              QString::fromStdString(error));
+    return false;
+  }
+  if (link->status == LinkStatus::kLost) ++link->reconnects;
+  link->path = where.path;
+  if (is_controller) {
+    // A fresh Controller picks up limits changed since the last connect.
+    if (controller_->limits().laser_max_on_s != limits_.laser_max_on_s ||
+        controller_->limits().pan_min != limits_.pan_min || controller_->limits().pan_max != limits_.pan_max ||
+        controller_->limits().tilt_min != limits_.tilt_min || controller_->limits().tilt_max != limits_.tilt_max ||
+        controller_->limits().servo_interval_s != limits_.servo_interval_s) {
+      controller_->Detach();
+      controller_ = std::make_unique<devices::Controller>(nullptr, limits_);
+    }
+    controller_->Attach(std::move(transport), now_s());
+  } else {
+    glove_->Attach(std::move(transport), now_s());
+  }
+  SetStatus(link, LinkStatus::kConnected, where.message);
+  return true;
+}
+
+void DeviceHub::ConnectController(const devices::PortChoice& choice) {
+  controller_->Detach();
+  ctl_.choice = choice;
+  ctl_.status = LinkStatus::kSearching;
+  TryOpen(&ctl_, true);
+  emit statusChanged();
+}
+
+void DeviceHub::DisconnectController() {
+  controller_->Detach();
+  ctl_.choice.reset();
+  ctl_.path.clear();
+  SetStatus(&ctl_, LinkStatus::kOff, "");
+}
+
+void DeviceHub::ConnectGlove(const devices::PortChoice& choice) {
+  glove_->Detach();
+  glv_.choice = choice;
+  glv_.status = LinkStatus::kSearching;
+  TryOpen(&glv_, false);
+  emit statusChanged();
+}
+
+void DeviceHub::DisconnectGlove() {
+  glove_->Detach();
+  glv_.choice.reset();
+  glv_.path.clear();
+  SetStatus(&glv_, LinkStatus::kOff, "");
+}
+
+void DeviceHub::EmergencyStop() {
+  controller_->EmergencyStop(now_s());
+  glove_->Stop(now_s());
+  emit ticked();
+}
+
+void DeviceHub::Tick() {
+  const double t = now_s();
+  controller_->Tick(t, 0);
+  glove_->Tick(t, 0);
+  if (ctl_.status == LinkStatus::kConnected && !controller_->link_ok())
+    SetStatus(&ctl_, LinkStatus::kLost, QString::fromStdString(controller_->last_error()));
+  if (glv_.status == LinkStatus::kConnected && !glove_->link_ok())
+    SetStatus(&glv_, LinkStatus::kLost, QString::fromStdString(glove_->last_error()));
+  emit ticked();
+}
+
+void DeviceHub::Retry() {
+  if (ctl_.choice && ctl_.status != LinkStatus::kConnected) TryOpen(&ctl_, true);
+  if (glv_.choice && glv_.status != LinkStatus::kConnected) TryOpen(&glv_, false);
+}
+
+}  // namespace lintel
