@@ -30,7 +30,10 @@ GUI options: --source SPEC (else the last session's), --config FILE, --preset NA
   --set KEY=VALUE, --frame N, --theme system|light|dark, --fresh (do not restore the
   last session),
   --screenshot FILE (grab the window once the first frame is painted, then exit),
-  --calibration-demo (capture samples of the synthetic target at 0.8-4.2 m and fit them)
+  --calibration-demo (capture samples of the synthetic target at 0.8-4.2 m and fit them),
+  --devices controller|glove|camera|packets (open the device panels on that tab; with
+  --screenshot, grab them instead), --sim-devices (start the simulated controller and
+  glove on pseudo-terminals and connect to them)
 
 Commands (headless):
   run                 detect doorways in a source (the default command); on a sim:
@@ -128,6 +131,15 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.scene_docs = true;
     } else if (a == "--calibration-demo") {
       o.calibration_demo = true;
+    } else if (a == "--devices") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (*v != "controller" && *v != "glove" && *v != "camera" && *v != "packets") {
+        *error = "--devices: expected controller, glove, camera or packets, got '" + *v + "'";
+        return std::nullopt;
+      }
+      o.devices_tab = *v;
+    } else if (a == "--sim-devices") {
+      o.sim_devices = true;
     } else if (a == "--fresh") {
       o.gui_fresh = true;
     } else if (a == "--theme") {

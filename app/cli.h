@@ -59,6 +59,8 @@ struct CliOptions {
   bool gui_fresh = false;         // --fresh: do not restore the last session
   std::string screenshot;         // --screenshot FILE: grab the window once painted, then exit
   bool calibration_demo = false;  // --calibration-demo: capture synthetic samples and fit
+  std::string devices_tab;        // --devices TAB: open the device panels on TAB
+  bool sim_devices = false;       // --sim-devices: start the simulated controller and glove
   int start_frame = 0;            // --frame N
   std::string theme;              // --theme system|light|dark (else the saved choice)
   // eval

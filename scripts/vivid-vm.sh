@@ -90,6 +90,9 @@ timeout "$TIMEOUT" qemu-system-x86_64 -accel tcg -m 1024 -smp 1 -nographic -no-r
   -append "console=ttyS0 quiet loglevel=3 panic=-1" </dev/null 2>&1 | tee "$LOG" |
   grep -v -E '^\s*$' | sed -u 's/\r$//'
 set -e
+# vivid's control list as the driver gave it (refreshes tests/fixtures/vivid_controls.json
+# when copied there by hand).
+sed -n 's/^LINTEL_CONTROLS_JSON=//p' "$LOG" | tr -d '\r' | head -1 >"$VM/vivid_controls.json"
 RESULT=$(sed -n 's/.*LINTEL_VM_RESULT=\([0-9]*\).*/\1/p' "$LOG" | tail -1)
 if [ -z "$RESULT" ]; then
   echo "vivid-vm: the VM did not report a result (timeout or crash); console in $LOG" >&2

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/gui/calibration_page.h"
+#include "app/gui/devices_window.h"
 #include "app/gui/main_window.h"
 #include "core/laser/laser_frame.h"
 #include "core/param_table.h"
@@ -49,6 +50,24 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
         Qt::SingleShotConnection);
   }
   window.show();
+  DevicesWindow* devices = window.devices_window();
+  if (o.sim_devices) {
+    QString error;
+    if (!devices->StartSimulatedDevices("corridor", &error)) std::cerr << "lintel: " << error.toStdString() << "\n";
+  }
+  if (!o.devices_tab.empty()) {
+    devices->ShowTab(QString::fromStdString(o.devices_tab));
+    devices->show();
+    if (!o.screenshot.empty()) {
+      // Reports arrive at 20 Hz; a second and a half fills the sonars and the packet log.
+      const QString path = QString::fromStdString(o.screenshot);
+      QTimer::singleShot(1500, devices, [devices, path] {
+        if (!devices->grab().save(path)) std::cerr << "lintel: " << path.toStdString() << ": cannot write\n";
+        QApplication::exit(0);
+      });
+    }
+    return app.exec();
+  }
   if (o.calibration_demo) {
     CalibrationPage* page = window.calibration_page();
     for (double d : kSimCalibrationDistances) page->Capture(d);

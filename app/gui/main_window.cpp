@@ -41,6 +41,7 @@
 #include <utility>
 
 #include "app/gui/calibration_page.h"
+#include "app/gui/devices_window.h"
 #include "app/gui/param_command.h"
 #include "core/param_table.h"
 #include "core/sim/scene_json.h"
@@ -107,6 +108,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   resize(1400, 900);
   BuildPanes();
   BuildDocks();
+  BuildDevices();
   BuildMenus();
   play_timer_ = new QTimer(this);
   play_timer_->setTimerType(Qt::PreciseTimer);
@@ -292,7 +294,7 @@ void MainWindow::BuildDocks() {
   connect(calibration_page_, &CalibrationPage::saveRequested, this,
           [this](const LaserCalibration& c) {
             config_.calibration = c;
-            calibration_dirty_ = true;
+            config_dirty_ = true;
             UpdateTitle();
             statusBar()->showMessage(
                 "Calibration saved into the config (File > Save config writes it to disk)", 8000);
@@ -500,6 +502,18 @@ void MainWindow::BuildMenus() {
       ApplyTheme(t);
     });
   }
+
+  QMenu* devices = menuBar()->addMenu("&Devices");
+  devices->addAction("Device &panels...", QKeySequence(Qt::CTRL | Qt::Key_D), this, [this] {
+    devices_window_->show();
+    devices_window_->raise();
+    devices_window_->activateWindow();
+  });
+  devices->addAction("Start &simulated devices", this, [this] {
+    QString error;
+    if (!devices_window_->StartSimulatedDevices("corridor", &error)) ShowError(error);
+  });
+  devices->addAction("&Emergency stop (Esc)", devices_window_->hub(), &DeviceHub::EmergencyStop);
 
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&Keyboard shortcuts", QKeySequence::HelpContents, this,
@@ -764,6 +778,10 @@ bool MainWindow::LoadConfig(const QString& path, QString* error) {
   undo_.push(new ParamsCommand<DetectorParams>(
       "open " + QFileInfo(path).fileName(), config_.detector, load.config->detector,
       [this](const DetectorParams& p) { ApplyParams(p); }));
+  if (load.config->calibration) config_.calibration = load.config->calibration;
+  config_.devices = load.config->devices;
+  config_.glove_patterns = load.config->glove_patterns;
+  devices_window_->SetConfig(config_, true);
   config_path_ = path;
   undo_.setClean();
   UpdateTitle();
@@ -778,7 +796,7 @@ bool MainWindow::SaveConfig(const QString& path, QString* error) {
   }
   config_path_ = path;
   undo_.setClean();
-  calibration_dirty_ = false;
+  config_dirty_ = false;
   UpdateTitle();
   statusBar()->showMessage("Saved " + path, 4000);
   return true;
@@ -807,13 +825,13 @@ bool MainWindow::ExportForHeadless(const QString& config_path, QString* command,
 void MainWindow::UpdateTitle() {
   const QString name =
       config_path_.isEmpty() ? "untitled config" : QFileInfo(config_path_).fileName();
-  setWindowModified(!undo_.isClean() || calibration_dirty_);
+  setWindowModified(!undo_.isClean() || config_dirty_);
   setWindowTitle(
       QString("%1[*] - %2 - lintel").arg(name, source_.isEmpty() ? "no source" : source_));
 }
 
 bool MainWindow::MaybeSave() {
-  if (undo_.isClean() && !calibration_dirty_) return true;
+  if (undo_.isClean() && !config_dirty_) return true;
   const auto answer =
       QMessageBox::question(this, "Unsaved parameters",
                             "The parameters have changed since the config was saved. Save them?",
@@ -894,6 +912,7 @@ void MainWindow::RestoreSettings() {
     if (load.config) {
       config_ = *load.config;
       panel_->SetParams(config_.detector);
+      devices_window_->SetConfig(config_, true);
     }
   }
   config_path_ = s.value("config_path").toString();
@@ -904,11 +923,32 @@ void MainWindow::RestoreSettings() {
   }
 }
 
+void MainWindow::BuildDevices() {
+  devices_window_ = new DevicesWindow(this);
+  connect(devices_window_, &DevicesWindow::devicesChanged, this, [this](const devices::DevicesConfig& d) {
+    config_.devices = d;
+    config_dirty_ = true;
+    UpdateTitle();
+  });
+  connect(devices_window_, &DevicesWindow::glovePatternsChanged, this, [this](const devices::GlovePatterns& p) {
+    config_.glove_patterns = p;
+    config_dirty_ = true;
+    UpdateTitle();
+  });
+  connect(devices_window_, &DevicesWindow::useAsSource, this, &MainWindow::OpenSource);
+  connect(devices_window_, &DevicesWindow::simulatedDevicesStarted, this, [this](const QString& dir) {
+    // The synthetic camera now follows the simulated pan/tilt and laser.
+    options_.sim.sim_link = dir.toStdString();
+    if (source_.startsWith("sim:")) OpenSource(source_);
+  });
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
   if (!MaybeSave()) {
     e->ignore();
     return;
   }
+  devices_window_->close();
   if (options_.restore_settings) SaveSettings();
   e->accept();
 }

@@ -27,6 +27,7 @@ class QToolButton;
 namespace lintel {
 
 class CalibrationPage;
+class DevicesWindow;
 class ImageView;
 class ParamPanel;
 class RangePlot;
@@ -67,6 +68,7 @@ class MainWindow : public QMainWindow {
   QUndoStack* undo_stack() { return &undo_; }
   ParamPanel* param_panel() { return panel_; }
   CalibrationPage* calibration_page() { return calibration_page_; }
+  DevicesWindow* devices_window() { return devices_window_; }
   const Config& config() const { return config_; }
 
   // Bookmarks and snapshots.
@@ -97,6 +99,7 @@ class MainWindow : public QMainWindow {
   void BuildPanes();
   void BuildTransport(QWidget* parent);
   void BuildDocks();
+  void BuildDevices();
   void Request();
   void ApplyParams(const DetectorParams& params);  // no undo step
   void OnOpened(const OpenResult& r);
@@ -165,7 +168,8 @@ class MainWindow : public QMainWindow {
   QAction* use_laser_ = nullptr;
   RangePlot* range_ = nullptr;
   CalibrationPage* calibration_page_ = nullptr;
-  bool calibration_dirty_ = false;  // a calibration saved into the config, not yet to disk
+  bool config_dirty_ = false;  // calibration, devices or glove patterns changed, not yet on disk
+  DevicesWindow* devices_window_ = nullptr;
 };
 
 }  // namespace lintel

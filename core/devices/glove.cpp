@@ -65,11 +65,13 @@ bool Glove::Play(const protocol::GlovePattern& pattern, double now_s, std::strin
     return false;
   }
   ++patterns_sent_;
+  awaiting_ack_ = true;
   return true;
 }
 
 void Glove::Stop(double now_s) {
   now_s_ = now_s;
+  awaiting_ack_ = false;
   if (link_ok()) Write({protocol::GloveStop()}, now_s);
 }
 
@@ -95,10 +97,13 @@ void Glove::Tick(double now_s, int read_timeout_ms) {
       continue;
     }
     Log(now_s, false, e.packet, protocol::DescribeGlove(e.packet));
-    if (e.packet.payload & 0x8000)
+    if (e.packet.payload & 0x8000) {
       ack_error_ = e.packet.payload & 0x7fff;
-    else
+      awaiting_ack_ = false;
+    } else if (awaiting_ack_) {
       ack_frames_ = e.packet.payload;
+      awaiting_ack_ = false;
+    }
   }
 }
 

@@ -43,6 +43,7 @@ class Glove {
   std::string error_;
   std::optional<int> ack_frames_, ack_error_;
   size_t patterns_sent_ = 0;
+  bool awaiting_ack_ = false;  // a Play was sent; Stop is acknowledged too, and not counted
   std::deque<PacketLogEntry> log_;
   uint64_t log_serial_ = 0;
   double now_s_ = 0;

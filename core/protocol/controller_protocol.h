@@ -29,6 +29,8 @@ enum class PacketType : uint8_t {
 };
 
 inline constexpr int kSonarCount = 9;
+// Sonar i points at kSonarBearingDeg[i] from the chair's heading, degrees, positive left.
+inline constexpr double kSonarBearingDeg[kSonarCount] = {0, 40, -40, 80, -80, 120, -120, 160, -160};
 inline constexpr uint16_t kSonarNoEcho = 645;  // cm: the sensor's maximum range
 inline constexpr uint16_t kPanCentre = 180, kPanMax = 360, kTiltCentre = 90, kTiltMax = 180;
 

@@ -25,8 +25,7 @@ struct ControllerSimParams {
   double sonar_height_m = 0.40;
 };
 
-// Sonar i points at kSonarBearingDeg[i] from the chair's heading, positive to the left.
-inline constexpr double kSonarBearingDeg[9] = {0, 40, -40, 80, -80, 120, -120, 160, -160};
+using protocol::kSonarBearingDeg;  // the sonars' bearings, shared with the host
 
 class ControllerSim {
  public:

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <numeric>
 
+#include "core/camera/controls_json.h"
 #include "core/camera/v4l2_camera.h"
 #include "core/frame_source.h"
 
@@ -50,6 +51,8 @@ TEST_F(Vivid, ListsEveryControlWithItsType) {
                 TypeName(c.type), (long long)c.minimum, (long long)c.maximum, (long long)c.step,
                 (long long)c.value, c.inactive ? " inactive" : "", c.read_only ? " read-only" : "");
   }
+  // The real list, for the host's controls-panel test (scripts/vivid-vm.sh extracts it).
+  std::printf("LINTEL_CONTROLS_JSON=%s\n", ControlsToJson(controls).c_str());
   EXPECT_GT(types[ControlInfo::Type::kInteger], 0);
   EXPECT_GT(types[ControlInfo::Type::kBoolean], 0);
   EXPECT_GT(types[ControlInfo::Type::kMenu], 0);

@@ -8,3 +8,13 @@ add_dependencies(lintel_gui_tests lintel)
 add_test(NAME lintel_gui_tests COMMAND lintel_gui_tests)
 set_tests_properties(lintel_gui_tests PROPERTIES TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false")
+
+# The device panels against the simulated controller and glove on pseudo-terminals.
+add_executable(lintel_devices_gui_tests devices_window_test.cc)
+set_target_properties(lintel_devices_gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(lintel_devices_gui_tests PRIVATE lintel_gui_lib Qt6::Test)
+target_compile_definitions(lintel_devices_gui_tests PRIVATE LINTEL_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
+lintel_set_common(lintel_devices_gui_tests)
+add_test(NAME lintel_devices_gui_tests COMMAND lintel_devices_gui_tests)
+set_tests_properties(lintel_devices_gui_tests PROPERTIES TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false")
