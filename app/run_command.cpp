@@ -20,7 +20,12 @@ namespace lintel {
 
 int RunDetect(const CliOptions& o, const Config& config) {
   std::string error;
-  std::unique_ptr<FrameSource> source = OpenFrameSource(o.source, &error, o.sim);
+  SourceOptions options = o.sim;
+  std::vector<std::string> camera_messages;
+  if (config.devices.camera) options.camera = *config.devices.camera;  // format, lock, controls
+  options.camera_messages = &camera_messages;
+  std::unique_ptr<FrameSource> source = OpenFrameSource(o.source, &error, options);
+  for (const auto& m : camera_messages) std::cerr << "lintel: camera: " << m << "\n";
   if (!source) {
     std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;

@@ -75,8 +75,19 @@ std::unique_ptr<FrameSource> OpenV4l2Source(const std::string& path, const Sourc
   req.fps = options.camera.fps;
   req.formats = options.camera.format == "MJPG" ? std::vector{camera::kMjpeg, camera::kYuyv}
                                                 : std::vector{camera::kYuyv, camera::kMjpeg};
+  std::string device = path;
+  if (device.rfind("bus:", 0) == 0) {  // remembered by bus address: find its node now
+    const std::string bus = device.substr(4);
+    device.clear();
+    for (const auto& d : camera::ListCameras())
+      if (d.bus_info == bus) device = d.path;
+    if (device.empty()) {
+      *error = "no camera at bus address " + bus + " is plugged in";
+      return nullptr;
+    }
+  }
   auto cam = std::make_unique<camera::V4l2Camera>();
-  if (!cam->Open(path, req)) {
+  if (!cam->Open(device, req)) {
     *error = cam->error();
     return nullptr;
   }

@@ -243,6 +243,7 @@ void CameraPanel::BuildControls(const std::vector<ControlInfo>& controls) {
     ShowValue(rows_[id]);
     ShowFlags(rows_[id]);
   }
+  if (!device_) SetStatus(QString("%1 controls, not connected to a device").arg(order_.size()));
 }
 
 void CameraPanel::ShowValue(Row& row) {
