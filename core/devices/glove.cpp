@@ -100,7 +100,9 @@ void Glove::Tick(double now_s, int read_timeout_ms) {
     if (e.packet.payload & 0x8000) {
       ack_error_ = e.packet.payload & 0x7fff;
       awaiting_ack_ = false;
-    } else if (awaiting_ack_) {
+    } else if (awaiting_ack_ && e.packet.payload > 0) {
+      // 0 acknowledges a Stop (one sent before this Play may be answered after it); a
+      // Play is answered with its frame count, at least 1.
       ack_frames_ = e.packet.payload;
       awaiting_ack_ = false;
     }
