@@ -36,6 +36,12 @@ GUI options: --source SPEC (else the last session's), --config FILE, --preset NA
   glove on pseudo-terminals and connect to them)
 
 Commands (headless):
+  loop                the closed loop as on the chair, in real time: Search, Verify with
+                      the laser, Notify on the glove; on a sim: source (the default) with
+                      the simulated controller and glove on ptys, else with the config's
+                      devices. --log FILE (JSON lines), --summary FILE, --record FILE,
+                      --replay FILE, --duration S, --sim-repeat, --sim-fault
+                      KIND@START[+DURATION] (unplug, stall, noise, laser-dead)
   run                 detect doorways in a source (the default command); on a sim:
                       source each frame is also scored against the ground truth
   eval                score detections against YOLO labels (--images, --labels) or
@@ -245,8 +251,33 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         *error = a + ": expected a number in (0, 1], got '" + *v + "'";
         return std::nullopt;
       }
+    } else if (a == "--log") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.log_file = *v;
+    } else if (a == "--summary") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.summary_file = *v;
+    } else if (a == "--record") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.record_file = *v;
+    } else if (a == "--replay") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.replay_file = *v;
+    } else if (a == "--sim-fault") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.sim_faults.push_back(*v);
+    } else if (a == "--sim-repeat") {
+      o.sim_repeat = true;
+    } else if (a == "--duration") {
+      if (!(v = need(i, a))) return std::nullopt;
+      char* end = nullptr;
+      o.duration_s = std::strtod(v->c_str(), &end);
+      if (end == v->c_str() || *end || o.duration_s < 0) {
+        *error = "--duration: expected seconds, got '" + *v + "'";
+        return std::nullopt;
+      }
     } else if (!command_seen && (a == "run" || a == "eval" || a == "sheet" || a == "check" ||
-                                 a == "calibrate" || a == "verify")) {
+                                 a == "calibrate" || a == "verify" || a == "loop")) {
       o.command = a;
       command_seen = true;
     } else {

@@ -54,6 +54,14 @@ struct CliOptions {
   std::string samples_file;
   std::vector<double> sim_distances;
   std::string save_calibration;  // --save-calibration CONFIG
+  // loop
+  std::string log_file;      // --log FILE: JSON lines of everything the loop did
+  std::string summary_file;  // --summary FILE
+  std::string record_file;   // --record FILE
+  std::string replay_file;   // --replay FILE
+  std::vector<std::string> sim_faults;  // --sim-fault KIND@START[+DURATION]
+  bool sim_repeat = false;   // --sim-repeat: the sim path starts again at its end
+  double duration_s = 0;     // --duration S: stop after S seconds (0 = at the source's end)
   // GUI
   bool source_given = false;      // --source on the command line (else the last one is restored)
   bool gui_fresh = false;         // --fresh: do not restore the last session

@@ -29,6 +29,10 @@ std::optional<LaserCalibration> SimCalibration(const DetectorParams& params, std
 // Laser verification over a synthetic scene against its ground truth.
 int RunVerify(const CliOptions& options, const Config& config);
 
+// `loop`: the closed loop (Search, Verify, Notify) in real time; `loop --replay FILE`.
+int RunLoop(const CliOptions& options, const Config& config);
+int RunReplay(const CliOptions& options, const Config& config);
+
 // A PNG contact sheet of every built-in scene (laser off, laser on, detections and truth).
 int RunSheet(const CliOptions& options, const Config& config);
 

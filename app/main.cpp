@@ -41,6 +41,7 @@ int Headless(const lintel::CliOptions& options) {
   if (options.command == "check") return lintel::RunCheck(options, *config);
   if (options.command == "calibrate") return lintel::RunCalibrate(options, *config);
   if (options.command == "verify") return lintel::RunVerify(options, *config);
+  if (options.command == "loop") return lintel::RunLoop(options, *config);
   return lintel::RunDetect(options, *config);
 }
 

@@ -148,6 +148,36 @@ const std::vector<ParamSpec>& Table() {
                    0.3, 0.005, "m", "Split-and-merge: a point this far off a line splits it"),
       LINTEL_PARAM("verify.max_range", kDouble, verify.max_range, 6, 6, 0.5, 12, 0.5, "m",
                    "Candidates farther than this are not verified"),
+      LINTEL_PARAM("loop.persist_frames", kInt, loop.persist_frames, 3, 3, 1, 30, 1, "frames",
+                   "A candidate tracked in this many frames is worth a laser verification"),
+      LINTEL_PARAM("loop.track_iou", kDouble, loop.track_iou, 0.3, 0.3, 0.05, 0.95, 0.05, "IoU",
+                   "A detection overlapping a track this much continues it"),
+      LINTEL_PARAM("loop.track_max_missed", kInt, loop.track_max_missed, 4, 4, 0, 30, 1, "frames",
+                   "Frames a track survives without a detection"),
+      LINTEL_PARAM("loop.smoothing", kDouble, loop.smoothing, 0.5, 0.5, 0, 0.95, 0.05, "",
+                   "Smoothing of a track's box (0 follows each detection)"),
+      LINTEL_PARAM("loop.settle_ms", kDouble, loop.settle_ms, 40, 40, 0, 500, 5, "ms",
+                   "Wait after the controller reports the laser on before grabbing (at least one exposure)"),
+      LINTEL_PARAM("loop.verify_timeout_ms", kDouble, loop.verify_timeout_ms, 600, 600, 100, 5000, 50,
+                   "ms", "A verification without a verdict this long after laser on is abandoned"),
+      LINTEL_PARAM("loop.laser_duty_max", kDouble, loop.laser_duty_max, 0.2, 0.2, 0.01, 1, 0.01,
+                   "fraction", "Largest share of time the laser may be on, over loop.duty_window_s"),
+      LINTEL_PARAM("loop.duty_window_s", kDouble, loop.duty_window_s, 10, 10, 1, 120, 1, "s",
+                   "Window over which the laser's duty cycle is limited"),
+      LINTEL_PARAM("loop.reverify_s", kDouble, loop.reverify_s, 1.5, 1.5, 0.2, 30, 0.1, "s",
+                   "A tracked candidate is verified again after this (its distance class may change)"),
+      LINTEL_PARAM("loop.camera_timeout_ms", kDouble, loop.camera_timeout_ms, 1000, 1000, 100, 10000,
+                   100, "ms", "Watchdog: a camera silent this long is stalled"),
+      LINTEL_PARAM("loop.controller_timeout_ms", kDouble, loop.controller_timeout_ms, 500, 500, 100,
+                   10000, 100, "ms", "Watchdog: a controller whose reports stop this long is stalled"),
+      LINTEL_PARAM("loop.near_m", kDouble, loop.near_m, 1.5, 1.5, 0.3, 5, 0.1, "m",
+                   "Doorways closer than this are 'near' (the glove pulses fastest)"),
+      LINTEL_PARAM("loop.far_m", kDouble, loop.far_m, 3, 3, 0.5, 10, 0.1, "m",
+                   "Doorways at least this far are 'far'; between near_m and far_m 'mid'"),
+      LINTEL_PARAM("loop.announce_max_m", kDouble, loop.announce_max_m, 5, 5, 0.5, 12, 0.1, "m",
+                   "Verified doorways farther than this are not announced"),
+      LINTEL_PARAM("loop.chair_speed", kDouble, loop.chair_speed, 0.8, 0.8, 0, 3, 0.1, "m/s",
+                   "The chair's usual speed, to follow a doorway between verifications"),
   };
   return table;
 }
@@ -267,6 +297,9 @@ std::vector<std::string> Validate(const DetectorParams& params) {
   }
   if (params.verify.min_width > params.verify.max_width) {
     problems.push_back("verify.min_width: must not exceed verify.max_width");
+  }
+  if (params.loop.near_m >= params.loop.far_m) {
+    problems.push_back("loop.near_m: must be less than loop.far_m");
   }
   if (params.match.min_aspect > params.match.max_aspect) {
     problems.push_back("match.min_aspect: must not exceed match.max_aspect");

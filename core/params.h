@@ -93,6 +93,25 @@ struct VerifyParams {
   double max_range = 6.0;         // verify only candidates this close
 };
 
+// The closed loop (Search, Verify, Notify) on the chair.
+struct LoopParams {
+  int persist_frames = 3;           // a candidate tracked this many frames is worth verifying
+  double track_iou = 0.3;           // a detection overlapping a track this much continues it
+  int track_max_missed = 4;         // frames a track survives without a detection
+  double smoothing = 0.5;           // of a track's box: 0 follows each detection, 0.9 is heavy
+  double settle_ms = 40;            // after the laser reports on; at least a camera exposure
+  double verify_timeout_ms = 600;   // from laser on to a verdict
+  double laser_duty_max = 0.2;      // laser on-time share over duty_window_s
+  double duty_window_s = 10;
+  double reverify_s = 1.5;          // a track is verified again after this (distance updates)
+  double camera_timeout_ms = 1000;  // watchdog: a camera silent this long is stalled
+  double controller_timeout_ms = 500;  // and a controller whose reports stop
+  double near_m = 1.5;              // distance classes: near < near_m <= mid < far_m <= far
+  double far_m = 3.0;
+  double announce_max_m = 5.0;      // verified doorways farther than this are not announced
+  double chair_speed = 0.8;         // m/s, to follow a doorway between verifications
+};
+
 struct DetectorParams {
   GeometryParams geometry;
   VerticalParams vertical;
@@ -102,6 +121,7 @@ struct DetectorParams {
   MatchParams match;
   StripeParams stripe;
   VerifyParams verify;
+  LoopParams loop;
 };
 
 // Working-image pixels for a px240 length at `rows` working rows.

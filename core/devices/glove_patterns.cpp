@@ -76,6 +76,18 @@ protocol::GlovePattern DistancePulse(double distance_m, int total_ms) {
   return p;
 }
 
+protocol::GlovePattern DoorwayAnnouncement(Direction d, double distance_m) {
+  protocol::GlovePattern p = DirectionSweep(d, 100);
+  p.frames.back().duration_ms = 150;  // the gap between sweep and pulses
+  const int period = PulsePeriodMs(distance_m);
+  for (int i = 0; i < 2; ++i) {
+    p.frames.push_back(Frame({4}, period * 2 / 5));
+    p.frames.push_back(Frame({}, period - period * 2 / 5));
+  }
+  p.repeats = 1;
+  return p;
+}
+
 protocol::GlovePattern DoorwayVerified() {
   protocol::GlovePattern p;
   p.frames = {Frame({0, 1, 2, 3, 4, 5, 6, 7, 8}, 150), Frame({}, 100)};

@@ -31,6 +31,10 @@ protocol::GlovePattern DoorwayVerified();
 protocol::GlovePattern Obstacle(double bearing_deg);
 int OuterTactorForBearing(double bearing_deg);
 
+// What a verified doorway feels like: its direction's sweep, then two pulses at the rate
+// of its distance.
+protocol::GlovePattern DoorwayAnnouncement(Direction d, double distance_m);
+
 struct NamedPattern {
   std::string name;  // "direction left", "distance 1 m", ...
   std::string description;

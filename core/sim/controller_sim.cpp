@@ -41,6 +41,7 @@ void ControllerSim::Apply(const Packet& p, double now_s) {
       tilt_target_ = tilt_target_ + s;
       break;
     case PacketType::kLaser:
+      if (laser_dead_) break;
       if ((p.payload == 1) != laser_target_ || laser_switch_at_ >= 0) {
         laser_target_ = p.payload == 1;
         laser_switch_at_ = now_s + params_.laser_delay_s;

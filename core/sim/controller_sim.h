@@ -44,6 +44,8 @@ class ControllerSim {
   bool laser_on() const { return laser_; }
   const protocol::StreamParser& parser() const { return parser_; }
   int rejected_commands() const { return rejected_; }
+  // Fault injection: a laser driver that ignores its commands (the laser stays as it is).
+  void set_laser_dead(bool dead) { laser_dead_ = dead; }
 
  private:
   void Apply(const protocol::Packet& p, double now_s);
@@ -55,7 +57,7 @@ class ControllerSim {
   std::mt19937 rng_;
   LinkChair chair_;
   double pan_ = 180, tilt_ = 90, pan_target_ = 180, tilt_target_ = 90, pan_rate_ = 0;
-  bool laser_ = false, laser_target_ = false;
+  bool laser_ = false, laser_target_ = false, laser_dead_ = false;
   double laser_switch_at_ = -1;
   double last_ = -1, next_report_ = 0;
   int rejected_ = 0;

@@ -136,6 +136,11 @@ void DeviceServer::InjectTowardsHost(const std::vector<uint8_t>& bytes) {
   if (ctl_.master >= 0) WriteAll(ctl_.master, bytes);
 }
 
+void DeviceServer::SetLaserDead(bool dead) {
+  std::lock_guard<std::mutex> lock(mu_);
+  controller_.set_laser_dead(dead);
+}
+
 std::vector<ReceivedPattern> DeviceServer::Patterns() const {
   std::lock_guard<std::mutex> lock(mu_);
   return patterns_;

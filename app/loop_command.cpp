@@ -1,0 +1,430 @@
+// `lintel --no-gui loop`: the closed loop as it runs on the chair, in real time. By default
+// on the synthetic corridor with the simulated controller and glove on pseudo-terminals
+// (started here); with a config whose devices section names the ports and camera, on the
+// chair. Logs every state change, packet, verification and announcement as JSON lines, and
+// prints a line for each announced doorway.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/interrupt.h"
+#include "app/loop_score.h"
+#include "core/atomic_file.h"
+#include "core/devices/controller.h"
+#include "core/devices/glove.h"
+#include "core/devices/serial_lookup.h"
+#include "core/frame_source.h"
+#include "core/loop/doorway_loop.h"
+#include "core/loop/frame_grabber.h"
+#include "core/loop/recording.h"
+#include "core/sim/device_server.h"
+#include "core/sim/scene_json.h"
+#include "core/sim_source.h"
+
+namespace lintel {
+
+namespace fs = std::filesystem;
+using loop::MonotonicS;
+
+namespace {
+
+constexpr double kReconnectS = 0.5;
+
+std::string Hex(const protocol::Packet& p) {
+  char buf[16];
+  const auto b = protocol::Encode(p);
+  std::snprintf(buf, sizeof buf, "%02X %02X %02X %02X", b[0], b[1], b[2], b[3]);
+  return buf;
+}
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[size_t(std::min<double>(double(v.size() - 1), std::round(q * double(v.size() - 1))))];
+}
+
+// A scheduled fault of the simulated devices: KIND@START[+DURATION], seconds from the start.
+struct SimFault {
+  std::string kind;  // unplug, stall, noise, laser-dead
+  double start = 0, duration = 0;
+  bool begun = false, ended = false;
+};
+
+std::optional<SimFault> ParseFault(const std::string& s, std::string* error) {
+  SimFault f;
+  const auto at = s.find('@');
+  if (at == std::string::npos) {
+    *error = "--sim-fault " + s + ": expected KIND@START[+DURATION]";
+    return std::nullopt;
+  }
+  f.kind = s.substr(0, at);
+  if (f.kind != "unplug" && f.kind != "stall" && f.kind != "noise" && f.kind != "laser-dead") {
+    *error = "--sim-fault " + s + ": KIND is unplug, stall, noise or laser-dead";
+    return std::nullopt;
+  }
+  const std::string rest = s.substr(at + 1);
+  const auto plus = rest.find('+');
+  try {
+    f.start = std::stod(rest.substr(0, plus));
+    f.duration = plus == std::string::npos ? 0 : std::stod(rest.substr(plus + 1));
+  } catch (...) {
+    *error = "--sim-fault " + s + ": START and DURATION are seconds";
+    return std::nullopt;
+  }
+  return f;
+}
+
+// Writes JSON lines to FILE.partial and renames it at the end (a finished run replaces an
+// older log; an interrupted one keeps its lines in .partial).
+class JsonLog {
+ public:
+  bool Open(const std::string& path, std::string* error) {
+    path_ = path;
+    if (path.empty()) return true;
+    out_.open(path + ".partial", std::ios::trunc);
+    if (!out_) *error = path + ".partial: cannot open for writing";
+    return bool(out_);
+  }
+  void Write(const nlohmann::json& j) {
+    if (out_) out_ << j.dump() << "\n";
+  }
+  void Close() {
+    if (!out_) return;
+    out_.close();
+    std::error_code ec;
+    fs::rename(path_ + ".partial", path_, ec);
+  }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+}  // namespace
+
+int RunLoop(const CliOptions& o, const Config& config) {
+  if (!o.replay_file.empty()) return RunReplay(o, config);
+  std::vector<SimFault> faults;
+  for (const auto& spec : o.sim_faults) {
+    std::string error;
+    auto f = ParseFault(spec, &error);
+    if (!f) {
+      std::cerr << "lintel: " << error << "\n";
+      return kExitUsage;
+    }
+    faults.push_back(*f);
+  }
+  const bool simulated = o.source.rfind("sim:", 0) == 0;
+  if (!simulated && !faults.empty()) {
+    std::cerr << "lintel: --sim-fault needs the simulated devices (a sim: source)\n";
+    return kExitUsage;
+  }
+
+  // The laser model: the config's calibration, or (simulated world only) the synthetic one.
+  LaserCalibration cal;
+  if (config.calibration) {
+    cal = *config.calibration;
+  } else if (simulated) {
+    std::string report;
+    auto c = SimCalibration(config.detector, &report);
+    if (!c) {
+      std::cerr << "lintel: the synthetic calibration failed its gates:\n" << report;
+      return kExitCheckFailed;
+    }
+    cal = *c;
+  } else {
+    std::cerr << "lintel: the config has no laser calibration; calibrate first (lintel --no-gui "
+                 "calibrate ... --save-calibration CONFIG)\n";
+    return kExitUsage;
+  }
+
+  // Devices: the simulated ones on ptys, or the chair's from the config.
+  std::unique_ptr<sim::DeviceServer> server;
+  std::string controller_port, glove_port, error;
+  SourceOptions options = o.sim;
+  if (simulated) {
+    const sim::SceneLoad scene = sim::ResolveScene(o.source.substr(4));
+    if (!scene.scene) {
+      std::cerr << "lintel: " << (scene.errors.empty() ? o.source + ": no such scene" : scene.errors.front()) << "\n";
+      return kExitCannotOpen;
+    }
+    const std::string dir = (fs::temp_directory_path() / ("lintel-loop-" + std::to_string(::getpid()))).string();
+    fs::remove_all(dir);
+    server = sim::DeviceServer::Start({dir, *scene.scene, {}, ""}, &error);
+    if (!server) {
+      std::cerr << "lintel: simulated devices: " << error << "\n";
+      return kExitCannotOpen;
+    }
+    controller_port = server->controller_path();
+    glove_port = server->glove_path();
+    options.sim_link = dir;
+  } else {
+    if (!config.devices.controller || !config.devices.glove) {
+      std::cerr << "lintel: the loop on real devices needs devices.controller and devices.glove in the config\n";
+      return kExitUsage;
+    }
+    controller_port = config.devices.controller->port;
+    glove_port = config.devices.glove->port;
+    if (config.devices.camera) options.camera = *config.devices.camera;
+  }
+  std::vector<std::string> camera_messages;
+  options.camera_messages = &camera_messages;
+  std::unique_ptr<FrameSource> source = OpenFrameSource(o.source, &error, options);
+  for (const auto& m : camera_messages) std::cerr << "lintel: camera: " << m << "\n";
+  if (!source) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  auto open_port = [](const std::string& port, std::string* e) -> std::unique_ptr<devices::Transport> {
+    const auto path = devices::ResolveSerialPort(port, e);
+    return path ? devices::OpenSerial(*path, e) : nullptr;
+  };
+  devices::Controller controller(open_port(controller_port, &error), config.devices.safety);
+  if (!controller.link_ok()) std::cerr << "lintel: controller " << controller_port << ": " << error << " (retrying)\n";
+  devices::Glove glove(open_port(glove_port, &error));
+  if (!glove.link_ok()) std::cerr << "lintel: glove " << glove_port << ": " << error << " (retrying)\n";
+
+  JsonLog log;
+  if (!log.Open(o.log_file, &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::unique_ptr<loop::RecordingWriter> recording;
+  if (!o.record_file.empty()) {
+    recording = loop::RecordingWriter::Open(o.record_file, &error);
+    if (!recording) {
+      std::cerr << "lintel: " << error << "\n";
+      return kExitCannotOpen;
+    }
+  }
+
+  loop::DoorwayLoop machine(config.detector, cal.model);
+  LoopScorer scorer(config.detector.verify.min_width, config.detector.verify.max_width);
+  loop::FrameGrabber grabber(source.get(), o.sim_repeat);
+  InstallInterruptHandlers();
+  const double t0 = MonotonicS();
+  if (recording) {
+    Config used = config;
+    used.calibration = cal;  // replay needs the model this run used
+    recording->Header({ConfigToJson(used), t0, source->Description()});
+  }
+  grabber.Start();
+  std::printf("lintel loop: %s, controller %s, glove %s%s\n", source->Description().c_str(),
+              controller_port.c_str(), glove_port.c_str(), simulated ? " (simulated)" : "");
+  std::fflush(stdout);
+
+  uint64_t ctl_seen = 0, glv_seen = 0;
+  size_t last_packets = 0;
+  double last_report_s = t0, last_reconnect_s = t0;
+  std::vector<double> latencies_ms;
+  int announcements = 0, verifications = 0, verified = 0, faults_logged = 0, frames = 0;
+  std::map<std::string, int> fault_kinds;
+  // The laser's reported on-time, for the duty cycle (max over any window) and the total.
+  std::vector<std::pair<double, double>> laser_spans;
+  double laser_on_since = -1;  // < 0: off
+  double laser_max_span_s = 0;
+  std::string camera_error;
+  loop::StepInput last_input;
+
+  auto log_packets = [&](const std::deque<devices::PacketLogEntry>& entries, uint64_t serial, uint64_t* seen, const char* link) {
+    const uint64_t fresh = std::min<uint64_t>(serial - *seen, entries.size());
+    *seen = serial;
+    for (size_t i = entries.size() - fresh; i < entries.size(); ++i) {
+      const auto& e = entries[i];
+      nlohmann::json j = {{"t", e.time_s - t0}, {"event", "packet"}, {"link", link}, {"dir", e.sent ? "sent" : "received"}, {"text", e.text}};
+      if (e.problem) {
+        j["problem"] = true;
+      } else {
+        j["bytes"] = Hex(e.packet);
+      }
+      log.Write(j);
+      if (recording) recording->Packet(e.time_s, link, e.sent, e.packet, e.text, e.problem);
+    }
+  };
+
+  while (!InterruptRequested()) {
+    const double now_before = MonotonicS();
+    if (o.duration_s > 0 && now_before - t0 >= o.duration_s) break;
+    std::optional<loop::Grabbed> g = grabber.Take(5);
+    const double now = MonotonicS();
+    if (!g && grabber.ended()) break;
+    const std::string ce = grabber.error();
+    if (ce != camera_error && !ce.empty()) std::cerr << "lintel: camera: " << ce << "\n";
+    camera_error = ce;
+
+    // The simulated devices' scheduled faults.
+    for (SimFault& f : faults) {
+      const double t = now - t0;
+      if (!f.begun && t >= f.start) {
+        f.begun = true;
+        log.Write({{"t", t}, {"event", "injected"}, {"fault", f.kind}, {"duration_s", f.duration}});
+        if (f.kind == "unplug") server->Unplug();
+        if (f.kind == "stall") grabber.StallUntil(now + f.duration);
+        if (f.kind == "noise") server->InjectTowardsHost({0x00, 0xFF, 0x81, 0x99, 0x13, 0x81, 0x05, 0x00, 0x07, 0x42});
+        if (f.kind == "laser-dead") server->SetLaserDead(true);
+      }
+      if (f.begun && !f.ended && t >= f.start + f.duration) {
+        f.ended = true;
+        if (f.kind == "unplug") server->Replug(&error);
+        if (f.kind == "laser-dead") server->SetLaserDead(false);
+      }
+    }
+
+    controller.Tick(now, 0);
+    glove.Tick(now, 0);
+    // A link that went away is opened again as soon as its device is back.
+    if (now - last_reconnect_s >= kReconnectS) {
+      last_reconnect_s = now;
+      if (!controller.link_ok())
+        if (auto t = open_port(controller_port, &error)) {
+          controller.Attach(std::move(t), now);
+          log.Write({{"t", now - t0}, {"event", "reconnected"}, {"link", "controller"}});
+        }
+      if (!glove.link_ok())
+        if (auto t = open_port(glove_port, &error)) {
+          glove.Attach(std::move(t), now);
+          log.Write({{"t", now - t0}, {"event", "reconnected"}, {"link", "glove"}});
+        }
+    }
+    const auto& cs = controller.state();
+    if (cs.packets != last_packets) {
+      last_packets = cs.packets;
+      last_report_s = now;
+    }
+    // Laser as reported (the controller's word, not our command).
+    const bool laser_now = cs.laser == std::optional<bool>(true) && controller.link_ok();
+    if (laser_now && laser_on_since < 0) laser_on_since = now;
+    if (!laser_now && laser_on_since >= 0) {
+      laser_spans.push_back({laser_on_since, now});
+      laser_max_span_s = std::max(laser_max_span_s, now - laser_on_since);
+      laser_on_since = -1;
+    }
+
+    loop::StepInput in;
+    in.now_s = now;
+    in.devices.controller_ok = controller.link_ok();
+    in.devices.glove_ok = glove.link_ok();
+    in.devices.laser_on = controller.link_ok() ? cs.laser : std::nullopt;
+    in.devices.last_report_s = last_report_s;
+    in.devices.pan = cs.pan.value_or(180);
+    if (g) {
+      in.frame = g->frame;
+      ++frames;
+      if (g->truth) scorer.OnFrame(*g->truth);
+    }
+    if (recording) recording->Step(in);
+    const loop::StepOutput out = machine.Step(in);
+
+    for (const loop::Command& c : out.commands) {
+      if (c.kind == loop::Command::Kind::kLaser) controller.SetLaser(c.laser_on, MonotonicS());
+    }
+    for (const loop::LoopEvent& e : out.events) {
+      nlohmann::json j = e.ToJson();
+      j["t"] = e.time_s - t0;
+      log.Write(j);
+      if (e.kind == "verify") {
+        ++verifications;
+        verified += e.data.value("verified", false);
+      }
+      if (e.kind == "fault") {
+        ++faults_logged;
+        const std::string what = e.data.value("what", "");
+        ++fault_kinds[what.substr(0, what.find(':'))];
+        std::fprintf(stderr, "lintel: %.2f s  fault: %s (laser off, waiting)\n", now - t0, what.c_str());
+      }
+      if (e.kind == "state" && e.data.value("why", "") == "devices back")
+        std::fprintf(stderr, "lintel: %.2f s  resumed: devices back\n", now - t0);
+    }
+    for (const loop::Command& c : out.commands) {
+      if (c.kind != loop::Command::Kind::kGlove) continue;
+      std::string why;
+      const bool sent = glove.Play(c.pattern, MonotonicS(), &why);
+      const double at = MonotonicS();
+      const loop::Announcement& a = *out.announcement;
+      const double latency = 1000 * (at - a.trigger_time_s);
+      if (!sent) {
+        log.Write({{"t", at - t0}, {"event", "fault"}, {"what", "glove: " + why}});
+        continue;
+      }
+      ++announcements;
+      latencies_ms.push_back(latency);
+      scorer.OnAnnouncement(a);
+      log.Write({{"t", at - t0}, {"event", "glove"}, {"doorway", a.doorway}, {"latency_ms", latency}});
+      std::printf("%7.2f s  %s  [%s; %.0f ms from frame %d to glove]%s\n", at - t0, a.Text().c_str(),
+                  a.distance_class.c_str(), latency, a.trigger_frame,
+                  simulated ? ("  truth: " + scorer.Describe(a)).c_str() : "");
+      std::fflush(stdout);
+    }
+    log_packets(controller.log(), controller.log_serial(), &ctl_seen, "controller");
+    log_packets(glove.log(), glove.log_serial(), &glv_seen, "glove");
+  }
+  // Whatever stopped the loop: the laser goes off first.
+  controller.SetLaser(false, MonotonicS());
+  controller.Tick(MonotonicS(), 20);
+  const double end = MonotonicS();
+  if (laser_on_since >= 0) laser_spans.push_back({laser_on_since, end});
+  log_packets(controller.log(), controller.log_serial(), &ctl_seen, "controller");
+  const bool interrupted = InterruptRequested();
+
+  // The duty cycle over every window of loop.duty_window_s (stepped at 0.1 s).
+  const double window = config.detector.loop.duty_window_s;
+  double max_duty = 0, on_total = 0;
+  for (const auto& [a, b] : laser_spans) on_total += b - a;
+  for (double w0 = t0; w0 + window <= end + 1e-9; w0 += 0.1) {
+    double on = 0;
+    for (const auto& [a, b] : laser_spans) on += std::max(0.0, std::min(b, w0 + window) - std::max(a, w0));
+    max_duty = std::max(max_duty, on / window);
+  }
+  nlohmann::json summary = {
+      {"source", source->Description()},
+      {"seconds", end - t0},
+      {"frames", frames},
+      {"frames_dropped", grabber.dropped()},
+      {"verifications", verifications},
+      {"verified", verified},
+      {"announcements", announcements},
+      {"faults", faults_logged},
+      {"latency_ms", {{"median", Percentile(latencies_ms, 0.5)}, {"p95", Percentile(latencies_ms, 0.95)}, {"max", Percentile(latencies_ms, 1.0)}, {"n", latencies_ms.size()}}},
+      {"laser", {{"duty_max", max_duty}, {"duty_limit", config.detector.loop.laser_duty_max}, {"on_share", (end > t0) ? on_total / (end - t0) : 0}, {"longest_on_s", laser_max_span_s}, {"off_at_end", controller.state().laser != std::optional<bool>(true)}}},
+      {"garbage_bytes", controller.state().garbage_bytes},
+      {"bad_packets", controller.state().bad_packets},
+      {"interrupted", interrupted},
+  };
+  for (const auto& [k, n] : fault_kinds) summary["fault_kinds"][k] = n;
+  std::printf("%.1f s, %d frames (%zu dropped), %d verifications (%d verified), %d announcements\n", end - t0, frames,
+              grabber.dropped(), verifications, verified, announcements);
+  std::printf("latency from frame to glove: median %.0f ms, p95 %.0f ms (%zu announcements)\n",
+              Percentile(latencies_ms, 0.5), Percentile(latencies_ms, 0.95), latencies_ms.size());
+  std::printf("laser duty cycle: at most %.1f%% over any %.0f s (limit %.0f%%), on %.1f%% of the run, longest %.2f s\n",
+              100 * max_duty, window, 100 * config.detector.loop.laser_duty_max,
+              100 * summary["laser"]["on_share"].get<double>(), laser_max_span_s);
+  if (simulated) {
+    const LoopScore s = scorer.Finish();
+    summary["score"] = {{"doors_passed", s.doors_passed}, {"doors_announced", s.doors_announced},
+                        {"recall", s.Recall()}, {"wrong_side", s.wrong_side},
+                        {"trap_announcements", s.trap_announcements}, {"false_announcements", s.false_announcements},
+                        {"duplicate_announcements", s.duplicate_announcements}, {"repeat_announcements", s.repeat_announcements},
+                        {"doors_other_width", s.doors_other_width}, {"missed", s.missed}};
+    std::printf("doorways passed within 3 m: %d, announced %d (%.1f%%), wrong side %d, duplicates %d, "
+                "re-announced after a class change %d\n",
+                s.doors_passed, s.doors_announced, 100 * s.Recall(), s.wrong_side, s.duplicate_announcements,
+                s.repeat_announcements);
+    std::printf("announcements of traps %d, of nothing %d%s\n", s.trap_announcements, s.false_announcements,
+                s.doors_other_width ? (" (" + std::to_string(s.doors_other_width) + " doorways wider or narrower than verification accepts left out)").c_str() : "");
+    for (const auto& m : s.missed) std::printf("  missed: %s\n", m.c_str());
+  }
+  log.Write({{"t", end - t0}, {"event", "summary"}, {"summary", summary}});
+  log.Close();
+  if (recording) recording->Close();
+  if (!o.summary_file.empty()) {
+    std::string e;
+    if (!WriteFileAtomically(o.summary_file, summary.dump(2) + "\n", &e)) std::cerr << "lintel: " << e << "\n";
+  }
+  return interrupted ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace lintel

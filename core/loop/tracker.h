@@ -1,0 +1,42 @@
+// Candidates followed across frames: each detection continues the track it overlaps most
+// (IoU at least loop.track_iou), or starts a new one; a track unseen for more than
+// loop.track_max_missed frames ends. Boxes are smoothed so a jittering candidate keeps
+// one identity and a steady position.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/params.h"
+
+namespace lintel::loop {
+
+struct Track {
+  int id = 0;
+  cv::Rect2f box;       // smoothed, frame pixels
+  int hits = 0;         // frames it was detected in
+  int missed = 0;       // frames since it was last detected
+  double first_s = 0, last_s = 0;
+  // The loop's bookkeeping: when it was last verified or failed, and how.
+  double last_try_s = -1e9;
+  bool verified = false;
+  int failures = 0;     // verifications that failed in a row (each doubles the wait)
+  int doorway = -1;     // the remembered doorway it was matched to (-1 none)
+};
+
+class Tracker {
+ public:
+  // Updates with one frame's detections (frame pixels); returns the live tracks.
+  const std::vector<Track>& Update(const std::vector<cv::Rect2f>& boxes, double time_s,
+                                   const LoopParams& params);
+  const std::vector<Track>& tracks() const { return tracks_; }
+  Track* Find(int id);
+
+ private:
+  std::vector<Track> tracks_;
+  int next_id_ = 1;
+};
+
+float IoU(const cv::Rect2f& a, const cv::Rect2f& b);
+
+}  // namespace lintel::loop
