@@ -364,7 +364,9 @@ int RunLoop(const CliOptions& o, const Config& config) {
   }
   // Whatever stopped the loop: the laser goes off first.
   controller.SetLaser(false, MonotonicS());
-  controller.Tick(MonotonicS(), 20);
+  // ...and the controller confirms it (its laser switches 30 ms after the command).
+  for (const double until = MonotonicS() + 0.5; controller.link_ok() && controller.state().laser == std::optional<bool>(true) && MonotonicS() < until;)
+    controller.Tick(MonotonicS(), 10);
   const double end = MonotonicS();
   if (laser_on_since >= 0) laser_spans.push_back({laser_on_since, end});
   log_packets(controller.log(), controller.log_serial(), &ctl_seen, "controller");

@@ -178,6 +178,8 @@ const std::vector<ParamSpec>& Table() {
                    "Verified doorways farther than this are not announced"),
       LINTEL_PARAM("loop.chair_speed", kDouble, loop.chair_speed, 0.8, 0.8, 0, 3, 0.1, "m/s",
                    "The chair's usual speed, to follow a doorway between verifications"),
+      LINTEL_PARAM("loop.align_pair", kBool, loop.align_pair, 1, 0, 0, 1, 1, "",
+                   "Warp the laser-off frame onto the laser-on one (the chair moved between them)"),
   };
   return table;
 }

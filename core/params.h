@@ -110,6 +110,7 @@ struct LoopParams {
   double far_m = 3.0;
   double announce_max_m = 5.0;      // verified doorways farther than this are not announced
   double chair_speed = 0.8;         // m/s, to follow a doorway between verifications
+  bool align_pair = true;           // warp the laser-off frame onto the laser-on one
 };
 
 struct DetectorParams {

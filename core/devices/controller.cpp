@@ -98,12 +98,18 @@ std::optional<protocol::Packet> Controller::last_sent(protocol::PacketType type)
 
 void Controller::Attach(std::unique_ptr<Transport> link, double now_s) {
   link_ = std::move(link);
+  garbage_before_ = state_.garbage_bytes;
+  bad_before_ = state_.bad_packets;
+  packets_before_ = state_.packets;
   parser_ = protocol::StreamParser();
   failed_ = false;
   error_.clear();
   pending_pan_.reset();
   pending_tilt_.reset();
   state_ = {};
+  state_.garbage_bytes = garbage_before_;
+  state_.bad_packets = bad_before_;
+  state_.packets = packets_before_;
   laser_on_ = false;
   Send(protocol::Laser(false), now_s);
 }
@@ -178,9 +184,9 @@ void Controller::Tick(double now_s, int read_timeout_ms) {
   }
   std::vector<protocol::StreamParser::Event> events;
   parser_.Feed(bytes, &events);
-  state_.garbage_bytes = parser_.garbage_bytes();
-  state_.bad_packets = parser_.errors();
-  state_.packets = parser_.packets();
+  state_.garbage_bytes = garbage_before_ + parser_.garbage_bytes();
+  state_.bad_packets = bad_before_ + parser_.errors();
+  state_.packets = packets_before_ + parser_.packets();
   for (const auto& e : events) {
     if (e.kind != protocol::StreamParser::Event::Kind::kPacket) {
       log_.push_back({now_s, false, e.packet, e.message, true, e.bytes});

@@ -44,7 +44,7 @@ struct ControllerState {
   std::optional<bool> laser;     // as last reported
   std::array<std::optional<int>, protocol::kSonarCount> sonar_cm;
   std::optional<double> gyro_deg_s, accel_mm_s2;
-  size_t garbage_bytes = 0, bad_packets = 0, packets = 0;
+  size_t garbage_bytes = 0, bad_packets = 0, packets = 0;  // over every link this controller had
 };
 
 struct PacketLogEntry {
@@ -100,6 +100,7 @@ class Controller {
   std::string error_;
   std::deque<PacketLogEntry> log_;
   uint64_t log_serial_ = 0;
+  size_t garbage_before_ = 0, bad_before_ = 0, packets_before_ = 0;  // of earlier links
   std::array<std::optional<protocol::Packet>, 256> last_sent_;
   double now_s_ = 0;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/laser/align.h"
 #include "core/pipeline.h"
 #include "core/result_json.h"
 
@@ -108,10 +109,8 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
       const std::string why = laser_seen_on_s_ ? "no laser-on frame in time" : "the controller did not report the laser on";
       out.events.push_back({in.now_s, "verify", {{"track", verify_track_}, {"verified", false}, {"reason", "timed out: " + why}}});
       SetLaser(false, in.now_s, &out);
-      if (Track* t = tracker_.Find(verify_track_)) {
-        t->last_try_s = in.now_s;
-        ++t->failures;
-      }
+      // A device that did not answer says nothing about the candidate: no failure counted.
+      if (Track* t = tracker_.Find(verify_track_)) t->last_try_s = in.now_s;
       Enter(LoopState::kSearch, in.now_s, "verification timed out", &out);
       return out;
     }
@@ -179,7 +178,9 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
   if (track) track->last_try_s = in.now_s;
   if (!last_off_) return;
   const CameraFrame& off = *last_off_;
-  last_laser_ = AnalyseLaser(on.image, off.image, model_, params_);
+  bool aligned = false;
+  const cv::Mat off_image = params_.loop.align_pair ? AlignPair(on.image, off.image, &aligned) : off.image;
+  last_laser_ = AnalyseLaser(on.image, off_image, model_, params_);
   const cv::Rect2f box = track ? track->box : verify_box_;
   Verification v = VerifyOpening(last_laser_->range, last_laser_->walls, box.x, box.x + box.width,
                                  params_.verify, model_);
@@ -189,7 +190,7 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
   out->events.push_back({in.now_s, "verify",
                          {{"track", verify_track_}, {"verified", v.verified}, {"reason", v.reason},
                           {"box", {box.x, box.y, box.width, box.height}}, {"on_frame", on.index},
-                          {"off_frame", off.index}, {"distance_m", v.distance_m},
+                          {"off_frame", off.index}, {"aligned", aligned}, {"distance_m", v.distance_m},
                           {"bearing_deg", bearing}, {"width_m", v.width_m}}});
   if (!v.verified) {  // never announced
     if (track) ++track->failures;

@@ -1,0 +1,9 @@
+lintel_add_test(lintel_loop_tests
+  SOURCES loop_test.cc
+  DEPS lintel_core)
+
+# Real time over ptys: each run lasts as long as the scene's path (15-30 s).
+lintel_add_test(lintel_loop_e2e_tests
+  SOURCES loop_e2e_test.cc
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(lintel_loop_e2e_tests lintel)

@@ -1,0 +1,203 @@
+// `lintel --no-gui loop` end to end, in real time, over the pseudo-terminal devices it
+// starts: what it announces against the synthetic world's ground truth, the laser's duty
+// cycle, faults injected into the simulated devices, SIGTERM, and a recording replayed to
+// the same decisions.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<json> Lines(const fs::path& p) {
+  std::vector<json> out;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
+  return out;
+}
+
+class LoopRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lintel_loop_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Starts lintel --no-gui loop ARGS with stdout and stderr to files; returns its pid.
+  pid_t Start(std::vector<std::string> args) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const int o = ::open((dir_ / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open((dir_ / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      std::vector<char*> argv = {const_cast<char*>(LINTEL_BINARY_PATH), const_cast<char*>("--no-gui"),
+                                 const_cast<char*>("loop")};
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(LINTEL_BINARY_PATH, argv.data());
+      ::_exit(127);
+    }
+    return pid;
+  }
+  int Wait(pid_t pid) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  int Run(std::vector<std::string> args) { return Wait(Start(std::move(args))); }
+  json Summary() { return json::parse(ReadFile(dir_ / "summary.json")); }
+  std::string Out() { return ReadFile(dir_ / "stdout.txt"); }
+  std::string Err() { return ReadFile(dir_ / "stderr.txt"); }
+  std::string P(const char* name) { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+// The decisions in a log: everything but packets, timings and the summary.
+std::vector<json> Decisions(const std::vector<json>& log) {
+  std::vector<json> out;
+  for (const json& j : log) {
+    const std::string e = j["event"];
+    if (e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip") out.push_back(j);
+  }
+  return out;
+}
+
+TEST_F(LoopRun, TheCorridorsDoorwaysAreAnnouncedOnceAndNothingElseAndTheReplayAgrees) {
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--log", P("live.jsonl"), "--summary", P("summary.json"),
+                 "--record", P("session.rec")}),
+            0)
+      << Err();
+  const json s = Summary();
+  const json& score = s["score"];
+  std::cout << Out();
+  EXPECT_GE(score["recall"].get<double>(), 0.95) << score.dump();
+  EXPECT_EQ(score["trap_announcements"], 0);
+  EXPECT_EQ(score["false_announcements"], 0);
+  EXPECT_EQ(score["duplicate_announcements"], 0);
+  EXPECT_EQ(score["wrong_side"], 0);
+  EXPECT_LE(s["laser"]["duty_max"].get<double>(), s["laser"]["duty_limit"].get<double>());
+  EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
+  EXPECT_LT(s["laser"]["longest_on_s"].get<double>(), 1.0);
+  // Every announcement follows a verification that said yes.
+  const auto live = Lines(dir_ / "live.jsonl");
+  bool verified_last = false;
+  int announced = 0;
+  for (const json& j : live) {
+    if (j["event"] == "verify") verified_last = j["verified"];
+    if (j["event"] == "announce") {
+      EXPECT_TRUE(verified_last) << j.dump();
+      ++announced;
+    }
+  }
+  EXPECT_EQ(announced, s["announcements"].get<int>());
+  // The recording replays to exactly the same decisions.
+  const pid_t replay = Start({"--replay", P("session.rec"), "--log", P("replay.jsonl")});
+  ASSERT_EQ(Wait(replay), 0) << Err();
+  const auto a = Decisions(live), b = Decisions(Lines(dir_ / "replay.jsonl"));
+  ASSERT_GT(a.size(), 10u);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "decision " << i;
+}
+
+TEST_F(LoopRun, ATrapSceneAnnouncesOnlyItsRealDoorway) {
+  ASSERT_EQ(Run({"--source", "sim:cabinet", "--summary", P("summary.json")}), 0) << Err();
+  const json score = Summary()["score"];
+  std::cout << Out();
+  EXPECT_EQ(score["doors_passed"], 1) << score.dump();
+  EXPECT_EQ(score["trap_announcements"], 0) << score.dump();
+  EXPECT_EQ(score["false_announcements"], 0);
+  EXPECT_GE(score["recall"].get<double>(), 0.95) << score.dump();
+}
+
+TEST_F(LoopRun, FaultsEndWithTheLaserOffAReasonAndTheLoopResuming) {
+  // Line noise at 2 s, the controller unplugged at 4 s for 1.5 s, the camera stalled at 8 s
+  // for 2 s, the laser driver dead from 12 s for 5 s (verifications time out).
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "23", "--log", P("log.jsonl"), "--summary", P("summary.json"),
+                 "--sim-fault", "noise@2", "--sim-fault", "unplug@4+1.5", "--sim-fault", "stall@8+2",
+                 "--sim-fault", "laser-dead@12+5"}),
+            0)
+      << Err();
+  const auto log = Lines(dir_ / "log.jsonl");
+  auto first = [&](const std::string& event, const std::string& text, double after) -> double {
+    for (const json& j : log)
+      if (j["event"] == event && j["t"].get<double>() >= after && j.dump().find(text) != std::string::npos)
+        return j["t"].get<double>();
+    return -1;
+  };
+  const double lost = first("fault", "controller link lost", 4);
+  ASSERT_GT(lost, 0) << Err();
+  EXPECT_LT(lost, 4.5);
+  EXPECT_GT(first("reconnected", "controller", lost), 0);
+  EXPECT_GT(first("state", "devices back", lost), 0);
+  const double stalled = first("fault", "camera stalled", 8);
+  ASSERT_GT(stalled, 0);
+  EXPECT_GT(first("state", "devices back", stalled), stalled);
+  EXPECT_GT(first("verify", "timed out: the controller did not report the laser on", 12), 0);
+  EXPECT_GT(first("verify", "", 17.1), 0) << "the loop verifies again after the faults";
+  const json s = Summary();
+  EXPECT_GE(s["garbage_bytes"].get<int>(), 3);
+  EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
+  EXPECT_LE(s["laser"]["duty_max"].get<double>(), s["laser"]["duty_limit"].get<double>());
+  EXPECT_EQ(s["score"]["trap_announcements"], 0);
+  EXPECT_EQ(s["score"]["false_announcements"], 0);
+  // While a fault lasted, nothing was announced.
+  for (const json& j : log)
+    if (j["event"] == "announce") {
+      const double t = j["t"];
+      EXPECT_FALSE(t > lost && t < 5.5) << j.dump();
+      EXPECT_FALSE(t > stalled && t < 10) << j.dump();
+    }
+}
+
+TEST_F(LoopRun, SigtermStopsItWithTheLaserOff) {
+  const pid_t pid = Start({"--source", "sim:corridor", "--summary", P("summary.json"), "--log", P("log.jsonl")});
+  // Wait for the loop to be verifying (the log names a verification), then stop it.
+  for (int i = 0; i < 3000; ++i) {
+    if (ReadFile(dir_ / "log.jsonl.partial").find("\"event\":\"verify\"") != std::string::npos) break;
+    ::usleep(10000);  // polling a file another process writes; not a race on the outcome
+  }
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(Wait(pid), 130) << Err();
+  const json s = Summary();
+  EXPECT_TRUE(s["interrupted"].get<bool>());
+  EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
+  // The last laser command in the log is "off".
+  std::string last;
+  for (const json& j : Lines(dir_ / "log.jsonl"))
+    if (j["event"] == "packet" && j["dir"] == "sent" && j.value("text", "").rfind("Laser", 0) == 0) last = j["text"];
+  EXPECT_EQ(last, "Laser off");
+}
+
+TEST_F(LoopRun, ADamagedRecordingReplaysUpToTheDamageAndSaysWhere) {
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "3", "--record", P("s.rec")}), 0) << Err();
+  const auto size = fs::file_size(dir_ / "s.rec");
+  fs::resize_file(dir_ / "s.rec", size * 2 / 3);
+  EXPECT_EQ(Run({"--replay", P("s.rec")}), 3);
+  EXPECT_NE(Err().find("s.rec: record "), std::string::npos) << Err();
+  EXPECT_NE(Out().find("steps"), std::string::npos);
+  std::ofstream(dir_ / "junk.rec") << "not a recording";
+  EXPECT_EQ(Run({"--replay", P("junk.rec")}), 2);
+  EXPECT_NE(Err().find("not a lintel recording"), std::string::npos) << Err();
+}
+
+}  // namespace

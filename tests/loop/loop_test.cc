@@ -1,0 +1,254 @@
+// The loop's state machine with the synthetic world and a model of the controller in the
+// same thread (laser 30 ms after its command, reported when it switches): deterministic,
+// no clock, no ptys. The end-to-end runs over ptys are in loop_e2e_test.cc.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/laser/laser_frame.h"
+#include "core/loop/doorway_loop.h"
+#include "core/loop/doorway_memory.h"
+#include "core/loop/tracker.h"
+#include "core/params.h"
+#include "core/sim_source.h"
+
+namespace lintel::loop {
+namespace {
+
+// The world, the camera and the controller, stepped frame by frame at the scene's rate.
+class Bench {
+ public:
+  explicit Bench(const std::string& scene, DetectorParams params = {}) : params_(params) {
+    std::string error;
+    sim_ = OpenSimSource("sim:" + scene, {}, &error);
+    EXPECT_TRUE(sim_) << error;
+    machine_ = std::make_unique<DoorwayLoop>(params_, SimTrueModel());
+    view_.controller_ok = view_.glove_ok = true;
+    view_.laser_on = false;
+  }
+  // One camera period: the controller's reports, then a frame (unless the camera stalls).
+  std::vector<StepOutput> Frame(bool camera = true) {
+    std::vector<StepOutput> outs;
+    const double period = 1.0 / sim_->Fps();
+    // Between frames: steps every 10 ms, as the runner polls the devices.
+    for (int k = 0; k < 6; ++k) {
+      now_ += period / 7;
+      Devices();
+      outs.push_back(Apply(machine_->Step({now_, std::nullopt, view_})));
+    }
+    now_ += period / 7;
+    Devices();
+    StepInput in{now_, std::nullopt, view_};
+    if (camera && index_ < sim_->FrameCount()) {
+      sim::FrameTruth truth;
+      in.frame = CameraFrame{now_, index_, sim_->RenderFrame(index_, laser_actual_, &truth)};
+      ++index_;
+    }
+    outs.push_back(Apply(machine_->Step(in)));
+    return outs;
+  }
+  bool done() const { return index_ >= sim_->FrameCount(); }
+  // What the ground truth has nearest an announcement, in the chair's frame (within 0.7 m).
+  std::optional<sim::ObjectKind> TruthAt(const Announcement& a) {
+    sim::FrameTruth truth;
+    sim_->RenderFrame(a.trigger_frame, false, &truth);
+    const double r = M_PI / 180;
+    const double ax = a.distance_m * std::sin(a.bearing_deg * r), az = a.distance_m * std::cos(a.bearing_deg * r);
+    std::optional<sim::ObjectKind> best;
+    double best_d = 0.7;
+    for (const auto& o : truth.objects) {
+      const double d = std::hypot(ax - o.distance_m * std::sin(o.bearing_deg * r), az - o.distance_m * std::cos(o.bearing_deg * r));
+      if (d < best_d) best_d = d, best = o.kind;
+    }
+    return best;
+  }
+  DeviceView& view() { return view_; }
+  DoorwayLoop& machine() { return *machine_; }
+  bool laser_dead = false;  // the driver ignores its commands
+  double now() const { return now_; }
+
+ private:
+  void Devices() {
+    if (switch_at_ >= 0 && now_ >= switch_at_) {
+      laser_actual_ = laser_target_;
+      switch_at_ = -1;
+    }
+    if (view_.controller_ok) {
+      view_.laser_on = laser_actual_;
+      view_.last_report_s = now_;
+    }
+  }
+  StepOutput Apply(StepOutput out) {
+    for (const Command& c : out.commands)
+      if (c.kind == Command::Kind::kLaser && !laser_dead && view_.controller_ok) {
+        laser_target_ = c.laser_on;
+        switch_at_ = now_ + 0.030;
+      }
+    return out;
+  }
+  DetectorParams params_;
+  std::unique_ptr<SimSource> sim_;
+  std::unique_ptr<DoorwayLoop> machine_;
+  DeviceView view_;
+  double now_ = 100;
+  int index_ = 0;
+  bool laser_actual_ = false, laser_target_ = false;
+  double switch_at_ = -1;
+};
+
+bool HasEvent(const std::vector<StepOutput>& outs, const std::string& kind, const std::string& text = "") {
+  for (const auto& o : outs)
+    for (const auto& e : o.events)
+      if (e.kind == kind && e.data.dump().find(text) != std::string::npos) return true;
+  return false;
+}
+bool CommandsLaserOff(const std::vector<StepOutput>& outs) {
+  for (const auto& o : outs)
+    for (const auto& c : o.commands)
+      if (c.kind == Command::Kind::kLaser && !c.laser_on) return true;
+  return false;
+}
+
+TEST(Tracker, KeepsIdentityThroughJitterAndEndsUnseenTracks) {
+  LoopParams p;
+  Tracker t;
+  t.Update({cv::Rect2f(100, 50, 60, 300)}, 0, p);
+  for (int i = 1; i < 5; ++i) t.Update({cv::Rect2f(100.f + float(i % 2) * 4, 52, 58, 298)}, i, p);
+  ASSERT_EQ(t.tracks().size(), 1u);
+  EXPECT_EQ(t.tracks()[0].id, 1);
+  EXPECT_EQ(t.tracks()[0].hits, 5);
+  EXPECT_NEAR(t.tracks()[0].box.x, 101, 2.5);  // smoothed between 100 and 104
+  // A second candidate elsewhere is a second track; the first ends after 4 missed frames.
+  for (int i = 5; i < 10; ++i) t.Update({cv::Rect2f(400, 50, 60, 300)}, i, p);
+  ASSERT_EQ(t.tracks().size(), 1u);
+  EXPECT_EQ(t.tracks()[0].id, 2);
+}
+
+TEST(DoorwayMemory, FollowsADoorwayAsTheChairApproachesAndTellsNeighboursApart) {
+  LoopParams p;  // chair_speed 0.8 m/s
+  DoorwayMemory m;
+  const int a = m.Observe(3.5, 18, 0, p).id;        // left, about 3.3 m ahead
+  EXPECT_EQ(m.Observe(2.7, 23, 1.0, p).id, a);      // a second later, 0.8 m nearer: the same
+  const int b = m.Observe(4.6, 14, 1.0, p).id;      // further along the same wall: another
+  EXPECT_NE(b, a);
+  EXPECT_NE(m.Observe(2.7, -23, 1.0, p).id, a);     // the mirror image across the corridor
+  m.Forget(10, p);                                  // passed: behind the chair now
+  EXPECT_TRUE(m.doorways().empty());
+}
+
+TEST(DoorwayLoop, AnnouncesOnlyWhatTheLaserVerifiedAndSaysEachDoorwayOnce) {
+  Bench bench("corridor");
+  int announcements = 0;
+  std::map<int, std::set<std::string>> said;
+  while (!bench.done()) {
+    for (const StepOutput& o : bench.Frame()) {
+      bool verified_now = false;
+      for (const auto& e : o.events)
+        if (e.kind == "verify" && e.data["verified"].get<bool>()) verified_now = true;
+      for (const auto& c : o.commands) {
+        if (c.kind != Command::Kind::kGlove) continue;
+        ++announcements;
+        EXPECT_TRUE(verified_now) << "a glove command without a verification in the same step";
+        ASSERT_TRUE(o.announcement);
+        const std::string cls = std::string(devices::DirectionName(o.announcement->direction)) + o.announcement->distance_class;
+        EXPECT_TRUE(said[o.announcement->doorway].insert(cls).second) << "said twice: " << o.announcement->Text();
+      }
+      EXPECT_LE(bench.machine().Duty(bench.now()), 0.2 + 1e-9);
+    }
+  }
+  EXPECT_GE(announcements, 6);
+  EXPECT_FALSE(bench.machine().laser_commanded());
+}
+
+TEST(DoorwayLoop, NeverAnnouncesATrap) {
+  for (const char* scene : {"cabinet", "stripe", "bulletin_board"}) {
+    Bench bench(scene);
+    int verifications = 0, announcements = 0;
+    while (!bench.done()) {
+      for (const StepOutput& o : bench.Frame()) {
+        for (const auto& e : o.events) verifications += e.kind == "verify";
+        // Each trap scene has one real doorway too: only it may be announced.
+        if (o.announcement) {
+          ++announcements;
+          EXPECT_EQ(bench.TruthAt(*o.announcement), std::optional(sim::ObjectKind::kDoor))
+              << scene << ": " << o.announcement->Text();
+        }
+      }
+    }
+    EXPECT_GT(verifications, 3) << scene;
+    EXPECT_LE(announcements, 2) << scene;
+  }
+}
+
+TEST(DoorwayLoop, AControllerLostMidVerificationLeavesTheLaserOffAndTheLoopResumes) {
+  Bench bench("corridor");
+  std::vector<StepOutput> outs;
+  for (int i = 0; i < 200 && bench.machine().state() != LoopState::kVerify; ++i) bench.Frame();
+  ASSERT_EQ(bench.machine().state(), LoopState::kVerify);
+  bench.view().controller_ok = false;
+  outs = bench.Frame();
+  EXPECT_EQ(bench.machine().state(), LoopState::kSafe);
+  EXPECT_FALSE(bench.machine().laser_commanded());
+  EXPECT_TRUE(CommandsLaserOff(outs));
+  EXPECT_TRUE(HasEvent(outs, "fault", "controller link lost"));
+  EXPECT_TRUE(HasEvent(outs, "verify", "abandoned: controller link lost"));
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(HasEvent(bench.Frame(), "announce"));  // nothing while safe
+  bench.view().controller_ok = true;
+  outs = bench.Frame();
+  EXPECT_TRUE(HasEvent(outs, "state", "devices back"));
+  EXPECT_NE(bench.machine().state(), LoopState::kSafe);
+}
+
+TEST(DoorwayLoop, AStalledCameraIsNoticedAndFramesBringItBack) {
+  Bench bench("corridor");
+  for (int i = 0; i < 10; ++i) bench.Frame();
+  std::vector<StepOutput> outs;
+  for (int i = 0; i < 20; ++i)  // 20 periods without a frame: 1.3 s
+    for (auto& o : bench.Frame(false)) outs.push_back(o);
+  EXPECT_TRUE(HasEvent(outs, "fault", "camera stalled"));
+  EXPECT_EQ(bench.machine().state(), LoopState::kSafe);
+  EXPECT_FALSE(bench.machine().laser_commanded());
+  EXPECT_TRUE(HasEvent(bench.Frame(), "state", "devices back"));
+}
+
+TEST(DoorwayLoop, AVerificationThatNeverSeesTheLaserTimesOutWithTheLaserOff) {
+  Bench bench("corridor");
+  bench.laser_dead = true;
+  std::vector<StepOutput> outs;
+  for (int i = 0; i < 200 && !HasEvent(outs, "verify"); ++i)
+    for (auto& o : bench.Frame()) outs.push_back(o);
+  EXPECT_TRUE(HasEvent(outs, "verify", "timed out: the controller did not report the laser on"));
+  EXPECT_TRUE(CommandsLaserOff(outs));
+  EXPECT_FALSE(bench.machine().laser_commanded());
+  EXPECT_FALSE(HasEvent(outs, "announce"));
+  EXPECT_EQ(bench.machine().state(), LoopState::kSearch);
+}
+
+TEST(DoorwayLoop, WithoutTheGloveAVerifiedDoorwayIsNotAnnounced) {
+  Bench bench("corridor");
+  bench.view().glove_ok = false;
+  std::vector<StepOutput> outs;
+  while (!bench.done() && !HasEvent(outs, "skip", "glove not connected"))
+    for (auto& o : bench.Frame()) outs.push_back(o);
+  EXPECT_TRUE(HasEvent(outs, "skip", "glove not connected"));
+  for (const auto& o : outs)
+    for (const auto& c : o.commands) EXPECT_NE(c.kind, Command::Kind::kGlove);
+}
+
+TEST(DoorwayLoop, TheDutyCycleLimitHoldsWhateverTheCandidates) {
+  DetectorParams p;
+  p.loop.laser_duty_max = 0.08;  // tight: about five verifications per 10 s
+  p.loop.reverify_s = 0.2;
+  Bench bench("corridor", p);
+  std::vector<StepOutput> outs;
+  double worst = 0;
+  while (!bench.done()) {
+    for (auto& o : bench.Frame()) outs.push_back(o);
+    worst = std::max(worst, bench.machine().Duty(bench.now()));
+  }
+  EXPECT_LE(worst, 0.08 + 1e-9);
+  EXPECT_TRUE(HasEvent(outs, "skip", "duty cycle"));
+}
+
+}  // namespace
+}  // namespace lintel::loop
