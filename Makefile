@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: deps configure build run test vm-test bench fuzz clean
+.PHONY: deps configure build run detect test vm-test bench fuzz clean
 
 deps:
 	./scripts/install-deps.sh
@@ -13,9 +13,16 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Runs the headless runner on the embedded default input, the synthetic corridor
-# (sim:corridor), printing each frame's detections against the ground truth and a summary.
+# The main job on the embedded default: the closed loop as on the chair, in real time, on
+# the synthetic corridor (sim:corridor) with the simulated controller and glove on ptys:
+# one line per announced doorway (checked against the ground truth) and a summary.
 run: build
+	mkdir -p $(BUILD)/run
+	$(BUILD)/app/lintel --no-gui loop --log $(BUILD)/run/loop.jsonl \
+	  --summary $(BUILD)/run/summary.json --record $(BUILD)/run/corridor.rec
+
+# The candidate search alone on every frame of the corridor, scored against the truth.
+detect: build
 	mkdir -p $(BUILD)/run
 	$(BUILD)/app/lintel --no-gui --out $(BUILD)/run/results.jsonl \
 	  --truth $(BUILD)/run/truth.jsonl --save-every 10 --save-dir $(BUILD)/run/frames

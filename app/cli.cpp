@@ -33,7 +33,8 @@ GUI options: --source SPEC (else the last session's), --config FILE, --preset NA
   --calibration-demo (capture samples of the synthetic target at 0.8-4.2 m and fit them),
   --devices controller|glove|camera|packets (open the device panels on that tab; with
   --screenshot, grab them instead), --sim-devices (start the simulated controller and
-  glove on pseudo-terminals and connect to them)
+  glove on pseudo-terminals and connect to them), --run SCENE (run mode: the closed loop on
+  sim:SCENE, followed live; with --screenshot, 12 s of it, then the last announcement)
 
 Commands (headless):
   loop                the closed loop as on the chair, in real time: Search, Verify with
@@ -144,6 +145,9 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         return std::nullopt;
       }
       o.devices_tab = *v;
+    } else if (a == "--run") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.run_scene = *v;
     } else if (a == "--sim-devices") {
       o.sim_devices = true;
     } else if (a == "--fresh") {

@@ -69,6 +69,7 @@ struct CliOptions {
   bool calibration_demo = false;  // --calibration-demo: capture synthetic samples and fit
   std::string devices_tab;        // --devices TAB: open the device panels on TAB
   bool sim_devices = false;       // --sim-devices: start the simulated controller and glove
+  std::string run_scene;          // --run SCENE: open run mode and run the loop on sim:SCENE
   int start_frame = 0;            // --frame N
   std::string theme;              // --theme system|light|dark (else the saved choice)
   // eval

@@ -7,6 +7,7 @@
 
 #include "app/gui/calibration_page.h"
 #include "app/gui/devices_window.h"
+#include "app/gui/run_window.h"
 #include "app/gui/main_window.h"
 #include "core/laser/laser_frame.h"
 #include "core/param_table.h"
@@ -54,6 +55,30 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
   if (o.sim_devices) {
     QString error;
     if (!devices->StartSimulatedDevices("corridor", &error)) std::cerr << "lintel: " << error.toStdString() << "\n";
+  }
+  if (!o.run_scene.empty()) {
+    RunWindow* run = window.run_window();
+    run->show();
+    QString error;
+    if (!run->StartLive(QString::fromStdString(o.run_scene), o.screenshot.empty() ? 0 : 12, &error)) {
+      std::cerr << "lintel: " << error.toStdString() << "\n";
+      return kExitCannotOpen;
+    }
+    if (!o.screenshot.empty()) {
+      const QString path = QString::fromStdString(o.screenshot);
+      QObject::connect(run, &RunWindow::liveFinished, run, [run, path] {
+        QTimer::singleShot(500, run, [run, path] {
+          for (int i = int(run->steps().size()) - 1; i >= 0; --i)
+            if (run->steps()[size_t(i)].announcement) {
+              run->ShowStep(i);
+              break;
+            }
+          if (!run->grab().save(path)) std::cerr << "lintel: " << path.toStdString() << ": cannot write\n";
+          QApplication::exit(0);
+        });
+      });
+    }
+    return app.exec();
   }
   if (!o.devices_tab.empty()) {
     devices->ShowTab(QString::fromStdString(o.devices_tab));

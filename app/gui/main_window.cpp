@@ -42,6 +42,7 @@
 
 #include "app/gui/calibration_page.h"
 #include "app/gui/devices_window.h"
+#include "app/gui/run_window.h"
 #include "app/gui/param_command.h"
 #include "core/param_table.h"
 #include "core/sim/scene_json.h"
@@ -514,6 +515,11 @@ void MainWindow::BuildMenus() {
     if (!devices_window_->StartSimulatedDevices("corridor", &error)) ShowError(error);
   });
   devices->addAction("&Emergency stop (Esc)", devices_window_->hub(), &DeviceHub::EmergencyStop);
+  devices->addSeparator();
+  devices->addAction("&Run mode (the closed loop)...", QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
+    run_window()->show();
+    run_window()->raise();
+  });
 
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&Keyboard shortcuts", QKeySequence::HelpContents, this,
@@ -921,6 +927,11 @@ void MainWindow::RestoreSettings() {
     restore_frame_ = std::max(0, s.value("frame").toInt());
     OpenSource(source);
   }
+}
+
+RunWindow* MainWindow::run_window() {
+  if (!run_window_) run_window_ = new RunWindow(this);
+  return run_window_;
 }
 
 void MainWindow::BuildDevices() {

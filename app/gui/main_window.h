@@ -28,6 +28,7 @@ namespace lintel {
 
 class CalibrationPage;
 class DevicesWindow;
+class RunWindow;
 class ImageView;
 class ParamPanel;
 class RangePlot;
@@ -69,6 +70,7 @@ class MainWindow : public QMainWindow {
   ParamPanel* param_panel() { return panel_; }
   CalibrationPage* calibration_page() { return calibration_page_; }
   DevicesWindow* devices_window() { return devices_window_; }
+  RunWindow* run_window();  // made on first use
   const Config& config() const { return config_; }
 
   // Bookmarks and snapshots.
@@ -170,6 +172,7 @@ class MainWindow : public QMainWindow {
   CalibrationPage* calibration_page_ = nullptr;
   bool config_dirty_ = false;  // calibration, devices or glove patterns changed, not yet on disk
   DevicesWindow* devices_window_ = nullptr;
+  RunWindow* run_window_ = nullptr;
 };
 
 }  // namespace lintel

@@ -141,7 +141,9 @@ std::unique_ptr<RecordingReader> RecordingReader::Open(const std::string& path, 
     return nullptr;
   }
   std::string e;
-  auto first = r->Next(&e);
+  r->follow_ = true;  // the header is what matters here; the record after it may be unfinished
+  r->Next(&e);
+  r->follow_ = false;
   if (!e.empty() || !r->header_.t0) {
     *error = path + ": the recording has no header" + (e.empty() ? "" : " (" + e + ")");
     return nullptr;
@@ -157,10 +159,20 @@ RecordingReader::~RecordingReader() {
 
 std::optional<std::variant<StepInput, RecordedPacket>> RecordingReader::Next(std::string* error) {
   for (;;) {
+    const long start = std::ftell(file_);
     char type;
-    if (std::fread(&type, 1, 1, file_) != 1) return std::nullopt;  // the end
+    if (std::fread(&type, 1, 1, file_) != 1) {  // the end
+      std::clearerr(file_);
+      return std::nullopt;
+    }
     ++record_;
-    auto damaged = [&](const std::string& what) {
+    auto damaged = [&](const std::string& what) -> std::optional<std::variant<StepInput, RecordedPacket>> {
+      if (follow_ && what.find("truncated") != std::string::npos) {
+        std::clearerr(file_);
+        std::fseek(file_, start, SEEK_SET);  // not written yet: read it again later
+        --record_;
+        return std::nullopt;
+      }
       *error = path_ + ": record " + std::to_string(record_) + ": " + what;
       return std::nullopt;
     };

@@ -70,6 +70,9 @@ class RecordingReader {
   // The next record; nullopt at the end, or with *error when the file is damaged (the
   // records before the damage are still good).
   std::optional<std::variant<StepInput, RecordedPacket>> Next(std::string* error);
+  // Following a recording still being written: a record cut off at the end is not damage
+  // but not there yet; Next() returns nullopt without an error and reads it once complete.
+  void SetFollow(bool follow) { follow_ = follow; }
 
  private:
   RecordingReader() = default;
@@ -77,6 +80,7 @@ class RecordingReader {
   std::string path_;
   RecordingHeader header_;
   long record_ = 0;
+  bool follow_ = false;
 };
 
 }  // namespace lintel::loop

@@ -84,7 +84,9 @@ TEST(ParamTable, SuggestsNearbyKeys) {
 TEST(ParamTable, MarkdownListsEveryKey) {
   const std::string md = ParamTableMarkdown();
   for (const ParamSpec& spec : ParamTable()) {
-    EXPECT_NE(md.find("`" + std::string(spec.key) + "`"), std::string::npos) << spec.key;
+    std::string quoted = "`";  // appended, not "`" + key: GCC 12 warns falsely (-Wrestrict) on that
+    quoted.append(spec.key).append("`");
+    EXPECT_NE(md.find(quoted), std::string::npos) << spec.key;
   }
 }
 

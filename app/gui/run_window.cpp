@@ -1,0 +1,341 @@
+#include "app/gui/run_window.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPainter>
+#include <QPushButton>
+#include <QSlider>
+#include <QSplitter>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/config.h"
+#include "core/devices/glove_patterns.h"
+#include "core/sim/scene_json.h"
+#include "widgets/glove_grid.h"
+#include "widgets/qt_image.h"
+#include "widgets/range_plot.h"
+
+namespace lintel {
+
+RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
+  setWindowTitle("Lintel run mode");
+  setObjectName("run-window");
+  auto* top = new QVBoxLayout(this);
+  auto* bar = new QHBoxLayout;
+  scene_ = new QComboBox;
+  for (const auto& n : sim::BuiltinSceneNames()) scene_->addItem(QString::fromStdString(n));
+  run_ = new QPushButton("Run");
+  run_->setObjectName("run-live");
+  run_->setToolTip("Runs `lintel --no-gui loop` on the scene with the simulated devices and follows it");
+  auto* open = new QPushButton("Open recording...");
+  follow_ = new QCheckBox("Follow");
+  follow_->setChecked(true);
+  bar->addWidget(new QLabel("Scene"));
+  bar->addWidget(scene_);
+  bar->addWidget(run_);
+  bar->addWidget(open);
+  bar->addWidget(follow_);
+  bar->addStretch();
+  state_ = new QLabel;
+  state_->setObjectName("run-state");
+  state_->setStyleSheet("font-size: 16pt; font-weight: bold");
+  bar->addWidget(state_);
+  top->addLayout(bar);
+
+  auto* split = new QSplitter;
+  auto* left = new QWidget;
+  auto* lv = new QVBoxLayout(left);
+  lv->setContentsMargins(0, 0, 0, 0);
+  image_ = new QLabel;
+  image_->setMinimumSize(480, 360);
+  image_->setAlignment(Qt::AlignCenter);
+  lv->addWidget(image_, 1);
+  auto* step = new QHBoxLayout;
+  slider_ = new QSlider(Qt::Horizontal);
+  slider_->setObjectName("run-frame");
+  frame_label_ = new QLabel;
+  step->addWidget(slider_, 1);
+  step->addWidget(frame_label_);
+  lv->addLayout(step);
+  range_ = new RangePlot;
+  range_->setMinimumHeight(160);
+  lv->addWidget(range_);
+  split->addWidget(left);
+
+  auto* right = new QWidget;
+  auto* rv = new QVBoxLayout(right);
+  rv->setContentsMargins(0, 0, 0, 0);
+  auto* glove_row = new QHBoxLayout;
+  glove_ = new GloveGrid;
+  glove_->setFixedSize(110, 110);
+  announce_ = new QLabel("No doorway announced yet");
+  announce_->setWordWrap(true);
+  glove_row->addWidget(glove_);
+  glove_row->addWidget(announce_, 1);
+  rv->addLayout(glove_row);
+  rv->addWidget(new QLabel("Decisions (up to this frame)"));
+  decisions_ = new QListWidget;
+  decisions_->setObjectName("run-decisions");
+  rv->addWidget(decisions_, 2);
+  rv->addWidget(new QLabel("Packets since the previous frame"));
+  packets_ = new QListWidget;
+  packets_->setObjectName("run-packets");
+  QFont mono("monospace");
+  mono.setStyleHint(QFont::Monospace);
+  packets_->setFont(mono);
+  rv->addWidget(packets_, 1);
+  split->addWidget(right);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  top->addWidget(split, 1);
+  resize(1280, 800);
+
+  poll_ = new QTimer(this);
+  poll_->setInterval(100);
+  connect(poll_, &QTimer::timeout, this, &RunWindow::Poll);
+  connect(run_, &QPushButton::clicked, this, [this] {
+    if (live()) {
+      StopLive();
+      return;
+    }
+    QString error;
+    if (!StartLive(scene_->currentText(), 0, &error)) announce_->setText(error);
+  });
+  connect(open, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, "Open a recording", {}, "Lintel recordings (*.rec);;All files (*)");
+    QString error;
+    if (!p.isEmpty() && !OpenRecording(p, &error)) announce_->setText(error);
+  });
+  connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+    if (v != shown_) ShowStep(v);
+  });
+}
+
+RunWindow::~RunWindow() { StopLive(); if (child_) child_->waitForFinished(3000); }
+
+bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) {
+  StopLive();
+  const QString dir = QDir::temp().filePath(QString("lintel-run-%1").arg(QCoreApplication::applicationPid()));
+  QDir().mkpath(dir);
+  recording_path_ = dir + "/live.rec";
+  log_path_ = dir + "/live.jsonl";
+  QFile::remove(recording_path_ + ".partial");
+  QFile::remove(recording_path_);
+  QStringList args = {"--no-gui", "loop", "--source", "sim:" + scene, "--record", recording_path_, "--log", log_path_, "--quiet"};
+  if (seconds > 0) args << "--duration" << QString::number(seconds);
+  child_ = std::make_unique<QProcess>();
+  child_->setProcessChannelMode(QProcess::ForwardedErrorChannel);
+  connect(child_.get(), &QProcess::finished, this, [this](int code) {
+    exit_code_ = code;
+    run_->setText("Run");
+    Poll();
+    emit liveFinished(code);
+  });
+  child_->start(runner_.isEmpty() ? QCoreApplication::applicationFilePath() : runner_, args);
+  if (!child_->waitForStarted(5000)) {
+    *error = "cannot start the runner: " + child_->errorString();
+    return false;
+  }
+  exit_code_ = -1;
+  reader_.reset();
+  machine_.reset();
+  steps_.clear();
+  shown_ = -1;
+  run_->setText("Stop");
+  poll_->start();
+  return true;
+}
+
+void RunWindow::StopLive() {
+  if (live()) child_->terminate();  // SIGTERM: the loop ends with the laser off
+}
+
+bool RunWindow::OpenRecording(const QString& path, QString* error, bool follow) {
+  std::string e;
+  auto reader = loop::RecordingReader::Open(path.toStdString(), &e);
+  if (!reader) {
+    *error = QString::fromStdString(e);
+    return false;
+  }
+  const ConfigLoad load = ParseConfig(reader->header().config_json, path.toStdString(), Config{});
+  if (!load.config || !load.config->calibration) {
+    *error = path + ": the recording's config cannot be read";
+    return false;
+  }
+  reader_ = std::move(reader);
+  reader_->SetFollow(follow);
+  following_ = follow;
+  machine_ = std::make_unique<loop::DoorwayLoop>(load.config->detector, load.config->calibration->model);
+  t0_ = reader_->header().t0;
+  steps_.clear();
+  shown_ = -1;
+  Poll();
+  return true;
+}
+
+int RunWindow::decisions() const {
+  int n = 0;
+  for (const auto& s : steps_) n += int(s.events.size());
+  return n;
+}
+
+QString RunWindow::state_text() const { return state_->text(); }
+
+void RunWindow::Poll() {
+  if (!reader_) {
+    // The live recording appears once the runner has written its header.
+    const QString p = QFile::exists(recording_path_) ? recording_path_ : recording_path_ + ".partial";
+    if (recording_path_.isEmpty() || !QFile::exists(p)) return;
+    QString error;
+    if (!OpenRecording(p, &error, true)) return;  // header not written yet: next poll
+  }
+  const size_t before = steps_.size();
+  std::string error;
+  // Live: bounded per poll, so the window stays responsive; a finished recording at once.
+  for (int i = 0; !following_ || i < 4000; ++i) {
+    auto r = reader_->Next(&error);
+    if (!r) break;
+    if (auto* p = std::get_if<loop::RecordedPacket>(&*r))
+      pending_packets_.push_back(*p);
+    else
+      Process(std::get<loop::StepInput>(*r));
+  }
+  if (!error.empty()) announce_->setText(QString::fromStdString(error));
+  if (!live() && poll_->isActive() && steps_.size() == before && exit_code_ >= 0) poll_->stop();
+  if (steps_.size() == before) return;
+  slider_->setRange(0, int(steps_.size()) - 1);
+  emit stepsAdded(int(steps_.size() - before));
+  if (follow_->isChecked() || shown_ < 0) {
+    slider_->setValue(int(steps_.size()) - 1);
+    ShowStep(int(steps_.size()) - 1);
+  }
+}
+
+void RunWindow::Process(const loop::StepInput& in) {
+  const loop::StepOutput out = machine_->Step(in);
+  for (const auto& e : out.events) pending_events_.push_back(e);
+  bool verified_here = false;
+  cv::Rect2f box;
+  for (const auto& e : out.events)
+    if (e.kind == "verify" && e.data.contains("box")) {
+      verified_here = true;
+      const auto& b = e.data["box"];
+      box = cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>());
+    }
+  if (!in.frame) {
+    if (!steps_.empty() && out.announcement) steps_.back().announcement = out.announcement;
+    return;
+  }
+  RunStep s;
+  s.frame = in.frame->index;
+  s.t = in.now_s - t0_;
+  std::vector<uchar> jpeg;
+  cv::imencode(".jpg", in.frame->image, jpeg, {cv::IMWRITE_JPEG_QUALITY, 85});
+  s.jpeg = QByteArray(reinterpret_cast<const char*>(jpeg.data()), qsizetype(jpeg.size()));
+  s.tracks = machine_->tracks();
+  s.state = machine_->state();
+  s.events = std::move(pending_events_);
+  s.packets = std::move(pending_packets_);
+  pending_events_.clear();
+  pending_packets_.clear();
+  s.announcement = out.announcement;
+  if (verified_here) {
+    s.laser = machine_->last_laser();
+    s.verification = machine_->last_verification();
+    s.verified_box = box;
+  }
+  steps_.push_back(std::move(s));
+}
+
+QImage RunWindow::Render(const RunStep& s) const {
+  QImage img = QImage::fromData(s.jpeg, "JPG").convertToFormat(QImage::Format_RGB32);
+  QPainter p(&img);
+  p.setRenderHint(QPainter::Antialiasing);
+  QFont f = p.font();
+  f.setPointSize(11);
+  f.setBold(true);
+  p.setFont(f);
+  for (const auto& t : s.tracks) {
+    const QColor c = t.verified ? QColor(40, 200, 90) : t.failures ? QColor(220, 70, 60) : QColor(250, 200, 40);
+    p.setPen(QPen(c, t.missed ? 1 : 3, t.missed ? Qt::DashLine : Qt::SolidLine));
+    p.drawRect(QRectF(t.box.x, t.box.y, t.box.width, t.box.height));
+    p.drawText(QPointF(t.box.x + 3, t.box.y + 16), QString("#%1 %2f").arg(t.id).arg(t.hits));
+  }
+  if (s.verification) {
+    p.setPen(QPen(s.verification->verified ? QColor(40, 200, 90) : QColor(220, 70, 60), 2, Qt::DotLine));
+    p.drawRect(QRectF(s.verified_box.x - 4, s.verified_box.y - 4, s.verified_box.width + 8, s.verified_box.height + 8));
+  }
+  return img;
+}
+
+void RunWindow::ShowStep(int index) {
+  if (index < 0 || index >= int(steps_.size())) return;
+  shown_ = index;
+  const RunStep& s = steps_[size_t(index)];
+  image_->setPixmap(QPixmap::fromImage(Render(s)).scaled(image_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+  frame_label_->setText(QString("frame %1, %2 s").arg(s.frame).arg(s.t, 0, 'f', 2));
+  const char* colours[] = {"#2e86c1", "#d68910", "#c0392b"};
+  state_->setText(QString(loop::StateName(s.state)).toUpper());
+  state_->setStyleSheet(QString("font-size: 16pt; font-weight: bold; color: %1").arg(colours[int(s.state)]));
+  // The decisions up to this frame, newest last.
+  decisions_->clear();
+  int shown = 0;
+  for (int i = index; i >= 0 && shown < 60; --i)
+    for (auto it = steps_[size_t(i)].events.rbegin(); it != steps_[size_t(i)].events.rend() && shown < 60; ++it, ++shown) {
+      const auto& e = *it;
+      QString text = QString("%1 s  %2  ").arg(e.time_s - t0_, 0, 'f', 2).arg(QString::fromStdString(e.kind));
+      if (e.kind == "verify")
+        text += QString(e.data.value("verified", false) ? "VERIFIED " : "refused ") + QString::fromStdString(e.data.value("reason", ""));
+      else if (e.kind == "announce")
+        text += QString::fromStdString(e.data.value("text", ""));
+      else if (e.kind == "state")
+        text += QString::fromStdString(e.data.value("from", "") + " -> " + e.data.value("to", "") + ": " + e.data.value("why", ""));
+      else
+        text += QString::fromStdString(e.data.value("what", e.data.value("why", "")));
+      auto* item = new QListWidgetItem(text);
+      item->setToolTip(text);
+      if (e.kind == "announce") item->setForeground(QColor(30, 150, 70));
+      if (e.kind == "fault") item->setForeground(QColor(200, 50, 40));
+      decisions_->insertItem(0, item);
+    }
+  decisions_->scrollToBottom();
+  packets_->clear();
+  for (const auto& p : s.packets) {
+    char hex[16];
+    const auto b = protocol::Encode(p.packet);
+    std::snprintf(hex, sizeof hex, "%02X %02X %02X %02X", b[0], b[1], b[2], b[3]);
+    packets_->addItem(QString("%1 %2 %3 %4  %5")
+                          .arg(p.time_s - t0_, 7, 'f', 3)
+                          .arg(QString::fromStdString(p.link), -10)
+                          .arg(p.sent ? "->" : "<-")
+                          .arg(p.problem ? QString("(problem)  ") : QString(hex))
+                          .arg(QString::fromStdString(p.text)));
+  }
+  // The last verification and announcement up to this frame.
+  for (int i = index; i >= 0; --i) {
+    const RunStep& v = steps_[size_t(i)];
+    if (!v.laser) continue;
+    range_->SetData(v.laser, {{v.verified_box.x, v.verified_box.x + v.verified_box.width, *v.verification}}, 640);
+    break;
+  }
+  for (int i = index; i >= 0; --i) {
+    const auto& a = steps_[size_t(i)].announcement;
+    if (!a) continue;
+    const auto pattern = devices::DoorwayAnnouncement(a->direction, a->distance_m);
+    glove_->SetIntensities(pattern.frames.front().intensity);
+    announce_->setText(QString("Glove at %1 s: %2 (%3)").arg(a->time_s - t0_, 0, 'f', 2)
+                           .arg(QString::fromStdString(a->Text()), QString::fromStdString(a->distance_class)));
+    break;
+  }
+}
+
+}  // namespace lintel

@@ -1,0 +1,102 @@
+// Run mode: the closed loop as the chair runs it, watched live or stepped through from a
+// recording. "Run" starts the headless runner itself (`lintel --no-gui loop --record`) on a
+// synthetic scene with the simulated devices and follows its recording as it is written;
+// "Open recording" loads a finished one. Either way the recorded inputs go through the
+// same DoorwayLoop again here, so what is shown for each frame (state, tracked candidates,
+// the verification and its range profile, the glove's pattern, the packets) is exactly
+// what the runner decided.
+#pragma once
+
+#include <QProcess>
+#include <QWidget>
+#include <memory>
+#include <optional>
+
+#include "core/loop/doorway_loop.h"
+#include "core/loop/recording.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSlider;
+class QTimer;
+
+namespace lintel {
+
+class GloveGrid;
+class RangePlot;
+
+struct RunStep {
+  int frame = 0;
+  double t = 0;  // s since the session began
+  QByteArray jpeg;  // the frame, compressed for display
+  std::vector<loop::Track> tracks;
+  loop::LoopState state = loop::LoopState::kSearch;
+  std::vector<loop::LoopEvent> events;  // decided since the previous frame
+  std::vector<loop::RecordedPacket> packets;
+  std::optional<loop::Announcement> announcement;
+  std::optional<LaserFrame> laser;  // when a verification happened at this step
+  std::optional<Verification> verification;
+  cv::Rect2f verified_box;
+};
+
+class RunWindow : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RunWindow(QWidget* parent = nullptr);
+  ~RunWindow() override;
+
+  // Starts the runner on sim:SCENE for `seconds` (0: the whole path) and follows it.
+  bool StartLive(const QString& scene, double seconds, QString* error);
+  void StopLive();  // SIGTERM: the runner turns the laser off and exits
+  void SetRunner(const QString& path) { runner_ = path; }  // default: this executable
+  bool live() const { return child_ && child_->state() != QProcess::NotRunning; }
+  int exit_code() const { return exit_code_; }
+  // `follow`: the recording is still being written (read what is there, then what comes).
+  bool OpenRecording(const QString& path, QString* error, bool follow = false);
+  const std::vector<RunStep>& steps() const { return steps_; }
+  void ShowStep(int index);
+  int shown() const { return shown_; }
+  int decisions() const;  // verify, announce, state, fault and skip events so far
+  QString state_text() const;
+
+ signals:
+  void stepsAdded(int count);
+  void liveFinished(int exit_code);
+
+ private:
+  void Poll();  // reads what the recording has gained
+  void Process(const loop::StepInput& in);
+  QImage Render(const RunStep& s) const;
+
+  std::unique_ptr<QProcess> child_;
+  QString runner_;
+  bool following_ = false;
+  int exit_code_ = -1;
+  QString recording_path_, log_path_;
+  std::unique_ptr<loop::RecordingReader> reader_;
+  std::unique_ptr<loop::DoorwayLoop> machine_;
+  double t0_ = 0;
+  std::vector<RunStep> steps_;
+  std::vector<loop::LoopEvent> pending_events_;
+  std::vector<loop::RecordedPacket> pending_packets_;
+  int shown_ = -1;
+  QTimer* poll_ = nullptr;
+
+  QComboBox* scene_ = nullptr;
+  QPushButton* run_ = nullptr;
+  QCheckBox* follow_ = nullptr;
+  QSlider* slider_ = nullptr;
+  QLabel* frame_label_ = nullptr;
+  QLabel* image_ = nullptr;
+  QLabel* state_ = nullptr;
+  QLabel* announce_ = nullptr;
+  QListWidget* decisions_ = nullptr;
+  QListWidget* packets_ = nullptr;
+  RangePlot* range_ = nullptr;
+  GloveGrid* glove_ = nullptr;
+};
+
+}  // namespace lintel

@@ -1,0 +1,62 @@
+// Run mode on the offscreen platform: the runner started from the window and followed live
+// over its recording, and a finished recording stepped through, with the same decisions the
+// runner logged.
+#include "app/gui/run_window.h"
+
+#include <QFile>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <nlohmann/json.hpp>
+
+using namespace lintel;
+
+class RunWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void FollowsTheRunnerLive() {
+    RunWindow w;
+    w.SetRunner(LINTEL_BINARY_PATH);
+    QSignalSpy finished(&w, &RunWindow::liveFinished);
+    QString error;
+    QVERIFY2(w.StartLive("cabinet", 4, &error), qPrintable(error));
+    QVERIFY(finished.wait(30000));
+    QCOMPARE(finished.at(0).at(0).toInt(), 0);
+    QTRY_VERIFY(w.steps().size() > 40);  // 4 s at 15 fps, read as it was written
+    QVERIFY(w.decisions() > 0);
+    w.ShowStep(int(w.steps().size()) - 1);
+    QVERIFY(!w.state_text().isEmpty());
+  }
+
+  void SteppingThroughARecordingShowsTheRunnersDecisions() {
+    QTemporaryDir dir;
+    const QString rec = dir.filePath("s.rec"), log = dir.filePath("s.jsonl");
+    QProcess p;
+    p.start(LINTEL_BINARY_PATH, {"--no-gui", "loop", "--source", "sim:corridor", "--duration", "6", "--record", rec, "--log", log});
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitCode(), 0);
+    int logged = 0;
+    QFile f(log);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    while (!f.atEnd()) {
+      const auto j = nlohmann::json::parse(f.readLine().toStdString());
+      const std::string e = j["event"];
+      logged += e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip";
+    }
+    RunWindow w;
+    QString error;
+    QVERIFY2(w.OpenRecording(rec, &error), qPrintable(error));
+    QVERIFY(w.steps().size() > 60);
+    QCOMPARE(w.decisions(), logged);
+    // Each verification's step carries its laser measurement for the range pane.
+    int verified_steps = 0;
+    for (const auto& s : w.steps()) verified_steps += s.laser.has_value();
+    QVERIFY(verified_steps > 0);
+    w.ShowStep(10);
+    QCOMPARE(w.shown(), 10);
+  }
+};
+
+QTEST_MAIN(RunWindowTest)
+#include "run_window_test.moc"
