@@ -21,7 +21,7 @@ endfunction()
 
 # lintel_add_test(NAME SOURCES ... DEPS ...): one gtest executable per area, run by CTest.
 function(lintel_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -30,5 +30,11 @@ function(lintel_add_test name)
     LINTEL_BINARY_PATH="$<TARGET_FILE:lintel>")
   lintel_set_common(${name})
   include(GoogleTest)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # SERIAL: tests that run in real time against a clock (the closed loop) run alone, so the
+  # rest of the suite does not take their CPU.
+  if(ARG_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
 endfunction()

@@ -131,6 +131,15 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   last_off_ = f;
   const FrameResult result = DetectDoorways(f.image, params_);
   tracker_.Update(DoorBoxesInSource(result, {}), f.time_s, params_.loop);
+  while (!failed_.empty() && f.time_s - failed_.front().time_s > 4 * params_.loop.reverify_s) failed_.pop_front();
+  for (Track& t : tracker_.mutable_tracks()) {
+    if (t.hits != 1) continue;  // a new track
+    for (const Failed& x : failed_)
+      if (IoU(t.box, x.box) > 0.5) {
+        t.failures = std::max(t.failures, x.failures);
+        t.last_try_s = std::max(t.last_try_s, x.time_s);
+      }
+  }
   memory_.Forget(f.time_s, params_.loop);
   if (state_ != LoopState::kSearch) return;
 
@@ -178,12 +187,28 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
   if (track) track->last_try_s = in.now_s;
   if (!last_off_) return;
   const CameraFrame& off = *last_off_;
-  bool aligned = false;
-  const cv::Mat off_image = params_.loop.align_pair ? AlignPair(on.image, off.image, &aligned) : off.image;
-  last_laser_ = AnalyseLaser(on.image, off_image, model_, params_);
   const cv::Rect2f box = track ? track->box : verify_box_;
+  // The pair as taken and, if enabled, with the off frame warped onto the on frame (the
+  // chair moved between them). Each is a measurement of the same scene; the candidate is a
+  // doorway if either shows one. (A trap fails on geometry, flush or proud or without a
+  // wall, which neither measurement can fake; tests/loop checks that none is announced.)
+  last_laser_ = AnalyseLaser(on.image, off.image, model_, params_);
   Verification v = VerifyOpening(last_laser_->range, last_laser_->walls, box.x, box.x + box.width,
                                  params_.verify, model_);
+  bool aligned = false;
+  if (!v.verified && params_.loop.align_pair) {
+    bool ok = false;
+    const cv::Mat warped = AlignPair(on.image, off.image, &ok);
+    if (ok) {
+      LaserFrame l = AnalyseLaser(on.image, warped, model_, params_);
+      Verification w = VerifyOpening(l.range, l.walls, box.x, box.x + box.width, params_.verify, model_);
+      if (w.verified) {
+        last_laser_ = std::move(l);
+        v = w;
+        aligned = true;
+      }
+    }
+  }
   last_verification_ = v;
   // Bearing from the camera's axis, turned by the pan unit to the chair's frame.
   const double bearing = v.bearing_deg + (in.devices.pan - kPanCentre);
@@ -194,6 +219,7 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
                           {"bearing_deg", bearing}, {"width_m", v.width_m}}});
   if (!v.verified) {  // never announced
     if (track) ++track->failures;
+    failed_.push_back({box, in.now_s, track ? track->failures : 1});
     return;
   }
   if (track) {

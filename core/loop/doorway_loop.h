@@ -122,6 +122,15 @@ class DoorwayLoop {
   cv::Rect2f verify_box_;
   double verify_start_s_ = 0;
   std::optional<double> laser_seen_on_s_;
+  // Boxes that failed verification lately: a new track over the same place (the detector
+  // loses and finds a false candidate again) inherits their failures, so the laser's duty
+  // cycle is not spent on it again and again.
+  struct Failed {
+    cv::Rect2f box;
+    double time_s;
+    int failures;
+  };
+  std::deque<Failed> failed_;
   std::optional<LaserFrame> last_laser_;
   std::optional<Verification> last_verification_;
 };

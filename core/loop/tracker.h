@@ -30,6 +30,7 @@ class Tracker {
   const std::vector<Track>& Update(const std::vector<cv::Rect2f>& boxes, double time_s,
                                    const LoopParams& params);
   const std::vector<Track>& tracks() const { return tracks_; }
+  std::vector<Track>& mutable_tracks() { return tracks_; }  // the loop keeps its notes in them
   Track* Find(int id);
 
  private:

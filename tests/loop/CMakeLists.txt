@@ -3,7 +3,7 @@ lintel_add_test(lintel_loop_tests
   DEPS lintel_core)
 
 # Real time over ptys: each run lasts as long as the scene's path (15-30 s).
-lintel_add_test(lintel_loop_e2e_tests
+lintel_add_test(lintel_loop_e2e_tests SERIAL
   SOURCES loop_e2e_test.cc
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(lintel_loop_e2e_tests lintel)
