@@ -64,6 +64,14 @@ std::optional<LaserCalibration> SimCalibration(const DetectorParams& params, std
   return r.calibration;
 }
 
+std::optional<LaserCalibration> ConfigOrSimCalibration(const Config& config) {
+  if (config.calibration) return config.calibration;
+  std::string report;
+  auto c = SimCalibration(config.detector, &report);
+  if (!c) std::cerr << "lintel: the synthetic calibration failed its gates:\n" << report;
+  return c;
+}
+
 int RunCalibrate(const CliOptions& o, const Config& config) {
   std::vector<LaserCalibration::Sample> samples;
   std::string error;

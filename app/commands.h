@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/cli.h"
+#include "core/frame_source.h"
 
 namespace lintel {
 
@@ -25,6 +26,13 @@ int RunCheck(const CliOptions& options, const Config& config);
 int RunCalibrate(const CliOptions& options, const Config& config);
 // The calibration the synthetic camera gets when the config has none (nullopt if it fails).
 std::optional<LaserCalibration> SimCalibration(const DetectorParams& params, std::string* report);
+// Opens a source for a headless command: a camera gets the config's camera settings, and
+// what it adjusted is said on stderr; on failure the error is said and nullptr returned.
+std::unique_ptr<FrameSource> OpenSourceSaying(const std::string& spec, SourceOptions options,
+                                              const Config& config);
+
+// The config's calibration, else the synthetic one (its gates' report to stderr on failure).
+std::optional<LaserCalibration> ConfigOrSimCalibration(const Config& config);
 
 // Laser verification over a synthetic scene against its ground truth.
 int RunVerify(const CliOptions& options, const Config& config);

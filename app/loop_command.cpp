@@ -125,22 +125,14 @@ int RunLoop(const CliOptions& o, const Config& config) {
   }
 
   // The laser model: the config's calibration, or (simulated world only) the synthetic one.
-  LaserCalibration cal;
-  if (config.calibration) {
-    cal = *config.calibration;
-  } else if (simulated) {
-    std::string report;
-    auto c = SimCalibration(config.detector, &report);
-    if (!c) {
-      std::cerr << "lintel: the synthetic calibration failed its gates:\n" << report;
-      return kExitCheckFailed;
-    }
-    cal = *c;
-  } else {
+  if (!config.calibration && !simulated) {
     std::cerr << "lintel: the config has no laser calibration; calibrate first (lintel --no-gui "
                  "calibrate ... --save-calibration CONFIG)\n";
     return kExitUsage;
   }
+  const auto calibration = ConfigOrSimCalibration(config);
+  if (!calibration) return kExitCheckFailed;
+  const LaserCalibration cal = *calibration;
 
   // Devices: the simulated ones on ptys, or the chair's from the config.
   std::unique_ptr<sim::DeviceServer> server;
@@ -169,16 +161,9 @@ int RunLoop(const CliOptions& o, const Config& config) {
     }
     controller_port = config.devices.controller->port;
     glove_port = config.devices.glove->port;
-    if (config.devices.camera) options.camera = *config.devices.camera;
   }
-  std::vector<std::string> camera_messages;
-  options.camera_messages = &camera_messages;
-  std::unique_ptr<FrameSource> source = OpenFrameSource(o.source, &error, options);
-  for (const auto& m : camera_messages) std::cerr << "lintel: camera: " << m << "\n";
-  if (!source) {
-    std::cerr << "lintel: " << error << "\n";
-    return kExitCannotOpen;
-  }
+  std::unique_ptr<FrameSource> source = OpenSourceSaying(o.source, options, config);
+  if (!source) return kExitCannotOpen;
   auto open_port = [](const std::string& port, std::string* e) -> std::unique_ptr<devices::Transport> {
     const auto path = devices::ResolveSerialPort(port, e);
     return path ? devices::OpenSerial(*path, e) : nullptr;

@@ -18,18 +18,22 @@
 
 namespace lintel {
 
-int RunDetect(const CliOptions& o, const Config& config) {
-  std::string error;
-  SourceOptions options = o.sim;
+std::unique_ptr<FrameSource> OpenSourceSaying(const std::string& spec, SourceOptions options,
+                                              const Config& config) {
   std::vector<std::string> camera_messages;
   if (config.devices.camera) options.camera = *config.devices.camera;  // format, lock, controls
   options.camera_messages = &camera_messages;
-  std::unique_ptr<FrameSource> source = OpenFrameSource(o.source, &error, options);
+  std::string error;
+  std::unique_ptr<FrameSource> source = OpenFrameSource(spec, &error, options);
   for (const auto& m : camera_messages) std::cerr << "lintel: camera: " << m << "\n";
-  if (!source) {
-    std::cerr << "lintel: " << error << "\n";
-    return kExitCannotOpen;
-  }
+  if (!source) std::cerr << "lintel: " << error << "\n";
+  return source;
+}
+
+int RunDetect(const CliOptions& o, const Config& config) {
+  std::string error;
+  std::unique_ptr<FrameSource> source = OpenSourceSaying(o.source, o.sim, config);
+  if (!source) return kExitCannotOpen;
   if (!o.truth_out.empty() && !dynamic_cast<SimSource*>(source.get())) {
     std::cerr << "lintel: --truth needs a sim: source (" << o.source << " has no ground truth)\n";
     return kExitUsage;

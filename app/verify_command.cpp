@@ -25,22 +25,12 @@ int RunVerify(const CliOptions& o, const Config& config) {
               << "\n";
     return kExitCannotOpen;
   }
-  LaserCalibration cal;
-  if (config.calibration) {
-    cal = *config.calibration;
-  } else {
-    std::string report;
-    auto c = SimCalibration(config.detector, &report);
-    if (!c) {
-      std::cerr << "lintel: the synthetic calibration failed its gates:\n" << report;
-      return kExitCheckFailed;
-    }
-    cal = *c;
-    std::printf(
-        "no calibration in the config: calibrated on the synthetic target (RMS %.3f px, LOO %.1f "
-        "mm)\n",
-        cal.rms_px, cal.loo_rms_mm);
-  }
+  const auto calibration = ConfigOrSimCalibration(config);
+  if (!calibration) return kExitCheckFailed;
+  const LaserCalibration cal = *calibration;
+  if (!config.calibration)
+    std::printf("no calibration in the config: calibrated on the synthetic target (RMS %.3f px, LOO %.1f mm)\n",
+                cal.rms_px, cal.loo_rms_mm);
   const int total =
       o.max_frames >= 0 ? std::min(o.max_frames, source->FrameCount()) : source->FrameCount();
   Progress progress(total, !o.quiet);

@@ -96,10 +96,14 @@ bool V4l2Camera::Open(const std::string& path, const CaptureRequest& request) {
   Close();
   path_ = path;
   request_ = request;
+  return OpenAndStream();
+}
+
+bool V4l2Camera::OpenAndStream() {
   if (!OpenDevice()) return false;
   if (!Negotiate() || !StartStreaming()) {
     const std::string e = error_;
-    Close();
+    Close();  // nothing half-open is left behind; the error stays
     error_ = e;
     return false;
   }
@@ -347,14 +351,7 @@ bool V4l2Camera::Recover() {
     }
   }
   path_ = found;
-  if (!OpenDevice()) return false;
-  if (!Negotiate() || !StartStreaming()) {
-    const std::string e = error_;
-    Close();
-    error_ = e;
-    return false;
-  }
-  return true;
+  return OpenAndStream();
 }
 
 void V4l2Camera::SubscribeEvents() {

@@ -97,6 +97,7 @@ class V4l2Camera {
 
  private:
   bool OpenDevice();
+  bool OpenAndStream();  // OpenDevice, Negotiate, StartStreaming; closed again on failure
   bool Negotiate();
   bool StartStreaming();
   void StopStreaming();
