@@ -64,10 +64,7 @@ bool DeviceHub::TryOpen(Link* link, bool is_controller) {
   link->path = where.path;
   if (is_controller) {
     // A fresh Controller picks up limits changed since the last connect.
-    if (controller_->limits().laser_max_on_s != limits_.laser_max_on_s ||
-        controller_->limits().pan_min != limits_.pan_min || controller_->limits().pan_max != limits_.pan_max ||
-        controller_->limits().tilt_min != limits_.tilt_min || controller_->limits().tilt_max != limits_.tilt_max ||
-        controller_->limits().servo_interval_s != limits_.servo_interval_s) {
+    if (!(controller_->limits() == limits_)) {
       controller_->Detach();
       controller_ = std::make_unique<devices::Controller>(nullptr, limits_);
     }

@@ -37,6 +37,7 @@ struct SafetyLimits {
   int pan_min = 90, pan_max = 270;    // protocol degrees (180 straight ahead)
   int tilt_min = 60, tilt_max = 120;  // (90 level)
   double servo_interval_s = 0.05;     // at most 20 servo commands a second
+  bool operator==(const SafetyLimits&) const = default;
 };
 
 struct ControllerState {
