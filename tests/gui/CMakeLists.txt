@@ -1,31 +1,21 @@
-# QtTest on the offscreen platform: the real main window, its worker thread and the runner.
-add_executable(lintel_gui_tests main_window_test.cc ../core/test_scenes.cc)
-set_target_properties(lintel_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(lintel_gui_tests PRIVATE lintel_gui_lib Qt6::Test opencv_imgcodecs opencv_videoio)
-target_compile_definitions(lintel_gui_tests PRIVATE LINTEL_BINARY_PATH="$<TARGET_FILE:lintel>")
-lintel_set_common(lintel_gui_tests)
-add_dependencies(lintel_gui_tests lintel)
-add_test(NAME lintel_gui_tests COMMAND lintel_gui_tests)
-set_tests_properties(lintel_gui_tests PROPERTIES TIMEOUT 300
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false")
+# QtTest on the offscreen platform, each executable one ctest test. Every one may run the
+# real binary (LINTEL_BINARY_PATH) and read the fixtures.
+function(lintel_add_gui_test name timeout)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE lintel_gui_lib Qt6::Test opencv_imgcodecs opencv_videoio)
+  target_compile_definitions(${name} PRIVATE LINTEL_BINARY_PATH="$<TARGET_FILE:lintel>"
+                             LINTEL_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
+  lintel_set_common(${name})
+  add_dependencies(${name} lintel)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false")
+endfunction()
 
+# The real main window, its worker thread and the runner.
+lintel_add_gui_test(lintel_gui_tests 300 main_window_test.cc ../core/test_scenes.cc)
 # The device panels against the simulated controller and glove on pseudo-terminals.
-add_executable(lintel_devices_gui_tests devices_window_test.cc)
-set_target_properties(lintel_devices_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(lintel_devices_gui_tests PRIVATE lintel_gui_lib Qt6::Test)
-target_compile_definitions(lintel_devices_gui_tests PRIVATE LINTEL_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
-lintel_set_common(lintel_devices_gui_tests)
-add_test(NAME lintel_devices_gui_tests COMMAND lintel_devices_gui_tests)
-set_tests_properties(lintel_devices_gui_tests PROPERTIES TIMEOUT 120
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false")
-
+lintel_add_gui_test(lintel_devices_gui_tests 120 devices_window_test.cc)
 # Run mode: the runner followed live, a recording stepped through.
-add_executable(lintel_run_gui_tests run_window_test.cc)
-set_target_properties(lintel_run_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(lintel_run_gui_tests PRIVATE lintel_gui_lib Qt6::Test)
-target_compile_definitions(lintel_run_gui_tests PRIVATE LINTEL_BINARY_PATH="$<TARGET_FILE:lintel>")
-lintel_set_common(lintel_run_gui_tests)
-add_dependencies(lintel_run_gui_tests lintel)
-add_test(NAME lintel_run_gui_tests COMMAND lintel_run_gui_tests)
-set_tests_properties(lintel_run_gui_tests PROPERTIES TIMEOUT 180
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false")
+lintel_add_gui_test(lintel_run_gui_tests 180 run_window_test.cc)
