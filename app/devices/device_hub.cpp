@@ -76,34 +76,21 @@ bool DeviceHub::TryOpen(Link* link, bool is_controller) {
   return true;
 }
 
-void DeviceHub::ConnectController(const devices::PortChoice& choice) {
-  controller_->Detach();
-  ctl_.choice = choice;
-  ctl_.status = LinkStatus::kSearching;
-  TryOpen(&ctl_, true);
+void DeviceHub::Connect(bool is_controller, const devices::PortChoice& choice) {
+  Link* link = is_controller ? &ctl_ : &glv_;
+  is_controller ? controller_->Detach() : glove_->Detach();
+  link->choice = choice;
+  link->status = LinkStatus::kSearching;
+  TryOpen(link, is_controller);
   emit statusChanged();
 }
 
-void DeviceHub::DisconnectController() {
-  controller_->Detach();
-  ctl_.choice.reset();
-  ctl_.path.clear();
-  SetStatus(&ctl_, LinkStatus::kOff, "");
-}
-
-void DeviceHub::ConnectGlove(const devices::PortChoice& choice) {
-  glove_->Detach();
-  glv_.choice = choice;
-  glv_.status = LinkStatus::kSearching;
-  TryOpen(&glv_, false);
-  emit statusChanged();
-}
-
-void DeviceHub::DisconnectGlove() {
-  glove_->Detach();
-  glv_.choice.reset();
-  glv_.path.clear();
-  SetStatus(&glv_, LinkStatus::kOff, "");
+void DeviceHub::Disconnect(bool is_controller) {
+  Link* link = is_controller ? &ctl_ : &glv_;
+  is_controller ? controller_->Detach() : glove_->Detach();
+  link->choice.reset();
+  link->path.clear();
+  SetStatus(link, LinkStatus::kOff, "");
 }
 
 void DeviceHub::EmergencyStop() {

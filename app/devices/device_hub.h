@@ -25,10 +25,10 @@ class DeviceHub : public QObject {
   ~DeviceHub() override;  // laser off and glove stopped before the links close
 
   // Remembers the choice and connects now or as soon as the device appears.
-  void ConnectController(const devices::PortChoice& choice);
-  void DisconnectController();
-  void ConnectGlove(const devices::PortChoice& choice);
-  void DisconnectGlove();
+  void ConnectController(const devices::PortChoice& choice) { Connect(true, choice); }
+  void DisconnectController() { Disconnect(true); }
+  void ConnectGlove(const devices::PortChoice& choice) { Connect(false, choice); }
+  void DisconnectGlove() { Disconnect(false); }
   // Paths offered beside the system's ports (a simulator's ptys).
   void SetExtraPorts(std::vector<QString> paths) { extra_ports_ = std::move(paths); }
   const std::vector<QString>& extra_ports() const { return extra_ports_; }
@@ -56,6 +56,8 @@ class DeviceHub : public QObject {
   void ticked();  // state, logs or the laser's remaining time may have changed
 
  private:
+  void Connect(bool is_controller, const devices::PortChoice& choice);
+  void Disconnect(bool is_controller);
   void Tick();
   void Retry();
   bool TryOpen(Link* link, bool controller);
