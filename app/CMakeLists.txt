@@ -2,8 +2,8 @@
 lintel_add_library(lintel_app_lib
   SOURCES calibrate_command.cpp check_command.cpp cli.cpp eval_command.cpp interrupt.cpp progress.cpp run_command.cpp sheet_command.cpp
           loop_command.cpp loop_score.cpp replay_command.cpp sim_eval_command.cpp sim_report.cpp
-          verify_command.cpp
-  PUBLIC_DEPS lintel_core lintel_calibration
+          tune_command.cpp verify_command.cpp
+  PUBLIC_DEPS lintel_core lintel_tune lintel_calibration
   PRIVATE_DEPS opencv_imgcodecs)
 
 # The serial links through Qt SerialPort (Qt Core only, no widgets).
@@ -16,7 +16,8 @@ set_target_properties(lintel_devices_qt PROPERTIES AUTOMOC ON)
 lintel_add_library(lintel_gui_lib
   SOURCES gui/bookmarks_snapshots.cpp gui/calibration_page.cpp gui/camera_panel.cpp
           gui/controller_panel.cpp gui/devices_window.cpp gui/glove_editor.cpp gui/gui_main.cpp
-          gui/main_window.cpp gui/packet_console.cpp gui/panes.cpp gui/pipeline_worker.cpp
+          gui/main_window.cpp gui/metrics_engine.cpp gui/metrics_panel.cpp gui/tune_dialog.cpp
+          gui/packet_console.cpp gui/panes.cpp gui/pipeline_worker.cpp
           gui/port_picker.cpp gui/run_window.cpp
   PUBLIC_DEPS lintel_app_lib lintel_devices_qt lintel_widgets lintel_calibration Qt6::Widgets Qt6::Charts)
 set_target_properties(lintel_gui_lib PROPERTIES AUTOMOC ON)

@@ -34,7 +34,11 @@ GUI options: --source SPEC (else the last session's), --config FILE, --preset NA
   --devices controller|glove|camera|packets (open the device panels on that tab; with
   --screenshot, grab them instead), --sim-devices (start the simulated controller and
   glove on pseudo-terminals and connect to them), --run SCENE (run mode: the closed loop on
-  sim:SCENE, followed live; with --screenshot, 12 s of it, then the last announcement)
+  sim:SCENE, followed live; with --screenshot, 12 s of it, then the last announcement),
+  --metrics DIR|sim:SCENE (attach a labelled set to the metrics panel; --labels DIR,
+  --max-frames N; with --screenshot, grab the window and FILE-panel.png once computed),
+  --tune-demo N (then tune on it, 3 folds of N evaluations; with --screenshot, also
+  FILE-tune.png)
 
 Commands (headless):
   loop                the closed loop as on the chair, in real time: Search, Verify with
@@ -47,6 +51,10 @@ Commands (headless):
                       source each frame is also scored against the ground truth
   eval                score detections against YOLO labels (--images, --labels) or
                       against a sim: source's ground truth (--source sim:SCENE)
+  tune                search the parameters (CMA-ES over the table's ranges) for the best
+                      F1 at the best score threshold, with k-fold cross-validation, on
+                      --images/--labels or --source sim:SCENE; writes tuned.json,
+                      report.md, search.png and search.jsonl into --report-dir
   check               re-run the frames of a bookmarks file (File > Export bookmarks in
                       the GUI) and say per bookmark whether its note still holds
                       (--bookmarks FILE); exit 4 when a frame marked correct changed
@@ -98,6 +106,20 @@ eval:
   --out FILE          per-image JSON lines
   --save-dir DIR      one picture per image: labelled doors green, matched detections
                       yellow, false positives red, cabinet and fridge boxes grey
+
+  --summary FILE      the totals and the precision-recall curve as JSON
+
+tune:
+  --images DIR --labels DIR, or --source sim:SCENE (--stride N: every N-th frame,
+                      --max-frames N); --iou and --hn-iou as for eval
+  --folds K           cross-validation folds (default 5; 1: no cross-validation)
+  --budget N          evaluations per search (default 200; K + 1 searches)
+  --time-budget S     stop searching after S seconds in all
+  --seed N            random seed of the folds and the search (default 1)
+  --tune-threshold    also choose score.min (objective: F1 at the best threshold)
+  --tune-keys A,B     parameters to search (default: every numeric detector and score
+                      parameter the configured methods use)
+  --report-dir DIR    where the results go (default ./tune)
 
 Exit codes: 0 ok, 1 bad usage or config, 2 cannot open input or output,
 3 some frames or images unreadable (results so far kept), 4 check found a regression,
@@ -255,6 +277,33 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         *error = a + ": expected a number in (0, 1], got '" + *v + "'";
         return std::nullopt;
       }
+    } else if (a == "--folds" || a == "--budget" || a == "--seed" || a == "--stride") {
+      if (!(v = need(i, a))) return std::nullopt;
+      int n = 0;
+      if (!ParseInt(*v, &n) || n < 1) {
+        *error = a + ": expected a positive integer, got '" + *v + "'";
+        return std::nullopt;
+      }
+      if (a == "--folds") o.tune_folds = n;
+      if (a == "--budget") o.tune_budget = n;
+      if (a == "--seed") o.tune_seed = static_cast<unsigned>(n);
+      if (a == "--stride") o.tune_stride = n;
+    } else if (a == "--time-budget") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (!ParseDouble(*v, &o.tune_seconds) || o.tune_seconds <= 0) {
+        *error = "--time-budget: expected seconds, got '" + *v + "'";
+        return std::nullopt;
+      }
+    } else if (a == "--tune-keys") {
+      if (!(v = need(i, a))) return std::nullopt;
+      std::string item;
+      std::stringstream list(*v);
+      while (std::getline(list, item, ',')) {
+        if (!item.empty()) o.tune_keys.push_back(item);
+      }
+    } else if (a == "--report-dir") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.report_dir = *v;
     } else if (a == "--log") {
       if (!(v = need(i, a))) return std::nullopt;
       o.log_file = *v;
@@ -270,6 +319,17 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
     } else if (a == "--sim-fault") {
       if (!(v = need(i, a))) return std::nullopt;
       o.sim_faults.push_back(*v);
+    } else if (a == "--metrics") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.metrics_spec = *v;
+    } else if (a == "--tune-demo") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (!ParseInt(*v, &o.tune_demo) || o.tune_demo < 1) {
+        *error = "--tune-demo: expected evaluations per search, got '" + *v + "'";
+        return std::nullopt;
+      }
+    } else if (a == "--tune-threshold") {
+      o.tune_threshold = true;
     } else if (a == "--sim-repeat") {
       o.sim_repeat = true;
     } else if (a == "--duration") {
@@ -280,7 +340,7 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         *error = "--duration: expected seconds, got '" + *v + "'";
         return std::nullopt;
       }
-    } else if (!command_seen && (a == "run" || a == "eval" || a == "sheet" || a == "check" ||
+    } else if (!command_seen && (a == "run" || a == "eval" || a == "tune" || a == "sheet" || a == "check" ||
                                  a == "calibrate" || a == "verify" || a == "loop")) {
       o.command = a;
       command_seen = true;
@@ -301,6 +361,11 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
   if (o.command == "eval" && !o.help && !o.dump_config && o.save_config.empty() && !sim_eval &&
       (o.images_dir.empty() || o.labels_dir.empty())) {
     *error = "eval needs --images DIR and --labels DIR, or --source sim:SCENE";
+    return std::nullopt;
+  }
+  if (o.command == "tune" && !o.help && !sim_eval &&
+      (o.images_dir.empty() || o.labels_dir.empty())) {
+    *error = "tune needs --images DIR and --labels DIR, or --source sim:SCENE";
     return std::nullopt;
   }
   if (o.command == "check" && o.bookmarks_file.empty() && !o.help) {

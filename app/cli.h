@@ -22,7 +22,7 @@ enum ExitCode : int {
 };
 
 struct CliOptions {
-  std::string command = "run";  // run | eval | sheet | check | calibrate | verify
+  std::string command = "run";  // run | eval | tune | sheet | check | calibrate | verify | loop
   bool no_gui = false;
   bool help = false;
   bool version = false;
@@ -69,6 +69,8 @@ struct CliOptions {
   bool calibration_demo = false;  // --calibration-demo: capture synthetic samples and fit
   std::string devices_tab;        // --devices TAB: open the device panels on TAB
   bool sim_devices = false;       // --sim-devices: start the simulated controller and glove
+  std::string metrics_spec;       // --metrics DIR|sim:SCENE: attach a labelled set (GUI)
+  int tune_demo = 0;              // --tune-demo N: then tune with N evaluations per search
   std::string run_scene;          // --run SCENE: open run mode and run the loop on sim:SCENE
   int start_frame = 0;            // --frame N
   std::string theme;              // --theme system|light|dark (else the saved choice)
@@ -77,6 +79,15 @@ struct CliOptions {
   std::string labels_dir;
   double min_iou = 0.3;
   double hard_negative_iou = 0.1;
+  // tune
+  int tune_folds = 5;        // --folds K
+  int tune_budget = 200;     // --budget N: evaluations per search
+  double tune_seconds = 0;   // --time-budget S for the whole run (0: none)
+  unsigned tune_seed = 1;    // --seed N
+  bool tune_threshold = false;  // --tune-threshold
+  int tune_stride = 1;       // --stride N: every N-th frame of a sim: scene
+  std::vector<std::string> tune_keys;  // --tune-keys a,b,c (default: what the methods use)
+  std::string report_dir = "tune";     // --report-dir DIR
 };
 
 // Parses argv; nullopt with *error set on a bad command line.

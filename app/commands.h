@@ -1,6 +1,7 @@
 // The headless sub-commands of `lintel --no-gui`.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,13 @@ int RunDetect(const CliOptions& options, const Config& config);
 
 // Scores the detector against YOLO labels and prints recall, precision and hard negatives.
 int RunEval(const CliOptions& options, const Config& config);
+
+// `eval --summary FILE`: the set's metrics as JSON, written atomically; false (said) on failure.
+bool WriteSummary(const std::string& path, const nlohmann::json& summary);
+
+// `tune`: parameter search with k-fold cross-validation on labelled images or a sim: scene;
+// writes the tuned config, a report and a plot of the search into --report-dir.
+int RunTune(const CliOptions& options, const Config& config);
 
 // Scores the detector on a sim: source against its ground truth, per trap type.
 int RunSimEval(const CliOptions& options, const Config& config);

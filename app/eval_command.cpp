@@ -9,7 +9,9 @@
 #include "app/commands.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
+#include "core/atomic_file.h"
 #include "core/eval.h"
+#include "core/metrics/set_metrics.h"
 #include "core/frame_source.h"
 #include "core/pipeline.h"
 #include "core/result_json.h"
@@ -59,61 +61,79 @@ int RunEval(const CliOptions& o, const Config& config) {
   }
   InstallInterruptHandlers();
   Progress progress(static_cast<int>(images.size()), !o.quiet);
-  EvalSummary summary;
+  const EvalRules rules{o.min_iou, o.hard_negative_iou};
+  // Scored through the same functions as the GUI's metrics panel and the tuner.
+  std::vector<ItemOutcome> outcomes;
+  std::vector<int> item_index;
   int problems = 0, done = 0;
-  for (const std::string& path : images) {
+  for (size_t i = 0; i < images.size(); ++i) {
     if (InterruptRequested()) break;
-    const cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-    if (image.empty()) {
-      std::cerr << "\nlintel: " << path << ": cannot decode image (skipped)\n";
-      ++problems;
-      continue;
-    }
+    const std::string& path = images[i];
     std::string error;
-    const std::string label_path =
-        (fs::path(o.labels_dir) / (fs::path(path).stem().string() + ".txt")).string();
-    const auto labels = LoadYoloLabels(label_path, image.size(), &error);
-    if (!labels) {
+    const auto item = LoadImageItem(path, o.labels_dir, o.frame_fit, static_cast<int>(i), &error);
+    if (!item) {
       std::cerr << "\nlintel: " << error << " (image skipped)\n";
       ++problems;
       continue;
     }
-    const CameraFrame camera = ToCameraFrame(image, o.frame_fit);
-    const FrameResult result = DetectDoorways(camera.image, config.detector);
-    const SourceScale scale{camera.to_source_x, camera.to_source_y};
-    const std::vector<cv::Rect2f> detections = DoorBoxesInSource(result, scale);
-    const ImageScore score = ScoreImage(detections, *labels, o.min_iou, o.hard_negative_iou);
-    summary.Add(score);
+    FrameResult result;
+    ItemOutcome outcome = EvaluateItem(*item, config.detector, rules, &result);
+    std::vector<cv::Rect2f> detections;
+    for (const DetectionOutcome& d : outcome.detections) detections.push_back(d.box);
     if (!o.save_dir.empty()) {
       std::error_code ec;
       fs::create_directories(o.save_dir, ec);
+      const CameraFrame camera = ToCameraFrame(cv::imread(path, cv::IMREAD_COLOR), o.frame_fit);
       SaveEvalImage((fs::path(o.save_dir) / (fs::path(path).stem().string() + ".png")).string(),
-                    camera.image, scale, *labels, detections, o.min_iou);
+                    camera.image, item->scale, item->labels, detections, o.min_iou);
     }
     if (details) {
-      nlohmann::json line =
-          FrameResultJson(result, path, done, fs::path(path).filename().string(), scale);
-      line["eval"] = {{"doors", score.doors},
-                      {"true_positives", score.true_positives},
-                      {"false_positives", score.false_positives},
-                      {"hard_negative_hits", score.hard_negative_hits},
-                      {"missed", score.missed}};
+      nlohmann::json line = FrameResultJson(result, path, done, item->name, item->scale);
+      int tp = 0, fp = 0, hn = 0;
+      for (const DetectionOutcome& d : outcome.detections) {
+        tp += d.true_positive;
+        fp += !d.true_positive;
+        hn += d.hard_negative;
+      }
+      line["eval"] = {{"doors", outcome.doors},
+                      {"true_positives", tp},
+                      {"false_positives", fp},
+                      {"hard_negative_hits", hn},
+                      {"missed", outcome.missed}};
       details << line.dump() << "\n";
     }
+    outcomes.push_back(std::move(outcome));
+    item_index.push_back(static_cast<int>(i));
     progress.Update(++done);
   }
   progress.Finish(done);
-  std::printf("images %d  doors %d  detections %d  true positives %d\n", summary.images,
-              summary.doors, summary.detections, summary.true_positives);
+  const SetMetrics m = Summarise(std::move(outcomes), std::move(item_index));
+  std::printf("images %d  doors %d  detections %d  true positives %d\n", m.items, m.doors,
+              m.detections, m.true_positives);
   std::printf("recall %.3f  precision %.3f  false positives/image %.3f  hard-negative hits %d\n",
-              summary.Recall(), summary.Precision(), summary.FalsePositivesPerImage(),
-              summary.hard_negative_hits);
+              m.Recall(), m.Precision(), m.FalsePositivesPerItem(), m.hard_negative_hits);
+  std::printf("F1 %.3f at score >= %.2f (score.min); best F1 %.3f at score >= %.2f "
+              "(recall %.3f, precision %.3f)\n",
+              m.F1(), config.detector.score.min, m.best.f1, m.best.threshold, m.best.recall,
+              m.best.precision);
   std::printf(
       "(match: IoU >= %.2f with a class-0 box, one detection per door; hard negative: "
       "an unmatched detection with IoU >= %.2f on a class 2 or 3 box)\n",
       o.min_iou, o.hard_negative_iou);
+  if (!o.summary_file.empty() && !WriteSummary(o.summary_file, MetricsJson(m))) {
+    return kExitCannotOpen;
+  }
   if (InterruptRequested()) return kExitInterrupted;
   return problems ? kExitPartial : kExitOk;
+}
+
+bool WriteSummary(const std::string& path, const nlohmann::json& summary) {
+  std::string error;
+  if (!WriteFileAtomically(path, summary.dump(2) + "\n", &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace lintel

@@ -37,6 +37,7 @@ int Headless(const lintel::CliOptions& options) {
     return lintel::kExitOk;
   }
   if (options.command == "eval") return lintel::RunEval(options, *config);
+  if (options.command == "tune") return lintel::RunTune(options, *config);
   if (options.command == "sheet") return lintel::RunSheet(options, *config);
   if (options.command == "check") return lintel::RunCheck(options, *config);
   if (options.command == "calibrate") return lintel::RunCalibrate(options, *config);

@@ -2,13 +2,15 @@
 #pragma once
 
 #include <chrono>
+#include <string>
 
 namespace lintel {
 
 class Progress {
  public:
-  Progress(int total, bool enabled);
+  Progress(int total, bool enabled, const char* unit = "frames");
   void Update(int done);
+  void SetNote(std::string note) { note_ = std::move(note); }  // shown after the rate
   void Finish(int done);
 
  private:
@@ -20,6 +22,8 @@ class Progress {
   Clock::time_point start_;
   Clock::time_point last_;
   bool printed_ = false;
+  const char* unit_;
+  std::string note_;
 };
 
 }  // namespace lintel

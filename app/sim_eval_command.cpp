@@ -10,6 +10,7 @@
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "app/sim_report.h"
+#include "core/metrics/set_metrics.h"
 #include "core/pipeline.h"
 #include "core/result_json.h"
 #include "core/sim_source.h"
@@ -38,6 +39,8 @@ int RunSimEval(const CliOptions& o, const Config& config) {
   InstallInterruptHandlers();
   const SimScoreRules rules{o.min_iou, o.hard_negative_iou};
   SimEvalSummary summary;
+  std::vector<ItemOutcome> outcomes;  // the same counting as the metrics panel and the tuner
+  std::vector<int> item_index;
   const int total =
       o.max_frames >= 0 ? std::min(o.max_frames, source->FrameCount()) : source->FrameCount();
   Progress progress(total, !o.quiet);
@@ -48,6 +51,14 @@ int RunSimEval(const CliOptions& o, const Config& config) {
     const auto boxes = DoorBoxesInSource(result, {});
     const SimFrameScore score = ScoreSimFrame(boxes, source->LastTruth(), rules);
     summary.Add(score, source->LastTruth());
+    {
+      LabelledItem item;
+      item.truth = source->LastTruth();
+      std::vector<float> scores;
+      for (const DoorCandidate& d : result.doors) scores.push_back(d.score);
+      outcomes.push_back(ScoreItem(item, boxes, scores, {o.min_iou, o.hard_negative_iou}));
+      item_index.push_back(read.index);
+    }
     if (details) {
       nlohmann::json line = FrameResultJson(result, source->Description(), read.index, "", {});
       line["eval"] = {{"doors", score.required},
@@ -67,6 +78,14 @@ int RunSimEval(const CliOptions& o, const Config& config) {
   }
   progress.Finish(summary.frames);
   PrintSimSummary(stdout, source->Description(), summary, rules);
+  const SetMetrics m = Summarise(std::move(outcomes), std::move(item_index));
+  std::printf("F1 %.3f at score >= %.2f (score.min); best F1 %.3f at score >= %.2f "
+              "(recall %.3f, precision %.3f)\n",
+              m.F1(), config.detector.score.min, m.best.f1, m.best.threshold, m.best.recall,
+              m.best.precision);
+  if (!o.summary_file.empty() && !WriteSummary(o.summary_file, MetricsJson(m))) {
+    return kExitCannotOpen;
+  }
   return InterruptRequested() ? kExitInterrupted : kExitOk;
 }
 

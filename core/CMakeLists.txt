@@ -5,7 +5,7 @@ add_subdirectory(camera)
 # core: the Qt-free detector, configuration, frame sources and evaluation.
 lintel_add_library(lintel_core
   SOURCES
-    atomic_file.cpp camera_frame.cpp chain_segments.cpp collinear_merge.cpp config.cpp
+    atomic_file.cpp camera_frame.cpp candidate_score.cpp chain_segments.cpp collinear_merge.cpp config.cpp
     bookmarks.cpp coverage_match.cpp draw.cpp edges.cpp eval.cpp frame_cache.cpp frame_source.cpp
     param_table.cpp pipeline.cpp preprocess.cpp result_json.cpp sim_eval.cpp sim_source.cpp
     thesis_stages.cpp devices/controller.cpp devices/devices_config.cpp devices/glove.cpp
@@ -14,3 +14,11 @@ lintel_add_library(lintel_core
     loop/recording.cpp loop/tracker.cpp devices/serial_lookup.cpp
   PUBLIC_DEPS lintel_sim lintel_protocol lintel_camera Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
   PRIVATE_DEPS opencv_imgcodecs opencv_video opencv_videoio)
+
+# tune: labelled sets held in memory, set-wide metrics and the parameter search (Qt-free).
+lintel_add_library(lintel_tune
+  SOURCES
+    metrics/labelled_set.cpp metrics/set_metrics.cpp tune/cmaes.cpp tune/tuner.cpp
+    tune/tune_report.cpp
+  PUBLIC_DEPS lintel_core Eigen3::Eigen opencv_core
+  PRIVATE_DEPS opencv_imgcodecs opencv_imgproc)

@@ -116,7 +116,7 @@ DoorCandidates MatchByCoverage(const Segments& verticals, const Segments& horizo
         c.right_gap > o.corner_distance) {
       return;
     }
-    DoorCandidate door{left, right, c.lintel, {}, 0.f};
+    DoorCandidate door{left, right, c.lintel, {}, 0.f, {}};
     door.bbox = CandidateBox(door);
     const double aspect = door.bbox.height / std::max(1.f, door.bbox.width);
     if (aspect < o.min_aspect || aspect > o.max_aspect || door.bbox.height < o.min_height) return;

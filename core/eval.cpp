@@ -46,7 +46,10 @@ ImageScore ScoreImage(const std::vector<cv::Rect2f>& detections,
   std::vector<bool> taken(labels.size(), false);
   for (const LabelBox& l : labels) s.doors += l.cls == 0;
   s.detections = static_cast<int>(detections.size());
-  for (const cv::Rect2f& det : detections) {
+  s.detection_label.assign(detections.size(), -1);
+  s.detection_hard_negative.assign(detections.size(), false);
+  for (size_t d = 0; d < detections.size(); ++d) {
+    const cv::Rect2f& det = detections[d];
     int best = -1;
     float best_iou = static_cast<float>(min_iou);
     for (size_t i = 0; i < labels.size(); ++i) {
@@ -59,6 +62,7 @@ ImageScore ScoreImage(const std::vector<cv::Rect2f>& detections,
     }
     if (best >= 0) {
       taken[static_cast<size_t>(best)] = true;
+      s.detection_label[d] = best;
       ++s.true_positives;
       continue;
     }
@@ -66,6 +70,7 @@ ImageScore ScoreImage(const std::vector<cv::Rect2f>& detections,
     for (const LabelBox& l : labels) {
       if ((l.cls == 2 || l.cls == 3) && IoU(det, l.box) >= hard_negative_iou) {
         ++s.hard_negative_hits;
+        s.detection_hard_negative[d] = true;
         break;
       }
     }

@@ -25,6 +25,10 @@ struct ImageScore {
   int false_positives = 0;
   int hard_negative_hits = 0;  // false positives overlapping a cabinet or fridge box
   std::vector<int> missed;     // indices of unmatched door boxes
+  // Per detection, in the order given: the label it matched (-1: a false positive), and
+  // whether that false positive is a hard-negative hit.
+  std::vector<int> detection_label;
+  std::vector<bool> detection_hard_negative;
 };
 
 // Matching rule: detections in score order (best first) each take the unmatched door box of

@@ -70,6 +70,21 @@ struct MatchParams {
   bool border_jambs = true;      // a lintel reaching the image border may use it as a jamb
 };
 
+// The candidate score: a weighted mean of its evidence (ScoreParts), so detections can be
+// ranked and one threshold trades recall for precision. Weights are relative.
+struct ScoreParams {
+  double min = 0;  // candidates scoring below this are dropped, [0, 1]
+  double w_jamb_length = 1;
+  double w_straightness = 1;
+  double w_coverage = 1;
+  double w_corners = 1;
+  double w_edges = 1;
+  double w_aspect = 1;
+  double aspect_ideal = 2.4;   // height / width of a door seen square on (2.03 m x 0.85 m)
+  double edge_full = 40;       // 8-bit gradient (Sobel / 4) that counts as a full-strength edge
+  double border_factor = 0.8;  // a border jamb is weaker evidence than a seen one
+};
+
 // Laser stripe extraction (issue 5; the thesis never built it, so thesis = default).
 struct StripeParams {
   double min_peak = 14;      // 8-bit: weakest stripe accepted (background-free redness)
@@ -120,6 +135,7 @@ struct DetectorParams {
   HorizontalParams horizontal;
   HorizontalMergeParams hmerge;
   MatchParams match;
+  ScoreParams score;
   StripeParams stripe;
   VerifyParams verify;
   LoopParams loop;

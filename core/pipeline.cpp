@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/candidate_score.h"
 #include "core/chain_segments.h"
 #include "core/collinear_merge.h"
 #include "core/coverage_match.h"
@@ -41,16 +42,26 @@ const std::vector<const char*>& StageNames() {
 }
 
 FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
+  const auto start = std::chrono::steady_clock::now();
+  cv::Mat working = Preprocess(frame);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return DetectInWorking(std::move(working), frame.size(), p, ms);
+}
+
+FrameResult DetectInWorking(cv::Mat working, cv::Size frame_size, const DetectorParams& p,
+                            double preprocess_ms) {
   FrameResult r;
-  r.frame_size = frame.size();
+  r.frame_size = frame_size;
+  r.timings.push_back({"preprocess", preprocess_ms});
+  r.total_ms = preprocess_ms;
   StageTimer timer(&r);
 
-  r.working = Preprocess(frame);
-  r.working_to_frame = static_cast<double>(frame.cols) / r.working.cols;
+  r.working = std::move(working);
+  r.working_to_frame = static_cast<double>(frame_size.width) / r.working.cols;
   const int rows = r.working.rows;
   auto px = [&](double px240) { return ScaledPx(p.geometry, px240, rows); };
   auto ipx = [&](double px240) { return static_cast<int>(std::lround(px(px240))); };
-  timer.Lap("preprocess");
 
   Gradients gradients;
   const bool need_gradients = p.vertical.edge_op == VerticalEdgeOp::kSobelX ||
@@ -146,7 +157,6 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
       r.doors = ThesisMatch(r.merged_vertical, r.merged_horizontal, px(p.match.corner_distance),
                             px(p.match.min_jamb_separation));
       for (DoorCandidate& d : r.doors) d.bbox = CandidateBox(d);
-      r.doors = SuppressOverlaps(std::move(r.doors), p.match.nms_iou);
     } else {
       CoverageOptions o;
       o.corner_distance = px(p.match.corner_distance);
@@ -157,10 +167,17 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
       o.max_aspect = p.match.max_aspect;
       o.min_jamb_ratio = p.match.min_jamb_ratio;
       o.min_height = px(p.match.min_height);
-      o.nms_iou = p.match.nms_iou;
+      o.nms_iou = 1.0;  // suppression follows the full score below
       o.image_cols = p.match.border_jambs ? r.working.cols : 0;
       r.doors = MatchByCoverage(r.merged_vertical, r.merged_horizontal, o);
     }
+    // Score every candidate from its evidence, suppress overlaps by that score, then apply
+    // the threshold last: a higher threshold keeps a prefix of the same ranked list, so the
+    // precision-recall curve over score.min is exactly what each threshold would give.
+    ScoreCandidates(&r.doors, r.vertical_edges, r.horizontal_edges, px(p.match.corner_distance),
+                    p.score);
+    r.doors = SuppressOverlaps(std::move(r.doors), p.match.nms_iou);
+    std::erase_if(r.doors, [&](const DoorCandidate& d) { return d.score < p.score.min; });
     timer.Lap("match");
   } else {
     for (const char* stage :

@@ -29,6 +29,14 @@ std::vector<cv::Rect2f> DoorBoxesInSource(const FrameResult& r, const SourceScal
   return boxes;
 }
 
+nlohmann::json ScorePartsJson(const ScoreParts& p) {
+  nlohmann::json j = {{"jamb_length", Round2(p.jamb_length)}, {"straightness", Round2(p.straightness)},
+                      {"coverage", Round2(p.coverage)},       {"corners", Round2(p.corners)},
+                      {"edges", Round2(p.edges)},             {"aspect", Round2(p.aspect)}};
+  if (p.border) j["border"] = true;
+  return j;
+}
+
 nlohmann::json FrameResultJson(const FrameResult& r, const std::string& source, int frame,
                                const std::string& name, const SourceScale& scale) {
   const double kx = r.working_to_frame * scale.x, ky = r.working_to_frame * scale.y;
@@ -43,7 +51,8 @@ nlohmann::json FrameResultJson(const FrameResult& r, const std::string& source, 
          {"left_jamb", SegmentJson({d.left_jamb.b, d.left_jamb.a}, kx, ky)},
          {"right_jamb", SegmentJson({d.right_jamb.b, d.right_jamb.a}, kx, ky)},
          {"lintel", SegmentJson(d.lintel, kx, ky)},
-         {"score", Round2(d.score)}});
+         {"score", Round2(d.score)},
+         {"score_parts", ScorePartsJson(d.parts)}});
   }
   nlohmann::json timings = nlohmann::json::object();
   for (const StageTime& t : r.timings) timings[t.stage] = std::round(t.ms * 1000.0) / 1000.0;

@@ -18,6 +18,9 @@ struct SourceScale {
 nlohmann::json FrameResultJson(const FrameResult& result, const std::string& source, int frame,
                                const std::string& name, const SourceScale& scale);
 
+// {"jamb_length", "straightness", "coverage", "corners", "edges", "aspect"[, "border"]}.
+nlohmann::json ScorePartsJson(const ScoreParts& parts);
+
 // Door boxes in source pixels, best first (shared by the JSON writer and the evaluation).
 std::vector<cv::Rect2f> DoorBoxesInSource(const FrameResult& result, const SourceScale& scale);
 

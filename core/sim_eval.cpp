@@ -5,14 +5,11 @@
 #include "core/coverage_match.h"
 
 namespace lintel {
-namespace {
 
 bool Required(const sim::ObjectTruth& o, const SimScoreRules& r) {
   return o.kind == sim::ObjectKind::kDoor && o.visible_fraction >= r.required_visible &&
          o.bbox.height >= r.required_height_px && o.bbox.width >= r.required_width_px;
 }
-
-}  // namespace
 
 SimFrameScore ScoreSimFrame(const std::vector<cv::Rect2f>& detections, const sim::FrameTruth& truth,
                             const SimScoreRules& rules) {

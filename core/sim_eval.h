@@ -32,6 +32,9 @@ struct SimFrameScore {
   std::map<std::string, int> trap_hits_by_type;
 };
 
+// A doorway that must be found in this frame (visible enough, large enough).
+bool Required(const sim::ObjectTruth& object, const SimScoreRules& rules);
+
 SimFrameScore ScoreSimFrame(const std::vector<cv::Rect2f>& detections, const sim::FrameTruth& truth,
                             const SimScoreRules& rules);
 

@@ -180,7 +180,7 @@ DoorCandidates ThesisMatch(const Segments& verticals, const Segments& horizontal
           const Segment& right = verticals[k];
           if (close(right.b, lintel.b)) {
             if (std::abs(left.b.x - right.b.x) > min_separation) {
-              DoorCandidate door{left, right, lintel, {}, 1.f};
+              DoorCandidate door{left, right, lintel, {}, 1.f, {}};
               doors.push_back(door);
               break;
             }

@@ -9,6 +9,9 @@
 #include "app/gui/devices_window.h"
 #include "app/gui/run_window.h"
 #include "app/gui/main_window.h"
+#include "app/gui/metrics_panel.h"
+#include "app/gui/tune_dialog.h"
+#include <QSpinBox>
 #include "core/laser/laser_frame.h"
 #include "core/param_table.h"
 
@@ -90,6 +93,49 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
         if (!devices->grab().save(path)) std::cerr << "lintel: " << path.toStdString() << ": cannot write\n";
         QApplication::exit(0);
       });
+    }
+    return app.exec();
+  }
+  if (!o.metrics_spec.empty()) {
+    window.AttachMetrics(QString::fromStdString(o.metrics_spec),
+                         QString::fromStdString(o.labels_dir), o.max_frames);
+    MetricsPanel* panel = window.metrics_panel();
+    const QString path = QString::fromStdString(o.screenshot);
+    auto grab_and_exit = [&window, panel, path](QWidget* extra, const QString& suffix) {
+      QTimer::singleShot(300, &window, [&window, panel, path, extra, suffix] {
+        window.grab().save(path);
+        QString base = path;
+        base.chop(4);  // ".png"
+        panel->grab().save(base + "-panel.png");
+        if (extra) extra->grab().save(base + suffix);
+        QApplication::exit(0);
+      });
+    };
+    if (o.tune_demo > 0) {
+      QObject::connect(panel->engine(), &MetricsEngine::loaded, &window,
+                       [&window, n = o.tune_demo, path, grab_and_exit] {
+                         TuneDialog* tune = window.OpenTuneDialog();
+                         if (!tune) return;
+                         tune->folds()->setValue(3);
+                         tune->budget()->setValue(n);
+                         tune->Start();
+                         if (path.isEmpty()) return;
+                         QObject::connect(tune, &TuneDialog::done, &window, [tune, grab_and_exit] {
+                           grab_and_exit(tune, "-tune.png");
+                         });
+                       }, Qt::SingleShotConnection);
+    } else if (!path.isEmpty()) {
+      // Twice: the first result has no previous one to compare with; nudge a slider so the
+      // screenshot shows the change column too.
+      QObject::connect(panel->engine(), &MetricsEngine::finished, &window,
+                       [&window, panel, grab_and_exit] {
+                         if (!panel->previous()) {
+                           window.SetParam("vertical.edge_threshold",
+                                           window.params().vertical.edge_threshold + 4);
+                           return;
+                         }
+                         grab_and_exit(nullptr, {});
+                       });
     }
     return app.exec();
   }

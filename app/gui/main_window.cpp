@@ -42,7 +42,9 @@
 
 #include "app/gui/calibration_page.h"
 #include "app/gui/devices_window.h"
+#include "app/gui/metrics_panel.h"
 #include "app/gui/run_window.h"
+#include "app/gui/tune_dialog.h"
 #include "app/gui/param_command.h"
 #include "core/param_table.h"
 #include "core/sim/scene_json.h"
@@ -248,24 +250,7 @@ void MainWindow::BuildDocks() {
         "reset all", config_.detector, MakePreset(Preset::kDefault),
         [this](const DetectorParams& p) { ApplyParams(p); }));
   });
-  connect(panel_, &ParamPanel::presetRequested, this, [this](const QString& name) {
-    DetectorParams p;
-    if (auto builtin = PresetFromString(name.toStdString())) {
-      p = MakePreset(*builtin);
-    } else {
-      const ConfigLoad load =
-          LoadConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_);
-      if (!load.config) {
-        ShowError(QString::fromStdString(load.errors.empty() ? "cannot load preset"
-                                                             : load.errors.front()));
-        return;
-      }
-      p = load.config->detector;
-    }
-    undo_.push(
-        new ParamsCommand<DetectorParams>("preset " + name, config_.detector, p,
-                                          [this](const DetectorParams& q) { ApplyParams(q); }));
-  });
+  connect(panel_, &ParamPanel::presetRequested, this, &MainWindow::LoadPreset);
   connect(panel_, &ParamPanel::savePresetRequested, this, [this] {
     bool ok = false;
     const QString name =
@@ -285,12 +270,45 @@ void MainWindow::BuildDocks() {
     statusBar()->showMessage("Saved preset " + name, 4000);
   });
 
+  auto* metrics_dock = new QDockWidget("Metrics", this);
+  metrics_dock->setObjectName("dock-metrics");
+  metrics_ = new MetricsPanel(metrics_dock);
+  metrics_dock->setWidget(metrics_);
+  addDockWidget(Qt::RightDockWidgetArea, metrics_dock);
+  connect(metrics_, &MetricsPanel::jumpTo, this, [this](const QString& spec, int index) {
+    if (spec == source_) {
+      GoToFrame(index);
+    } else {
+      restore_frame_ = index;
+      OpenSource(spec);
+    }
+  });
+  connect(metrics_, &MetricsPanel::tuneRequested, this, [this] { OpenTuneDialog(); });
+  connect(metrics_, &MetricsPanel::attachImagesRequested, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, "Labelled images (YOLO)");
+    if (dir.isEmpty()) return;
+    QString labels = QString::fromStdString(GuessLabelsDir(dir.toStdString()));
+    if (labels == dir && QDir(dir).entryList({"*.txt"}, QDir::Files).isEmpty()) {
+      labels = QFileDialog::getExistingDirectory(this, "YOLO label files for " + dir, dir);
+      if (labels.isEmpty()) return;
+    }
+    AttachMetrics(dir, labels);
+  });
+  connect(metrics_, &MetricsPanel::attachSimRequested, this, [this] {
+    QStringList names;
+    for (const std::string& scene : sim::BuiltinSceneNames()) names << QString::fromStdString(scene);
+    bool ok = false;
+    const QString name = QInputDialog::getItem(this, "Attach synthetic scene", "Scene:", names, 0, false, &ok);
+    if (ok) AttachMetrics("sim:" + name);
+  });
+
   auto* cal = new QDockWidget("Calibration", this);
   cal->setObjectName("dock-calibration");
   calibration_page_ = new CalibrationPage(cal);
   cal->setWidget(calibration_page_);
   addDockWidget(Qt::RightDockWidgetArea, cal);
   tabifyDockWidget(params, cal);
+  tabifyDockWidget(params, metrics_dock);
   params->raise();
   connect(calibration_page_, &CalibrationPage::saveRequested, this,
           [this](const LaserCalibration& c) {
@@ -521,6 +539,13 @@ void MainWindow::BuildMenus() {
     run_window()->raise();
   });
 
+  QMenu* metrics = menuBar()->addMenu("&Metrics");
+  metrics->addAction("Attach labelled &images...", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M),
+                     metrics_, &MetricsPanel::attachImagesRequested);
+  metrics->addAction("Attach &synthetic scene...", metrics_, &MetricsPanel::attachSimRequested);
+  metrics->addAction("&Tune parameters...", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T), this,
+                     [this] { OpenTuneDialog(); });
+
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&Keyboard shortcuts", QKeySequence::HelpContents, this,
                   &MainWindow::ShowShortcuts);
@@ -661,6 +686,13 @@ void MainWindow::UpdateTransport() {
 }
 
 void MainWindow::Request() {
+  // The metrics panel recomputes only when a parameter changed, not on a frame step.
+  std::vector<double> values;
+  for (const ParamSpec& spec : ParamTable()) values.push_back(spec.get(config_.detector));
+  if (values != metrics_params_) {
+    metrics_params_ = values;
+    metrics_->SetParams(config_.detector);
+  }
   if (source_.isEmpty()) return;
   WorkRequest r;
   r.serial = next_serial_++;
@@ -854,6 +886,61 @@ bool MainWindow::MaybeSave() {
     return false;
   }
   return true;
+}
+
+void MainWindow::LoadPreset(const QString& name) {
+  DetectorParams p;
+  if (auto builtin = PresetFromString(name.toStdString())) {
+    p = MakePreset(*builtin);
+  } else {
+    const ConfigLoad load =
+        LoadConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_);
+    if (!load.config) {
+      ShowError(QString::fromStdString(load.errors.empty() ? "cannot load preset"
+                                                           : load.errors.front()));
+      return;
+    }
+    p = load.config->detector;
+  }
+  undo_.push(new ParamsCommand<DetectorParams>("preset " + name, config_.detector, p,
+                                               [this](const DetectorParams& q) { ApplyParams(q); }));
+}
+
+void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, int max_frames) {
+  if (spec.startsWith("sim:")) {
+    metrics_->AttachSim(spec, max_frames);
+  } else {
+    const QString labels =
+        labels_dir.isEmpty() ? QString::fromStdString(GuessLabelsDir(spec.toStdString())) : labels_dir;
+    metrics_->AttachImages(spec, labels, options_.frame_fit);
+  }
+  metrics_params_.clear();
+  metrics_->SetParams(config_.detector);
+  if (auto* dock = findChild<QDockWidget*>("dock-metrics")) {
+    dock->show();
+    dock->raise();
+  }
+}
+
+TuneDialog* MainWindow::OpenTuneDialog() {
+  auto set = metrics_->set();
+  if (!set) {
+    ShowError("Attach a labelled set to the metrics panel first (Metrics > Attach)");
+    return nullptr;
+  }
+  if (tune_dialog_ && tune_dialog_->running()) {
+    tune_dialog_->raise();
+    return tune_dialog_;
+  }
+  delete tune_dialog_;
+  tune_dialog_ = new TuneDialog(set, config_.detector, PresetDir(), this);
+  connect(tune_dialog_, &TuneDialog::presetReady, this, [this](const QString& name) {
+    RefreshPresets();
+    LoadPreset(name);
+    statusBar()->showMessage("Loaded the tuned parameters as preset " + name, 6000);
+  });
+  tune_dialog_->show();
+  return tune_dialog_;
 }
 
 QString MainWindow::PresetDir() const {

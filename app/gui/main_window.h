@@ -27,6 +27,8 @@ class QToolButton;
 namespace lintel {
 
 class CalibrationPage;
+class MetricsPanel;
+class TuneDialog;
 class DevicesWindow;
 class RunWindow;
 class ImageView;
@@ -71,6 +73,13 @@ class MainWindow : public QMainWindow {
   CalibrationPage* calibration_page() { return calibration_page_; }
   DevicesWindow* devices_window() { return devices_window_; }
   RunWindow* run_window();  // made on first use
+  MetricsPanel* metrics_panel() { return metrics_; }
+  // Attaches a labelled set to the metrics panel: an images folder (labels beside it in
+  // "labels", or `labels_dir`) or sim:SCENE. Shows the panel.
+  void AttachMetrics(const QString& spec, const QString& labels_dir = {}, int max_frames = -1);
+  TuneDialog* OpenTuneDialog();  // nullptr when no set is attached
+  // Loads a preset by name (built-in or saved), as one undo step.
+  void LoadPreset(const QString& name);
   const Config& config() const { return config_; }
 
   // Bookmarks and snapshots.
@@ -173,6 +182,9 @@ class MainWindow : public QMainWindow {
   bool config_dirty_ = false;  // calibration, devices or glove patterns changed, not yet on disk
   DevicesWindow* devices_window_ = nullptr;
   RunWindow* run_window_ = nullptr;
+  MetricsPanel* metrics_ = nullptr;
+  TuneDialog* tune_dialog_ = nullptr;
+  std::vector<double> metrics_params_;  // the parameter values the panel was last given
 };
 
 }  // namespace lintel

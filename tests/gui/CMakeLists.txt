@@ -19,3 +19,5 @@ lintel_add_gui_test(lintel_gui_tests 300 main_window_test.cc ../core/test_scenes
 lintel_add_gui_test(lintel_devices_gui_tests 120 devices_window_test.cc)
 # Run mode: the runner followed live, a recording stepped through.
 lintel_add_gui_test(lintel_run_gui_tests 180 run_window_test.cc)
+# The metrics panel against `eval`, its restart on a parameter change, and the tune dialog.
+lintel_add_gui_test(lintel_metrics_gui_tests 300 metrics_panel_test.cc ../core/test_scenes.cc)

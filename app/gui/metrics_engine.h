@@ -1,0 +1,70 @@
+// The metrics panel's background worker: holds the attached labelled set and evaluates it
+// for the latest parameters. A parameter change while a run is going cancels that run and
+// starts one for the new parameters, so only the latest settings are ever finished.
+#pragma once
+
+#include <QObject>
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/metrics/set_metrics.h"
+
+namespace lintel {
+
+// A finished evaluation and the parameters it was made with.
+struct MetricsResult {
+  SetMetrics metrics;
+  DetectorParams params;
+  EvalRules rules;
+};
+
+class MetricsEngine : public QObject {
+  Q_OBJECT
+ public:
+  using Loader = std::function<std::optional<LabelledSet>(const WorkControl&, std::string*)>;
+
+  explicit MetricsEngine(QObject* parent = nullptr);
+  ~MetricsEngine() override;
+
+  // Loads a set in the background (replacing the attached one once loaded).
+  void Attach(Loader loader);
+  // Evaluates the attached set for `params` (now, or once the set is loaded).
+  void SetParams(const DetectorParams& params, const EvalRules& rules = {});
+
+  std::shared_ptr<const LabelledSet> set() const;
+  bool busy() const;
+  // Runs counted for tests: started, cancelled part way, finished.
+  int runs_started() const { return started_; }
+  int runs_cancelled() const { return cancelled_; }
+  int runs_finished() const { return finished_; }
+  // Called on the worker thread after each item of an evaluation (tests use it to change the
+  // parameters while a run is certainly in progress).
+  void SetItemHookForTest(std::function<void(int done, int total)> hook) { item_hook_ = std::move(hook); }
+
+ signals:
+  void loaded(QString description, QStringList problems);
+  void loadFailed(QString error);
+  void progress(int done, int total, bool loading);
+  void finished(std::shared_ptr<const lintel::MetricsResult> result);
+
+ private:
+  void Loop();
+
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  std::optional<Loader> pending_load_;
+  std::optional<std::pair<DetectorParams, EvalRules>> pending_, last_;
+  std::shared_ptr<const LabelledSet> set_;
+  std::atomic<bool> cancel_{false};
+  bool working_ = false, loading_ = false, stop_ = false;
+  std::atomic<int> started_{0}, cancelled_{0}, finished_{0};
+  std::function<void(int, int)> item_hook_;
+  std::thread thread_;
+};
+
+}  // namespace lintel

@@ -1,0 +1,270 @@
+// Metrics panel layout and updates.
+#include "app/gui/metrics_panel.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QToolButton>
+#include <QMenu>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <cmath>
+
+namespace lintel {
+namespace {
+
+struct Metric {
+  const char* key;
+  const char* title;
+  bool higher_is_better;
+  bool integer;
+};
+const Metric kMetrics[] = {{"recall", "Recall", true, false},
+                           {"precision", "Precision", true, false},
+                           {"f1", "F1", true, false},
+                           {"fp_per_item", "False positives / image", false, false},
+                           {"hard_negatives", "Hard-negative hits", false, true},
+                           {"best_f1", "Best F1 (threshold)", true, false}};
+
+double Value(const SetMetrics& m, const QString& key) {
+  if (key == "recall") return m.Recall();
+  if (key == "precision") return m.Precision();
+  if (key == "f1") return m.F1();
+  if (key == "fp_per_item") return m.FalsePositivesPerItem();
+  if (key == "hard_negatives") return m.hard_negative_hits;
+  return m.best.f1;
+}
+
+}  // namespace
+
+MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new MetricsEngine(this)) {
+  auto* layout = new QVBoxLayout(this);
+  auto* top = new QHBoxLayout;
+  auto* attach = new QToolButton(this);
+  attach->setText("Attach set");
+  attach->setPopupMode(QToolButton::InstantPopup);
+  auto* menu = new QMenu(attach);
+  menu->addAction("Labelled images (YOLO)...", this, [this] { emit attachImagesRequested(); });
+  menu->addAction("Synthetic scene (ground truth)...", this, [this] { emit attachSimRequested(); });
+  attach->setMenu(menu);
+  top->addWidget(attach);
+  set_label_ = new QLabel("No labelled set attached", this);
+  set_label_->setWordWrap(true);
+  top->addWidget(set_label_, 1);
+  tune_ = new QPushButton("Tune...", this);
+  tune_->setToolTip("Search the parameters on this set, with cross-validation");
+  tune_->setEnabled(false);
+  connect(tune_, &QPushButton::clicked, this, &MetricsPanel::tuneRequested);
+  top->addWidget(tune_);
+  layout->addLayout(top);
+
+  progress_ = new QProgressBar(this);
+  progress_->setTextVisible(true);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  layout->addWidget(progress_);
+  status_ = new QLabel(this);
+  layout->addWidget(status_);
+
+  auto* grid = new QGridLayout;
+  int row = 0;
+  for (const Metric& m : kMetrics) {
+    grid->addWidget(new QLabel(QString(m.title) + ":", this), row, 0);
+    auto* value = new QLabel("-", this);
+    value->setTextFormat(Qt::RichText);
+    value->setObjectName(QString("metric-") + m.key);
+    grid->addWidget(value, row, 1);
+    values_[m.key] = value;
+    ++row;
+  }
+  layout->addLayout(grid);
+
+  auto* chart = new QChart;
+  chart->setTitle("Precision-recall over the score threshold");
+  chart->setMargins(QMargins(2, 2, 2, 2));
+  previous_curve_ = new QLineSeries;
+  previous_curve_->setName("previous");
+  previous_curve_->setPen(QPen(QColor(160, 160, 160), 1.5, Qt::DashLine));
+  curve_ = new QLineSeries;
+  curve_->setName("now");
+  curve_->setPen(QPen(QColor(31, 119, 180), 2));
+  at_threshold_ = new QScatterSeries;
+  at_threshold_->setName("score.min");
+  at_threshold_->setMarkerSize(10);
+  at_threshold_->setColor(QColor(214, 39, 40));
+  best_ = new QScatterSeries;
+  best_->setName("best F1");
+  best_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+  best_->setMarkerSize(9);
+  best_->setColor(QColor(44, 160, 44));
+  for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{previous_curve_, curve_, at_threshold_, best_})
+    chart->addSeries(s);
+  auto* x = new QValueAxis;
+  x->setRange(0, 1);
+  x->setTitleText("recall");
+  x->setLabelFormat("%.1f");
+  auto* y = new QValueAxis;
+  y->setRange(0, 1);
+  y->setTitleText("precision");
+  y->setLabelFormat("%.1f");
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  for (QAbstractSeries* s : chart->series()) {
+    s->attachAxis(x);
+    s->attachAxis(y);
+  }
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  chart_ = new QChartView(chart, this);
+  chart_->setRenderHint(QPainter::Antialiasing);
+  chart_->setMinimumHeight(240);
+  layout->addWidget(chart_, 2);
+
+  layout->addWidget(new QLabel("Missed doors and false positives (click to show):", this));
+  findings_ = new QListWidget(this);
+  findings_->setObjectName("findings");
+  layout->addWidget(findings_, 1);
+  connect(findings_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+    if (auto s = set()) emit jumpTo(QString::fromStdString(s->source), item->data(Qt::UserRole).toInt());
+  });
+  connect(findings_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
+    if (auto s = set()) emit jumpTo(QString::fromStdString(s->source), item->data(Qt::UserRole).toInt());
+  });
+
+  connect(engine_, &MetricsEngine::progress, this, [this](int done, int total, bool loading) {
+    progress_->setRange(0, total);
+    progress_->setValue(done);
+    progress_->setFormat(loading ? "loading %v / %m" : "evaluating %v / %m");
+  });
+  connect(engine_, &MetricsEngine::loaded, this, [this](const QString& d, const QStringList& problems) {
+    set_label_->setText(d);
+    tune_->setEnabled(true);
+    previous_.reset();
+    current_.reset();
+    status_->setText(problems.isEmpty() ? QString()
+                                        : QString("%1 skipped: %2").arg(problems.size()).arg(problems.front()));
+  });
+  connect(engine_, &MetricsEngine::loadFailed, this, [this](const QString& why) {
+    status_->setText("<span style='color:#c0392b'>Cannot attach: " + why.toHtmlEscaped() + "</span>");
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+  });
+  connect(engine_, &MetricsEngine::finished, this, &MetricsPanel::OnFinished);
+}
+
+void MetricsPanel::AttachImages(const QString& images_dir, const QString& labels_dir, FrameFit fit) {
+  set_label_->setText("Loading " + images_dir + " ...");
+  const std::string images = images_dir.toStdString(), labels = labels_dir.toStdString();
+  engine_->Attach([images, labels, fit](const WorkControl& c, std::string* error) {
+    return LoadImageSet(images, labels, fit, c, error);
+  });
+}
+
+void MetricsPanel::AttachSim(const QString& spec, int max_frames) {
+  set_label_->setText("Rendering " + spec + " ...");
+  const std::string s = spec.toStdString();
+  engine_->Attach([s, max_frames](const WorkControl& c, std::string* error) {
+    return LoadSimSet(s, {}, max_frames, 1, c, error);
+  });
+}
+
+void MetricsPanel::SetParams(const DetectorParams& params) {
+  params_ = params;
+  engine_->SetParams(params);
+}
+
+QString MetricsPanel::MetricText(const QString& name) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? QString() : it->second->text();
+}
+
+void MetricsPanel::OnFinished(std::shared_ptr<const MetricsResult> r) {
+  if (current_) previous_ = current_;
+  current_ = std::move(r);
+  ShowMetrics();
+  ShowCurve();
+  ShowFindings();
+}
+
+void MetricsPanel::ShowMetrics() {
+  const SetMetrics& m = current_->metrics;
+  const bool sim = set() && set()->kind == LabelledSet::Kind::kSim;
+  for (const Metric& metric : kMetrics) {
+    const double v = Value(m, metric.key);
+    QString text = metric.integer ? QString::number(static_cast<int>(v)) : QString::number(v, 'f', 3);
+    if (QString(metric.key) == "best_f1") text += QString(" (score >= %1)").arg(m.best.threshold, 0, 'f', 2);
+    if (previous_) {
+      const double d = v - Value(previous_->metrics, metric.key);
+      if (std::abs(d) > 1e-9) {
+        const bool good = (d > 0) == metric.higher_is_better;
+        text += QString(" <span style='color:%1'>(%2%3)</span>")
+                    .arg(good ? "#2e8b57" : "#c0392b", d > 0 ? "+" : "",
+                         metric.integer ? QString::number(static_cast<int>(d)) : QString::number(d, 'f', 3));
+      } else {
+        text += " <span style='color:#888'>(no change)</span>";
+      }
+    }
+    values_[metric.key]->setText(text);
+  }
+  status_->setText(QString("%1 %2, %3 %4, %5 detections%6")
+                       .arg(m.items)
+                       .arg(sim ? "frames" : "images")
+                       .arg(m.doors)
+                       .arg(sim ? "doorways to find" : "doors")
+                       .arg(m.detections)
+                       .arg(sim ? " (hard negatives: traps)" : " (hard negatives: cabinet and fridge doors)"));
+  progress_->setFormat("done");
+}
+
+void MetricsPanel::ShowCurve() {
+  auto fill = [](QLineSeries* series, const SetMetrics& m) {
+    QList<QPointF> points;
+    if (!m.curve.empty()) points << QPointF(0, m.curve.front().precision);
+    for (const PrPoint& p : m.curve) points << QPointF(p.recall, p.precision);
+    series->replace(points);
+  };
+  fill(curve_, current_->metrics);
+  if (previous_) fill(previous_curve_, previous_->metrics);
+  const SetMetrics& m = current_->metrics;
+  at_threshold_->replace(QList<QPointF>{QPointF(m.Recall(), m.Precision())});
+  best_->replace(QList<QPointF>{QPointF(m.best.recall, m.best.precision)});
+}
+
+void MetricsPanel::ShowFindings() {
+  findings_->clear();
+  auto s = set();
+  if (!s) return;
+  const SetMetrics& m = current_->metrics;
+  for (size_t k = 0; k < m.outcomes.size(); ++k) {
+    const LabelledItem& item = s->items[static_cast<size_t>(m.item_index[k])];
+    const ItemOutcome& o = m.outcomes[k];
+    for (int missed : o.missed) {
+      QString what = "door";
+      if (item.truth) what = QString::fromStdString(item.truth->objects[static_cast<size_t>(missed)].label);
+      auto* row = new QListWidgetItem(QString("missed   %1: %2").arg(QString::fromStdString(item.name), what));
+      row->setData(Qt::UserRole, item.source_index);
+      row->setForeground(QColor(192, 57, 43));
+      findings_->addItem(row);
+    }
+    for (const DetectionOutcome& d : o.detections) {
+      if (!d.counted || d.true_positive) continue;
+      auto* row = new QListWidgetItem(QString("false    %1: score %2%3")
+                                          .arg(QString::fromStdString(item.name))
+                                          .arg(d.score, 0, 'f', 2)
+                                          .arg(d.hard_negative ? " (hard negative)" : ""));
+      row->setData(Qt::UserRole, item.source_index);
+      row->setForeground(QColor(211, 84, 0));
+      findings_->addItem(row);
+    }
+  }
+}
+
+}  // namespace lintel

@@ -1,0 +1,71 @@
+// The metrics panel: a labelled set attached (YOLO images or a sim: scene), detection
+// quality over all of it recomputed in the background on every parameter change, the
+// change from the previous parameters, the precision-recall curve over the score threshold,
+// and the missed doors and false positives, each a click away from its image.
+#pragma once
+
+#include <QWidget>
+#include <memory>
+#include <optional>
+
+#include "app/gui/metrics_engine.h"
+
+class QChartView;
+class QLabel;
+class QLineSeries;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QScatterSeries;
+class QValueAxis;
+
+namespace lintel {
+
+class MetricsPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit MetricsPanel(QWidget* parent = nullptr);
+
+  // Attaches a set; evaluation follows SetParams.
+  void AttachImages(const QString& images_dir, const QString& labels_dir, FrameFit fit);
+  void AttachSim(const QString& spec, int max_frames = -1);
+  void SetParams(const DetectorParams& params);
+
+  MetricsEngine* engine() { return engine_; }
+  std::shared_ptr<const MetricsResult> current() const { return current_; }
+  std::shared_ptr<const MetricsResult> previous() const { return previous_; }
+  std::shared_ptr<const LabelledSet> set() const { return engine_->set(); }
+  QString MetricText(const QString& name) const;  // "recall", "precision", ... as shown
+  QListWidget* findings() const { return findings_; }
+  QChartView* chart() const { return chart_; }
+
+ signals:
+  // A missed door or false positive was clicked: show item `source_index` of `source`.
+  void jumpTo(QString source, int source_index);
+  void tuneRequested();
+  void attachImagesRequested();
+  void attachSimRequested();
+
+ private:
+  void OnFinished(std::shared_ptr<const MetricsResult> r);
+  void ShowMetrics();
+  void ShowCurve();
+  void ShowFindings();
+
+  MetricsEngine* engine_;
+  std::optional<DetectorParams> params_;
+  std::shared_ptr<const MetricsResult> current_, previous_;
+  QLabel* set_label_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  std::map<QString, QLabel*> values_;
+  QChartView* chart_;
+  QLineSeries* curve_;
+  QLineSeries* previous_curve_;
+  QScatterSeries* at_threshold_;
+  QScatterSeries* best_;
+  QListWidget* findings_;
+  QPushButton* tune_;
+};
+
+}  // namespace lintel

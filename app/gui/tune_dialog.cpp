@@ -1,0 +1,154 @@
+// Runs tune::Tune on its own thread; progress and the result are posted back.
+#include "app/gui/tune_dialog.h"
+
+#include <QCheckBox>
+#include <QDateTime>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include "core/config.h"
+#include "core/tune/tune_report.h"
+
+namespace lintel {
+
+TuneDialog::TuneDialog(std::shared_ptr<const LabelledSet> set, const DetectorParams& base,
+                       QString preset_dir, QWidget* parent)
+    : QDialog(parent), set_(std::move(set)), base_(base), preset_dir_(std::move(preset_dir)) {
+  setWindowTitle("Tune parameters");
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(new QLabel(
+      "Searches the parameters that decide what is found (CMA-ES over the parameter table's "
+      "ranges) to maximise F1 on:\n" +
+          QString::fromStdString(set_->Description()) +
+          "\nEach fold is tuned without its own images and scored on them.",
+      this));
+  auto* form = new QFormLayout;
+  folds_ = new QSpinBox(this);
+  folds_->setRange(1, 10);
+  folds_->setValue(5);
+  folds_->setToolTip("Cross-validation folds (1: no cross-validation)");
+  form->addRow("Folds:", folds_);
+  budget_ = new QSpinBox(this);
+  budget_->setRange(5, 5000);
+  budget_->setValue(100);
+  budget_->setSuffix(" evaluations per search");
+  form->addRow("Budget:", budget_);
+  threshold_ = new QCheckBox("Also choose the score threshold (score.min)", this);
+  form->addRow(threshold_);
+  layout->addLayout(form);
+  progress_ = new QProgressBar(this);
+  layout->addWidget(progress_);
+  status_ = new QLabel("Not started", this);
+  layout->addWidget(status_);
+  report_ = new QPlainTextEdit(this);
+  report_->setReadOnly(true);
+  report_->setMinimumSize(620, 260);
+  layout->addWidget(report_, 1);
+  auto* buttons = new QDialogButtonBox(this);
+  start_ = buttons->addButton("Start", QDialogButtonBox::AcceptRole);
+  cancel_ = buttons->addButton("Cancel", QDialogButtonBox::RejectRole);
+  cancel_->setEnabled(false);
+  auto* close = buttons->addButton(QDialogButtonBox::Close);
+  connect(start_, &QPushButton::clicked, this, &TuneDialog::Start);
+  connect(cancel_, &QPushButton::clicked, this, &TuneDialog::Cancel);
+  connect(close, &QPushButton::clicked, this, [this] {
+    Cancel();
+    reject();
+  });
+  layout->addWidget(buttons);
+}
+
+TuneDialog::~TuneDialog() {
+  cancel_flag_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void TuneDialog::Start() {
+  if (running_) return;
+  if (thread_.joinable()) thread_.join();
+  running_ = true;
+  cancel_flag_ = false;
+  start_->setEnabled(false);
+  cancel_->setEnabled(true);
+  tune::TuneOptions o;
+  o.folds = folds_->value();
+  o.evaluations = budget_->value();
+  o.tune_threshold = threshold_->isChecked();
+  const int searches = (o.folds >= 2 ? o.folds : 0) + 1;
+  progress_->setRange(0, searches * o.evaluations);
+  progress_->setValue(0);
+  status_->setText("Evaluating the base parameters...");
+  report_->clear();
+  thread_ = std::thread([this, o] {
+    auto r = std::make_shared<tune::TuneResult>(tune::Tune(
+        *set_, base_, o,
+        [this, o](const tune::TuneProgress& p) {
+          QMetaObject::invokeMethod(
+              this,
+              [this, p, o] {
+                progress_->setValue(p.search * o.evaluations + p.evaluations);
+                status_->setText(QString("%1 %2 of %3: evaluation %4 of %5, best F1 %6")
+                                     .arg(p.search + 1 < p.searches ? "Fold" : "Final search")
+                                     .arg(p.search + 1)
+                                     .arg(p.searches)
+                                     .arg(p.evaluations)
+                                     .arg(p.budget)
+                                     .arg(p.best, 0, 'f', 3));
+              },
+              Qt::QueuedConnection);
+        },
+        &cancel_flag_));
+    QMetaObject::invokeMethod(this, [this, r] { OnFinished(r); }, Qt::QueuedConnection);
+  });
+}
+
+void TuneDialog::Cancel() {
+  if (!running_) return;
+  cancel_flag_ = true;
+  status_->setText("Cancelling...");
+}
+
+void TuneDialog::OnFinished(std::shared_ptr<tune::TuneResult> r) {
+  running_ = false;
+  start_->setEnabled(true);
+  cancel_->setEnabled(false);
+  if (thread_.joinable()) thread_.join();
+  if (r->cancelled) {
+    status_->setText("Cancelled: nothing was changed");
+    emit done(true);
+    return;
+  }
+  tune::TuneOptions o;
+  o.folds = folds_->value();
+  o.evaluations = budget_->value();
+  o.tune_threshold = threshold_->isChecked();
+  report_->setPlainText(QString::fromStdString(
+      tune::ReportMarkdown(*r, base_, set_->Description(), o)));
+  result_ = *r;
+  const QString name = "tuned-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
+  QDir().mkpath(preset_dir_);
+  Config config;
+  config.detector = r->tuned;
+  std::string error;
+  if (!SaveConfigFile((preset_dir_ + "/" + name + ".json").toStdString(), config, &error)) {
+    status_->setText("Cannot save the preset: " + QString::fromStdString(error));
+    emit done(false);
+    return;
+  }
+  saved_preset_ = name;
+  status_->setText(QString("Done: held-out F1 %1 (base %2); loaded as preset %3")
+                       .arg(r->MeanTunedTest(), 0, 'f', 3)
+                       .arg(r->MeanBaseTest(), 0, 'f', 3)
+                       .arg(name));
+  emit presetReady(name);
+  emit done(false);
+}
+
+}  // namespace lintel

@@ -1,0 +1,62 @@
+// The GUI's parameter search: the same tuner as `lintel --no-gui tune`, on the metrics
+// panel's set, with progress and Cancel; the result is saved as a preset and loaded.
+#pragma once
+
+#include <QDialog>
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "core/tune/tuner.h"
+
+class QCheckBox;
+class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace lintel {
+
+class TuneDialog : public QDialog {
+  Q_OBJECT
+ public:
+  TuneDialog(std::shared_ptr<const LabelledSet> set, const DetectorParams& base,
+             QString preset_dir, QWidget* parent = nullptr);
+  ~TuneDialog() override;
+
+  void Start();
+  void Cancel();
+  bool running() const { return running_; }
+  QSpinBox* folds() const { return folds_; }
+  QSpinBox* budget() const { return budget_; }
+  const std::optional<tune::TuneResult>& result() const { return result_; }
+  QString saved_preset() const { return saved_preset_; }
+
+ signals:
+  // The tuned config was saved as preset `name` (in the preset folder).
+  void presetReady(QString name);
+  void done(bool cancelled);
+
+ private:
+  void OnFinished(std::shared_ptr<tune::TuneResult> r);
+
+  std::shared_ptr<const LabelledSet> set_;
+  DetectorParams base_;
+  QString preset_dir_;
+  QSpinBox* folds_;
+  QSpinBox* budget_;
+  QCheckBox* threshold_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  QPlainTextEdit* report_;
+  QPushButton* start_;
+  QPushButton* cancel_;
+  std::atomic<bool> cancel_flag_{false};
+  bool running_ = false;
+  std::thread thread_;
+  std::optional<tune::TuneResult> result_;
+  QString saved_preset_;
+};
+
+}  // namespace lintel

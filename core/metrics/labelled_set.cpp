@@ -1,0 +1,134 @@
+// Loading labelled images and sim frames into memory.
+#include "core/metrics/labelled_set.h"
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/preprocess.h"
+#include "core/sim_eval.h"
+#include "core/sim_source.h"
+
+namespace lintel {
+namespace fs = std::filesystem;
+
+std::string LabelledSet::Description() const {
+  int doors = 0;
+  for (const LabelledItem& item : items) {
+    if (item.truth) {
+      for (const auto& o : item.truth->objects) doors += Required(o, SimScoreRules{});
+    } else {
+      for (const LabelBox& l : item.labels) doors += l.cls == 0;
+    }
+  }
+  std::string name = kind == Kind::kSim ? source : fs::path(source).filename().string();
+  if (name.empty()) name = source;
+  return name + ": " + std::to_string(items.size()) +
+         (kind == Kind::kSim ? " frames, " : " images, ") + std::to_string(doors) +
+         (kind == Kind::kSim ? " doorways to find" : " doors");
+}
+
+std::optional<LabelledItem> LoadImageItem(const std::string& image_path,
+                                          const std::string& labels_dir, FrameFit fit,
+                                          int source_index, std::string* error) {
+  const cv::Mat image = cv::imread(image_path, cv::IMREAD_COLOR);
+  if (image.empty()) {
+    *error = image_path + ": cannot decode image";
+    return std::nullopt;
+  }
+  const std::string label_path =
+      (fs::path(labels_dir) / (fs::path(image_path).stem().string() + ".txt")).string();
+  auto labels = LoadYoloLabels(label_path, image.size(), error);
+  if (!labels) return std::nullopt;
+  const CameraFrame camera = ToCameraFrame(image, fit);
+  LabelledItem item;
+  item.name = fs::path(image_path).filename().string();
+  item.path = image_path;
+  item.source_index = source_index;
+  item.working = Preprocess(camera.image);
+  item.frame_size = camera.image.size();
+  item.scale = {camera.to_source_x, camera.to_source_y};
+  item.labels = std::move(*labels);
+  return item;
+}
+
+std::optional<LabelledSet> LoadImageSet(const std::string& images_dir,
+                                        const std::string& labels_dir, FrameFit fit,
+                                        const WorkControl& control, std::string* error) {
+  const std::vector<std::string> images = ListImages(images_dir);
+  if (images.empty()) {
+    *error = images_dir + ": no images found";
+    return std::nullopt;
+  }
+  LabelledSet set;
+  set.kind = LabelledSet::Kind::kImages;
+  set.source = images_dir;
+  set.labels_dir = labels_dir;
+  set.fit = fit;
+  for (size_t i = 0; i < images.size(); ++i) {
+    if (control.Cancelled()) {
+      *error = "cancelled";
+      return std::nullopt;
+    }
+    std::string why;
+    auto item = LoadImageItem(images[i], labels_dir, fit, static_cast<int>(i), &why);
+    if (item) {
+      set.items.push_back(std::move(*item));
+    } else {
+      set.problems.push_back(why + " (skipped)");
+    }
+    if (control.progress) control.progress(static_cast<int>(i + 1), static_cast<int>(images.size()));
+  }
+  if (set.items.empty()) {
+    *error = images_dir + ": no image could be used" +
+             (set.problems.empty() ? std::string() : " (first problem: " + set.problems[0] + ")");
+    return std::nullopt;
+  }
+  return set;
+}
+
+std::optional<LabelledSet> LoadSimSet(const std::string& spec, const SourceOptions& options,
+                                      int max_frames, int stride, const WorkControl& control,
+                                      std::string* error) {
+  std::unique_ptr<SimSource> source = OpenSimSource(spec, options, error);
+  if (!source) return std::nullopt;
+  stride = std::max(1, stride);
+  const int count = source->FrameCount();
+  const int wanted = (count + stride - 1) / stride;
+  const int total = max_frames >= 0 ? std::min(max_frames, wanted) : wanted;
+  LabelledSet set;
+  set.kind = LabelledSet::Kind::kSim;
+  set.source = spec;
+  for (int k = 0; k < total; ++k) {
+    if (control.Cancelled()) {
+      *error = "cancelled";
+      return std::nullopt;
+    }
+    const int index = k * stride;
+    sim::FrameTruth truth;
+    const cv::Mat frame = source->RenderFrame(index, /*laser_on=*/false, &truth);
+    LabelledItem item;
+    item.name = "frame " + std::to_string(index);
+    item.source_index = index;
+    item.working = Preprocess(frame);
+    item.frame_size = frame.size();
+    item.truth = std::move(truth);
+    set.items.push_back(std::move(item));
+    if (control.progress) control.progress(k + 1, total);
+  }
+  if (set.items.empty()) {
+    *error = spec + ": no frames";
+    return std::nullopt;
+  }
+  return set;
+}
+
+std::string GuessLabelsDir(const std::string& images_dir) {
+  fs::path dir(images_dir);
+  if (!dir.has_filename()) dir = dir.parent_path();  // "images/"
+  const fs::path beside = dir.parent_path() / "labels";
+  std::error_code ec;
+  if (fs::is_directory(beside, ec)) return beside.string();
+  return images_dir;
+}
+
+}  // namespace lintel

@@ -1,0 +1,72 @@
+// A labelled set held in memory for repeated evaluation: YOLO-labelled images, or frames of
+// a sim: scene with their ground truth. Each item keeps only the detector's working image
+// (grey, half size), so the set can be scored again for every parameter change without
+// decoding or rendering anything.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera_frame.h"
+#include "core/eval.h"
+#include "core/frame_source.h"
+#include "core/result_json.h"
+#include "core/sim/truth.h"
+
+namespace lintel {
+
+struct LabelledItem {
+  std::string name;      // image file name, or "frame 12"
+  std::string path;      // image file ("" for sim frames)
+  int source_index = 0;  // where the item is in its source as the GUI opens it
+  cv::Mat working;       // Preprocess() of the camera frame
+  cv::Size frame_size;   // the camera frame's
+  SourceScale scale;     // camera frame px -> source px (labels are in source px)
+  std::vector<LabelBox> labels;          // image sets
+  std::optional<sim::FrameTruth> truth;  // sim sets
+};
+
+struct LabelledSet {
+  enum class Kind { kImages, kSim };
+  Kind kind = Kind::kImages;
+  std::string source;  // what the GUI opens to show the items: the image folder or sim:SCENE
+  std::string labels_dir;
+  FrameFit fit = FrameFit::kFit;
+  std::vector<LabelledItem> items;
+  std::vector<std::string> problems;  // items skipped, each "file: why"
+  std::string Description() const;   // "doors/images: 133 images, 105 doors"
+};
+
+// Progress (items done, total) and cancellation for the slow operations. The callback may
+// be called from worker threads.
+struct WorkControl {
+  std::function<void(int done, int total)> progress;
+  const std::atomic<bool>* cancel = nullptr;
+  bool Cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
+};
+
+// Every image in `images_dir` with a label file of the same stem in `labels_dir`. An image
+// that cannot be decoded or whose labels are malformed is skipped and named in problems.
+// nullopt with *error when the folder has no images or the load was cancelled.
+std::optional<LabelledSet> LoadImageSet(const std::string& images_dir,
+                                        const std::string& labels_dir, FrameFit fit,
+                                        const WorkControl& control, std::string* error);
+
+// Frames of a sim: scene (every `stride`-th, at most `max_frames`; -1 all), laser off.
+std::optional<LabelledSet> LoadSimSet(const std::string& spec, const SourceOptions& options,
+                                      int max_frames, int stride, const WorkControl& control,
+                                      std::string* error);
+
+// One labelled image as the set holds it (shared by eval, which streams them one by one).
+std::optional<LabelledItem> LoadImageItem(const std::string& image_path,
+                                          const std::string& labels_dir, FrameFit fit,
+                                          int source_index, std::string* error);
+
+// A default labels folder for an images folder: "labels" beside it (YOLO layout), else the
+// images folder itself.
+std::string GuessLabelsDir(const std::string& images_dir);
+
+}  // namespace lintel

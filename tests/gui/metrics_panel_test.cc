@@ -1,0 +1,233 @@
+// The metrics panel and the tune dialog as a user drives them, offscreen: the panel's
+// numbers are `eval`'s, a parameter change cancels and restarts the computation, a click on
+// a finding shows its frame, and a tuning run can be cancelled or loaded as a preset.
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QListWidget>
+#include <QProcess>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/gui/main_window.h"
+#include "app/gui/metrics_panel.h"
+#include "app/gui/tune_dialog.h"
+#include "core/param_table.h"
+#include "tests/core/test_scenes.h"
+#include "widgets/param_panel.h"
+
+using namespace lintel;
+
+namespace {
+
+template <typename Pred>
+bool WaitFor(Pred done, int timeout_ms = 60000) {
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < timeout_ms) {
+    if (done()) return true;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return done();
+}
+
+QJsonObject RunEvalSummary(const QStringList& args, const QString& summary) {
+  QProcess p;
+  p.start(LINTEL_BINARY_PATH, QStringList{"--no-gui", "eval", "--quiet", "--summary", summary} + args);
+  p.waitForFinished(120000);
+  QFile f(summary);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+// The panel shows three decimals; the values themselves must be eval's exactly.
+void CompareWithEval(const MetricsPanel& panel, const QJsonObject& j) {
+  const SetMetrics& m = panel.current()->metrics;
+  QCOMPARE(m.items, j["items"].toInt());
+  QCOMPARE(m.doors, j["doors"].toInt());
+  QCOMPARE(m.detections, j["detections"].toInt());
+  QCOMPARE(m.true_positives, j["true_positives"].toInt());
+  QCOMPARE(m.false_positives, j["false_positives"].toInt());
+  QCOMPARE(m.hard_negative_hits, j["hard_negative_hits"].toInt());
+  QCOMPARE(m.Recall(), j["recall"].toDouble());
+  QCOMPARE(m.Precision(), j["precision"].toDouble());
+  QCOMPARE(m.FalsePositivesPerItem(), j["false_positives_per_item"].toDouble());
+  QCOMPARE(m.best.f1, j["best"].toObject()["f1"].toDouble());
+  QCOMPARE(qsizetype(m.curve.size()), j["curve"].toArray().size());
+  QVERIFY(panel.MetricText("recall").startsWith(QString::number(j["recall"].toDouble(), 'f', 3)));
+  QVERIFY(panel.MetricText("precision").startsWith(QString::number(j["precision"].toDouble(), 'f', 3)));
+  QVERIFY(panel.MetricText("hard_negatives").startsWith(QString::number(j["hard_negative_hits"].toInt())));
+}
+
+}  // namespace
+
+class MetricsPanelTest : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  QString images_, labels_;
+  MainWindowOptions Options() {
+    MainWindowOptions o;
+    o.restore_settings = false;
+    return o;
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    qputenv("XDG_CONFIG_HOME", dir_.filePath("config").toUtf8());
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("lintel-tests");
+    QCoreApplication::setApplicationName("lintel-metrics-tests");
+    QSettings().clear();
+    // The shared door photos when they are here, else drawn doorways with YOLO labels.
+    const QString shared = QString(LINTEL_FIXTURES_DIR) + "/../../../shared/data/doors";
+    if (QDir(shared + "/images").exists()) {
+      images_ = shared + "/images";
+      labels_ = shared + "/labels";
+    } else {
+      qInfo("../shared/data/doors not found: using drawn doorways instead of the door photos");
+      QDir().mkpath(dir_.filePath("set/images"));
+      QDir().mkpath(dir_.filePath("set/labels"));
+      images_ = dir_.filePath("set/images");
+      labels_ = dir_.filePath("set/labels");
+      for (int i = 0; i < 12; ++i) {
+        const test::DrawnDoor d = test::DrawDoor(150 + 15 * i, 330 + 20 * i, 70 + 4 * i, 440);
+        const std::string stem = "d" + std::to_string(10 + i);
+        cv::imwrite((images_ + "/" + QString::fromStdString(stem) + ".png").toStdString(), d.frame);
+        std::ofstream((labels_ + "/" + QString::fromStdString(stem) + ".txt").toStdString())
+            << "0 " << (d.left_top.x + d.right_top.x) / 1280 << " "
+            << (d.left_top.y + d.left_bottom.y) / 960 << " " << (d.right_top.x - d.left_top.x) / 640
+            << " " << (d.left_bottom.y - d.left_top.y) / 480 << "\n";
+      }
+    }
+  }
+
+  void panelNumbersEqualEvalOnImages() {
+    MainWindow w(Options());
+    w.show();
+    w.AttachMetrics(images_, labels_);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    CompareWithEval(*panel, RunEvalSummary({"--images", images_, "--labels", labels_},
+                                        dir_.filePath("images.json")));
+    // After a slider change, again equal: eval run with the same --set.
+    w.SetParam("vertical.edge_threshold", 20);
+    QVERIFY(WaitFor([&] { return panel->current()->params.vertical.edge_threshold == 20; }));
+    QVERIFY(panel->previous());
+    CompareWithEval(*panel, RunEvalSummary({"--images", images_, "--labels", labels_, "--set",
+                                         "vertical.edge_threshold=20"},
+                                        dir_.filePath("images20.json")));
+    // The change from the previous parameters is shown beside each number.
+    QVERIFY(panel->MetricText("recall").contains("(") || panel->MetricText("recall").contains("no change"));
+  }
+
+  void panelNumbersEqualEvalOnASimScene() {
+    MainWindow w(Options());
+    w.show();
+    w.AttachMetrics("sim:corridor", {}, 50);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    QCOMPARE(panel->current()->metrics.items, 50);
+    CompareWithEval(*panel, RunEvalSummary({"--source", "sim:corridor", "--max-frames", "50"},
+                                        dir_.filePath("sim.json")));
+  }
+
+  void parameterChangeCancelsAndRestarts() {
+    MainWindow w(Options());
+    w.show();
+    w.AttachMetrics("sim:corridor", {}, 80);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    const int started = panel->engine()->runs_started();
+    // Change the parameters from inside the next run, after its fifth frame: that run is
+    // then certainly in progress, and must give way to one for the new value.
+    std::atomic<bool> changed{false};
+    DetectorParams next = w.params();
+    next.horizontal.edge_threshold = 30;
+    panel->engine()->SetItemHookForTest([&](int done, int) {
+      if (done == 5 && !changed.exchange(true)) panel->engine()->SetParams(next);
+    });
+    QSignalSpy finished(panel->engine(), &MetricsEngine::finished);
+    w.SetParam("horizontal.edge_threshold", 20);
+    QVERIFY(WaitFor([&] { return !finished.isEmpty() && !panel->engine()->busy(); }));
+    panel->engine()->SetItemHookForTest({});
+    QCOMPARE(panel->engine()->runs_cancelled(), 1);
+    QCOMPARE(panel->engine()->runs_started(), started + 2);
+    QCOMPARE(finished.count(), 1);  // the cancelled run never reported
+    QCOMPARE(panel->current()->params.horizontal.edge_threshold, 30);
+    QCOMPARE(panel->current()->metrics.items, 80);
+    // Stepping frames is not a parameter change: nothing is recomputed.
+    w.OpenSource("sim:corridor");
+    QVERIFY(WaitFor([&] { return w.idle() && w.shown(); }));
+    w.Step(1);
+    QVERIFY(WaitFor([&] { return w.idle() && w.shown() && w.shown()->frame == 1; }));
+    QCOMPARE(panel->engine()->runs_started(), started + 2);
+  }
+
+  void clickingAFindingShowsItsFrame() {
+    MainWindow w(Options());
+    w.show();
+    w.AttachMetrics("sim:corridor", {}, 60);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    QListWidget* list = panel->findings();
+    QVERIFY(list->count() > 0);
+    QListWidgetItem* item = list->item(list->count() - 1);
+    const int frame = item->data(Qt::UserRole).toInt();
+    QVERIFY(frame > 0);
+    const QRect r = list->visualItemRect(item);
+    list->scrollToItem(item);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(item).center());
+    Q_UNUSED(r);
+    QVERIFY(WaitFor([&] { return w.idle() && w.shown() && w.shown()->frame == frame; }));
+    QCOMPARE(w.source(), QString("sim:corridor"));
+  }
+
+  void tuneCancelsAndThenLoadsItsResultAsAPreset() {
+    MainWindow w(Options());
+    w.show();
+    w.AttachMetrics("sim:corridor", {}, 48);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    TuneDialog* tune = w.OpenTuneDialog();
+    QVERIFY(tune);
+    tune->folds()->setValue(2);
+    tune->budget()->setValue(1000);
+    QSignalSpy done(tune, &TuneDialog::done);
+    tune->Start();
+    QVERIFY(tune->running());
+    tune->Cancel();
+    QVERIFY(WaitFor([&] { return !done.isEmpty(); }));
+    QCOMPARE(done.takeFirst().at(0).toBool(), true);
+    QVERIFY(tune->saved_preset().isEmpty());
+    QCOMPARE(ChangedKeys(w.params()).size(), size_t{0});
+
+    tune->budget()->setValue(15);
+    QSignalSpy ready(tune, &TuneDialog::presetReady);
+    tune->Start();
+    QVERIFY(WaitFor([&] { return !done.isEmpty(); }, 120000));
+    QCOMPARE(done.takeFirst().at(0).toBool(), false);
+    QCOMPARE(ready.count(), 1);
+    const QString name = tune->saved_preset();
+    QVERIFY(name.startsWith("tuned-"));
+    QVERIFY(tune->result());
+    // The window now runs the tuned parameters, as one undo step, and the panel follows.
+    for (const ParamSpec& s : ParamTable()) QCOMPARE(s.get(w.params()), s.get(tune->result()->tuned));
+    QCOMPARE(w.undo_stack()->undoText(), "preset " + name);
+    QVERIFY(WaitFor([&] {
+      return panel->current() && ChangedKeys(panel->current()->params) == ChangedKeys(w.params());
+    }));
+  }
+};
+
+QTEST_MAIN(MetricsPanelTest)
+#include "metrics_panel_test.moc"

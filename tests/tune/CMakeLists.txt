@@ -1,0 +1,6 @@
+# The candidate score, set-wide metrics with the precision-recall curve, CMA-ES and the
+# cross-validated tuner; the `tune` command end to end.
+lintel_add_test(lintel_tune_tests
+  SOURCES score_test.cc metrics_test.cc cmaes_test.cc tuner_test.cc tune_command_test.cc
+          ../core/test_scenes.cc
+  DEPS lintel_tune opencv_imgcodecs)

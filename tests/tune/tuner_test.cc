@@ -1,0 +1,125 @@
+// The tuner: folds partition the set, the searched keys are the ones the methods use, and
+// on a sim scene and on the labelled door photos the tuned parameters are at least as good
+// as `default` on every fold they were not tuned on (and better on average).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "core/param_table.h"
+#include "core/tune/tuner.h"
+
+namespace lintel::tune {
+namespace {
+
+LabelledSet Sized(LabelledSet::Kind kind, int n) {
+  LabelledSet s;
+  s.kind = kind;
+  s.items.resize(static_cast<size_t>(n));
+  return s;
+}
+
+TEST(Tuner, FoldsPartitionTheSet) {
+  for (auto kind : {LabelledSet::Kind::kImages, LabelledSet::Kind::kSim}) {
+    const auto folds = MakeFolds(Sized(kind, 23), 5, 7);
+    ASSERT_EQ(folds.size(), 5u);
+    std::multiset<int> seen;
+    for (const auto& f : folds) {
+      EXPECT_GE(f.size(), 4u);
+      EXPECT_LE(f.size(), 5u);
+      seen.insert(f.begin(), f.end());
+    }
+    EXPECT_EQ(seen.size(), 23u);
+    EXPECT_EQ(std::set<int>(seen.begin(), seen.end()).size(), 23u);
+  }
+  // Sim frames in contiguous blocks; images shuffled, and repeatably for a seed.
+  const auto sim = MakeFolds(Sized(LabelledSet::Kind::kSim, 20), 4, 1);
+  EXPECT_EQ(sim[1], (std::vector<int>{5, 6, 7, 8, 9}));
+  const auto a = MakeFolds(Sized(LabelledSet::Kind::kImages, 20), 4, 1);
+  EXPECT_EQ(a, MakeFolds(Sized(LabelledSet::Kind::kImages, 20), 4, 1));
+  EXPECT_NE(a, MakeFolds(Sized(LabelledSet::Kind::kImages, 20), 4, 2));
+  EXPECT_NE(a[0], (std::vector<int>{0, 1, 2, 3, 4}));
+}
+
+TEST(Tuner, KeysAreTheNumericOnesTheMethodsUse) {
+  const auto keys = TunableKeys(MakePreset(Preset::kDefault));
+  auto has = [&](const std::string& k) { return std::find(keys.begin(), keys.end(), k) != keys.end(); };
+  EXPECT_TRUE(has("vertical.edge_threshold"));
+  EXPECT_TRUE(has("match.min_lintel_coverage"));
+  EXPECT_TRUE(has("score.w_edges"));
+  EXPECT_FALSE(has("score.min"));                 // set from the curve, not searched
+  EXPECT_FALSE(has("vertical.hough_min_votes"));  // the chain extractor does not vote
+  EXPECT_FALSE(has("vertical.edge_op"));          // enums stay as the base has them
+  EXPECT_FALSE(has("verify.min_width"));
+  EXPECT_FALSE(has("loop.persist_frames"));
+  const auto thesis = TunableKeys(MakePreset(Preset::kThesis));
+  EXPECT_NE(std::find(thesis.begin(), thesis.end(), "vertical.hough_min_votes"), thesis.end());
+  EXPECT_EQ(std::find(thesis.begin(), thesis.end(), "match.min_lintel_coverage"), thesis.end());
+}
+
+void ExpectNotWorseAndBetter(const TuneResult& r, double min_mean_gain) {
+  ASSERT_FALSE(r.cancelled);
+  for (const FoldResult& f : r.folds) {
+    EXPECT_GE(f.tuned_test, f.base_test) << "fold " << f.fold + 1;
+    std::printf("fold %d: held out %.3f -> %.3f (train %.3f -> %.3f)\n", f.fold + 1, f.base_test,
+                f.tuned_test, f.base_train, f.tuned_train);
+  }
+  std::printf("mean held out %.3f -> %.3f\n", r.MeanBaseTest(), r.MeanTunedTest());
+  EXPECT_GT(r.MeanTunedTest(), r.MeanBaseTest() + min_mean_gain);
+  EXPECT_GE(r.tuned_all, r.base_all);
+  EXPECT_FALSE(ChangedKeys(r.tuned).empty());
+}
+
+TEST(Tuner, ImprovesHeldOutFoldsOnASimScene) {
+  std::string error;
+  const auto set = LoadSimSet("sim:corridor", {}, -1, 3, {}, &error);
+  ASSERT_TRUE(set) << error;
+  TuneOptions o;
+  o.folds = 3;
+  o.evaluations = 40;
+  std::atomic<int> calls{0};
+  const TuneResult r = Tune(*set, MakePreset(Preset::kDefault), o,
+                            [&](const TuneProgress& p) {
+                              ++calls;
+                              EXPECT_LE(p.evaluations, p.budget);
+                              EXPECT_EQ(p.searches, 4);
+                            });
+  EXPECT_EQ(static_cast<int>(r.history.size()), 4 * 40);
+  EXPECT_EQ(calls.load(), 4 * 40);
+  ExpectNotWorseAndBetter(r, 0.05);
+}
+
+TEST(Tuner, ImprovesHeldOutFoldsOnTheDoorPhotos) {
+  const std::string dir = LINTEL_SHARED_DATA_DIR "/doors";
+  if (!std::filesystem::exists(dir + "/images")) {
+    GTEST_SKIP() << "SKIPPED: " << dir << " not found (the shared door photos are not here)";
+  }
+  std::string error;
+  const auto set = LoadImageSet(dir + "/images", dir + "/labels", FrameFit::kFit, {}, &error);
+  ASSERT_TRUE(set) << error;
+  TuneOptions o;  // the command's defaults: 5 folds, 200 evaluations per search
+  const TuneResult r = Tune(*set, MakePreset(Preset::kDefault), o);
+  ExpectNotWorseAndBetter(r, 0.0);
+}
+
+TEST(Tuner, CancelReturnsTheBase) {
+  std::string error;
+  const auto set = LoadSimSet("sim:corridor", {}, 30, 4, {}, &error);
+  ASSERT_TRUE(set) << error;
+  std::atomic<bool> cancel{false};
+  TuneOptions o;
+  o.folds = 2;
+  o.evaluations = 1000;
+  const TuneResult r = Tune(
+      *set, MakePreset(Preset::kDefault), o,
+      [&](const TuneProgress& p) {
+        if (p.evaluations >= 5) cancel = true;
+      },
+      &cancel);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_TRUE(ChangedKeys(r.tuned).empty());
+  EXPECT_LT(r.history.size(), 20u);
+}
+
+}  // namespace
+}  // namespace lintel::tune
