@@ -175,6 +175,7 @@ bool RunWindow::OpenRecording(const QString& path, QString* error, bool follow) 
   reader_->SetFollow(follow);
   following_ = follow;
   machine_ = std::make_unique<loop::DoorwayLoop>(load.config->detector, load.config->calibration->model);
+  loop_params_ = load.config->detector.loop;
   t0_ = reader_->header().t0;
   steps_.clear();
   shown_ = -1;
@@ -268,7 +269,9 @@ QImage RunWindow::Render(const RunStep& s) const {
     const QColor c = t.verified ? QColor(40, 200, 90) : t.failures ? QColor(220, 70, 60) : QColor(250, 200, 40);
     p.setPen(QPen(c, t.missed ? 1 : 3, t.missed ? Qt::DashLine : Qt::SolidLine));
     p.drawRect(QRectF(t.box.x, t.box.y, t.box.width, t.box.height));
-    p.drawText(QPointF(t.box.x + 3, t.box.y + 16), QString("#%1 %2f").arg(t.id).arg(t.hits));
+    // Identity, frames tracked and confidence (smoothed score x persistence).
+    p.drawText(QPointF(t.box.x + 3, t.box.y + 16),
+               QString("#%1 %2f %3").arg(t.id).arg(t.hits).arg(loop::Confidence(t, loop_params_), 0, 'f', 2));
   }
   if (s.verification) {
     p.setPen(QPen(s.verification->verified ? QColor(40, 200, 90) : QColor(220, 70, 60), 2, Qt::DotLine));

@@ -78,6 +78,7 @@ class RunWindow : public QWidget {
   QString recording_path_, log_path_;
   std::unique_ptr<loop::RecordingReader> reader_;
   std::unique_ptr<loop::DoorwayLoop> machine_;
+  LoopParams loop_params_;  // the recording's, for track confidence
   double t0_ = 0;
   std::vector<RunStep> steps_;
   std::vector<loop::LoopEvent> pending_events_;

@@ -130,7 +130,9 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   const CameraFrame& f = *in.frame;
   last_off_ = f;
   const FrameResult result = DetectDoorways(f.image, params_);
-  tracker_.Update(DoorBoxesInSource(result, {}), f.time_s, params_.loop);
+  std::vector<float> scores;
+  for (const DoorCandidate& d : result.doors) scores.push_back(d.score);
+  tracker_.Update(DoorBoxesInSource(result, {}), f.time_s, params_.loop, scores);
   while (!failed_.empty() && f.time_s - failed_.front().time_s > 4 * params_.loop.reverify_s) failed_.pop_front();
   for (Track& t : tracker_.mutable_tracks()) {
     if (t.hits != 1) continue;  // a new track
@@ -170,6 +172,10 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   laser_seen_on_s_.reset();
   Enter(LoopState::kVerify, f.time_s, "track " + std::to_string(pick->id) + " persisted " + std::to_string(pick->hits) + " frames", out);
   out->events.back().data["trigger_frame"] = f.index;
+  // The candidate's confidence: its smoothed score and how long it has been tracked.
+  out->events.back().data["score"] = std::round(pick->score * 100) / 100;
+  out->events.back().data["persistence"] = std::round(Persistence(*pick, p) * 100) / 100;
+  out->events.back().data["confidence"] = std::round(Confidence(*pick, p) * 100) / 100;
   SetLaser(true, f.time_s, out);
 }
 

@@ -16,8 +16,16 @@ Track* Tracker::Find(int id) {
   return nullptr;
 }
 
+float Persistence(const Track& t, const LoopParams& p) {
+  return std::min(1.f, static_cast<float>(t.hits) / static_cast<float>(std::max(1, p.persist_frames)));
+}
+
+float Confidence(const Track& t, const LoopParams& p) { return t.score * Persistence(t, p); }
+
 const std::vector<Track>& Tracker::Update(const std::vector<cv::Rect2f>& boxes, double time_s,
-                                          const LoopParams& params) {
+                                          const LoopParams& params,
+                                          const std::vector<float>& scores) {
+  auto score_of = [&](size_t b) { return b < scores.size() ? scores[b] : 0.f; };
   // Greedy association, best overlap first: simple and stable for the few candidates a
   // corridor frame has.
   struct Pair {
@@ -40,6 +48,7 @@ const std::vector<Track>& Tracker::Update(const std::vector<cv::Rect2f>& boxes, 
     const cv::Rect2f& n = boxes[p.box];
     t.box = cv::Rect2f(a * t.box.x + (1 - a) * n.x, a * t.box.y + (1 - a) * n.y,
                        a * t.box.width + (1 - a) * n.width, a * t.box.height + (1 - a) * n.height);
+    t.score = a * t.score + (1 - a) * score_of(p.box);
     ++t.hits;
     t.missed = 0;
     t.last_s = time_s;
@@ -54,6 +63,7 @@ const std::vector<Track>& Tracker::Update(const std::vector<cv::Rect2f>& boxes, 
     Track t;
     t.id = next_id_++;
     t.box = boxes[b];
+    t.score = score_of(b);
     t.hits = 1;
     t.first_s = t.last_s = time_s;
     tracks_.push_back(t);

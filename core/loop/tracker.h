@@ -15,6 +15,7 @@ struct Track {
   int id = 0;
   cv::Rect2f box;       // smoothed, frame pixels
   int hits = 0;         // frames it was detected in
+  float score = 0;      // the detections' candidate scores, smoothed like the box
   int missed = 0;       // frames since it was last detected
   double first_s = 0, last_s = 0;
   // The loop's bookkeeping: when it was last verified or failed, and how.
@@ -26,9 +27,10 @@ struct Track {
 
 class Tracker {
  public:
-  // Updates with one frame's detections (frame pixels); returns the live tracks.
+  // Updates with one frame's detections (frame pixels) and their candidate scores (may be
+  // empty); returns the live tracks.
   const std::vector<Track>& Update(const std::vector<cv::Rect2f>& boxes, double time_s,
-                                   const LoopParams& params);
+                                   const LoopParams& params, const std::vector<float>& scores = {});
   const std::vector<Track>& tracks() const { return tracks_; }
   std::vector<Track>& mutable_tracks() { return tracks_; }  // the loop keeps its notes in them
   Track* Find(int id);
@@ -39,5 +41,10 @@ class Tracker {
 };
 
 float IoU(const cv::Rect2f& a, const cv::Rect2f& b);
+
+// How established a track is, in [0, 1]: its hits against loop.persist_frames.
+float Persistence(const Track& track, const LoopParams& params);
+// A tracked candidate's confidence: its smoothed score times its persistence.
+float Confidence(const Track& track, const LoopParams& params);
 
 }  // namespace lintel::loop

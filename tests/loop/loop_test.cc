@@ -124,6 +124,22 @@ TEST(Tracker, KeepsIdentityThroughJitterAndEndsUnseenTracks) {
   EXPECT_EQ(t.tracks()[0].id, 2);
 }
 
+TEST(Tracker, ConfidenceIsTheSmoothedScoreTimesPersistence) {
+  LoopParams p;
+  p.persist_frames = 4;
+  p.smoothing = 0.5;
+  Tracker t;
+  t.Update({cv::Rect2f(100, 50, 60, 300)}, 0, p, {0.8f});
+  EXPECT_FLOAT_EQ(t.tracks()[0].score, 0.8f);
+  EXPECT_FLOAT_EQ(Persistence(t.tracks()[0], p), 0.25f);
+  EXPECT_FLOAT_EQ(Confidence(t.tracks()[0], p), 0.2f);
+  t.Update({cv::Rect2f(101, 50, 60, 300)}, 1, p, {0.4f});
+  EXPECT_FLOAT_EQ(t.tracks()[0].score, 0.6f);  // halfway, as the box is smoothed
+  for (int i = 2; i < 6; ++i) t.Update({cv::Rect2f(101, 50, 60, 300)}, i, p, {0.6f});
+  EXPECT_FLOAT_EQ(Persistence(t.tracks()[0], p), 1.f);  // capped once persistent
+  EXPECT_FLOAT_EQ(Confidence(t.tracks()[0], p), 0.6f);
+}
+
 TEST(DoorwayMemory, FollowsADoorwayAsTheChairApproachesAndTellsNeighboursApart) {
   LoopParams p;  // chair_speed 0.8 m/s
   DoorwayMemory m;
@@ -154,6 +170,13 @@ TEST(DoorwayLoop, AnnouncesOnlyWhatTheLaserVerifiedAndSaysEachDoorwayOnce) {
         EXPECT_TRUE(said[o.announcement->doorway].insert(cls).second) << "said twice: " << o.announcement->Text();
       }
       EXPECT_LE(bench.machine().Duty(bench.now()), 0.2 + 1e-9);
+      for (const auto& e : o.events) {
+        if (e.kind != "state" || !e.data.contains("trigger_frame")) continue;
+        // A verification starts from a persistent candidate and says how confident it is.
+        EXPECT_EQ(e.data["persistence"].get<double>(), 1.0) << e.data.dump();
+        EXPECT_GT(e.data["confidence"].get<double>(), 0.3) << e.data.dump();
+        EXPECT_LE(e.data["confidence"].get<double>(), 1.0) << e.data.dump();
+      }
     }
   }
   EXPECT_GE(announcements, 6);
