@@ -38,6 +38,7 @@ vm-test: build
 bench: build
 	$(BUILD)/tests/bench/lintel_bench --benchmark_min_time=0.2
 	$(BUILD)/tests/bench/lintel_sim_bench --benchmark_min_time=0.2
+	$(BUILD)/tests/bench/lintel_metrics_bench --benchmark_min_time=1
 	QT_QPA_PLATFORM=offscreen $(BUILD)/tests/bench/lintel_gui_bench
 
 # The protocol parsers under libFuzzer with ASan and UBSan, for FUZZ_SECONDS each.

@@ -1,7 +1,8 @@
 // Jamb-lintel matching for the `default` preset: every pair of jambs is tested for a lintel
 // that covers the span between their tops, at any slope up to the perspective limit; one
 // jamb may be the image border when a near door is cut by it. Overlapping candidates are
-// reduced by non-maximum suppression on a score.
+// reduced by non-maximum suppression on a geometric rank (lintel coverage and jamb support);
+// the pipeline then scores the survivors from their evidence (candidate_score.h).
 #pragma once
 
 #include "core/types.h"

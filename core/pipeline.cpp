@@ -157,6 +157,7 @@ FrameResult DetectInWorking(cv::Mat working, cv::Size frame_size, const Detector
       r.doors = ThesisMatch(r.merged_vertical, r.merged_horizontal, px(p.match.corner_distance),
                             px(p.match.min_jamb_separation));
       for (DoorCandidate& d : r.doors) d.bbox = CandidateBox(d);
+      r.doors = SuppressOverlaps(std::move(r.doors), p.match.nms_iou);
     } else {
       CoverageOptions o;
       o.corner_distance = px(p.match.corner_distance);
@@ -167,16 +168,17 @@ FrameResult DetectInWorking(cv::Mat working, cv::Size frame_size, const Detector
       o.max_aspect = p.match.max_aspect;
       o.min_jamb_ratio = p.match.min_jamb_ratio;
       o.min_height = px(p.match.min_height);
-      o.nms_iou = 1.0;  // suppression follows the full score below
+      o.nms_iou = p.match.nms_iou;  // which of overlapping boxes is the door: by geometry
       o.image_cols = p.match.border_jambs ? r.working.cols : 0;
       r.doors = MatchByCoverage(r.merged_vertical, r.merged_horizontal, o);
     }
-    // Score every candidate from its evidence, suppress overlaps by that score, then apply
-    // the threshold last: a higher threshold keeps a prefix of the same ranked list, so the
-    // precision-recall curve over score.min is exactly what each threshold would give.
+    // The survivors are scored from their evidence and ranked by it; the threshold comes
+    // last, so a higher one keeps a prefix of the same ranked list and the precision-recall
+    // curve over score.min is exactly what each threshold gives.
     ScoreCandidates(&r.doors, r.vertical_edges, r.horizontal_edges, px(p.match.corner_distance),
                     p.score);
-    r.doors = SuppressOverlaps(std::move(r.doors), p.match.nms_iou);
+    std::stable_sort(r.doors.begin(), r.doors.end(),
+                     [](const DoorCandidate& a, const DoorCandidate& b) { return a.score > b.score; });
     std::erase_if(r.doors, [&](const DoorCandidate& d) { return d.score < p.score.min; });
     timer.Lap("match");
   } else {

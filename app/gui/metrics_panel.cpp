@@ -78,7 +78,9 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   auto* grid = new QGridLayout;
   int row = 0;
   for (const Metric& m : kMetrics) {
-    grid->addWidget(new QLabel(QString(m.title) + ":", this), row, 0);
+    auto* title = new QLabel(QString(m.title) + ":", this);
+    titles_[m.key] = title;
+    grid->addWidget(title, row, 0);
     auto* value = new QLabel("-", this);
     value->setTextFormat(Qt::RichText);
     value->setObjectName(QString("metric-") + m.key);
@@ -106,7 +108,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   best_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
   best_->setMarkerSize(9);
   best_->setColor(QColor(44, 160, 44));
-  for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{previous_curve_, curve_, at_threshold_, best_})
+  for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{previous_curve_, curve_, best_, at_threshold_})
     chart->addSeries(s);
   auto* x = new QValueAxis;
   x->setRange(0, 1);
@@ -125,7 +127,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   chart->legend()->setAlignment(Qt::AlignBottom);
   chart_ = new QChartView(chart, this);
   chart_->setRenderHint(QPainter::Antialiasing);
-  chart_->setMinimumHeight(240);
+  chart_->setMinimumHeight(280);
   layout->addWidget(chart_, 2);
 
   layout->addWidget(new QLabel("Missed doors and false positives (click to show):", this));
@@ -197,6 +199,8 @@ void MetricsPanel::OnFinished(std::shared_ptr<const MetricsResult> r) {
 void MetricsPanel::ShowMetrics() {
   const SetMetrics& m = current_->metrics;
   const bool sim = set() && set()->kind == LabelledSet::Kind::kSim;
+  titles_["fp_per_item"]->setText(sim ? "False positives / frame:" : "False positives / image:");
+  titles_["hard_negatives"]->setText(sim ? "Trap hits:" : "Hard-negative hits:");
   for (const Metric& metric : kMetrics) {
     const double v = Value(m, metric.key);
     QString text = metric.integer ? QString::number(static_cast<int>(v)) : QString::number(v, 'f', 3);

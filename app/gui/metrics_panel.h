@@ -58,7 +58,7 @@ class MetricsPanel : public QWidget {
   QLabel* set_label_;
   QProgressBar* progress_;
   QLabel* status_;
-  std::map<QString, QLabel*> values_;
+  std::map<QString, QLabel*> values_, titles_;
   QChartView* chart_;
   QLineSeries* curve_;
   QLineSeries* previous_curve_;

@@ -160,7 +160,7 @@ void MainWindow::UpdatePanes() {
     range_->SetMessage(
         source_.startsWith("sim:")
             ? "laser verification is off (View)"
-            : "no laser on this source (synthetic scenes have one; devices come next)");
+            : "no laser on this source (synthetic scenes have one; run mode uses the real laser)");
   }
 }
 

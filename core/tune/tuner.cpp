@@ -193,12 +193,12 @@ double F1At(const LabelledSet& set, const DetectorParams& p, const std::vector<i
 
 }  // namespace
 
-std::vector<std::string> TunableKeys(const DetectorParams& base) {
+std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score) {
   std::vector<std::string> keys;
   for (const ParamSpec& s : ParamTable()) {
     const std::string_view g = s.Group();
     if (g != "vertical" && g != "vmerge" && g != "horizontal" && g != "hmerge" && g != "match" &&
-        g != "score") {
+        (g != "score" || !with_score)) {
       continue;
     }
     if (s.type == ParamType::kEnum || s.type == ParamType::kBool || s.key == "score.min") continue;
@@ -242,7 +242,7 @@ TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOp
                 const std::atomic<bool>* cancel) {
   const auto start = Clock::now();
   TuneResult r;
-  r.keys = o.keys.empty() ? TunableKeys(base) : o.keys;
+  r.keys = o.keys.empty() ? TunableKeys(base, o.tune_threshold) : o.keys;
   Space space;
   for (const std::string& k : r.keys) {
     if (const ParamSpec* s = FindParam(k)) space.specs.push_back(s);

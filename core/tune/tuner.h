@@ -13,7 +13,7 @@
 namespace lintel::tune {
 
 struct TuneOptions {
-  std::vector<std::string> keys;  // parameters searched; empty: TunableKeys(base)
+  std::vector<std::string> keys;  // searched; empty: TunableKeys(base, tune_threshold)
   int folds = 5;                  // k (>= 2); 1 skips cross-validation
   int evaluations = 200;          // per search (k folds + the final one)
   double seconds = 0;             // time budget for the whole tuning, 0 = none
@@ -24,15 +24,17 @@ struct TuneOptions {
   bool tune_threshold = false;
   // A change is kept only if, on each quarter of the search's items (one of them held back
   // from the search), F1 drops by at most max_quarter_loss, and the quarters' F1 rise by
-  // more than min_gain in sum.
-  double max_quarter_loss = 0.02;
+  // more than min_gain in sum. On a hundred images any loss allowed here shows up as a
+  // worse held-out fold.
+  double max_quarter_loss = 0;
   double min_gain = 0.02;
   EvalRules rules;
 };
 
 // Numeric detector parameters that the base's methods actually use (no enums, no bools, no
-// laser or loop parameters, not score.min: the search sets it from the curve).
-std::vector<std::string> TunableKeys(const DetectorParams& base);
+// laser or loop parameters). The score's weights only rank candidates, so they are searched
+// only `with_score` (with the threshold); score.min itself is set from the curve.
+std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score = false);
 
 // Item indices of each fold: images shuffled by seed and dealt round robin; sim frames in
 // contiguous blocks (neighbouring frames are nearly the same picture).

@@ -13,3 +13,9 @@ add_executable(lintel_gui_bench gui_latency_bench.cc)
 target_link_libraries(lintel_gui_bench PRIVATE lintel_gui_lib benchmark::benchmark)
 target_compile_definitions(lintel_gui_bench PRIVATE LINTEL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 lintel_set_common(lintel_gui_bench)
+
+add_executable(lintel_metrics_bench metrics_bench.cc)
+target_link_libraries(lintel_metrics_bench PRIVATE lintel_tune benchmark::benchmark)
+target_compile_definitions(lintel_metrics_bench PRIVATE
+  LINTEL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+lintel_set_common(lintel_metrics_bench)

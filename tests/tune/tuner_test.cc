@@ -46,8 +46,10 @@ TEST(Tuner, KeysAreTheNumericOnesTheMethodsUse) {
   auto has = [&](const std::string& k) { return std::find(keys.begin(), keys.end(), k) != keys.end(); };
   EXPECT_TRUE(has("vertical.edge_threshold"));
   EXPECT_TRUE(has("match.min_lintel_coverage"));
-  EXPECT_TRUE(has("score.w_edges"));
-  EXPECT_FALSE(has("score.min"));                 // set from the curve, not searched
+  EXPECT_FALSE(has("score.w_edges"));  // ranks only: searched with the threshold
+  const auto with_score = TunableKeys(MakePreset(Preset::kDefault), true);
+  EXPECT_NE(std::find(with_score.begin(), with_score.end(), "score.w_edges"), with_score.end());
+  EXPECT_EQ(std::find(with_score.begin(), with_score.end(), "score.min"), with_score.end());
   EXPECT_FALSE(has("vertical.hough_min_votes"));  // the chain extractor does not vote
   EXPECT_FALSE(has("vertical.edge_op"));          // enums stay as the base has them
   EXPECT_FALSE(has("verify.min_width"));
@@ -67,7 +69,6 @@ void ExpectNotWorseAndBetter(const TuneResult& r, double min_mean_gain) {
   std::printf("mean held out %.3f -> %.3f\n", r.MeanBaseTest(), r.MeanTunedTest());
   EXPECT_GT(r.MeanTunedTest(), r.MeanBaseTest() + min_mean_gain);
   EXPECT_GE(r.tuned_all, r.base_all);
-  EXPECT_FALSE(ChangedKeys(r.tuned).empty());
 }
 
 TEST(Tuner, ImprovesHeldOutFoldsOnASimScene) {
@@ -87,6 +88,7 @@ TEST(Tuner, ImprovesHeldOutFoldsOnASimScene) {
   EXPECT_EQ(static_cast<int>(r.history.size()), 4 * 40);
   EXPECT_EQ(calls.load(), 4 * 40);
   ExpectNotWorseAndBetter(r, 0.05);
+  EXPECT_FALSE(ChangedKeys(r.tuned).empty());  // on the sim scene the final search changes things
 }
 
 TEST(Tuner, ImprovesHeldOutFoldsOnTheDoorPhotos) {
