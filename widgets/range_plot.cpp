@@ -46,8 +46,16 @@ void RangePlot::paintEvent(QPaintEvent*) {
     p.drawText(plot, Qt::AlignCenter, message_.isEmpty() ? "no laser data" : message_);
     return;
   }
-  // Candidates: green verified, red refused, with the reason.
-  for (const RangeCandidate& c : candidates_) {
+  // Candidates: green verified, red refused, with the reason; one text line each, stacked
+  // so that neighbouring candidates' reasons do not print over each other.
+  const qreal line = p.fontMetrics().height();
+  std::vector<const RangeCandidate*> by_column;
+  for (const RangeCandidate& c : candidates_) by_column.push_back(&c);
+  std::sort(by_column.begin(), by_column.end(),
+            [](const RangeCandidate* a, const RangeCandidate* b) { return a->u0 < b->u0; });
+  int row = 0;
+  for (const RangeCandidate* candidate : by_column) {
+    const RangeCandidate& c = *candidate;
     const QColor colour = c.verdict.verified ? QColor(40, 180, 60, 60) : QColor(220, 50, 40, 50);
     const QRectF span(QPointF(X(c.u0), plot.top()), QPointF(X(c.u1), plot.bottom()));
     p.fillRect(span, colour);
@@ -56,7 +64,10 @@ void RangePlot::paintEvent(QPaintEvent*) {
                                                   .arg(c.verdict.width_m, 0, 'f', 2)
                                                   .arg(c.verdict.distance_m, 0, 'f', 1)
                                             : QString::fromStdString(c.verdict.reason);
-    p.drawText(span.adjusted(2, 2, 300, 0), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, text);
+    const QRectF where(span.left() + 2, plot.top() + 2 + line * row++,
+                       p.fontMetrics().horizontalAdvance(text) + 6, line);
+    p.fillRect(where, QColor(255, 255, 255, 200));
+    p.drawText(where.adjusted(3, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, text);
   }
   // Returns.
   p.setPen(Qt::NoPen);

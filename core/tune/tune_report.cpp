@@ -32,8 +32,8 @@ std::string ReportMarkdown(const TuneResult& r, const DetectorParams& base,
       << (o.tune_threshold ? ", at the best score threshold on the items searched; held-out "
                              "items are scored at the threshold each config carries (score.min)"
                            : ", at the config's score threshold (score.min, not searched)")
-      << ". Each search keeps a change only when it also helps a quarter of its items held "
-         "back from it.  \n"
+      << ". A search keeps a change only if it helps a quarter of its items held back from "
+         "it and loses on none of its four quarters.  \n"
       << "Search: CMA-ES over " << r.keys.size() << " parameters (the table's ranges), "
       << o.evaluations << " evaluations per search, seed " << o.seed << ", "
       << r.history.size() << " evaluations in " << F3(r.seconds) << " s"
@@ -77,7 +77,7 @@ std::string ReportMarkdown(const TuneResult& r, const DetectorParams& base,
 
 cv::Mat PlotSearch(const TuneResult& r, cv::Size size) {
   cv::Mat img(size, CV_8UC3, cv::Scalar(255, 255, 255));
-  const int left = 70, right = 170, top = 40, bottom = 50;
+  const int left = 70, right = 200, top = 40, bottom = 50;
   const cv::Rect plot(left, top, size.width - left - right, size.height - top - bottom);
   int searches = 0, longest = 1;
   double lo = 1, hi = 0;
@@ -137,15 +137,15 @@ cv::Mat PlotSearch(const TuneResult& r, cv::Size size) {
     if (s < static_cast<int>(r.folds.size())) {
       const FoldResult& f = r.folds[static_cast<size_t>(s)];
       // Held out: base as a hollow square, tuned as a filled one, at the right edge.
-      const cv::Point pb = at(longest - 1, f.base_test) + cv::Point(6 + 5 * s, 0);
-      const cv::Point pt = at(longest - 1, f.tuned_test) + cv::Point(6 + 5 * s, 0);
+      const cv::Point pb = at(longest - 1, f.base_test) + cv::Point(-10 - 8 * s, 0);
+      const cv::Point pt = at(longest - 1, f.tuned_test) + cv::Point(-10 - 8 * s, 0);
       cv::rectangle(img, pb - cv::Point(3, 3), pb + cv::Point(3, 3), c, 1);
       cv::rectangle(img, pt - cv::Point(3, 3), pt + cv::Point(3, 3), c, -1);
-      cv::putText(img, "test " + F3(f.base_test) + " > " + F3(f.tuned_test),
+      cv::putText(img, "test " + F3(f.base_test) + " -> " + F3(f.tuned_test),
                   key + cv::Point(30, 22), font, 0.4, ink, 1, cv::LINE_AA);
     }
   }
-  cv::putText(img, "squares: held out (hollow base, filled tuned)",
+  cv::putText(img, "squares at the right: held-out F1 per fold (hollow base, filled tuned)",
               {plot.x + 8, plot.y + plot.height - 10}, font, 0.42, ink, 1, cv::LINE_AA);
   return img;
 }
