@@ -81,13 +81,4 @@ ImageScore ScoreImage(const std::vector<cv::Rect2f>& detections,
   return s;
 }
 
-void EvalSummary::Add(const ImageScore& s) {
-  ++images;
-  doors += s.doors;
-  detections += s.detections;
-  true_positives += s.true_positives;
-  false_positives += s.false_positives;
-  hard_negative_hits += s.hard_negative_hits;
-}
-
 }  // namespace lintel

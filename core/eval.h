@@ -39,17 +39,4 @@ ImageScore ScoreImage(const std::vector<cv::Rect2f>& detections,
                       const std::vector<LabelBox>& labels, double min_iou,
                       double hard_negative_iou = 0.1);
 
-struct EvalSummary {
-  int images = 0;
-  int doors = 0;
-  int detections = 0;
-  int true_positives = 0;
-  int false_positives = 0;
-  int hard_negative_hits = 0;
-  void Add(const ImageScore& s);
-  double Recall() const { return doors ? double(true_positives) / doors : 0.0; }
-  double Precision() const { return detections ? double(true_positives) / detections : 0.0; }
-  double FalsePositivesPerImage() const { return images ? double(false_positives) / images : 0.0; }
-};
-
 }  // namespace lintel

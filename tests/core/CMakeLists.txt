@@ -4,4 +4,4 @@ lintel_add_test(lintel_core_tests
     merge_test.cc
     param_table_test.cc
     stages_test.cc test_scenes.cc
-  DEPS lintel_core opencv_imgcodecs opencv_videoio)
+  DEPS lintel_core lintel_tune opencv_imgcodecs opencv_videoio)

@@ -2,36 +2,24 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 
-#include "core/camera_frame.h"
-#include "core/eval.h"
-#include "core/frame_source.h"
+#include "core/metrics/set_metrics.h"
 #include "core/param_table.h"
-#include "core/pipeline.h"
-#include "core/result_json.h"
 
 namespace lintel {
 namespace {
 
 namespace fs = std::filesystem;
 
-EvalSummary Evaluate(Preset preset) {
+// Through the shared engine (the one eval, the metrics panel and the tuner count with).
+SetMetrics Evaluate(Preset preset) {
   const std::string root = std::string(LINTEL_SHARED_DATA_DIR) + "/doors";
-  EvalSummary summary;
-  for (const std::string& path : ListImages(root + "/images")) {
-    const cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-    std::string error;
-    const auto labels = LoadYoloLabels(root + "/labels/" + fs::path(path).stem().string() + ".txt",
-                                       image.size(), &error);
-    EXPECT_TRUE(labels) << error;
-    if (!labels) continue;
-    const CameraFrame camera = ToCameraFrame(image, FrameFit::kFit);
-    const FrameResult r = DetectDoorways(camera.image, MakePreset(preset));
-    summary.Add(
-        ScoreImage(DoorBoxesInSource(r, {camera.to_source_x, camera.to_source_y}), *labels, 0.3));
-  }
-  return summary;
+  std::string error;
+  const auto set = LoadImageSet(root + "/images", root + "/labels", FrameFit::kFit, {}, &error);
+  EXPECT_TRUE(set) << error;
+  if (!set) return {};
+  EXPECT_TRUE(set->problems.empty());
+  return EvaluateSet(*set, MakePreset(preset), {});
 }
 
 class DoorsDataset : public ::testing::Test {
@@ -44,15 +32,15 @@ class DoorsDataset : public ::testing::Test {
 };
 
 TEST_F(DoorsDataset, DefaultPresetReachesRecallAndPrecisionTargets) {
-  const EvalSummary s = Evaluate(Preset::kDefault);
-  EXPECT_EQ(s.images, 133);
+  const SetMetrics s = Evaluate(Preset::kDefault);
+  EXPECT_EQ(s.items, 133);
   EXPECT_GE(s.Recall(), 0.30);
   EXPECT_GE(s.Precision(), 0.30);
 }
 
 TEST_F(DoorsDataset, ThesisPresetStaysNearThePublishedPortsFigures) {
   // A faithful port measured recall 0.08 and precision 0.20; ours lands near it.
-  const EvalSummary s = Evaluate(Preset::kThesis);
+  const SetMetrics s = Evaluate(Preset::kThesis);
   EXPECT_GE(s.Recall(), 0.02);
   EXPECT_LE(s.Recall(), 0.15);
   EXPECT_LE(s.Precision(), 0.30);

@@ -1,5 +1,6 @@
 // YOLO labels and the matching rule.
 #include "core/eval.h"
+#include "core/metrics/set_metrics.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -49,12 +50,19 @@ TEST(ScoreImage, OneDetectionPerDoorAndHardNegatives) {
   EXPECT_TRUE(s.missed.empty());
   const ImageScore none = ScoreImage({}, labels, 0.3);
   EXPECT_EQ(none.missed, std::vector<int>{0});
-  EvalSummary sum;
-  sum.Add(s);
-  sum.Add(none);
+  // The totals over both images, as eval and the metrics panel count them.
+  LabelledItem item;
+  item.labels = labels;
+  const SetMetrics sum = Summarise({ScoreItem(item, dets, {0.9f, 0.8f, 0.7f, 0.6f}, {}),
+                                    ScoreItem(item, {}, {}, {})},
+                                   {0, 1});
   EXPECT_DOUBLE_EQ(sum.Recall(), 0.5);
   EXPECT_DOUBLE_EQ(sum.Precision(), 0.25);
-  EXPECT_DOUBLE_EQ(sum.FalsePositivesPerImage(), 1.5);
+  EXPECT_DOUBLE_EQ(sum.FalsePositivesPerItem(), 1.5);
+  EXPECT_EQ(sum.hard_negative_hits, 1);
+  ASSERT_EQ(sum.curve.size(), 4u);
+  EXPECT_EQ(sum.curve[0].true_positives, 1);  // the best-scored detection is the door
+  EXPECT_DOUBLE_EQ(sum.best.f1, 2.0 / 3.0);   // keeping only it: 1 of 2 doors, 1 of 1 right
 }
 
 }  // namespace

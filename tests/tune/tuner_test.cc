@@ -104,6 +104,23 @@ TEST(Tuner, ImprovesHeldOutFoldsOnTheDoorPhotos) {
   ExpectNotWorseAndBetter(r, 0.0);
 }
 
+TEST(Tuner, ATimeBudgetEndsTheSearch) {
+  std::string error;
+  const auto set = LoadSimSet("sim:corridor", {}, 20, 8, {}, &error);
+  ASSERT_TRUE(set) << error;
+  TuneOptions o;
+  o.folds = 2;
+  o.evaluations = 1000000;  // never reached: the time budget ends each of the three searches
+  o.seconds = 0.3;
+  const TuneResult r = Tune(*set, MakePreset(Preset::kDefault), o);
+  EXPECT_FALSE(r.cancelled);
+  EXPECT_EQ(r.folds.size(), 2u);
+  EXPECT_LT(r.history.size(), 1000000u);
+  std::set<int> searches;
+  for (const Evaluation& e : r.history) searches.insert(e.search);
+  EXPECT_EQ(searches, (std::set<int>{0, 1, 2}));  // each search got its share
+}
+
 TEST(Tuner, CancelReturnsTheBase) {
   std::string error;
   const auto set = LoadSimSet("sim:corridor", {}, 30, 4, {}, &error);
