@@ -73,23 +73,20 @@ double F1At(const LabelledSet& set, const DetectorParams& p, const std::vector<i
 struct SearchOutcome {
   DetectorParams params;
   Scored base, best;  // on all the search's items
-  double base_validation = 0, chosen_validation = 0;
 };
 
-// Splits `items` into a part searched on and a validation part (about a quarter) that only
-// judges the search's improvements: small labelled sets are easy to overfit, and a change
-// is kept only when it also helps items the search did not see.
-void SplitForValidation(const LabelledSet& set, const std::vector<int>& items, unsigned seed,
-                        std::vector<int>* search, std::vector<int>* validation) {
-  LabelledSet view;
-  view.kind = set.kind;
-  view.items.resize(items.size());  // MakeFolds looks only at the count and the kind
-  const auto parts = MakeFolds(view, 4, seed);
-  for (size_t f = 0; f < parts.size(); ++f) {
-    for (int i : parts[f]) (f == 0 ? validation : search)->push_back(items[static_cast<size_t>(i)]);
+// `items` in four quarters (as folds are made: shuffled images, contiguous sim frames).
+// Quarter 0 is held back from the search; all four judge what the search found.
+std::vector<std::vector<int>> Quarters(const LabelledSet& set, const std::vector<int>& items,
+                                       unsigned seed) {
+  std::vector<std::vector<int>> quarters;
+  for (const auto& q : MakeFolds(set.kind, static_cast<int>(items.size()), 4, seed)) {
+    std::vector<int> block;
+    for (int i : q) block.push_back(items[static_cast<size_t>(i)]);
+    std::sort(block.begin(), block.end());
+    quarters.push_back(std::move(block));
   }
-  std::sort(search->begin(), search->end());
-  std::sort(validation->begin(), validation->end());
+  return quarters;
 }
 
 SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const Space& space,
@@ -98,8 +95,11 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
                      const std::function<void(const TuneProgress&)>& progress,
                      const std::atomic<bool>* cancel, std::vector<Evaluation>* history,
                      const std::vector<DetectorParams>& also_consider = {}) {
-  std::vector<int> part, validation;
-  SplitForValidation(set, items, o.seed + static_cast<unsigned>(search), &part, &validation);
+  const std::vector<std::vector<int>> quarters =
+      Quarters(set, items, o.seed + static_cast<unsigned>(search));
+  std::vector<int> part;  // what the search sees: quarters 1 to 3
+  for (size_t q = 1; q < quarters.size(); ++q) part.insert(part.end(), quarters[q].begin(), quarters[q].end());
+  std::sort(part.begin(), part.end());
   SearchOutcome out;
   const Scored base_part = Objective(set, base, part, o);
   Scored best = base_part;
@@ -136,29 +136,15 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
     if (values.size() < points.size()) break;
     cma.Tell(points, values);
   }
-  // Each improvement is judged on every quarter of the items, the held-back one included,
-  // at its own threshold: it is kept only if it loses at most max_quarter_loss on any of
-  // them, nothing on the held-back quarter, and gains at least min_gain over the four. Small sets are uneven, and a change that trades one kind of picture
-  // for another does not carry over to pictures the search never saw.
-  std::vector<std::vector<int>> quarters;
-  {
-    LabelledSet view;
-    view.kind = set.kind;
-    view.items.resize(items.size());
-    for (const auto& q : MakeFolds(view, 4, o.seed + static_cast<unsigned>(search))) {
-      std::vector<int> block;
-      for (int i : q) block.push_back(items[static_cast<size_t>(i)]);
-      std::sort(block.begin(), block.end());
-      quarters.push_back(std::move(block));
-    }
-  }
+  // Each improvement is judged on every quarter at its own threshold: it is kept only if it
+  // loses at most max_quarter_loss on any of them, nothing on the held-back quarter, and
+  // gains more than min_gain over the four. Small sets are uneven, and a change that trades
+  // one kind of picture for another does not carry over to pictures the search never saw.
   // The folds' winners are candidates too (each already held up on a fold it never saw).
   for (const DetectorParams& p : also_consider) improvements.emplace_back(p, Scored{0, p.score.min});
   std::vector<double> base_q;
   for (const auto& q : quarters) base_q.push_back(F1At(set, base, q, o.rules, nullptr));
   DetectorParams chosen = base;
-  out.base_validation = base_q[0];
-  out.chosen_validation = base_q[0];
   double chosen_gain = 0;
   for (auto& [p, sc] : improvements) {
     DetectorParams candidate = p;
@@ -174,7 +160,6 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
     if (worse || held_back < base_q[0] || gain <= std::max(chosen_gain, o.min_gain)) continue;
     chosen_gain = gain;
     chosen = candidate;
-    out.chosen_validation = held_back;
   }
   out.params = chosen;
   out.base = Objective(set, base, items, o);
@@ -209,10 +194,13 @@ std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score
 }
 
 std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsigned seed) {
-  const int n = static_cast<int>(set.items.size());
+  return MakeFolds(set.kind, static_cast<int>(set.items.size()), folds, seed);
+}
+
+std::vector<std::vector<int>> MakeFolds(LabelledSet::Kind kind, int n, int folds, unsigned seed) {
   folds = std::clamp(folds, 1, std::max(1, n));
   std::vector<std::vector<int>> out(static_cast<size_t>(folds));
-  if (set.kind == LabelledSet::Kind::kSim) {
+  if (kind == LabelledSet::Kind::kSim) {
     for (int i = 0; i < n; ++i) out[static_cast<size_t>(i * folds / n)].push_back(i);
     return out;
   }

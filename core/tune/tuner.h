@@ -39,6 +39,8 @@ std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score
 // Item indices of each fold: images shuffled by seed and dealt round robin; sim frames in
 // contiguous blocks (neighbouring frames are nearly the same picture).
 std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsigned seed);
+// The same for `count` items of a set of `kind`.
+std::vector<std::vector<int>> MakeFolds(LabelledSet::Kind kind, int count, int folds, unsigned seed);
 
 struct Evaluation {
   int search = 0;       // fold number, or folds for the final search
