@@ -7,7 +7,7 @@
 #include <QDir>
 #include <QFormLayout>
 #include <QLabel>
-#include <QPlainTextEdit>
+#include <QTextBrowser>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -47,9 +47,9 @@ TuneDialog::TuneDialog(std::shared_ptr<const LabelledSet> set, const DetectorPar
   layout->addWidget(progress_);
   status_ = new QLabel("Not started", this);
   layout->addWidget(status_);
-  report_ = new QPlainTextEdit(this);
+  report_ = new QTextBrowser(this);
   report_->setReadOnly(true);
-  report_->setMinimumSize(620, 260);
+  report_->setMinimumSize(720, 300);
   layout->addWidget(report_, 1);
   auto* buttons = new QDialogButtonBox(this);
   start_ = buttons->addButton("Start", QDialogButtonBox::AcceptRole);
@@ -129,7 +129,7 @@ void TuneDialog::OnFinished(std::shared_ptr<tune::TuneResult> r) {
   o.folds = folds_->value();
   o.evaluations = budget_->value();
   o.tune_threshold = threshold_->isChecked();
-  report_->setPlainText(QString::fromStdString(
+  report_->setMarkdown(QString::fromStdString(
       tune::ReportMarkdown(*r, base_, set_->Description(), o)));
   result_ = *r;
   const QString name = "tuned-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");

@@ -11,7 +11,7 @@
 
 class QCheckBox;
 class QLabel;
-class QPlainTextEdit;
+class QTextBrowser;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
@@ -49,7 +49,7 @@ class TuneDialog : public QDialog {
   QCheckBox* threshold_;
   QProgressBar* progress_;
   QLabel* status_;
-  QPlainTextEdit* report_;
+  QTextBrowser* report_;  // the report, rendered from its Markdown
   QPushButton* start_;
   QPushButton* cancel_;
   std::atomic<bool> cancel_flag_{false};
