@@ -134,12 +134,11 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   findings_ = new QListWidget(this);
   findings_->setObjectName("findings");
   layout->addWidget(findings_, 1);
-  connect(findings_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+  auto jump = [this](QListWidgetItem* item) {
     if (auto s = set()) emit jumpTo(QString::fromStdString(s->source), item->data(Qt::UserRole).toInt());
-  });
-  connect(findings_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
-    if (auto s = set()) emit jumpTo(QString::fromStdString(s->source), item->data(Qt::UserRole).toInt());
-  });
+  };
+  connect(findings_, &QListWidget::itemActivated, this, jump);  // Enter
+  connect(findings_, &QListWidget::itemClicked, this, jump);
 
   connect(engine_, &MetricsEngine::progress, this, [this](int done, int total, bool loading) {
     progress_->setRange(0, total);

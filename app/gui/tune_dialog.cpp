@@ -77,7 +77,8 @@ void TuneDialog::Start() {
   cancel_flag_ = false;
   start_->setEnabled(false);
   cancel_->setEnabled(true);
-  tune::TuneOptions o;
+  tune::TuneOptions& o = options_;  // kept: the report describes the run as it was started
+  o = {};
   o.folds = folds_->value();
   o.evaluations = budget_->value();
   o.tune_threshold = threshold_->isChecked();
@@ -125,12 +126,8 @@ void TuneDialog::OnFinished(std::shared_ptr<tune::TuneResult> r) {
     emit done(true);
     return;
   }
-  tune::TuneOptions o;
-  o.folds = folds_->value();
-  o.evaluations = budget_->value();
-  o.tune_threshold = threshold_->isChecked();
   report_->setMarkdown(QString::fromStdString(
-      tune::ReportMarkdown(*r, base_, set_->Description(), o)));
+      tune::ReportMarkdown(*r, base_, set_->Description(), options_)));
   result_ = *r;
   const QString name = "tuned-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
   QDir().mkpath(preset_dir_);

@@ -52,6 +52,7 @@ class TuneDialog : public QDialog {
   QTextBrowser* report_;  // the report, rendered from its Markdown
   QPushButton* start_;
   QPushButton* cancel_;
+  tune::TuneOptions options_;  // of the run started last
   std::atomic<bool> cancel_flag_{false};
   bool running_ = false;
   std::thread thread_;

@@ -163,8 +163,7 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
   }
   out.params = chosen;
   out.base = Objective(set, base, items, o);
-  DetectorParams lifted = chosen;
-  out.best = Objective(set, lifted, items, o);
+  out.best = Objective(set, chosen, items, o);
   return out;
 }
 
