@@ -106,8 +106,9 @@ class JsonLog {
 
 }  // namespace
 
-int RunLoop(const CliOptions& o, const Config& config) {
-  if (!o.replay_file.empty()) return RunReplay(o, config);
+int RunLoop(const CliOptions& o, const Config& given) {
+  if (!o.replay_file.empty()) return RunReplay(o, given);
+  Config config = given;  // the pan limit may be narrowed to the controller's below
   std::vector<SimFault> faults;
   for (const auto& spec : o.sim_faults) {
     std::string error;
@@ -187,6 +188,17 @@ int RunLoop(const CliOptions& o, const Config& config) {
     }
   }
 
+  // Centring never asks for more than the controller's safety limits allow (it would wait for
+  // a position the controller refuses to reach).
+  {
+    const devices::SafetyLimits& lim = controller.limits();
+    const double room = std::max(0, std::min(180 - lim.pan_min, lim.pan_max - 180));
+    if (config.detector.loop.pan_limit_deg > room) {
+      std::fprintf(stderr, "lintel: loop.pan_limit_deg %.0f is beyond the controller's pan limits %d..%d: %.0f used\n",
+                   config.detector.loop.pan_limit_deg, lim.pan_min, lim.pan_max, room);
+      config.detector.loop.pan_limit_deg = room;
+    }
+  }
   loop::DoorwayLoop machine(config.detector, cal.model);
   LoopScorer scorer(config.detector.verify.min_width, config.detector.verify.max_width);
   loop::FrameGrabber grabber(source.get(), o.sim_repeat);
@@ -205,7 +217,9 @@ int RunLoop(const CliOptions& o, const Config& config) {
   uint64_t ctl_seen = 0, glv_seen = 0;
   size_t last_packets = 0;
   double last_report_s = t0, last_reconnect_s = t0;
-  std::vector<double> latencies_ms;
+  // From the frame a verification was decided on to the glove packet, less any wait for the
+  // glove to finish another doorway's pattern: measured straight ahead, or centred first.
+  std::vector<double> latencies_ms, centred_ms, glove_wait_ms;
   int announcements = 0, verifications = 0, verified = 0, faults_logged = 0, frames = 0;
   std::map<std::string, int> fault_kinds;
   // The laser's reported on-time, for the duty cycle (max over any window) and the total.
@@ -306,6 +320,7 @@ int RunLoop(const CliOptions& o, const Config& config) {
 
     for (const loop::Command& c : out.commands) {
       if (c.kind == loop::Command::Kind::kLaser) controller.SetLaser(c.laser_on, MonotonicS());
+      if (c.kind == loop::Command::Kind::kPan) controller.SetPan(c.pan);
     }
     for (const loop::LoopEvent& e : out.events) {
       nlohmann::json j = e.ToJson();
@@ -330,17 +345,20 @@ int RunLoop(const CliOptions& o, const Config& config) {
       const bool sent = glove.Play(c.pattern, MonotonicS(), &why);
       const double at = MonotonicS();
       const loop::Announcement& a = *out.announcement;
-      const double latency = 1000 * (at - a.trigger_time_s);
+      const double latency = 1000 * (at - a.trigger_time_s - a.waited_s);
       if (!sent) {
         log.Write({{"t", at - t0}, {"event", "fault"}, {"what", "glove: " + why}});
         continue;
       }
       ++announcements;
-      latencies_ms.push_back(latency);
+      (a.centred ? centred_ms : latencies_ms).push_back(latency);
+      if (a.waited_s > 0) glove_wait_ms.push_back(1000 * a.waited_s);
       scorer.OnAnnouncement(a);
-      log.Write({{"t", at - t0}, {"event", "glove"}, {"doorway", a.doorway}, {"latency_ms", latency}});
-      std::printf("%7.2f s  %s  [%s; %.0f ms from frame %d to glove]%s\n", at - t0, a.Text().c_str(),
-                  a.distance_class.c_str(), latency, a.trigger_frame,
+      log.Write({{"t", at - t0}, {"event", "glove"}, {"doorway", a.doorway}, {"latency_ms", latency},
+                 {"centred", a.centred}, {"glove_wait_ms", 1000 * a.waited_s}});
+      std::printf("%7.2f s  %s  [%s; %.0f ms from frame %d to glove%s%s]%s\n", at - t0, a.Text().c_str(),
+                  a.distance_class.c_str(), latency, a.trigger_frame, a.centred ? ", centred" : "",
+                  a.waited_s > 0 ? (", after " + std::to_string(int(1000 * a.waited_s)) + " ms for the glove").c_str() : "",
                   simulated ? ("  truth: " + scorer.Describe(a)).c_str() : "");
       std::fflush(stdout);
     }
@@ -366,6 +384,9 @@ int RunLoop(const CliOptions& o, const Config& config) {
     for (const auto& [a, b] : laser_spans) on += std::max(0.0, std::min(b, w0 + window) - std::max(a, w0));
     max_duty = std::max(max_duty, on / window);
   }
+  auto stats = [](const std::vector<double>& v) {
+    return nlohmann::json{{"median", Percentile(v, 0.5)}, {"p95", Percentile(v, 0.95)}, {"max", Percentile(v, 1.0)}, {"n", v.size()}};
+  };
   nlohmann::json summary = {
       {"source", source->Description()},
       {"seconds", end - t0},
@@ -375,7 +396,9 @@ int RunLoop(const CliOptions& o, const Config& config) {
       {"verified", verified},
       {"announcements", announcements},
       {"faults", faults_logged},
-      {"latency_ms", {{"median", Percentile(latencies_ms, 0.5)}, {"p95", Percentile(latencies_ms, 0.95)}, {"max", Percentile(latencies_ms, 1.0)}, {"n", latencies_ms.size()}}},
+      {"latency_ms", stats(latencies_ms)},
+      {"latency_centred_ms", stats(centred_ms)},
+      {"glove_wait_ms", stats(glove_wait_ms)},
       {"laser", {{"duty_max", max_duty}, {"duty_limit", config.detector.loop.laser_duty_max}, {"on_share", (end > t0) ? on_total / (end - t0) : 0}, {"longest_on_s", laser_max_span_s}, {"off_at_end", controller.state().laser != std::optional<bool>(true)}}},
       {"garbage_bytes", controller.state().garbage_bytes},
       {"bad_packets", controller.state().bad_packets},
@@ -384,8 +407,13 @@ int RunLoop(const CliOptions& o, const Config& config) {
   for (const auto& [k, n] : fault_kinds) summary["fault_kinds"][k] = n;
   std::printf("%.1f s, %d frames (%zu dropped), %d verifications (%d verified), %d announcements\n", end - t0, frames,
               grabber.dropped(), verifications, verified, announcements);
-  std::printf("latency from frame to glove: median %.0f ms, p95 %.0f ms (%zu announcements)\n",
-              Percentile(latencies_ms, 0.5), Percentile(latencies_ms, 0.95), latencies_ms.size());
+  std::printf("latency from frame to glove: median %.0f ms, p95 %.0f ms (%zu announcements); centred first: "
+              "median %.0f ms, p95 %.0f ms (%zu)\n",
+              Percentile(latencies_ms, 0.5), Percentile(latencies_ms, 0.95), latencies_ms.size(),
+              Percentile(centred_ms, 0.5), Percentile(centred_ms, 0.95), centred_ms.size());
+  if (!glove_wait_ms.empty())
+    std::printf("announcements that waited for the glove's previous pattern: %zu, median %.0f ms, max %.0f ms\n",
+                glove_wait_ms.size(), Percentile(glove_wait_ms, 0.5), Percentile(glove_wait_ms, 1.0));
   std::printf("laser duty cycle: at most %.1f%% over any %.0f s (limit %.0f%%), on %.1f%% of the run, longest %.2f s\n",
               100 * max_duty, window, 100 * config.detector.loop.laser_duty_max,
               100 * summary["laser"]["on_share"].get<double>(), laser_max_span_s);

@@ -26,10 +26,12 @@ void LoopScorer::OnFrame(const sim::FrameTruth& t) {
 
 LoopScorer::Match LoopScorer::Find(const loop::Announcement& a) const {
   Match m;
-  auto it = truth_by_frame_.find(a.trigger_frame);
+  // Where the loop measured it, against the truth of the frame it measured in.
+  auto it = truth_by_frame_.find(a.measured_frame);
   if (it == truth_by_frame_.end()) return m;
   const sim::FrameTruth& t = it->second;
-  const double ax = a.distance_m * std::sin(Rad(a.bearing_deg)), az = a.distance_m * std::cos(Rad(a.bearing_deg));
+  const double ax = a.measured_distance_m * std::sin(Rad(a.measured_bearing_deg));
+  const double az = a.measured_distance_m * std::cos(Rad(a.measured_bearing_deg));
   double best = kMatchM;
   for (const auto& o : t.objects) {
     if (o.kind != sim::ObjectKind::kDoor && o.kind != sim::ObjectKind::kTrap) continue;

@@ -114,7 +114,7 @@ struct LoopParams {
   double track_iou = 0.3;           // a detection overlapping a track this much continues it
   int track_max_missed = 4;         // frames a track survives without a detection
   double smoothing = 0.5;           // of a track's box: 0 follows each detection, 0.9 is heavy
-  double settle_ms = 40;            // after the laser reports on; at least a camera exposure
+  double settle_ms = 10;            // between the laser's reported switch and an exposure's start
   double verify_timeout_ms = 600;   // from laser on to a verdict
   double laser_duty_max = 0.2;      // laser on-time share over duty_window_s
   double duty_window_s = 10;
@@ -126,6 +126,12 @@ struct LoopParams {
   double announce_max_m = 5.0;      // verified doorways farther than this are not announced
   double chair_speed = 0.8;         // m/s, to follow a doorway between verifications
   bool align_pair = true;           // warp the laser-off frame onto the laser-on one
+  bool centre_pan = true;           // turn the camera to a candidate near the edge of the view
+  double centre_beyond_deg = 20;    // ...whose outer jamb is farther than this from the axis
+  double centre_retry_deg = 8;      // ...or, once it failed, whose centre is farther than this
+  double pan_limit_deg = 60;        // centring turns at most this far from straight ahead
+  double pan_settle_ms = 60;        // a frame counts once the pan is reported steady this long
+  double aim_timeout_ms = 1500;     // from the pan command to a steady view
 };
 
 struct DetectorParams {

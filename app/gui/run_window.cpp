@@ -227,7 +227,7 @@ void RunWindow::Process(const loop::StepInput& in) {
   bool verified_here = false;
   cv::Rect2f box;
   for (const auto& e : out.events)
-    if (e.kind == "verify" && e.data.contains("box")) {
+    if (e.kind == "verify" && e.data.contains("box") && !e.data.contains("with_track")) {  // the one the laser was for
       verified_here = true;
       const auto& b = e.data["box"];
       box = cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>());
@@ -244,6 +244,7 @@ void RunWindow::Process(const loop::StepInput& in) {
   s.jpeg = QByteArray(reinterpret_cast<const char*>(jpeg.data()), qsizetype(jpeg.size()));
   s.tracks = machine_->tracks();
   s.state = machine_->state();
+  s.pan = in.devices.pan;
   s.events = std::move(pending_events_);
   s.packets = std::move(pending_packets_);
   pending_events_.clear();
@@ -287,7 +288,9 @@ void RunWindow::ShowStep(int index) {
   image_->setPixmap(QPixmap::fromImage(Render(s)).scaled(image_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
   frame_label_->setText(QString("frame %1, %2 s").arg(s.frame).arg(s.t, 0, 'f', 2));
   const char* colours[] = {"#2e86c1", "#d68910", "#c0392b"};
-  state_->setText(QString(loop::StateName(s.state)).toUpper());
+  // The pan unit's bearing (+ left): centring turns the camera to a doorway at the side.
+  state_->setText(QString(loop::StateName(s.state)).toUpper() +
+                  (s.pan != 180 ? QString("  pan %1%2 deg").arg(s.pan > 180 ? "+" : "").arg(s.pan - 180) : QString()));
   state_->setStyleSheet(QString("font-size: 16pt; font-weight: bold; color: %1").arg(colours[int(s.state)]));
   // The decisions up to this frame, newest last.
   decisions_->clear();

@@ -34,6 +34,7 @@ struct RunStep {
   QByteArray jpeg;  // the frame, compressed for display
   std::vector<loop::Track> tracks;
   loop::LoopState state = loop::LoopState::kSearch;
+  int pan = 180;  // protocol degrees, as reported
   std::vector<loop::LoopEvent> events;  // decided since the previous frame
   std::vector<loop::RecordedPacket> packets;
   std::optional<loop::Announcement> announcement;

@@ -304,6 +304,10 @@ Grab V4l2Camera::Read(int timeout_ms) {
     if (last_sequence_ && b.sequence > *last_sequence_ + 1) g.dropped = b.sequence - *last_sequence_ - 1;
     last_sequence_ = b.sequence;
     g.timestamp_ms = double(b.timestamp.tv_sec) * 1e3 + double(b.timestamp.tv_usec) / 1e3;
+    // The loop needs when the exposure started (is the laser in it?). uvcvideo stamps the
+    // start of the frame; a driver that stamps its end started at most one frame earlier.
+    if ((b.flags & V4L2_BUF_FLAG_TSTAMP_SRC_MASK) != V4L2_BUF_FLAG_TSTAMP_SRC_SOE)
+      g.timestamp_ms -= 1000.0 / (format_.fps > 0 ? format_.fps : request_.fps);
     const std::span<const uint8_t> bytes(static_cast<const uint8_t*>(buffers_[b.index].data),
                                          std::min<size_t>(b.bytesused, buffers_[b.index].length));
     std::string decode_error;

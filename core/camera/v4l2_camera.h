@@ -48,7 +48,7 @@ const char* StatusName(GrabStatus status);
 struct Grab {
   GrabStatus status = GrabStatus::kNotStreaming;
   cv::Mat image;              // BGR
-  double timestamp_ms = -1;   // driver timestamp (CLOCK_MONOTONIC), ms
+  double timestamp_ms = -1;   // driver timestamp (CLOCK_MONOTONIC), ms: start of exposure
   uint32_t sequence = 0;      // driver frame counter
   uint32_t dropped = 0;       // frames the driver skipped before this one (sequence gap)
   std::string message;        // what went wrong, naming the device

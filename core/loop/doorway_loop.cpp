@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/laser/align.h"
+#include "core/loop/pair_measure.h"
+#include "core/loop/pan_geometry.h"
 #include "core/pipeline.h"
 #include "core/result_json.h"
 
 namespace lintel::loop {
 
 namespace {
-constexpr int kPanCentre = 180;  // protocol degrees straight ahead
 std::string Fixed(double v, int digits) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -78,6 +78,7 @@ void DoorwayLoop::Fault(const std::string& what, double now_s, StepOutput* out) 
     out->events.push_back({now_s, "verify", {{"track", verify_track_}, {"verified", false}, {"reason", "abandoned: " + what}}});
   if (state_ != LoopState::kSafe) out->events.push_back({now_s, "fault", {{"what", what}}});
   SetLaser(false, now_s, out);
+  aiming_ = false;
   Enter(LoopState::kSafe, now_s, what, out);
 }
 
@@ -101,9 +102,26 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
     Fault(*problem, in.now_s, &out);
     return out;
   }
-  if (state_ == LoopState::kSafe) Enter(LoopState::kSearch, in.now_s, "devices back", &out);
+  if (state_ == LoopState::kSafe) {
+    Enter(LoopState::kSearch, in.now_s, "devices back", &out);
+    PanHome(&out);
+  }
+  if (in.devices.pan != seen_pan_) {
+    seen_pan_ = in.devices.pan;
+    pan_changed_s_ = in.now_s;
+  }
 
-  if (state_ == LoopState::kVerify) {
+  if (state_ == LoopState::kVerify && aiming_) {
+    if ((in.now_s - aim_start_s_) * 1000 > params_.loop.aim_timeout_ms) {
+      out.events.push_back({in.now_s, "verify", {{"track", verify_track_}, {"verified", false},
+                                                 {"reason", "timed out: the pan unit did not reach " + std::to_string(pan_target_) + " deg"}}});
+      if (Track* t = tracker_.Find(verify_track_)) t->last_try_s = in.now_s;
+      aiming_ = false;
+      Enter(LoopState::kSearch, in.now_s, "centring timed out", &out);
+      PanHome(&out);
+      return out;
+    }
+  } else if (state_ == LoopState::kVerify) {
     if (in.devices.laser_on == std::optional<bool>(true) && !laser_seen_on_s_) laser_seen_on_s_ = in.now_s;
     if ((in.now_s - verify_start_s_) * 1000 > params_.loop.verify_timeout_ms) {
       const std::string why = laser_seen_on_s_ ? "no laser-on frame in time" : "the controller did not report the laser on";
@@ -112,27 +130,72 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
       // A device that did not answer says nothing about the candidate: no failure counted.
       if (Track* t = tracker_.Find(verify_track_)) t->last_try_s = in.now_s;
       Enter(LoopState::kSearch, in.now_s, "verification timed out", &out);
+      PanHome(&out);
       return out;
     }
   }
+  if (in.devices.laser_on == std::optional<bool>(true)) laser_reported_on_s_ = in.now_s;
+  AnnouncePending(in, &out);  // a verified doorway that waited for the glove
   if (!in.frame) return out;
   // A frame taken while the laser may be on is a verification frame, never a search frame.
+  // Frame times are the start of the exposure; the laser's light may reach one that started
+  // up to settle_ms after it was last known on (or commanded off).
+  const double settle_s = params_.loop.settle_ms / 1000;
   const bool laser_frame = laser_commanded_ || in.devices.laser_on == std::optional<bool>(true) ||
-                           (in.frame->time_s - laser_off_s_) * 1000 < params_.loop.settle_ms;
+                           in.frame->time_s - laser_off_s_ < settle_s ||
+                           in.frame->time_s - laser_reported_on_s_ < settle_s;
   if (laser_frame)
     OnLaserFrame(in, &out);
-  else
+  else if (PanSteady(in))  // a frame taken while the camera turns is blurred and moving: skipped
     OnCleanFrame(in, &out);
   return out;
+}
+
+bool DoorwayLoop::PanSteady(const StepInput& in) const {
+  return std::abs(in.devices.pan - pan_target_) <= 1 &&
+         (in.frame->time_s - pan_changed_s_) * 1000 >= params_.loop.pan_settle_ms;
+}
+
+void DoorwayLoop::SetPan(int pan, StepOutput* out) {
+  if (pan == pan_target_) return;
+  pan_target_ = pan;
+  out->commands.push_back({Command::Kind::kPan, false, {}, pan});
+}
+
+void DoorwayLoop::PanHome(StepOutput* out) { SetPan(kPanAhead, out); }
+
+bool DoorwayLoop::NeedsCentring(const cv::Rect2f& box) const {
+  return params_.loop.centre_pan && OuterBearing(model_, box) > params_.loop.centre_beyond_deg;
+}
+
+void DoorwayLoop::Turned(int from_pan, int to_pan) {
+  const double turn = to_pan - from_pan;
+  for (Track& t : tracker_.mutable_tracks()) {
+    t.box = TurnedBox(model_, t.box, turn);
+    t.seen = TurnedBox(model_, t.seen, turn);
+  }
+  for (Failed& f : failed_) f.box = TurnedBox(model_, f.box, turn);
+  verify_box_ = TurnedBox(model_, verify_box_, turn);
+}
+
+void DoorwayLoop::StartLaser(const CameraFrame& f, StepOutput* out) {
+  verify_start_s_ = f.time_s;
+  laser_seen_on_s_.reset();
+  SetLaser(true, f.time_s, out);
 }
 
 void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   const CameraFrame& f = *in.frame;
   last_off_ = f;
+  if (in.devices.pan != tracker_pan_) {
+    Turned(tracker_pan_, in.devices.pan);
+    tracker_pan_ = in.devices.pan;
+  }
   const FrameResult result = DetectDoorways(f.image, params_);
   std::vector<float> scores;
   for (const DoorCandidate& d : result.doors) scores.push_back(d.score);
-  tracker_.Update(DoorBoxesInSource(result, {}), f.time_s, params_.loop, scores);
+  off_boxes_ = DoorBoxesInSource(result, {});
+  tracker_.Update(off_boxes_, f.time_s, params_.loop, scores);
   while (!failed_.empty() && f.time_s - failed_.front().time_s > 4 * params_.loop.reverify_s) failed_.pop_front();
   for (Track& t : tracker_.mutable_tracks()) {
     if (t.hits != 1) continue;  // a new track
@@ -143,16 +206,24 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
       }
   }
   memory_.Forget(f.time_s, params_.loop);
+  if (state_ == LoopState::kVerify && aiming_) {  // centred: this frame is the laser-off frame
+    aiming_ = false;
+    out->events.push_back({f.time_s, "aimed", {{"track", verify_track_}, {"pan", in.devices.pan}, {"frame", f.index},
+                                               {"ms", std::round((f.time_s - aim_start_s_) * 1000)}}});
+    StartLaser(f, out);
+    return;
+  }
   if (state_ != LoopState::kSearch) return;
 
   // The candidate most worth a verification: persistent, seen now, not tried lately. Never
   // tried comes first, then verified ones (their distance class may change), then ones that
-  // failed, each failure doubling its wait: the laser's duty cycle goes to real doorways.
+  // failed, each failure after the first doubling its wait (the first may be the view's
+  // fault: the retry is centred): the laser's duty cycle goes to real doorways.
   const LoopParams& p = params_.loop;
   const Track* pick = nullptr;
   auto rank = [](const Track& t) { return t.last_try_s < -1e8 ? 0 : t.verified ? 1 : 2; };
   for (const Track& t : tracker_.tracks()) {
-    const double wait = p.reverify_s * double(1 << std::min(t.failures, 5));
+    const double wait = p.reverify_s * double(1 << std::clamp(t.failures - 1, 0, 5));
     if (t.hits < p.persist_frames || t.missed > 0 || f.time_s - t.last_try_s < wait) continue;
     if (!pick || rank(t) < rank(*pick) ||
         (rank(t) == rank(*pick) && (t.last_try_s < pick->last_try_s || (t.last_try_s == pick->last_try_s && t.hits > pick->hits))))
@@ -168,104 +239,175 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   duty_blocked_ = false;
   verify_track_ = pick->id;
   verify_box_ = pick->box;
-  verify_start_s_ = f.time_s;
-  laser_seen_on_s_.reset();
+  trigger_frame_ = f.index;
+  trigger_time_s_ = f.time_s;
+  // A candidate near the edge of the view is measured centred: the laser must see the wall on
+  // both sides of it, and the outer side may be out of view.
+  const int aim = kPanAhead + int(std::lround(std::clamp(ColumnBearing(model_, pick->box.x + pick->box.width / 2) + (in.devices.pan - kPanAhead),
+                                                          -p.pan_limit_deg, p.pan_limit_deg)));
+  // One that failed before is measured centred whatever its place: its wall may have been out of
+  // view, and the centred view is the best measurement there is.
+  const bool retry = pick->failures > 0 && p.centre_pan && std::abs(ColumnBearing(model_, pick->box.x + pick->box.width / 2)) > p.centre_retry_deg;
+  centred_ = (NeedsCentring(pick->box) || retry) && std::abs(aim - in.devices.pan) > 2;
   Enter(LoopState::kVerify, f.time_s, "track " + std::to_string(pick->id) + " persisted " + std::to_string(pick->hits) + " frames", out);
   out->events.back().data["trigger_frame"] = f.index;
   // The candidate's confidence: its smoothed score and how long it has been tracked.
   out->events.back().data["score"] = std::round(pick->score * 100) / 100;
   out->events.back().data["persistence"] = std::round(Persistence(*pick, p) * 100) / 100;
   out->events.back().data["confidence"] = std::round(Confidence(*pick, p) * 100) / 100;
-  SetLaser(true, f.time_s, out);
+  if (centred_) {
+    out->events.back().data["centre_pan"] = aim;
+    aiming_ = true;
+    aim_start_s_ = f.time_s;
+    SetPan(aim, out);
+    return;
+  }
+  StartLaser(f, out);
 }
 
 void DoorwayLoop::OnLaserFrame(const StepInput& in, StepOutput* out) {
   if (state_ != LoopState::kVerify || !laser_seen_on_s_) return;
-  // The exposure must start after the laser came on, plus its settle time.
+  // The exposure must start after the laser was reported on, plus the settle time.
   if ((in.frame->time_s - *laser_seen_on_s_) * 1000 < params_.loop.settle_ms) return;
   SetLaser(false, in.now_s, out);  // as soon as the pair is in hand: the laser's on-time is short
   Verify(*in.frame, in, out);
   Enter(LoopState::kSearch, in.now_s, "verification done", out);
+  PanHome(out);
 }
 
 void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput* out) {
-  Track* track = tracker_.Find(verify_track_);
-  if (track) track->last_try_s = in.now_s;
+  if (Track* track = tracker_.Find(verify_track_)) track->last_try_s = in.now_s;
   if (!last_off_) return;
   const CameraFrame& off = *last_off_;
-  const cv::Rect2f box = track ? track->box : verify_box_;
-  // The pair as taken and, if enabled, with the off frame warped onto the on frame (the
-  // chair moved between them). Each is a measurement of the same scene; the candidate is a
-  // doorway if either shows one. (A trap fails on geometry, flush or proud or without a
-  // wall, which neither measurement can fake; tests/loop checks that none is announced.)
-  last_laser_ = AnalyseLaser(on.image, off.image, model_, params_);
-  Verification v = VerifyOpening(last_laser_->range, last_laser_->walls, box.x, box.x + box.width,
-                                 params_.verify, model_);
-  bool aligned = false;
-  if (!v.verified && params_.loop.align_pair) {
-    bool ok = false;
-    const cv::Mat warped = AlignPair(on.image, off.image, &ok);
-    if (ok) {
-      LaserFrame l = AnalyseLaser(on.image, warped, model_, params_);
-      Verification w = VerifyOpening(l.range, l.walls, box.x, box.x + box.width, params_.verify, model_);
-      if (w.verified) {
-        last_laser_ = std::move(l);
-        v = w;
-        aligned = true;
-      }
-    }
-  }
-  last_verification_ = v;
-  // Bearing from the camera's axis, turned by the pan unit to the chair's frame.
-  const double bearing = v.bearing_deg + (in.devices.pan - kPanCentre);
-  out->events.push_back({in.now_s, "verify",
-                         {{"track", verify_track_}, {"verified", v.verified}, {"reason", v.reason},
-                          {"box", {box.x, box.y, box.width, box.height}}, {"on_frame", on.index},
-                          {"off_frame", off.index}, {"aligned", aligned}, {"distance_m", v.distance_m},
-                          {"bearing_deg", bearing}, {"width_m", v.width_m}}});
-  if (!v.verified) {  // never announced
-    if (track) ++track->failures;
-    failed_.push_back({box, in.now_s, track ? track->failures : 1});
-    return;
-  }
-  if (track) {
-    track->verified = true;
-    track->failures = 0;
-  }
   const LoopParams& p = params_.loop;
-  Doorway& d = memory_.Observe(v.distance_m, bearing, in.now_s, p);
-  if (track) track->doorway = d.id;
-  if (v.distance_m > p.announce_max_m) {
-    out->events.push_back({in.now_s, "skip", {{"why", "verified but beyond loop.announce_max_m"}, {"doorway", d.id}}});
-    return;
+  // The laser line crosses the whole view, so one flash measures every established candidate
+  // seen in the off frame, not only the one it was switched on for: the duty cycle buys more.
+  struct Target {
+    int track;
+    cv::Rect2f box;
+  };
+  std::vector<Target> targets;
+  // Each is measured where the off frame's own detection put it (the smoothed box lags).
+  {
+    const Track* t = tracker_.Find(verify_track_);
+    targets.push_back({verify_track_, t ? (t->missed == 0 ? t->seen : t->box) : verify_box_});
   }
-  const devices::Direction dir = devices::DirectionOfBearing(bearing);
-  const std::string cls = DistanceClass(v.distance_m, p);
-  if (d.announced_direction == dir && d.announced_class == cls) return;  // said already
-  if (!in.devices.glove_ok) {
-    out->events.push_back({in.now_s, "skip", {{"why", "glove not connected: doorway not announced"}, {"doorway", d.id}}});
-    return;
+  // (One near the edge of the view is left for its own, centred, measurement.)
+  for (const Track& t : tracker_.tracks())
+    if (t.id != verify_track_ && t.missed == 0 && t.hits >= p.persist_frames && !NeedsCentring(t.seen))
+      targets.push_back({t.id, t.seen});
+
+  PairMeasurement pair(on.image, off.image, model_, params_);
+  bool news = false;
+  for (const Target& target : targets) {
+    Track* track = tracker_.Find(target.track);
+    const bool primary = target.track == verify_track_;
+    const BoxMeasurement m = pair.Measure(target.box, off_boxes_);
+    const Verification& v = m.verification;
+    const cv::Rect2f& box = m.box;
+    if (primary) {
+      last_laser_ = pair.laser(m.aligned);
+      last_verification_ = v;
+    }
+    if (track) track->last_try_s = in.now_s;
+    // Bearing from the camera's axis, turned by the pan unit to the chair's frame.
+    const double bearing = v.bearing_deg + (in.devices.pan - kPanAhead);
+    out->events.push_back({in.now_s, "verify",
+                           {{"track", target.track}, {"verified", v.verified}, {"reason", v.reason},
+                            {"box", {box.x, box.y, box.width, box.height}}, {"on_frame", on.index},
+                            {"off_frame", off.index}, {"aligned", m.aligned}, {"distance_m", v.distance_m},
+                            {"bearing_deg", bearing}, {"width_m", v.width_m}}});
+    if (!primary) out->events.back().data["with_track"] = verify_track_;
+    if (!v.verified) {  // never announced
+      if (track) {
+        ++track->failures;
+        // Its doorway failed now: any news of it still waiting for the glove is dropped.
+        std::erase_if(pending_, [&](const Pending& x) { return x.doorway == track->doorway; });
+      }
+      failed_.push_back({box, in.now_s, track ? track->failures : 1});
+      continue;
+    }
+    if (track) {
+      track->verified = true;
+      track->failures = 0;
+    }
+    Doorway& d = memory_.Observe(v.distance_m, bearing, in.now_s, p);
+    if (track) track->doorway = d.id;
+    out->events.back().data["doorway"] = d.id;
+    if (v.distance_m > p.announce_max_m) {
+      out->events.push_back({in.now_s, "skip", {{"why", "verified but beyond loop.announce_max_m"}, {"doorway", d.id}}});
+      continue;
+    }
+    const devices::Direction dir = devices::DirectionOfBearing(bearing);
+    if (d.announced_direction == dir && d.announced_class == DistanceClass(v.distance_m, p)) continue;  // said already
+    if (!in.devices.glove_ok) {
+      out->events.push_back({in.now_s, "skip", {{"why", "glove not connected: doorway not announced"}, {"doorway", d.id}}});
+      continue;
+    }
+    // Due: announced now, or from the memory as soon as the glove has finished its pattern.
+    std::erase_if(pending_, [&](const Pending& x) { return x.doorway == d.id; });
+    pending_.push_back({d.id, trigger_frame_, trigger_time_s_, off.index, in.now_s, v.width_m, v.distance_m, bearing, centred_});
+    news = true;
   }
+  if (news) AnnouncePending(in, out);
+}
+
+void DoorwayLoop::AnnouncePending(const StepInput& in, StepOutput* out) {
+  if (pending_.empty() || in.now_s < glove_busy_until_s_ || !in.devices.glove_ok) return;
+  const LoopParams& p = params_.loop;
+  // Where each doorway is now, followed from its measurement at the chair's speed; one passed
+  // or forgotten meanwhile is not announced. The nearest goes first.
+  struct Now {
+    size_t i;
+    Doorway* d;
+    double distance_m, bearing_deg;
+  };
+  std::optional<Now> pick;
+  for (size_t i = 0; i < pending_.size();) {
+    Doorway* d = memory_.Find(pending_[i].doorway);
+    const double z = d ? d->z - p.chair_speed * (in.now_s - d->seen_s) : 0;
+    if (z <= 0) {
+      out->events.push_back({in.now_s, "skip", {{"why", "doorway passed before the glove was free"}, {"doorway", pending_[i].doorway}}});
+      pending_.erase(pending_.begin() + std::ptrdiff_t(i));
+      continue;
+    }
+    const Now n{i, d, std::hypot(d->x, z), std::atan2(d->x, z) * 180 / M_PI};
+    if (!pick || n.distance_m < pick->distance_m) pick = n;
+    ++i;
+  }
+  if (!pick) return;
+  const Pending x = pending_[pick->i];
+  pending_.erase(pending_.begin() + std::ptrdiff_t(pick->i));
+  Doorway& d = *pick->d;
   Announcement a;
-  a.doorway = d.id;
+  a.doorway = x.doorway;
   a.time_s = in.now_s;
-  a.distance_m = v.distance_m;
-  a.bearing_deg = bearing;
-  a.width_m = v.width_m;
-  a.direction = dir;
-  a.distance_class = cls;
-  // Latency runs from the frame the candidate was last seen in before the laser came on.
-  a.trigger_frame = off.index;
-  a.trigger_time_s = off.time_s;
-  d.announced_direction = dir;
-  d.announced_class = cls;
+  a.distance_m = pick->distance_m;
+  a.bearing_deg = pick->bearing_deg;
+  a.width_m = x.width_m;
+  a.direction = devices::DirectionOfBearing(a.bearing_deg);
+  a.distance_class = DistanceClass(a.distance_m, p);
+  if (d.announced_direction == a.direction && d.announced_class == a.distance_class) return;  // said already
+  // Latency runs from the frame the verification was decided on (before any centring).
+  a.trigger_frame = x.trigger_frame;
+  a.trigger_time_s = x.trigger_time_s;
+  a.measured_frame = x.measured_frame;
+  a.measured_distance_m = x.distance_m;
+  a.measured_bearing_deg = x.bearing_deg;
+  a.centred = x.centred;
+  a.waited_s = in.now_s - x.verified_s;
+  d.announced_direction = a.direction;
+  d.announced_class = a.distance_class;
   ++d.announcements;
-  out->commands.push_back({Command::Kind::kGlove, false, devices::DoorwayAnnouncement(dir, v.distance_m)});
+  const protocol::GlovePattern pattern = devices::DoorwayAnnouncement(a.direction, a.distance_m);
+  glove_busy_until_s_ = in.now_s + pattern.TotalMs() / 1000.0;
+  out->commands.push_back({Command::Kind::kGlove, false, pattern});
   out->events.push_back({in.now_s, "announce",
-                         {{"doorway", d.id}, {"text", a.Text()}, {"direction", devices::DirectionName(dir)},
-                          {"distance_class", cls}, {"distance_m", a.distance_m}, {"bearing_deg", bearing},
+                         {{"doorway", a.doorway}, {"text", a.Text()}, {"direction", devices::DirectionName(a.direction)},
+                          {"distance_class", a.distance_class}, {"distance_m", a.distance_m}, {"bearing_deg", a.bearing_deg},
                           {"width_m", a.width_m}, {"repeat", d.announcements > 1},
-                          {"trigger_frame", a.trigger_frame}}});
+                          {"trigger_frame", a.trigger_frame}, {"centred", a.centred},
+                          {"waited_ms", std::round(a.waited_s * 1000)}}});
   out->announcement = a;
 }
 

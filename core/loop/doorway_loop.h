@@ -4,9 +4,10 @@
 //
 //   Search  - candidate search on every laser-off frame; candidates tracked; one that has
 //             persisted loop.persist_frames is verified (if the laser's duty cycle allows).
-//   Verify  - laser on; when the controller reports it on and loop.settle_ms has passed, the
-//             next frame is the laser-on frame and the last laser-off frame its pair; laser
-//             off; range; verify.
+//   Verify  - a candidate near the edge of the view is centred first (pan, wait until the unit
+//             is steady: that frame is the laser-off frame); laser on; the first frame that
+//             starts loop.settle_ms after the controller reports it on is the laser-on frame;
+//             laser off; range; verify every established candidate in view; pan home.
 //   Notify  - a verified doorway within loop.announce_max_m is announced on the glove (its
 //             direction and distance), once per approach and again only when its direction or
 //             distance class changes. A candidate that failed is never announced.
@@ -53,9 +54,10 @@ struct StepInput {
 };
 
 struct Command {
-  enum class Kind { kLaser, kGlove } kind = Kind::kLaser;
+  enum class Kind { kLaser, kGlove, kPan } kind = Kind::kLaser;
   bool laser_on = false;
   protocol::GlovePattern pattern;
+  int pan = 180;  // protocol degrees (180 ahead, + left)
 };
 
 struct Announcement {
@@ -64,8 +66,14 @@ struct Announcement {
   double distance_m = 0, bearing_deg = 0, width_m = 0;  // chair frame, bearing + left
   devices::Direction direction = devices::Direction::kAhead;
   std::string distance_class;
-  int trigger_frame = 0;      // the frame whose candidate was verified
+  int trigger_frame = 0;      // the frame the verification was decided on
   double trigger_time_s = 0;  // its capture time: the latency runs from here
+  bool centred = false;       // the pan unit turned to the doorway first
+  // As measured (the laser-off frame; chair frame), before being followed while the glove was
+  // busy with another doorway's pattern for waited_s.
+  int measured_frame = 0;
+  double measured_distance_m = 0, measured_bearing_deg = 0;
+  double waited_s = 0;
   std::string Text() const;   // "doorway on the left (ahead-left), 2.4 m, 0.91 m wide"
 };
 
@@ -104,6 +112,13 @@ class DoorwayLoop {
   void OnLaserFrame(const StepInput& in, StepOutput* out);
   void Verify(const CameraFrame& on, const StepInput& in, StepOutput* out);
   std::optional<std::string> DeviceProblem(const StepInput& in) const;
+  bool PanSteady(const StepInput& in) const;
+  void SetPan(int pan, StepOutput* out);
+  void PanHome(StepOutput* out);
+  void Turned(int from_pan, int to_pan);  // the tracks' boxes follow a turn of the camera
+  bool NeedsCentring(const cv::Rect2f& box) const;  // its outer jamb near the edge of the view
+  void StartLaser(const CameraFrame& f, StepOutput* out);
+  void AnnouncePending(const StepInput& in, StepOutput* out);
 
   DetectorParams params_;
   LaserModel model_;
@@ -111,10 +126,12 @@ class DoorwayLoop {
   Tracker tracker_;
   DoorwayMemory memory_;
   std::optional<CameraFrame> last_off_;  // the newest clean laser-off frame
+  std::vector<cv::Rect2f> off_boxes_;    // and its candidates
   double started_s_ = -1;
   double last_frame_s_ = -1;
   bool laser_commanded_ = false;
   double laser_off_s_ = -1e9;  // when the laser was last commanded off
+  double laser_reported_on_s_ = -1e9;  // the last step the controller reported it on
   std::deque<std::pair<double, double>> laser_spans_;  // commanded on..off, for the duty cycle
   bool duty_blocked_ = false;
   // The verification in hand.
@@ -122,6 +139,15 @@ class DoorwayLoop {
   cv::Rect2f verify_box_;
   double verify_start_s_ = 0;
   std::optional<double> laser_seen_on_s_;
+  int trigger_frame_ = 0;
+  double trigger_time_s_ = 0;
+  bool centred_ = false;  // the pan unit turns to the candidate first
+  bool aiming_ = false;   // ...and has not arrived yet
+  double aim_start_s_ = 0;
+  // The pan unit, protocol degrees: where it was sent, as last reported (and since when), and
+  // where it pointed for the tracks' boxes.
+  int pan_target_ = 180, seen_pan_ = 180, tracker_pan_ = 180;
+  double pan_changed_s_ = -1e9;
   // Boxes that failed verification lately: a new track over the same place (the detector
   // loses and finds a false candidate again) inherits their failures, so the laser's duty
   // cycle is not spent on it again and again.
@@ -131,6 +157,16 @@ class DoorwayLoop {
     int failures;
   };
   std::deque<Failed> failed_;
+  double glove_busy_until_s_ = -1e9;  // the pattern last sent ends then
+  // Verified doorways whose news waits for the glove (one pattern at a time, nearest first).
+  struct Pending {
+    int doorway, trigger_frame;
+    double trigger_time_s;
+    int measured_frame;
+    double verified_s, width_m, distance_m, bearing_deg;
+    bool centred;
+  };
+  std::vector<Pending> pending_;
   std::optional<LaserFrame> last_laser_;
   std::optional<Verification> last_verification_;
 };

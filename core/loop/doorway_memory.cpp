@@ -39,6 +39,12 @@ Doorway& DoorwayMemory::Observe(double distance_m, double bearing_deg, double no
   return *best;
 }
 
+Doorway* DoorwayMemory::Find(int id) {
+  for (Doorway& d : doorways_)
+    if (d.id == id) return &d;
+  return nullptr;
+}
+
 void DoorwayMemory::Forget(double now_s, const LoopParams& p) {
   doorways_.erase(std::remove_if(doorways_.begin(), doorways_.end(),
                                  [&](const Doorway& d) {

@@ -30,6 +30,7 @@ class DoorwayMemory {
   // new one.
   Doorway& Observe(double distance_m, double bearing_deg, double now_s, const LoopParams& p);
   void Forget(double now_s, const LoopParams& p);  // doorways passed or long unseen
+  Doorway* Find(int id);
   const std::vector<Doorway>& doorways() const { return doorways_; }
 
  private:

@@ -48,6 +48,7 @@ const std::vector<Track>& Tracker::Update(const std::vector<cv::Rect2f>& boxes, 
     const cv::Rect2f& n = boxes[p.box];
     t.box = cv::Rect2f(a * t.box.x + (1 - a) * n.x, a * t.box.y + (1 - a) * n.y,
                        a * t.box.width + (1 - a) * n.width, a * t.box.height + (1 - a) * n.height);
+    t.seen = n;
     t.score = a * t.score + (1 - a) * score_of(p.box);
     ++t.hits;
     t.missed = 0;
@@ -62,7 +63,7 @@ const std::vector<Track>& Tracker::Update(const std::vector<cv::Rect2f>& boxes, 
     if (box_used[b]) continue;
     Track t;
     t.id = next_id_++;
-    t.box = boxes[b];
+    t.box = t.seen = boxes[b];
     t.score = score_of(b);
     t.hits = 1;
     t.first_s = t.last_s = time_s;

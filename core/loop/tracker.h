@@ -14,6 +14,7 @@ namespace lintel::loop {
 struct Track {
   int id = 0;
   cv::Rect2f box;       // smoothed, frame pixels
+  cv::Rect2f seen;      // as last detected (the box in the frame it was last seen in)
   int hits = 0;         // frames it was detected in
   float score = 0;      // the detections' candidate scores, smoothed like the box
   int missed = 0;       // frames since it was last detected

@@ -42,7 +42,7 @@ class RunWindowTest : public QObject {
     while (!f.atEnd()) {
       const auto j = nlohmann::json::parse(f.readLine().toStdString());
       const std::string e = j["event"];
-      logged += e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip";
+      logged += e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip" || e == "aimed";
     }
     RunWindow w;
     QString error;

@@ -4,6 +4,8 @@
 // the same decisions.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+
+#include <map>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -77,7 +79,7 @@ std::vector<json> Decisions(const std::vector<json>& log) {
   std::vector<json> out;
   for (const json& j : log) {
     const std::string e = j["event"];
-    if (e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip") out.push_back(j);
+    if (e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip" || e == "aimed") out.push_back(j);
   }
   return out;
 }
@@ -90,9 +92,10 @@ TEST_F(LoopRun, TheCorridorsDoorwaysAreAnnouncedOnceAndNothingElseAndTheReplayAg
   const json s = Summary();
   const json& score = s["score"];
   std::cout << Out();
-  // The goal is 95%; on this 2-core machine the real-time run announces 6 or 7 of
-  // the corridor's 7 doorways (README). What must never happen is asserted exactly below.
-  EXPECT_GE(score["doors_announced"].get<int>(), score["doors_passed"].get<int>() - 2) << score.dump();
+  // The goal is 95%; the real-time run announces all 7 of the corridor's doorways on
+  // this 2-core machine (README), one may be lost on a loaded one. What must never happen is
+  // asserted exactly below.
+  EXPECT_GE(score["doors_announced"].get<int>(), score["doors_passed"].get<int>() - 1) << score.dump();
   EXPECT_EQ(score["trap_announcements"], 0);
   EXPECT_EQ(score["false_announcements"], 0);
   EXPECT_EQ(score["duplicate_announcements"], 0);
@@ -100,14 +103,20 @@ TEST_F(LoopRun, TheCorridorsDoorwaysAreAnnouncedOnceAndNothingElseAndTheReplayAg
   EXPECT_LE(s["laser"]["duty_max"].get<double>(), s["laser"]["duty_limit"].get<double>());
   EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
   EXPECT_LT(s["laser"]["longest_on_s"].get<double>(), 1.0);
-  // Every announcement follows a verification that said yes.
+  // Every announcement is of a doorway a verification said yes to, and whose latest
+  // verification did not say no.
   const auto live = Lines(dir_ / "live.jsonl");
-  bool verified_last = false;
+  std::map<int, bool> doorway_ok;  // doorway -> its latest verification's verdict
+  std::map<int, int> track_doorway;
   int announced = 0;
   for (const json& j : live) {
-    if (j["event"] == "verify") verified_last = j["verified"];
+    if (j["event"] == "verify" && j.contains("doorway")) track_doorway[j["track"].get<int>()] = j["doorway"].get<int>();
+    const bool device_gave_up = j.value("reason", "").rfind("timed out", 0) == 0 || j.value("reason", "").rfind("abandoned", 0) == 0;
+    if (j["event"] == "verify" && !device_gave_up && track_doorway.count(j["track"].get<int>()))
+      doorway_ok[track_doorway[j["track"].get<int>()]] = j["verified"].get<bool>();
     if (j["event"] == "announce") {
-      EXPECT_TRUE(verified_last) << j.dump();
+      const int d = j["doorway"].get<int>();
+      EXPECT_TRUE(doorway_ok.count(d) && doorway_ok[d]) << j.dump();
       ++announced;
     }
   }

@@ -8,6 +8,7 @@
 #include "core/laser/laser_frame.h"
 #include "core/loop/doorway_loop.h"
 #include "core/loop/doorway_memory.h"
+#include "core/loop/pan_geometry.h"
 #include "core/loop/tracker.h"
 #include "core/params.h"
 #include "core/sim_source.h"
@@ -41,7 +42,7 @@ class Bench {
     StepInput in{now_, std::nullopt, view_};
     if (camera && index_ < sim_->FrameCount()) {
       sim::FrameTruth truth;
-      in.frame = CameraFrame{now_, index_, sim_->RenderFrame(index_, laser_actual_, &truth)};
+      in.frame = CameraFrame{now_, index_, sim_->RenderFrame(index_, laser_actual_, pan_ - 180, 0, &truth)};
       ++index_;
     }
     outs.push_back(Apply(machine_->Step(in)));
@@ -51,9 +52,10 @@ class Bench {
   // What the ground truth has nearest an announcement, in the chair's frame (within 0.7 m).
   std::optional<sim::ObjectKind> TruthAt(const Announcement& a) {
     sim::FrameTruth truth;
-    sim_->RenderFrame(a.trigger_frame, false, &truth);
+    sim_->RenderFrame(a.measured_frame, false, &truth);
     const double r = M_PI / 180;
-    const double ax = a.distance_m * std::sin(a.bearing_deg * r), az = a.distance_m * std::cos(a.bearing_deg * r);
+    const double ax = a.measured_distance_m * std::sin(a.measured_bearing_deg * r);
+    const double az = a.measured_distance_m * std::cos(a.measured_bearing_deg * r);
     std::optional<sim::ObjectKind> best;
     double best_d = 0.7;
     for (const auto& o : truth.objects) {
@@ -65,10 +67,12 @@ class Bench {
   DeviceView& view() { return view_; }
   DoorwayLoop& machine() { return *machine_; }
   bool laser_dead = false;  // the driver ignores its commands
+  bool pan_stuck = false;   // the pan servo does not move
   double now() const { return now_; }
 
  private:
   void Devices() {
+    Slew(1.0 / sim_->Fps() / 7);
     if (switch_at_ >= 0 && now_ >= switch_at_) {
       laser_actual_ = laser_target_;
       switch_at_ = -1;
@@ -79,12 +83,19 @@ class Bench {
     }
   }
   StepOutput Apply(StepOutput out) {
-    for (const Command& c : out.commands)
+    for (const Command& c : out.commands) {
       if (c.kind == Command::Kind::kLaser && !laser_dead && view_.controller_ok) {
         laser_target_ = c.laser_on;
         switch_at_ = now_ + 0.030;
       }
+      if (c.kind == Command::Kind::kPan && view_.controller_ok && !pan_stuck) pan_target_ = c.pan;
+    }
     return out;
+  }
+  void Slew(double dt) {  // the pan servo at 90 deg/s, reported in whole degrees
+    const double step = 90 * dt;
+    pan_ += std::clamp(pan_target_ - pan_, -step, step);
+    if (view_.controller_ok) view_.pan = int(std::lround(pan_));
   }
   DetectorParams params_;
   std::unique_ptr<SimSource> sim_;
@@ -93,6 +104,7 @@ class Bench {
   double now_ = 100;
   int index_ = 0;
   bool laser_actual_ = false, laser_target_ = false;
+  double pan_ = 180, pan_target_ = 180;  // protocol degrees
   double switch_at_ = -1;
 };
 
@@ -140,6 +152,34 @@ TEST(Tracker, ConfidenceIsTheSmoothedScoreTimesPersistence) {
   EXPECT_FLOAT_EQ(Confidence(t.tracks()[0], p), 0.6f);
 }
 
+TEST(PanGeometry, AColumnTurnsWithTheCameraAsTheRendererSeesIt) {
+  const LaserModel model = SimTrueModel();
+  EXPECT_NEAR(ColumnBearing(model, model.cx), 0, 1e-9);
+  EXPECT_NEAR(ColumnBearing(model, -0.5), 30, 0.1);  // the left edge of a 60 degree view
+  for (double u : {10.0, 200.0, 500.0}) {
+    EXPECT_NEAR(TurnedColumn(model, TurnedColumn(model, u, 17), -17), u, 1e-6);
+    EXPECT_NEAR(TurnedColumn(model, u, ColumnBearing(model, u)), model.cx, 1e-6);  // centred
+  }
+  // The synthetic camera turned 15 degrees left: each door's jambs are where TurnedBox says.
+  std::string error;
+  auto sim = OpenSimSource("sim:corridor", {}, &error);
+  ASSERT_TRUE(sim) << error;
+  sim::FrameTruth ahead, turned;
+  sim->RenderFrame(40, false, 0, 0, &ahead);
+  sim->RenderFrame(40, false, 15, 0, &turned);
+  int compared = 0;
+  for (size_t i = 0; i < ahead.objects.size(); ++i) {
+    const auto& a = ahead.objects[i];
+    const auto& b = turned.objects[i];
+    if (a.kind != sim::ObjectKind::kDoor || a.visible_fraction < 0.9 || b.visible_fraction < 0.9) continue;
+    const cv::Rect2f predicted = TurnedBox(model, cv::Rect2f(a.bbox), 15);
+    EXPECT_NEAR(predicted.x, b.bbox.x, 1.0) << a.label;
+    EXPECT_NEAR(predicted.x + predicted.width, b.bbox.x + b.bbox.width, 1.0) << a.label;
+    ++compared;
+  }
+  EXPECT_GE(compared, 2);
+}
+
 TEST(DoorwayMemory, FollowsADoorwayAsTheChairApproachesAndTellsNeighboursApart) {
   LoopParams p;  // chair_speed 0.8 m/s
   DoorwayMemory m;
@@ -154,20 +194,28 @@ TEST(DoorwayMemory, FollowsADoorwayAsTheChairApproachesAndTellsNeighboursApart) 
 
 TEST(DoorwayLoop, AnnouncesOnlyWhatTheLaserVerifiedAndSaysEachDoorwayOnce) {
   Bench bench("corridor");
-  int announcements = 0;
+  int announcements = 0, waited = 0;
   std::map<int, std::set<std::string>> said;
+  std::map<int, double> verified_at;  // doorway -> when its last verification said yes
+  double glove_free_s = -1e9;
   while (!bench.done()) {
     for (const StepOutput& o : bench.Frame()) {
-      bool verified_now = false;
       for (const auto& e : o.events)
-        if (e.kind == "verify" && e.data["verified"].get<bool>()) verified_now = true;
+        if (e.kind == "verify" && e.data["verified"].get<bool>()) verified_at[e.data["doorway"].get<int>()] = e.time_s;
       for (const auto& c : o.commands) {
         if (c.kind != Command::Kind::kGlove) continue;
         ++announcements;
-        EXPECT_TRUE(verified_now) << "a glove command without a verification in the same step";
         ASSERT_TRUE(o.announcement);
-        const std::string cls = std::string(devices::DirectionName(o.announcement->direction)) + o.announcement->distance_class;
-        EXPECT_TRUE(said[o.announcement->doorway].insert(cls).second) << "said twice: " << o.announcement->Text();
+        const Announcement& a = *o.announcement;
+        // Told only of a doorway the laser verified, lately; one pattern at a time.
+        ASSERT_TRUE(verified_at.count(a.doorway)) << "a glove command for a doorway never verified: " << a.Text();
+        EXPECT_NEAR(a.waited_s, a.time_s - verified_at[a.doorway], 1e-9);
+        EXPECT_LT(a.waited_s, 2.5) << a.Text();
+        EXPECT_GE(a.time_s, glove_free_s) << "a pattern sent over the last one: " << a.Text();
+        glove_free_s = a.time_s + c.pattern.TotalMs() / 1000.0;
+        waited += a.waited_s > 0;
+        const std::string cls = std::string(devices::DirectionName(a.direction)) + a.distance_class;
+        EXPECT_TRUE(said[a.doorway].insert(cls).second) << "said twice: " << a.Text();
       }
       EXPECT_LE(bench.machine().Duty(bench.now()), 0.2 + 1e-9);
       for (const auto& e : o.events) {
@@ -180,7 +228,34 @@ TEST(DoorwayLoop, AnnouncesOnlyWhatTheLaserVerifiedAndSaysEachDoorwayOnce) {
     }
   }
   EXPECT_GE(announcements, 6);
+  EXPECT_GE(waited, 1);  // some news waited for the glove (doorways come faster than patterns)
   EXPECT_FALSE(bench.machine().laser_commanded());
+}
+
+TEST(DoorwayLoop, CentresADoorwayAtTheEdgeOfTheViewAndTurnsBack) {
+  // The junction's first doorway is 2 m ahead on the left: its outer jamb is out of view.
+  Bench bench("junction");
+  std::vector<StepOutput> outs;
+  for (int i = 0; i < 40 && !HasEvent(outs, "announce"); ++i)
+    for (auto& o : bench.Frame()) outs.push_back(o);
+  std::optional<int> aim;
+  for (const auto& o : outs)
+    for (const auto& c : o.commands)
+      if (c.kind == Command::Kind::kPan && c.pan != 180 && !aim) aim = c.pan;
+  ASSERT_TRUE(aim) << "no centring";
+  EXPECT_GT(*aim, 195);  // to the left
+  EXPECT_LE(*aim, 180 + 60);
+  ASSERT_TRUE(HasEvent(outs, "aimed"));
+  ASSERT_TRUE(HasEvent(outs, "announce", "on the left"));
+  const Announcement* a = nullptr;
+  for (const auto& o : outs)
+    if (o.announcement) a = &*o.announcement;
+  EXPECT_TRUE(a->centred);
+  EXPECT_EQ(bench.TruthAt(*a), std::optional(sim::ObjectKind::kDoor));
+  // Home again after the verification, and the search goes on.
+  for (int i = 0; i < 10; ++i) bench.Frame();
+  EXPECT_EQ(bench.view().pan, 180);
+  EXPECT_EQ(bench.machine().state(), LoopState::kSearch);
 }
 
 TEST(DoorwayLoop, NeverAnnouncesATrap) {
@@ -256,6 +331,25 @@ TEST(DoorwayLoop, WithoutTheGloveAVerifiedDoorwayIsNotAnnounced) {
   EXPECT_TRUE(HasEvent(outs, "skip", "glove not connected"));
   for (const auto& o : outs)
     for (const auto& c : o.commands) EXPECT_NE(c.kind, Command::Kind::kGlove);
+}
+
+TEST(DoorwayLoop, APanUnitThatDoesNotTurnAbandonsTheCentringWithTheLaserOff) {
+  Bench bench("junction");
+  bench.pan_stuck = true;
+  std::vector<StepOutput> outs;
+  for (int i = 0; i < 60 && !HasEvent(outs, "verify", "pan unit did not reach"); ++i)
+    for (auto& o : bench.Frame()) outs.push_back(o);
+  ASSERT_TRUE(HasEvent(outs, "verify", "timed out: the pan unit did not reach"));
+  for (const auto& o : outs)
+    for (const auto& c : o.commands) EXPECT_FALSE(c.kind == Command::Kind::kLaser && c.laser_on) << "laser on before aimed";
+  EXPECT_FALSE(bench.machine().laser_commanded());
+  EXPECT_EQ(bench.machine().state(), LoopState::kSearch);
+  // The search goes on straight ahead (frames count again once the pan is home).
+  bench.pan_stuck = false;
+  outs.clear();
+  for (int i = 0; i < 60 && !HasEvent(outs, "verify"); ++i)
+    for (auto& o : bench.Frame()) outs.push_back(o);
+  EXPECT_TRUE(HasEvent(outs, "verify"));
 }
 
 TEST(DoorwayLoop, TheDutyCycleLimitHoldsWhateverTheCandidates) {
