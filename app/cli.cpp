@@ -34,7 +34,7 @@ GUI options: --source SPEC (else the last session's), --config FILE, --preset NA
   --devices controller|glove|camera|packets (open the device panels on that tab; with
   --screenshot, grab them instead), --sim-devices (start the simulated controller and
   glove on pseudo-terminals and connect to them), --run SCENE (run mode: the closed loop on
-  sim:SCENE, followed live; with --screenshot, 12 s of it, then the last announcement),
+  sim:SCENE, followed live; with --screenshot, 12 s of it, then the last verified doorway),
   --metrics DIR|sim:SCENE (attach a labelled set to the metrics panel; --labels DIR,
   --max-frames N; with --screenshot, grab the window and FILE-panel.png once computed),
   --tune-demo N (then tune on it, 3 folds of N evaluations; with --screenshot, also

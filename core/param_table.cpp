@@ -28,6 +28,10 @@ const std::vector<ParamSpec>& Table() {
   static const std::vector<ParamSpec> table = {
       LINTEL_PARAM("geometry.scale_with_image", kBool, geometry.scale_with_image, 1, 0, 0, 1, 1, "",
                    "Scale px240 lengths by working rows / 240 (thesis: raw pixels)"),
+      LINTEL_PARAM("geometry.gain_to_mean", kDouble, geometry.gain_to_mean, 90, 0, 0, 255, 5, "8-bit",
+                   "A working image darker than this mean grey level is brightened to it (0: never), so dim frames keep their edges"),
+      LINTEL_PARAM("geometry.max_gain", kDouble, geometry.max_gain, 3, 1, 1, 8, 0.1, "x",
+                   "Largest brightening gain (noise is gained too)"),
 
       LINTEL_PARAM("vertical.edge_op", kEnum, vertical.edge_op, 1, 0, 0, 1, 1, "",
                    "Vertical-edge operator: 3x3 Laplacian (thesis) or absolute d/dx Sobel with "

@@ -19,6 +19,8 @@ enum class MatchMethod { kThesis = 0, kCoverage = 1 };
 
 struct GeometryParams {
   bool scale_with_image = true;  // scale px240 lengths by working rows / 240
+  double gain_to_mean = 90;      // a darker working image is brightened to this mean, grey levels (0 off)
+  double max_gain = 3;           // ...by at most this factor
 };
 
 struct VerticalParams {

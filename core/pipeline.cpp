@@ -57,7 +57,7 @@ FrameResult DetectInWorking(cv::Mat working, cv::Size frame_size, const Detector
   r.total_ms = preprocess_ms;
   StageTimer timer(&r);
 
-  r.working = std::move(working);
+  r.working = Brighten(working, p.geometry.gain_to_mean, p.geometry.max_gain);
   r.working_to_frame = static_cast<double>(frame_size.width) / r.working.cols;
   const int rows = r.working.rows;
   auto px = [&](double px240) { return ScaledPx(p.geometry, px240, rows); };

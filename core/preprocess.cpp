@@ -1,6 +1,7 @@
 // Stage 1: greyscale and Gaussian pyramid step down.
 #include "core/preprocess.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -20,6 +21,15 @@ cv::Mat Preprocess(const cv::Mat& frame) {
   cv::Mat half;
   cv::pyrDown(grey, half);
   return half;
+}
+
+cv::Mat Brighten(const cv::Mat& working, double target_mean, double max_gain) {
+  if (target_mean <= 0 || working.empty()) return working;
+  const double gain = std::min(max_gain, target_mean / std::max(1.0, cv::mean(working)[0]));
+  if (gain <= 1) return working;
+  cv::Mat out;
+  working.convertTo(out, CV_8U, gain);  // saturating
+  return out;
 }
 
 }  // namespace lintel

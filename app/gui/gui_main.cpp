@@ -71,8 +71,10 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
       const QString path = QString::fromStdString(o.screenshot);
       QObject::connect(run, &RunWindow::liveFinished, run, [run, path] {
         QTimer::singleShot(500, run, [run, path] {
+          // The last verification that said yes (its range profile and box), with the glove's
+          // latest announcement beside it.
           for (int i = int(run->steps().size()) - 1; i >= 0; --i)
-            if (run->steps()[size_t(i)].announcement) {
+            if (run->steps()[size_t(i)].verification && run->steps()[size_t(i)].verification->verified) {
               run->ShowStep(i);
               break;
             }

@@ -63,6 +63,7 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   slider_ = new QSlider(Qt::Horizontal);
   slider_->setObjectName("run-frame");
   frame_label_ = new QLabel;
+  frame_label_->setMinimumWidth(frame_label_->fontMetrics().horizontalAdvance("frame 00000, 0000.00 s, pan +000 deg") + 8);
   step->addWidget(slider_, 1);
   step->addWidget(frame_label_);
   lv->addLayout(step);
@@ -124,6 +125,7 @@ RunWindow::~RunWindow() { StopLive(); if (child_) child_->waitForFinished(3000);
 
 bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) {
   StopLive();
+  if (scene_->findText(scene) >= 0) scene_->setCurrentText(scene);  // the scene running is the one shown
   const QString dir = QDir::temp().filePath(QString("lintel-run-%1").arg(QCoreApplication::applicationPid()));
   QDir().mkpath(dir);
   recording_path_ = dir + "/live.rec";
@@ -286,11 +288,10 @@ void RunWindow::ShowStep(int index) {
   shown_ = index;
   const RunStep& s = steps_[size_t(index)];
   image_->setPixmap(QPixmap::fromImage(Render(s)).scaled(image_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
-  frame_label_->setText(QString("frame %1, %2 s").arg(s.frame).arg(s.t, 0, 'f', 2));
-  const char* colours[] = {"#2e86c1", "#d68910", "#c0392b"};
   // The pan unit's bearing (+ left): centring turns the camera to a doorway at the side.
-  state_->setText(QString(loop::StateName(s.state)).toUpper() +
-                  (s.pan != 180 ? QString("  pan %1%2 deg").arg(s.pan > 180 ? "+" : "").arg(s.pan - 180) : QString()));
+  frame_label_->setText(QString("frame %1, %2 s, pan %3%4 deg").arg(s.frame).arg(s.t, 0, 'f', 2).arg(s.pan > 180 ? "+" : "").arg(s.pan - 180));
+  const char* colours[] = {"#2e86c1", "#d68910", "#c0392b"};
+  state_->setText(QString(loop::StateName(s.state)).toUpper());
   state_->setStyleSheet(QString("font-size: 16pt; font-weight: bold; color: %1").arg(colours[int(s.state)]));
   // The decisions up to this frame, newest last.
   decisions_->clear();
@@ -304,7 +305,11 @@ void RunWindow::ShowStep(int index) {
       else if (e.kind == "announce")
         text += QString::fromStdString(e.data.value("text", ""));
       else if (e.kind == "state")
-        text += QString::fromStdString(e.data.value("from", "") + " -> " + e.data.value("to", "") + ": " + e.data.value("why", ""));
+        text += QString::fromStdString(e.data.value("from", "") + " -> " + e.data.value("to", "") + ": " + e.data.value("why", "")) +
+                (e.data.contains("centre_pan") ? QString(", centring: pan to %1 deg").arg(e.data["centre_pan"].get<int>() - 180) : QString());
+      else if (e.kind == "aimed")
+        text += QString("camera turned %1 deg in %2 ms: this frame is the laser-off frame")
+                    .arg(e.data.value("pan", 180) - 180).arg(e.data.value("ms", 0.0), 0, 'f', 0);
       else
         text += QString::fromStdString(e.data.value("what", e.data.value("why", "")));
       auto* item = new QListWidgetItem(text);

@@ -8,6 +8,7 @@
 #include "core/param_table.h"
 #include "core/pipeline.h"
 #include "core/preprocess.h"
+#include "core/result_json.h"
 #include "tests/core/test_scenes.h"
 
 namespace lintel {
@@ -30,6 +31,33 @@ TEST(Preprocess, HalvesAndGreys) {
   const cv::Mat w = Preprocess(door.frame);
   EXPECT_EQ(w.size(), cv::Size(320, 240));
   EXPECT_EQ(w.type(), CV_8UC1);
+}
+
+TEST(Preprocess, BrightensOnlyADarkWorkingImageAndLeavesItsInputAlone) {
+  const cv::Mat dark(240, 320, CV_8UC1, cv::Scalar(30));
+  const cv::Mat out = Brighten(dark, 90, 2);
+  EXPECT_EQ(out.at<uint8_t>(10, 10), 60);  // capped at 2x, not 3x
+  EXPECT_EQ(dark.at<uint8_t>(10, 10), 30);
+  EXPECT_EQ(Brighten(dark, 90, 8).at<uint8_t>(10, 10), 90);
+  const cv::Mat bright(240, 320, CV_8UC1, cv::Scalar(120));
+  EXPECT_EQ(Brighten(bright, 90, 3).data, bright.data);  // never darkened: the same image
+  EXPECT_EQ(Brighten(dark, 0, 3).data, dark.data);       // off
+}
+
+TEST(Pipeline, AnUnderexposedDoorIsFoundOnlyWhenTheWorkingImageIsBrightened) {
+  const auto door = test::DrawDoor();
+  cv::Mat dim;
+  door.frame.convertTo(dim, -1, 0.07);  // about a fourteenth of the light: grey levels 4 to 14
+  DetectorParams p;
+  p.geometry.max_gain = 8;
+  const FrameResult with_gain = DetectDoorways(dim, p);
+  p.geometry.gain_to_mean = 0;
+  const FrameResult without = DetectDoorways(dim, p);
+  EXPECT_TRUE(without.doors.empty());
+  ASSERT_EQ(with_gain.doors.size(), 1u);
+  const cv::Rect2f box = DoorBoxesInSource(with_gain, {})[0];
+  EXPECT_NEAR(box.x, door.left_top.x, 6);
+  EXPECT_NEAR(box.x + box.width, door.right_top.x, 6);
 }
 
 TEST(Edges, SobelXMarksJambColumnsOnly) {

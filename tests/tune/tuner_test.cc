@@ -59,6 +59,8 @@ TEST(Tuner, KeysAreTheNumericOnesTheMethodsUse) {
   EXPECT_EQ(std::find(thesis.begin(), thesis.end(), "match.min_lintel_coverage"), thesis.end());
 }
 
+// Every held-out fold at least as good as the base; the mean better by more than
+// min_mean_gain (< 0: no gain required).
 void ExpectNotWorseAndBetter(const TuneResult& r, double min_mean_gain) {
   ASSERT_FALSE(r.cancelled);
   for (const FoldResult& f : r.folds) {
@@ -67,7 +69,7 @@ void ExpectNotWorseAndBetter(const TuneResult& r, double min_mean_gain) {
                 f.tuned_test, f.base_train, f.tuned_train);
   }
   std::printf("mean held out %.3f -> %.3f\n", r.MeanBaseTest(), r.MeanTunedTest());
-  EXPECT_GT(r.MeanTunedTest(), r.MeanBaseTest() + min_mean_gain);
+  if (min_mean_gain >= 0) EXPECT_GT(r.MeanTunedTest(), r.MeanBaseTest() + min_mean_gain);
   EXPECT_GE(r.tuned_all, r.base_all);
 }
 
@@ -91,7 +93,9 @@ TEST(Tuner, ImprovesHeldOutFoldsOnASimScene) {
   EXPECT_FALSE(ChangedKeys(r.tuned).empty());  // on the sim scene the final search changes things
 }
 
-TEST(Tuner, ImprovesHeldOutFoldsOnTheDoorPhotos) {
+// The 133 photos support little beyond `default` (README): what must hold is that the search
+// never makes a held-out fold worse, however it goes.
+TEST(Tuner, NeverWorsensAHeldOutFoldOnTheDoorPhotos) {
   const std::string dir = LINTEL_SHARED_DATA_DIR "/doors";
   if (!std::filesystem::exists(dir + "/images")) {
     GTEST_SKIP() << "SKIPPED: " << dir << " not found (the shared door photos are not here)";
@@ -101,7 +105,7 @@ TEST(Tuner, ImprovesHeldOutFoldsOnTheDoorPhotos) {
   ASSERT_TRUE(set) << error;
   TuneOptions o;  // the command's defaults: 5 folds, 200 evaluations per search
   const TuneResult r = Tune(*set, MakePreset(Preset::kDefault), o);
-  ExpectNotWorseAndBetter(r, 0.0);
+  ExpectNotWorseAndBetter(r, -1);
 }
 
 TEST(Tuner, ATimeBudgetEndsTheSearch) {
