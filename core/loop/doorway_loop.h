@@ -10,7 +10,10 @@
 //             laser off; range; verify every established candidate in view; pan home.
 //   Notify  - a verified doorway within loop.announce_max_m is announced on the glove (its
 //             direction and distance), once per approach and again only when its direction or
-//             distance class changes. A candidate that failed is never announced.
+//             distance class changes. One pattern at a time: news that comes while the glove
+//             plays waits (nearest first), followed at the chair's speed, and is dropped if the
+//             doorway is passed or its next verification fails. A candidate that failed is
+//             never announced.
 //   Safe    - a stalled camera, a lost or silent controller: laser off, say why, wait, resume.
 #pragma once
 
