@@ -113,24 +113,16 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
 
   if (state_ == LoopState::kVerify && aiming_) {
     if ((in.now_s - aim_start_s_) * 1000 > params_.loop.aim_timeout_ms) {
-      out.events.push_back({in.now_s, "verify", {{"track", verify_track_}, {"verified", false},
-                                                 {"reason", "timed out: the pan unit did not reach " + std::to_string(pan_target_) + " deg"}}});
-      if (Track* t = tracker_.Find(verify_track_)) t->last_try_s = in.now_s;
       aiming_ = false;
-      Enter(LoopState::kSearch, in.now_s, "centring timed out", &out);
-      PanHome(&out);
+      TimedOut("the pan unit did not reach " + std::to_string(pan_target_) + " deg", "centring timed out", in.now_s, &out);
       return out;
     }
   } else if (state_ == LoopState::kVerify) {
     if (in.devices.laser_on == std::optional<bool>(true) && !laser_seen_on_s_) laser_seen_on_s_ = in.now_s;
     if ((in.now_s - verify_start_s_) * 1000 > params_.loop.verify_timeout_ms) {
       const std::string why = laser_seen_on_s_ ? "no laser-on frame in time" : "the controller did not report the laser on";
-      out.events.push_back({in.now_s, "verify", {{"track", verify_track_}, {"verified", false}, {"reason", "timed out: " + why}}});
       SetLaser(false, in.now_s, &out);
-      // A device that did not answer says nothing about the candidate: no failure counted.
-      if (Track* t = tracker_.Find(verify_track_)) t->last_try_s = in.now_s;
-      Enter(LoopState::kSearch, in.now_s, "verification timed out", &out);
-      PanHome(&out);
+      TimedOut(why, "verification timed out", in.now_s, &out);
       return out;
     }
   }
@@ -149,6 +141,14 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
   else if (PanSteady(in))  // a frame taken while the camera turns is blurred and moving: skipped
     OnCleanFrame(in, &out);
   return out;
+}
+
+void DoorwayLoop::TimedOut(const std::string& why, const std::string& state_why, double now_s, StepOutput* out) {
+  out->events.push_back({now_s, "verify", {{"track", verify_track_}, {"verified", false}, {"reason", "timed out: " + why}}});
+  // A device that did not answer says nothing about the candidate: no failure counted.
+  if (Track* t = tracker_.Find(verify_track_)) t->last_try_s = now_s;
+  Enter(LoopState::kSearch, now_s, state_why, out);
+  PanHome(out);
 }
 
 bool DoorwayLoop::PanSteady(const StepInput& in) const {
@@ -243,11 +243,11 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   trigger_time_s_ = f.time_s;
   // A candidate near the edge of the view is measured centred: the laser must see the wall on
   // both sides of it, and the outer side may be out of view.
-  const int aim = kPanAhead + int(std::lround(std::clamp(ColumnBearing(model_, pick->box.x + pick->box.width / 2) + (in.devices.pan - kPanAhead),
-                                                          -p.pan_limit_deg, p.pan_limit_deg)));
+  const double bearing = ColumnBearing(model_, pick->box.x + pick->box.width / 2);  // camera frame
+  const int aim = kPanAhead + int(std::lround(std::clamp(bearing + (in.devices.pan - kPanAhead), -p.pan_limit_deg, p.pan_limit_deg)));
   // One that failed before is measured centred whatever its place: its wall may have been out of
   // view, and the centred view is the best measurement there is.
-  const bool retry = pick->failures > 0 && p.centre_pan && std::abs(ColumnBearing(model_, pick->box.x + pick->box.width / 2)) > p.centre_retry_deg;
+  const bool retry = pick->failures > 0 && p.centre_pan && std::abs(bearing) > p.centre_retry_deg;
   centred_ = (NeedsCentring(pick->box) || retry) && std::abs(aim - in.devices.pan) > 2;
   Enter(LoopState::kVerify, f.time_s, "track " + std::to_string(pick->id) + " persisted " + std::to_string(pick->hits) + " frames", out);
   out->events.back().data["trigger_frame"] = f.index;
@@ -276,8 +276,10 @@ void DoorwayLoop::OnLaserFrame(const StepInput& in, StepOutput* out) {
 }
 
 void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput* out) {
-  if (Track* track = tracker_.Find(verify_track_)) track->last_try_s = in.now_s;
-  if (!last_off_) return;
+  if (!last_off_) {  // nothing to pair with (cannot happen once a search frame was seen)
+    if (Track* track = tracker_.Find(verify_track_)) track->last_try_s = in.now_s;
+    return;
+  }
   const CameraFrame& off = *last_off_;
   const LoopParams& p = params_.loop;
   // The laser line crosses the whole view, so one flash measures every established candidate
@@ -322,7 +324,7 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
       if (track) {
         ++track->failures;
         // Its doorway failed now: any news of it still waiting for the glove is dropped.
-        std::erase_if(pending_, [&](const Pending& x) { return x.doorway == track->doorway; });
+        std::erase_if(pending_, [&](const Pending& x) { return x.news.doorway == track->doorway; });
       }
       failed_.push_back({box, in.now_s, track ? track->failures : 1});
       continue;
@@ -339,14 +341,24 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
       continue;
     }
     const devices::Direction dir = devices::DirectionOfBearing(bearing);
-    if (d.announced_direction == dir && d.announced_class == DistanceClass(v.distance_m, p)) continue;  // said already
+    if (d.Said(dir, DistanceClass(v.distance_m, p))) continue;
     if (!in.devices.glove_ok) {
       out->events.push_back({in.now_s, "skip", {{"why", "glove not connected: doorway not announced"}, {"doorway", d.id}}});
       continue;
     }
     // Due: announced now, or from the memory as soon as the glove has finished its pattern.
-    std::erase_if(pending_, [&](const Pending& x) { return x.doorway == d.id; });
-    pending_.push_back({d.id, trigger_frame_, trigger_time_s_, off.index, in.now_s, v.width_m, v.distance_m, bearing, centred_});
+    std::erase_if(pending_, [&](const Pending& x) { return x.news.doorway == d.id; });
+    Announcement a;
+    a.doorway = d.id;
+    a.width_m = v.width_m;
+    // Latency runs from the frame the verification was decided on (before any centring).
+    a.trigger_frame = trigger_frame_;
+    a.trigger_time_s = trigger_time_s_;
+    a.centred = centred_;
+    a.measured_frame = off.index;
+    a.measured_distance_m = v.distance_m;
+    a.measured_bearing_deg = bearing;
+    pending_.push_back({a, in.now_s});
     news = true;
   }
   if (news) AnnouncePending(in, out);
@@ -364,10 +376,10 @@ void DoorwayLoop::AnnouncePending(const StepInput& in, StepOutput* out) {
   };
   std::optional<Now> pick;
   for (size_t i = 0; i < pending_.size();) {
-    Doorway* d = memory_.Find(pending_[i].doorway);
+    Doorway* d = memory_.Find(pending_[i].news.doorway);
     const double z = d ? d->z - p.chair_speed * (in.now_s - d->seen_s) : 0;
     if (z <= 0) {
-      out->events.push_back({in.now_s, "skip", {{"why", "doorway passed before the glove was free"}, {"doorway", pending_[i].doorway}}});
+      out->events.push_back({in.now_s, "skip", {{"why", "doorway passed before the glove was free"}, {"doorway", pending_[i].news.doorway}}});
       pending_.erase(pending_.begin() + std::ptrdiff_t(i));
       continue;
     }
@@ -379,22 +391,13 @@ void DoorwayLoop::AnnouncePending(const StepInput& in, StepOutput* out) {
   const Pending x = pending_[pick->i];
   pending_.erase(pending_.begin() + std::ptrdiff_t(pick->i));
   Doorway& d = *pick->d;
-  Announcement a;
-  a.doorway = x.doorway;
+  Announcement a = x.news;
   a.time_s = in.now_s;
   a.distance_m = pick->distance_m;
   a.bearing_deg = pick->bearing_deg;
-  a.width_m = x.width_m;
   a.direction = devices::DirectionOfBearing(a.bearing_deg);
   a.distance_class = DistanceClass(a.distance_m, p);
-  if (d.announced_direction == a.direction && d.announced_class == a.distance_class) return;  // said already
-  // Latency runs from the frame the verification was decided on (before any centring).
-  a.trigger_frame = x.trigger_frame;
-  a.trigger_time_s = x.trigger_time_s;
-  a.measured_frame = x.measured_frame;
-  a.measured_distance_m = x.distance_m;
-  a.measured_bearing_deg = x.bearing_deg;
-  a.centred = x.centred;
+  if (d.Said(a.direction, a.distance_class)) return;
   a.waited_s = in.now_s - x.verified_s;
   d.announced_direction = a.direction;
   d.announced_class = a.distance_class;

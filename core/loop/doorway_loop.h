@@ -122,6 +122,8 @@ class DoorwayLoop {
   bool NeedsCentring(const cv::Rect2f& box) const;  // its outer jamb near the edge of the view
   void StartLaser(const CameraFrame& f, StepOutput* out);
   void AnnouncePending(const StepInput& in, StepOutput* out);
+  // A verification the devices did not let finish: said why, back to Search, no failure counted.
+  void TimedOut(const std::string& why, const std::string& state_why, double now_s, StepOutput* out);
 
   DetectorParams params_;
   LaserModel model_;
@@ -163,11 +165,8 @@ class DoorwayLoop {
   double glove_busy_until_s_ = -1e9;  // the pattern last sent ends then
   // Verified doorways whose news waits for the glove (one pattern at a time, nearest first).
   struct Pending {
-    int doorway, trigger_frame;
-    double trigger_time_s;
-    int measured_frame;
-    double verified_s, width_m, distance_m, bearing_deg;
-    bool centred;
+    Announcement news;  // as measured; where it is now is filled in when it is said
+    double verified_s;
   };
   std::vector<Pending> pending_;
   std::optional<LaserFrame> last_laser_;
