@@ -7,6 +7,7 @@ packages=(
   libopencv-dev nlohmann-json3-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-qpa-plugins libgl1-mesa-dev fonts-dejavu-core
+  libqt6opengl6-dev  # Qt6Charts needs it; only a Recommends of qt6-base-dev
   libceres-dev clang libclang-rt-14-dev
   xvfb xauth
   qemu-system-x86 busybox-static binutils  # the V4L2 test boots vivid in a VM
