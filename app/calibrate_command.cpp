@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "calibration/laser_calibration.h"
 #include "core/atomic_file.h"
+#include "core/util/json_read.h"
 #include "core/laser/laser_frame.h"
 
 namespace lintel {
@@ -18,15 +19,16 @@ using nlohmann::json;
 
 std::optional<std::vector<LaserCalibration::Sample>> LoadSamples(const std::string& path,
                                                                  std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = path + ": cannot open";
+  std::string text;
+  if (!ReadFileBounded(path, kMaxJsonFileBytes, &text, error)) return std::nullopt;
+  std::string parse_error;
+  const std::optional<json> parsed = ParseJsonStrict(text, &parse_error);
+  if (!parsed) {
+    *error = path + ": " + parse_error;
     return std::nullopt;
   }
-  std::stringstream text;
-  text << in.rdbuf();
   try {
-    const json root = json::parse(text.str());
+    const json& root = *parsed;
     const json& list = root.is_array() ? root : root.at("samples");
     std::vector<LaserCalibration::Sample> out;
     for (size_t i = 0; i < list.size(); ++i) {

@@ -8,21 +8,19 @@
 #include "app/commands.h"
 #include "core/bookmarks.h"
 #include "core/frame_cache.h"
+#include "core/util/json_read.h"
 #include "core/pipeline.h"
 #include "core/result_json.h"
 
 namespace lintel {
 
 int RunCheck(const CliOptions& o, const Config& config) {
-  std::ifstream in(o.bookmarks_file, std::ios::binary);
-  if (!in) {
-    std::cerr << "lintel: " << o.bookmarks_file << ": cannot open\n";
+  std::string text, error;
+  if (!ReadFileBounded(o.bookmarks_file, kMaxJsonFileBytes, &text, &error)) {
+    std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string error;
-  const auto file = ParseBookmarks(text.str(), o.bookmarks_file, &error);
+  const auto file = ParseBookmarks(text, o.bookmarks_file, &error);
   if (!file) {
     std::cerr << "lintel: " << error << "\n";
     return kExitUsage;

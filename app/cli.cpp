@@ -1,4 +1,5 @@
 // argv parsing for the runner and its sub-commands.
+#include <cmath>
 #include "app/cli.h"
 
 #include <charconv>
@@ -14,9 +15,10 @@ bool ParseInt(const std::string& text, int* out) {
   return ec == std::errc() && ptr == text.data() + text.size();
 }
 
+// Whole string, finite: "nan" and "inf" are not numbers a flag can mean.
 bool ParseDouble(const std::string& text, double* out) {
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
-  return ec == std::errc() && ptr == text.data() + text.size();
+  return ec == std::errc() && ptr == text.data() + text.size() && std::isfinite(*out);
 }
 
 }  // namespace
@@ -336,8 +338,8 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       if (!(v = need(i, a))) return std::nullopt;
       char* end = nullptr;
       o.duration_s = std::strtod(v->c_str(), &end);
-      if (end == v->c_str() || *end || o.duration_s < 0) {
-        *error = "--duration: expected seconds, got '" + *v + "'";
+      if (end == v->c_str() || *end || !std::isfinite(o.duration_s) || o.duration_s < 0) {
+        *error = "--duration: expected seconds (finite, not negative), got '" + *v + "'";
         return std::nullopt;
       }
     } else if (!command_seen && (a == "run" || a == "eval" || a == "tune" || a == "sheet" || a == "check" ||

@@ -10,6 +10,7 @@
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/atomic_file.h"
+#include "core/image_file.h"
 #include "core/eval.h"
 #include "core/metrics/set_metrics.h"
 #include "core/frame_source.h"
@@ -83,7 +84,7 @@ int RunEval(const CliOptions& o, const Config& config) {
     if (!o.save_dir.empty()) {
       std::error_code ec;
       fs::create_directories(o.save_dir, ec);
-      const CameraFrame camera = ToCameraFrame(cv::imread(path, cv::IMREAD_COLOR), o.frame_fit);
+      const CameraFrame camera = ToCameraFrame(ReadImageFile(path, &error), o.frame_fit);
       SaveEvalImage((fs::path(o.save_dir) / (fs::path(path).stem().string() + ".png")).string(),
                     camera.image, item->scale, item->labels, detections, o.min_iou);
     }

@@ -1,4 +1,6 @@
-// A signal only sets a flag; the frame loop checks it between frames.
+// A signal only sets a flag; the frame loop checks it between frames. SIGHUP (an ssh session
+// to the chair dropped) and SIGPIPE (`lintel ... | head`) stop a run the way SIGTERM does:
+// the laser off, the summary written, the exit code said; never a silent death.
 #include "app/interrupt.h"
 
 #include <atomic>
@@ -17,8 +19,7 @@ void InstallInterruptHandlers() {
   struct sigaction action = {};
   action.sa_handler = OnSignal;
   sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) sigaction(s, &action, nullptr);
 }
 
 bool InterruptRequested() { return g_interrupted.load(); }

@@ -12,7 +12,7 @@
 
 #include "app/commands.h"
 #include "app/interrupt.h"
-#include "app/loop_score.h"
+#include "core/loop/loop_score.h"
 #include "core/atomic_file.h"
 #include "core/devices/controller.h"
 #include "core/devices/glove.h"
@@ -20,6 +20,7 @@
 #include "core/frame_source.h"
 #include "core/loop/doorway_loop.h"
 #include "core/loop/frame_grabber.h"
+#include "core/loop/laser_account.h"
 #include "core/loop/recording.h"
 #include "core/sim/device_server.h"
 #include "core/sim/scene_json.h"
@@ -49,7 +50,7 @@ double Percentile(std::vector<double> v, double q) {
 
 // A scheduled fault of the simulated devices: KIND@START[+DURATION], seconds from the start.
 struct SimFault {
-  std::string kind;  // unplug, stall, noise, laser-dead
+  std::string kind;  // unplug, stall, noise, laser-dead, laser-forge
   double start = 0, duration = 0;
   bool begun = false, ended = false;
 };
@@ -62,46 +63,40 @@ std::optional<SimFault> ParseFault(const std::string& s, std::string* error) {
     return std::nullopt;
   }
   f.kind = s.substr(0, at);
-  if (f.kind != "unplug" && f.kind != "stall" && f.kind != "noise" && f.kind != "laser-dead") {
-    *error = "--sim-fault " + s + ": KIND is unplug, stall, noise or laser-dead";
+  if (f.kind != "unplug" && f.kind != "stall" && f.kind != "noise" && f.kind != "laser-dead" && f.kind != "laser-forge") {
+    *error = "--sim-fault " + s + ": KIND is unplug, stall, noise, laser-dead or laser-forge";
     return std::nullopt;
   }
   const std::string rest = s.substr(at + 1);
   const auto plus = rest.find('+');
-  try {
-    f.start = std::stod(rest.substr(0, plus));
-    f.duration = plus == std::string::npos ? 0 : std::stod(rest.substr(plus + 1));
-  } catch (...) {
-    *error = "--sim-fault " + s + ": START and DURATION are seconds";
+  // Whole strings, finite, not negative: "1x", "nan", "-2" are refused, not half-read.
+  auto seconds = [](const std::string& text, double* out) {
+    char* end = nullptr;
+    *out = std::strtod(text.c_str(), &end);
+    return !text.empty() && end && *end == '\0' && std::isfinite(*out) && *out >= 0;
+  };
+  if (!seconds(rest.substr(0, plus), &f.start) ||
+      (plus != std::string::npos && !seconds(rest.substr(plus + 1), &f.duration))) {
+    *error = "--sim-fault " + s + ": START and DURATION are seconds, finite and not negative";
     return std::nullopt;
   }
   return f;
 }
 
-// Writes JSON lines to FILE.partial and renames it at the end (a finished run replaces an
-// older log; an interrupted one keeps its lines in .partial).
+// JSON lines to FILE.partial, renamed over FILE when the session ends with its summary (a
+// session stopped by a signal ends that way too); a failed write keeps the old FILE.
 class JsonLog {
  public:
   bool Open(const std::string& path, std::string* error) {
-    path_ = path;
-    if (path.empty()) return true;
-    out_.open(path + ".partial", std::ios::trunc);
-    if (!out_) *error = path + ".partial: cannot open for writing";
-    return bool(out_);
+    return path.empty() || out_.Open(path, error);
   }
   void Write(const nlohmann::json& j) {
-    if (out_) out_ << j.dump() << "\n";
+    if (out_.is_open()) out_.Write(j.dump() + "\n");
   }
-  void Close() {
-    if (!out_) return;
-    out_.close();
-    std::error_code ec;
-    fs::rename(path_ + ".partial", path_, ec);
-  }
+  bool Close(std::string* error) { return !out_.is_open() || out_.Commit(error); }
 
  private:
-  std::string path_;
-  std::ofstream out_;
+  OutputFile out_;
 };
 
 }  // namespace
@@ -120,6 +115,11 @@ int RunLoop(const CliOptions& o, const Config& given) {
     faults.push_back(*f);
   }
   const bool simulated = o.source.rfind("sim:", 0) == 0;
+  if (!o.sim.sim_link.empty()) {
+    std::cerr << "lintel: loop --sim-link: the loop starts its own simulated devices for a sim: source "
+                 "and uses the config's devices otherwise; --sim-link is for the detect runner\n";
+    return kExitUsage;
+  }
   if (!simulated && !faults.empty()) {
     std::cerr << "lintel: --sim-fault needs the simulated devices (a sim: source)\n";
     return kExitUsage;
@@ -135,7 +135,15 @@ int RunLoop(const CliOptions& o, const Config& given) {
   if (!calibration) return kExitCheckFailed;
   const LaserCalibration cal = *calibration;
 
-  // Devices: the simulated ones on ptys, or the chair's from the config.
+  // Devices: the simulated ones on ptys, or the chair's from the config. Their folder goes
+  // when the run ends (declared first, so it is removed after the server has closed).
+  struct RemovedAtExit {
+    std::string dir;
+    ~RemovedAtExit() {
+      std::error_code ec;
+      if (!dir.empty()) fs::remove_all(dir, ec);
+    }
+  } sim_dir;
   std::unique_ptr<sim::DeviceServer> server;
   std::string controller_port, glove_port, error;
   SourceOptions options = o.sim;
@@ -147,6 +155,7 @@ int RunLoop(const CliOptions& o, const Config& given) {
     }
     const std::string dir = (fs::temp_directory_path() / ("lintel-loop-" + std::to_string(::getpid()))).string();
     fs::remove_all(dir);
+    sim_dir.dir = dir;
     server = sim::DeviceServer::Start({dir, *scene.scene, {}, ""}, &error);
     if (!server) {
       std::cerr << "lintel: simulated devices: " << error << "\n";
@@ -222,10 +231,9 @@ int RunLoop(const CliOptions& o, const Config& given) {
   std::vector<double> latencies_ms, centred_ms, glove_wait_ms;
   int announcements = 0, verifications = 0, verified = 0, faults_logged = 0, frames = 0;
   std::map<std::string, int> fault_kinds;
-  // The laser's reported on-time, for the duty cycle (max over any window) and the total.
-  std::vector<std::pair<double, double>> laser_spans;
-  double laser_on_since = -1;  // < 0: off
-  double laser_max_span_s = 0;
+  // The laser's on-time from the controller's reports, for the duty cycle and the total.
+  loop::LaserAccount laser(t0, config.devices.safety.laser_lease_s, config.detector.loop.duty_window_s);
+  size_t uncommanded_seen = 0;
   std::string camera_error;
   loop::StepInput last_input;
 
@@ -265,6 +273,10 @@ int RunLoop(const CliOptions& o, const Config& given) {
         if (f.kind == "stall") grabber.StallUntil(now + f.duration);
         if (f.kind == "noise") server->InjectTowardsHost({0x00, 0xFF, 0x81, 0x99, 0x13, 0x81, 0x05, 0x00, 0x07, 0x42});
         if (f.kind == "laser-dead") server->SetLaserDead(true);
+        if (f.kind == "laser-forge") {  // 81 05 00 01 arriving at the controller, not sent by us
+          const auto b = protocol::Encode(protocol::Laser(true));
+          server->InjectTowardsController({b.begin(), b.end()});
+        }
       }
       if (f.begun && !f.ended && t >= f.start + f.duration) {
         f.ended = true;
@@ -295,12 +307,13 @@ int RunLoop(const CliOptions& o, const Config& given) {
       last_report_s = now;
     }
     // Laser as reported (the controller's word, not our command).
-    const bool laser_now = cs.laser == std::optional<bool>(true) && controller.link_ok();
-    if (laser_now && laser_on_since < 0) laser_on_since = now;
-    if (!laser_now && laser_on_since >= 0) {
-      laser_spans.push_back({laser_on_since, now});
-      laser_max_span_s = std::max(laser_max_span_s, now - laser_on_since);
-      laser_on_since = -1;
+    laser.Observe(now, controller.link_ok(), cs.laser);
+    if (cs.uncommanded_laser != uncommanded_seen) {
+      uncommanded_seen = cs.uncommanded_laser;
+      ++faults_logged;
+      ++fault_kinds["laser on without a command"];
+      log.Write({{"t", now - t0}, {"event", "fault"}, {"what", "laser: reported on without a command (a forged or corrupted packet?); switched off"}});
+      std::fprintf(stderr, "lintel: %.2f s  fault: the controller reported the laser on without a command; switched off\n", now - t0);
     }
 
     loop::StepInput in;
@@ -365,25 +378,22 @@ int RunLoop(const CliOptions& o, const Config& given) {
     log_packets(controller.log(), controller.log_serial(), &ctl_seen, "controller");
     log_packets(glove.log(), glove.log_serial(), &glv_seen, "glove");
   }
-  // Whatever stopped the loop: the laser goes off first.
+  // Whatever stopped the loop: the laser goes off first, and the controller confirms it (its
+  // laser switches 30 ms after the command; a link that is down cannot confirm anything).
   controller.SetLaser(false, MonotonicS());
-  // ...and the controller confirms it (its laser switches 30 ms after the command).
-  for (const double until = MonotonicS() + 0.5; controller.link_ok() && controller.state().laser == std::optional<bool>(true) && MonotonicS() < until;)
+  for (const double until = MonotonicS() + 0.5; MonotonicS() < until;) {
     controller.Tick(MonotonicS(), 10);
+    laser.Observe(MonotonicS(), controller.link_ok(), controller.state().laser);
+    if (laser.known_off()) break;
+  }
   const double end = MonotonicS();
-  if (laser_on_since >= 0) laser_spans.push_back({laser_on_since, end});
+  laser.Finish(end);
   log_packets(controller.log(), controller.log_serial(), &ctl_seen, "controller");
   const bool interrupted = InterruptRequested();
+  const bool laser_off_at_end = laser.known_off();
 
-  // The duty cycle over every window of loop.duty_window_s (stepped at 0.1 s).
   const double window = config.detector.loop.duty_window_s;
-  double max_duty = 0, on_total = 0;
-  for (const auto& [a, b] : laser_spans) on_total += b - a;
-  for (double w0 = t0; w0 + window <= end + 1e-9; w0 += 0.1) {
-    double on = 0;
-    for (const auto& [a, b] : laser_spans) on += std::max(0.0, std::min(b, w0 + window) - std::max(a, w0));
-    max_duty = std::max(max_duty, on / window);
-  }
+  const double max_duty = laser.duty_max(), on_total = laser.on_total_s(), laser_max_span_s = laser.longest_on_s();
   auto stats = [](const std::vector<double>& v) {
     return nlohmann::json{{"median", Percentile(v, 0.5)}, {"p95", Percentile(v, 0.95)}, {"max", Percentile(v, 1.0)}, {"n", v.size()}};
   };
@@ -399,7 +409,7 @@ int RunLoop(const CliOptions& o, const Config& given) {
       {"latency_ms", stats(latencies_ms)},
       {"latency_centred_ms", stats(centred_ms)},
       {"glove_wait_ms", stats(glove_wait_ms)},
-      {"laser", {{"duty_max", max_duty}, {"duty_limit", config.detector.loop.laser_duty_max}, {"on_share", (end > t0) ? on_total / (end - t0) : 0}, {"longest_on_s", laser_max_span_s}, {"off_at_end", controller.state().laser != std::optional<bool>(true)}}},
+      {"laser", {{"duty_max", max_duty}, {"duty_limit", config.detector.loop.laser_duty_max}, {"on_share", (end > t0) ? on_total / (end - t0) : 0}, {"longest_on_s", laser_max_span_s}, {"off_at_end", laser_off_at_end}, {"uncommanded_on", controller.state().uncommanded_laser}}},
       {"garbage_bytes", controller.state().garbage_bytes},
       {"bad_packets", controller.state().bad_packets},
       {"interrupted", interrupted},
@@ -432,13 +442,28 @@ int RunLoop(const CliOptions& o, const Config& given) {
                 s.doors_other_width ? (" (" + std::to_string(s.doors_other_width) + " doorways wider or narrower than verification accepts left out)").c_str() : "");
     for (const auto& m : s.missed) std::printf("  missed: %s\n", m.c_str());
   }
+  if (!laser_off_at_end)
+    std::fprintf(stderr, "lintel: the controller did not confirm the laser off at the end (%s); its own lease "
+                 "switches it off %.0f ms after the last renewal if its firmware honours it\n",
+                 controller.link_ok() ? "no report" : "link down", 1000 * config.devices.safety.laser_lease_s);
   log.Write({{"t", end - t0}, {"event", "summary"}, {"summary", summary}});
-  log.Close();
-  if (recording) recording->Close();
-  if (!o.summary_file.empty()) {
-    std::string e;
-    if (!WriteFileAtomically(o.summary_file, summary.dump(2) + "\n", &e)) std::cerr << "lintel: " << e << "\n";
+  // Every output is checked: a failed write exits 2 and names the file; the old one stays.
+  bool written = true;
+  std::string e;
+  if (!log.Close(&e)) {
+    std::cerr << "lintel: " << e << "\n";
+    written = false;
   }
+  if (recording && !recording->Close(&e)) {
+    std::cerr << "lintel: " << e << "\n";
+    written = false;
+  }
+  if (!o.summary_file.empty() && !WriteFileAtomically(o.summary_file, summary.dump(2) + "\n", &e)) {
+    std::cerr << "lintel: " << e << "\n";
+    written = false;
+  }
+  if (!written) return kExitCannotOpen;
+  if (!laser_off_at_end) return kExitCheckFailed;
   return interrupted ? kExitInterrupted : kExitOk;
 }
 

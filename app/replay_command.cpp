@@ -12,24 +12,22 @@ namespace lintel {
 
 int RunReplay(const CliOptions& o, const Config&) {
   std::string error;
-  auto reader = loop::RecordingReader::Open(o.replay_file, &error);
+  bool damaged = false;
+  auto reader = loop::RecordingReader::Open(o.replay_file, &error, &damaged);
   if (!reader) {
     std::cerr << "lintel: " << error << "\n";
-    return kExitCannotOpen;
+    return damaged ? kExitPartial : kExitCannotOpen;
   }
   const loop::RecordingHeader& h = reader->header();
   const ConfigLoad load = ParseConfig(h.config_json, o.replay_file + " (its config)", Config{});
   if (!load.config || !load.config->calibration) {
     std::cerr << "lintel: " << (load.errors.empty() ? o.replay_file + ": the config has no calibration" : load.errors.front()) << "\n";
-    return kExitCannotOpen;
+    return kExitPartial;  // the recording is there, but what it holds is damaged
   }
-  std::ofstream log;
-  if (!o.log_file.empty()) {
-    log.open(o.log_file, std::ios::trunc);
-    if (!log) {
-      std::cerr << "lintel: " << o.log_file << ": cannot open for writing\n";
-      return kExitCannotOpen;
-    }
+  OutputFile log;
+  if (!o.log_file.empty() && !log.Open(o.log_file, &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
   }
   loop::DoorwayLoop machine(load.config->detector, load.config->calibration->model);
   int steps = 0, frames = 0, packets = 0, announcements = 0;
@@ -48,7 +46,7 @@ int RunReplay(const CliOptions& o, const Config&) {
     for (const loop::LoopEvent& e : out.events) {
       nlohmann::json j = e.ToJson();
       j["t"] = e.time_s - h.t0;
-      if (log) log << j.dump() << "\n";
+      if (log.is_open()) log.Write(j.dump() + "\n");
     }
     if (out.announcement) {
       ++announcements;
@@ -56,6 +54,11 @@ int RunReplay(const CliOptions& o, const Config&) {
     }
   }
   std::printf("%d steps, %d frames, %d packets, %d announcements\n", steps, frames, packets, announcements);
+  std::string write_error;
+  if (log.is_open() && !log.Commit(&write_error)) {
+    std::cerr << "lintel: " << write_error << "\n";
+    return kExitCannotOpen;
+  }
   if (!error.empty()) {
     std::cerr << "lintel: " << error << " (replayed up to there)\n";
     return kExitPartial;

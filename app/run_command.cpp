@@ -47,39 +47,31 @@ int RunDetect(const CliOptions& o, const Config& config) {
       return kExitCannotOpen;
     }
   }
-  // Results go to a temporary file renamed over --out at the end, so an earlier good file is
-  // replaced only by a complete one (an interrupted or failed run still keeps what it did).
-  const std::string partial = o.out.empty() ? "" : o.out + ".partial";
-  std::ofstream file;
-  if (!partial.empty()) {
-    file.open(partial, std::ios::trunc);
-    if (!file) {
-      std::cerr << "lintel: " << partial << ": cannot open for writing\n";
-      return kExitCannotOpen;
-    }
+  // Results go to FILE.partial, renamed over --out only when the run finishes, so an earlier
+  // good file is replaced only by a complete one (an interrupted or failed run keeps its lines
+  // in .partial). "-", a device or a FIFO is written straight through.
+  OutputFile out;
+  if (!out.Open(o.out.empty() ? "-" : o.out, &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
   }
-  std::ostream& out = partial.empty() ? std::cout : file;
   // A synthetic source is scored against its ground truth; the readable report goes to
   // standard output when the JSON lines go to a file, else to standard error.
   SimSource* sim = dynamic_cast<SimSource*>(source.get());
-  std::FILE* report = o.out.empty() ? stderr : stdout;
+  std::FILE* report = o.out.empty() || o.out == "-" ? stderr : stdout;
   const SimScoreRules rules{o.min_iou, o.hard_negative_iou};
   SimEvalSummary summary;
-  std::ofstream truth_file;
-  const std::string truth_partial = o.truth_out.empty() ? "" : o.truth_out + ".partial";
-  if (!o.truth_out.empty()) {
-    truth_file.open(truth_partial, std::ios::trunc);
-    if (!truth_file) {
-      std::cerr << "lintel: " << truth_partial << ": cannot open for writing\n";
-      return kExitCannotOpen;
-    }
+  OutputFile truth_file;
+  if (!o.truth_out.empty() && !truth_file.Open(o.truth_out, &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
   }
 
   InstallInterruptHandlers();
   Progress progress(source->FrameCount(), !o.quiet && !sim);
   int exit_code = kExitOk;
-  int frames = 0, errors = 0;
-  while (!InterruptRequested() && (o.max_frames < 0 || frames < o.max_frames)) {
+  int frames = 0, errors = 0, unsaved = 0;
+  while (!InterruptRequested() && (o.max_frames < 0 || frames < o.max_frames) && out.ok() && truth_file.ok()) {
     FrameRead read = source->Read();
     if (read.status == FrameRead::Status::kEnd) break;
     if (read.status == FrameRead::Status::kError) {
@@ -103,16 +95,22 @@ int RunDetect(const CliOptions& o, const Config& config) {
                       {"trap_hits", score.trap_hits}};
       if (!o.quiet)
         std::fprintf(report, "%s\n", SimFrameLine(sim->LastTruth(), score, boxes).c_str());
-      if (truth_file) truth_file << sim::TruthToJson(sim->LastTruth()).dump() << "\n";
+      if (truth_file.is_open()) truth_file.Write(sim::TruthToJson(sim->LastTruth()).dump() + "\n");
     }
-    out << line.dump() << "\n";
-    out.flush();
+    out.Write(line.dump() + "\n");
+    out.Flush();  // line by line: a follower (or a kill) sees every finished frame
     if (o.save_every > 0 && read.index % o.save_every == 0) {
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%06d.png", read.index);
       const std::string path = (std::filesystem::path(o.save_dir) / name).string();
-      if (!cv::imwrite(path, DrawComposite(camera.image, result))) {
+      bool saved = false;
+      try {
+        saved = cv::imwrite(path, DrawComposite(camera.image, result));
+      } catch (const cv::Exception&) {
+      }
+      if (!saved) {
         std::cerr << "\nlintel: " << path << ": cannot write composite\n";
+        ++unsaved;
       }
     }
     ++frames;
@@ -120,31 +118,35 @@ int RunDetect(const CliOptions& o, const Config& config) {
   }
   progress.Finish(frames);
   if (sim && !o.quiet) PrintSimSummary(report, source->Description(), summary, rules);
-  if (truth_file) {
-    truth_file.close();
-    std::error_code ec;
-    std::filesystem::rename(truth_partial, o.truth_out, ec);
-    if (ec) std::cerr << "lintel: " << o.truth_out << ": " << ec.message() << "\n";
-  }
-  if (!partial.empty()) {
-    file.close();
-    std::error_code ec;
-    std::filesystem::rename(partial, o.out, ec);
-    if (ec) {
-      std::cerr << "lintel: " << o.out << ": cannot rename results into place: " << ec.message()
-                << " (results kept in " << partial << ")\n";
-      return kExitCannotOpen;
+  // Only a finished run replaces the old files; a failed write or a signal leaves them as
+  // they were, with this run's lines in .partial.
+  const bool interrupted = InterruptRequested();
+  bool written = true;
+  for (OutputFile* f : {&out, &truth_file}) {
+    if (!f->is_open()) continue;
+    if (interrupted && f->ok()) {
+      const std::string kept = f->Abandon();
+      if (kept != "standard output" && kept != f->path())
+        std::cerr << "lintel: interrupted: " << f->path() << " left as it was; this run's lines are in " << kept << "\n";
+    } else if (!f->Commit(&error)) {
+      std::cerr << "lintel: " << error << "\n";
+      written = false;
     }
   }
+  if (!written) return kExitCannotOpen;
   if (!o.quiet) {
     std::cerr << "lintel: " << frames << " frames from " << source->Description();
     if (errors) std::cerr << ", " << errors << " unreadable";
     if (!o.out.empty()) std::cerr << " -> " << o.out;
     std::cerr << "\n";
   }
-  if (InterruptRequested()) {
+  if (interrupted) {
     std::cerr << "lintel: interrupted; " << frames << " frames written\n";
     return kExitInterrupted;
+  }
+  if (unsaved) {
+    std::cerr << "lintel: " << unsaved << " composites could not be written to " << o.save_dir << "\n";
+    return kExitCannotOpen;
   }
   return exit_code;
 }

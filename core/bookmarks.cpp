@@ -1,6 +1,7 @@
 #include "core/bookmarks.h"
 
 #include "core/coverage_match.h"
+#include "core/util/json_read.h"
 
 namespace lintel {
 
@@ -46,13 +47,13 @@ std::string BookmarksToJson(const BookmarkFile& f) {
 
 std::optional<BookmarkFile> ParseBookmarks(const std::string& text, const std::string& origin,
                                            std::string* error) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    *error = origin + ": not valid JSON (" + std::string(e.what()) + ")";
+  std::string parse_error;
+  const std::optional<json> parsed = ParseJsonStrict(text, &parse_error);
+  if (!parsed) {
+    *error = origin + ": " + parse_error;
     return std::nullopt;
   }
+  const json& root = *parsed;
   try {
     if (root.value("lintel_bookmarks_version", 0) != kBookmarksVersion) {
       *error = origin + ": lintel_bookmarks_version: expected " + std::to_string(kBookmarksVersion);

@@ -7,26 +7,13 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/util/json_read.h"
 #include "core/param_table.h"
 
 namespace lintel {
 namespace {
 
 using nlohmann::json;
-
-// Line and column (1-based) of a byte offset, for JSON syntax errors.
-std::string LineColumn(const std::string& text, size_t byte) {
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
 
 std::string TypeName(const json& value) { return value.type_name(); }
 
@@ -121,13 +108,13 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
   auto problem = [&](const std::string& path, const std::string& message) {
     load.errors.push_back(origin + ": " + path + (path.empty() ? "" : ": ") + message);
   };
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    problem("", "not valid JSON at " + LineColumn(text, e.byte ? e.byte - 1 : 0));
+  std::string parse_error;
+  const std::optional<json> parsed = ParseJsonStrict(text, &parse_error);
+  if (!parsed) {
+    problem("", parse_error);
     return load;
   }
+  json root = *parsed;
   if (!root.is_object()) {
     problem("", "the top level must be an object, got " + TypeName(root));
     return load;
@@ -214,15 +201,13 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
 }
 
 ConfigLoad LoadConfigFile(const std::string& path, const Config& base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text, error;
+  if (!ReadFileBounded(path, kMaxJsonFileBytes, &text, &error)) {
     ConfigLoad load;
-    load.errors.push_back(path + ": cannot open for reading");
+    load.errors.push_back(error);
     return load;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseConfig(text.str(), path, base);
+  return ParseConfig(text, path, base);
 }
 
 std::string ConfigToJson(const Config& config) {

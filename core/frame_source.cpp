@@ -7,6 +7,7 @@
 #include <opencv2/videoio.hpp>
 #include <system_error>
 
+#include "core/image_file.h"
 #include "core/sim_source.h"
 
 namespace lintel {
@@ -40,10 +41,11 @@ class ImageListSource : public FrameSource {
     r.index = static_cast<int>(next_);
     const std::string& file = files_[next_++];
     r.name = fs::path(file).filename().string();
-    r.image = cv::imread(file, cv::IMREAD_COLOR);
+    std::string error;
+    r.image = ReadImageFile(file, &error);
     if (r.image.empty()) {
       r.status = FrameRead::Status::kError;
-      r.error = file + ": frame " + std::to_string(r.index) + ": cannot decode image";
+      r.error = error + " (frame " + std::to_string(r.index) + ")";
       return r;
     }
     r.status = FrameRead::Status::kFrame;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 
 namespace lintel::devices {
@@ -80,7 +81,9 @@ std::unique_ptr<Transport> OpenSerial(const std::string& path, std::string* erro
 }
 
 Controller::Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits)
-    : link_(std::move(link)), limits_(limits) {}
+    : link_(std::move(link)), limits_(limits) {
+  if (link_ && link_->IsOpen()) Send(protocol::LaserLease(int(std::lround(limits_.laser_lease_s * 1000))), 0);
+}
 
 Controller::~Controller() {
   if (link_ && link_->IsOpen()) Send(protocol::Laser(false), now_s_);  // never left on
@@ -106,12 +109,17 @@ void Controller::Attach(std::unique_ptr<Transport> link, double now_s) {
   error_.clear();
   pending_pan_.reset();
   pending_tilt_.reset();
+  const size_t uncommanded = state_.uncommanded_laser;
   state_ = {};
+  state_.uncommanded_laser = uncommanded;
+  stray_on_ = false;
   state_.garbage_bytes = garbage_before_;
   state_.bad_packets = bad_before_;
   state_.packets = packets_before_;
   laser_on_ = false;
+  Send(protocol::LaserLease(int(std::lround(limits_.laser_lease_s * 1000))), now_s);
   Send(protocol::Laser(false), now_s);
+  laser_off_sent_s_ = now_s;
 }
 
 void Controller::Detach() {
@@ -123,13 +131,17 @@ void Controller::Detach() {
 }
 
 void Controller::Send(const protocol::Packet& p, double now_s) {
+  // Logged as sent only once written: a packet for a link that is down never left the host.
+  const auto bytes = protocol::Encode(p);
+  if (!link_ || failed_ || !link_->Write(bytes)) {
+    failed_ = true;
+    if (link_ && !link_->error().empty()) error_ = link_->error();
+    if (error_.empty()) error_ = "no link";
+    return;
+  }
   Log(now_s, true, p);
   last_sent_[p.type] = p;
-  const auto bytes = protocol::Encode(p);
-  if (!link_ || !link_->Write(bytes)) {
-    failed_ = true;
-    error_ = link_ ? link_->error() : "no link";
-  }
+  if (p.type == uint8_t(protocol::PacketType::kLaser)) (p.payload ? laser_renewed_s_ : laser_off_sent_s_) = now_s;
 }
 
 void Controller::SetPan(int degrees) {
@@ -163,6 +175,8 @@ void Controller::Tick(double now_s, int read_timeout_ms) {
   now_s_ = now_s;
   // The on-time interlock: whatever the caller does or forgets, the laser goes off.
   if (laser_on_ && now_s - laser_since_s_ >= limits_.laser_max_on_s) SetLaser(false, now_s);
+  // The lease: renewed three times per lease, so one lost packet does not switch it off.
+  if (laser_on_ && now_s - laser_renewed_s_ >= limits_.laser_lease_s / 3) Send(protocol::Laser(true), now_s);
   if (now_s - last_servo_s_ >= limits_.servo_interval_s && (pending_pan_ || pending_tilt_)) {
     if (pending_pan_) Send(protocol::PanFixed(*pending_pan_), now_s);
     if (pending_tilt_) Send(protocol::TiltFixed(*pending_tilt_), now_s);
@@ -202,8 +216,22 @@ void Controller::Tick(double now_s, int read_timeout_ms) {
       state_.pan = p.payload;
     else if (type == PacketType::kTiltFixed)
       state_.tilt = p.payload;
-    else if (type == PacketType::kLaser)
+    else if (type == PacketType::kLaser) {
       state_.laser = p.payload == 1;
+      // On, though the host said off (a forged or corrupted command, a firmware fault): off
+      // again now, and counted. The grace covers an "on" report sent before our off arrived.
+      if (p.payload == 1 && !laser_on_ && now_s - laser_off_sent_s_ > kReportGraceS) {
+        if (!stray_on_) {  // one fault per episode, however many reports it spans
+          ++state_.uncommanded_laser;
+          log_.push_back({now_s, false, p, "fault: laser reported on without a command; switched off", true, 0});
+          ++log_serial_;
+        }
+        stray_on_ = true;
+        Send(protocol::Laser(false), now_s);
+      }
+      if (p.payload == 0) stray_on_ = false;
+    } else if (type == PacketType::kLaserLease)
+      state_.lease_ms = p.payload;
     else if (type == PacketType::kGyroscope)
       state_.gyro_deg_s = protocol::Signed(p.payload) / 100.0;
     else if (type == PacketType::kAccelerometer)

@@ -1,6 +1,8 @@
 // The main controller as the host drives it, with safety interlocks that no caller can
 // bypass: the laser switches itself off after a maximum on-time and whenever the link is
-// closed or fails; pan and tilt commands are clamped to configured limits and sent at a
+// closed or fails; it is held on only by a lease the host renews (the controller switches it
+// off by itself when the renewals stop); a laser reported on that the host did not command is
+// switched off and counted as a fault; pan and tilt commands are clamped to configured limits and sent at a
 // limited rate with the latest value winning; an emergency stop turns the laser off and
 // holds the servos where they are. Time is passed in (Tick), so the logic is deterministic;
 // the byte link is a small interface (a POSIX tty here, Qt SerialPort in the app).
@@ -34,6 +36,7 @@ std::unique_ptr<Transport> OpenSerial(const std::string& path, std::string* erro
 
 struct SafetyLimits {
   double laser_max_on_s = 2.0;        // the laser runs intermittently: power and heat
+  double laser_lease_s = 0.25;        // the controller's own off-switch without renewals
   int pan_min = 90, pan_max = 270;    // protocol degrees (180 straight ahead)
   int tilt_min = 60, tilt_max = 120;  // (90 level)
   double servo_interval_s = 0.05;     // at most 20 servo commands a second
@@ -46,6 +49,8 @@ struct ControllerState {
   std::array<std::optional<int>, protocol::kSonarCount> sonar_cm;
   std::optional<double> gyro_deg_s, accel_mm_s2;
   size_t garbage_bytes = 0, bad_packets = 0, packets = 0;  // over every link this controller had
+  std::optional<int> lease_ms;   // the lease the controller says is in force
+  size_t uncommanded_laser = 0;  // reports of a laser on that the host had not commanded
 };
 
 struct PacketLogEntry {
@@ -85,6 +90,8 @@ class Controller {
   std::optional<protocol::Packet> last_sent(protocol::PacketType type) const;
   bool link_ok() const { return link_ && link_->IsOpen() && !failed_; }
   std::string last_error() const { return error_; }
+  // A laser-on report this long after the host commanded off is not the off still on its way.
+  static constexpr double kReportGraceS = 0.1;
 
  private:
   void Send(const protocol::Packet& p, double now_s);
@@ -97,6 +104,9 @@ class Controller {
   double last_servo_s_ = -1e9;
   bool laser_on_ = false;
   double laser_since_s_ = 0;
+  double laser_renewed_s_ = -1e9;     // the last "Laser 1" written (renews the lease)
+  double laser_off_sent_s_ = -1e9;    // the last time the host commanded off
+  bool stray_on_ = false;             // an uncommanded laser-on is being switched off
   bool failed_ = false;
   std::string error_;
   std::deque<PacketLogEntry> log_;

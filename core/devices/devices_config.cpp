@@ -83,7 +83,9 @@ json DevicesToJson(const DevicesConfig& d) {
                    {"lock_exposure", d.camera->lock_exposure},
                    {"controls", d.camera->controls}};
   }
-  j["safety"] = {{"laser_max_on_s", d.safety.laser_max_on_s}, {"pan_min", d.safety.pan_min},
+  j["safety"] = {{"laser_max_on_s", d.safety.laser_max_on_s},
+                 {"laser_lease_ms", std::lround(d.safety.laser_lease_s * 1000)},
+                 {"pan_min", d.safety.pan_min},
                  {"pan_max", d.safety.pan_max},   {"tilt_min", d.safety.tilt_min},
                  {"tilt_max", d.safety.tilt_max}, {"servo_interval_s", d.safety.servo_interval_s}};
   return j;
@@ -124,9 +126,15 @@ std::vector<std::string> DevicesFromJson(const json& j, DevicesConfig* out) {
   }
   if (j.contains("safety")) {
     Reader s(j["safety"], "devices.safety", &errors);
-    s.Known({"laser_max_on_s", "pan_min", "pan_max", "tilt_min", "tilt_max", "servo_interval_s"});
+    s.Known({"laser_max_on_s", "laser_lease_ms", "pan_min", "pan_max", "tilt_min", "tilt_max", "servo_interval_s"});
     SafetyLimits& l = d.safety;
     s.Get("laser_max_on_s", &l.laser_max_on_s);
+    double lease_ms = l.laser_lease_s * 1000;
+    s.Get("laser_lease_ms", &lease_ms);
+    l.laser_lease_s = lease_ms / 1000;
+    // The protocol's range; and the host renews at a third of it, so it must fit its 5-10 ms tick.
+    if (!(lease_ms >= protocol::kLeaseMinMs && lease_ms <= protocol::kLeaseMaxMs))
+      s.Problem("laser_lease_ms", std::to_string(lease_ms) + " ms is outside [50, 2000]");
     s.Get("pan_min", &l.pan_min);
     s.Get("pan_max", &l.pan_max);
     s.Get("tilt_min", &l.tilt_min);

@@ -46,6 +46,7 @@ double DoorwayLoop::Duty(double now_s) const {
   const double from = now_s - params_.loop.duty_window_s;
   double on = 0;
   for (const auto& [a, b] : laser_spans_) on += std::max(0.0, std::min(b, now_s) - std::max(a, from));
+  for (const auto& [a, b] : stray_spans_) on += std::max(0.0, std::min(b, now_s) - std::max(a, from));
   if (laser_commanded_) on += now_s - std::max(laser_spans_.empty() ? now_s : laser_spans_.back().first, from);
   return on / params_.loop.duty_window_s;
 }
@@ -96,6 +97,16 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
   StepOutput out;
   if (started_s_ < 0) started_s_ = last_frame_s_ = in.now_s;
   if (in.frame) last_frame_s_ = in.frame->time_s;
+  // A laser reported on that the loop did not command (a forged or corrupted packet, or the
+  // off still on its way) is light all the same: it counts against the duty cycle.
+  if (in.devices.laser_on == std::optional<bool>(true) && !laser_commanded_ && last_step_s_ >= 0) {
+    if (!stray_spans_.empty() && stray_spans_.back().second == last_step_s_)
+      stray_spans_.back().second = in.now_s;
+    else
+      stray_spans_.push_back({last_step_s_, in.now_s});
+  }
+  while (!stray_spans_.empty() && stray_spans_.front().second < in.now_s - params_.loop.duty_window_s) stray_spans_.pop_front();
+  last_step_s_ = in.now_s;
 
   // The watchdogs first: whatever state the loop is in, a device problem makes it safe.
   if (auto problem = DeviceProblem(in)) {

@@ -138,6 +138,8 @@ class DoorwayLoop {
   double laser_off_s_ = -1e9;  // when the laser was last commanded off
   double laser_reported_on_s_ = -1e9;  // the last step the controller reported it on
   std::deque<std::pair<double, double>> laser_spans_;  // commanded on..off, for the duty cycle
+  std::deque<std::pair<double, double>> stray_spans_;  // reported on while not commanded
+  double last_step_s_ = -1;
   bool duty_blocked_ = false;
   // The verification in hand.
   int verify_track_ = 0;

@@ -1,4 +1,4 @@
-#include "app/loop_score.h"
+#include "core/loop/loop_score.h"
 
 #include <cmath>
 

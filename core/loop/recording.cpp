@@ -2,27 +2,50 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+
+#include "core/util/json_read.h"
 
 namespace lintel::loop {
 
 using nlohmann::json;
 
 namespace {
-constexpr char kMagic[] = "LINTELREC 1\n";
+// Format 2: every record ends with the CRC-32 of its bytes, and the file with an 'E' record,
+// so a flipped byte and a file cut at a record boundary are both named as damage.
+constexpr char kMagic[] = "LINTELREC 2\n";
+constexpr char kMagicV1[] = "LINTELREC 1\n";
 constexpr uint32_t kMaxRecord = 64u << 20;  // 64 MiB: anything larger is damage
 
-bool WriteAll(std::FILE* f, const void* p, size_t n) { return std::fwrite(p, 1, n, f) == n; }
-bool WriteU32(std::FILE* f, uint32_t v) {
-  const uint8_t b[4] = {uint8_t(v), uint8_t(v >> 8), uint8_t(v >> 16), uint8_t(v >> 24)};
-  return WriteAll(f, b, 4);
+// CRC-32 (IEEE 802.3, as zlib and PNG): detects every burst of up to 32 flipped bits.
+uint32_t Crc32(uint32_t crc, const void* data, size_t n) {
+  static const auto table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t i = 0; i < 256; ++i) {
+      uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  crc = ~crc;
+  const auto* p = static_cast<const uint8_t*>(data);
+  for (size_t i = 0; i < n; ++i) crc = table[(crc ^ p[i]) & 0xFF] ^ (crc >> 8);
+  return ~crc;
 }
-bool ReadU32(std::FILE* f, uint32_t* v) {
+
+void PutU32(std::string* out, uint32_t v) {
+  const char b[4] = {char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
+  out->append(b, 4);
+}
+bool ReadU32(std::FILE* f, uint32_t* v, uint32_t* crc) {
   uint8_t b[4];
   if (std::fread(b, 1, 4, f) != 4) return false;
   *v = uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
+  if (crc) *crc = Crc32(*crc, b, 4);
   return true;
 }
 
@@ -45,17 +68,23 @@ DeviceView DevicesFromJson(const json& j) {
 std::unique_ptr<RecordingWriter> RecordingWriter::Open(const std::string& path, std::string* error) {
   std::unique_ptr<RecordingWriter> w(new RecordingWriter);
   w->path_ = path;
-  w->file_ = std::fopen((path + ".partial").c_str(), "wb");
-  if (!w->file_) {
-    *error = path + ".partial: cannot open for writing";
-    return nullptr;
-  }
-  WriteAll(w->file_, kMagic, sizeof(kMagic) - 1);
+  if (!w->file_.Open(path, error)) return nullptr;
+  w->file_.Write({kMagic, sizeof(kMagic) - 1});
   w->thread_ = std::thread([p = w.get()] { p->Run(); });
   return w;
 }
 
-RecordingWriter::~RecordingWriter() { Close(); }
+RecordingWriter::~RecordingWriter() {
+  // Not closed: the session did not end properly, so the file stays .partial, without its end
+  // marker, and nothing older is replaced.
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+  }
+  cv_.notify_one();
+  if (thread_.joinable()) thread_.join();
+  file_.Abandon();
+}
 
 void RecordingWriter::Header(const RecordingHeader& h) {
   std::lock_guard<std::mutex> lock(mu_);
@@ -96,10 +125,17 @@ void RecordingWriter::Run() {
     }
     std::vector<uchar> png;
     if (!item.image.empty()) cv::imencode(".png", item.image, png, {cv::IMWRITE_PNG_COMPRESSION, 1});
-    bool ok = WriteAll(file_, &item.type, 1) && WriteU32(file_, uint32_t(item.json.size())) &&
-              WriteAll(file_, item.json.data(), item.json.size());
-    if (item.type == 'S') ok = ok && WriteU32(file_, uint32_t(png.size())) && WriteAll(file_, png.data(), png.size());
-    if (!ok) {
+    std::string record(1, item.type);
+    PutU32(&record, uint32_t(item.json.size()));
+    record += item.json;
+    if (item.type == 'S') {
+      PutU32(&record, uint32_t(png.size()));
+      if (!png.empty()) record.append(reinterpret_cast<const char*>(png.data()), png.size());
+    }
+    PutU32(&record, Crc32(0, record.data(), record.size()));
+    file_.Write(record);
+    ++records_;
+    if (!file_.Flush()) {
       std::lock_guard<std::mutex> lock(mu_);
       failed_ = true;
     }
@@ -107,27 +143,33 @@ void RecordingWriter::Run() {
 }
 
 bool RecordingWriter::Close(std::string* error) {
-  if (!file_) return !failed_;
+  if (!file_.is_open()) return !failed_;
   {
     std::lock_guard<std::mutex> lock(mu_);
     stop_ = true;
   }
   cv_.notify_one();
   if (thread_.joinable()) thread_.join();
-  const bool ok = !failed_ && std::fflush(file_) == 0 && ::fsync(fileno(file_)) == 0;
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!ok) {
-    if (error) *error = path_ + ".partial: write failed (disk full?); the recording so far is kept there";
+  // The end marker: a reader that finds none knows the file was cut off.
+  const std::string end_json = json{{"records", records_}}.dump();
+  std::string record(1, 'E');
+  PutU32(&record, uint32_t(end_json.size()));
+  record += end_json;
+  PutU32(&record, Crc32(0, record.data(), record.size()));
+  file_.Write(record);
+  std::string e;
+  if (failed_ || !file_.Commit(&e)) {
+    if (error) *error = e.empty() ? file_.error() : e;
+    if (error && error->empty()) *error = file_.writing_path() + ": write failed";
+    file_.Abandon();
     return false;
   }
-  std::error_code ec;
-  std::filesystem::rename(path_ + ".partial", path_, ec);
-  if (ec && error) *error = path_ + ": " + ec.message();
-  return !ec;
+  return true;
 }
 
-std::unique_ptr<RecordingReader> RecordingReader::Open(const std::string& path, std::string* error) {
+std::unique_ptr<RecordingReader> RecordingReader::Open(const std::string& path, std::string* error,
+                                                       bool* damaged) {
+  if (damaged) *damaged = false;
   std::unique_ptr<RecordingReader> r(new RecordingReader);
   r->path_ = path;
   r->file_ = std::fopen(path.c_str(), "rb");
@@ -136,7 +178,12 @@ std::unique_ptr<RecordingReader> RecordingReader::Open(const std::string& path, 
     return nullptr;
   }
   char magic[sizeof(kMagic) - 1];
-  if (std::fread(magic, 1, sizeof magic, r->file_) != sizeof magic || std::string(magic, sizeof magic) != kMagic) {
+  const bool read = std::fread(magic, 1, sizeof magic, r->file_) == sizeof magic;
+  if (read && std::string(magic, sizeof magic) == kMagicV1) {
+    *error = path + ": a format 1 recording (an older lintel, without checksums); record it again";
+    return nullptr;
+  }
+  if (!read || std::string(magic, sizeof magic) != kMagic) {
     *error = path + ": not a lintel recording";
     return nullptr;
   }
@@ -145,6 +192,7 @@ std::unique_ptr<RecordingReader> RecordingReader::Open(const std::string& path, 
   r->Next(&e);
   r->follow_ = false;
   if (!e.empty() || !r->header_.t0) {
+    if (damaged) *damaged = true;
     *error = path + ": the recording has no header" + (e.empty() ? "" : " (" + e + ")");
     return nullptr;
   }
@@ -159,10 +207,15 @@ RecordingReader::~RecordingReader() {
 
 std::optional<std::variant<StepInput, RecordedPacket>> RecordingReader::Next(std::string* error) {
   for (;;) {
+    if (ended_) return std::nullopt;
     const long start = std::ftell(file_);
     char type;
-    if (std::fread(&type, 1, 1, file_) != 1) {  // the end
+    if (std::fread(&type, 1, 1, file_) != 1) {
       std::clearerr(file_);
+      // Being written: the rest is still to come. Finished: the end marker is missing.
+      if (!follow_)
+        *error = path_ + ": truncated: no end marker after record " + std::to_string(record_) +
+                 " (the recording was cut off)";
       return std::nullopt;
     }
     ++record_;
@@ -176,22 +229,41 @@ std::optional<std::variant<StepInput, RecordedPacket>> RecordingReader::Next(std
       *error = path_ + ": record " + std::to_string(record_) + ": " + what;
       return std::nullopt;
     };
+    uint32_t crc = Crc32(0, &type, 1);
     uint32_t n = 0;
-    if (!ReadU32(file_, &n) || n > kMaxRecord) return damaged("truncated or damaged length");
+    if (!ReadU32(file_, &n, &crc) || n > kMaxRecord) return damaged("truncated or damaged length");
     std::string text(n, '\0');
     if (std::fread(text.data(), 1, n, file_) != n) return damaged("truncated");
-    json j;
-    try {
-      j = json::parse(text);
-    } catch (const std::exception&) {
-      return damaged("not JSON");
+    crc = Crc32(crc, text.data(), n);
+    std::vector<uchar> png;
+    if (type == 'S') {
+      uint32_t png_n = 0;
+      if (!ReadU32(file_, &png_n, &crc) || png_n > kMaxRecord) return damaged("truncated frame length");
+      png.resize(png_n);
+      if (png_n && std::fread(png.data(), 1, png_n, file_) != png_n) return damaged("truncated frame");
+      crc = Crc32(crc, png.data(), png_n);
     }
+    uint32_t stored = 0;
+    if (!ReadU32(file_, &stored, nullptr)) return damaged("truncated checksum");
+    if (stored != crc) return damaged("checksum mismatch (the file is damaged)");
+    std::string parse_error;
+    const std::optional<json> parsed = ParseJsonStrict(text, &parse_error);
+    if (!parsed) return damaged(parse_error);
+    const json& j = *parsed;
     try {
       if (type == 'H') {
         header_.config_json = j.at("config").get<std::string>();
         header_.t0 = j.at("t0").get<double>();
         header_.source = j.at("source").get<std::string>();
         continue;
+      }
+      if (type == 'E') {
+        const long records = j.at("records").get<long>();
+        if (records != record_ - 1)
+          return damaged("the end marker counts " + std::to_string(records) + " records, the file has " +
+                         std::to_string(record_ - 1));
+        ended_ = true;
+        return std::nullopt;
       }
       if (type == 'P') {
         RecordedPacket p;
@@ -207,10 +279,6 @@ std::optional<std::variant<StepInput, RecordedPacket>> RecordingReader::Next(std
       StepInput in;
       in.now_s = j.at("now").get<double>();
       in.devices = DevicesFromJson(j.at("devices"));
-      uint32_t png_n = 0;
-      if (!ReadU32(file_, &png_n) || png_n > kMaxRecord) return damaged("truncated frame length");
-      std::vector<uchar> png(png_n);
-      if (std::fread(png.data(), 1, png_n, file_) != png_n) return damaged("truncated frame");
       if (j.contains("frame")) {
         CameraFrame f;
         f.index = j["frame"].at("index").get<int>();

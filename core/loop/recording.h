@@ -14,6 +14,7 @@
 #include <thread>
 #include <variant>
 
+#include "core/atomic_file.h"
 #include "core/loop/doorway_loop.h"
 #include "core/protocol/controller_protocol.h"
 
@@ -54,7 +55,8 @@ class RecordingWriter {
     cv::Mat image;
   };
   std::string path_;
-  std::FILE* file_ = nullptr;
+  OutputFile file_;
+  long records_ = 0;  // written by the writer thread only
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<Item> queue_;
@@ -64,7 +66,10 @@ class RecordingWriter {
 
 class RecordingReader {
  public:
-  static std::unique_ptr<RecordingReader> Open(const std::string& path, std::string* error);
+  // nullptr with *error; *damaged (if given) tells a damaged recording from one that is not
+  // there or not a recording at all.
+  static std::unique_ptr<RecordingReader> Open(const std::string& path, std::string* error,
+                                               bool* damaged = nullptr);
   ~RecordingReader();
   const RecordingHeader& header() const { return header_; }
   // The next record; nullopt at the end, or with *error when the file is damaged (the
@@ -81,6 +86,7 @@ class RecordingReader {
   RecordingHeader header_;
   long record_ = 0;
   bool follow_ = false;
+  bool ended_ = false;  // the end marker was read
 };
 
 }  // namespace lintel::loop

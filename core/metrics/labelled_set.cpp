@@ -1,6 +1,8 @@
 // Loading labelled images and sim frames into memory.
 #include "core/metrics/labelled_set.h"
 
+#include "core/image_file.h"
+
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
@@ -30,11 +32,8 @@ std::string LabelledSet::Description() const {
 std::optional<LabelledItem> LoadImageItem(const std::string& image_path,
                                           const std::string& labels_dir, FrameFit fit,
                                           int source_index, std::string* error) {
-  const cv::Mat image = cv::imread(image_path, cv::IMREAD_COLOR);
-  if (image.empty()) {
-    *error = image_path + ": cannot decode image";
-    return std::nullopt;
-  }
+  const cv::Mat image = ReadImageFile(image_path, error);
+  if (image.empty()) return std::nullopt;
   const std::string label_path =
       (fs::path(labels_dir) / (fs::path(image_path).stem().string() + ".txt")).string();
   auto labels = LoadYoloLabels(label_path, image.size(), error);

@@ -32,15 +32,20 @@ Packet Sonar(int index, int cm) {
           uint16_t(std::clamp(cm, 0, int(kSonarNoEcho)))};
 }
 
+Packet LaserLease(int ms) {
+  return {uint8_t(PacketType::kLaserLease), uint16_t(std::clamp(ms, int(kLeaseMinMs), int(kLeaseMaxMs)))};
+}
+
 int16_t Signed(uint16_t payload) { return static_cast<int16_t>(payload); }
 
-bool IsKnownType(uint8_t t) { return t >= 1 && t <= 16; }
+bool IsKnownType(uint8_t t) { return t >= 1 && t <= 17; }
 
 const char* TypeName(uint8_t t) {
   static const char* names[] = {"Pan [Fixed]", "Pan [Relative]", "Tilt [Fixed]", "Tilt [Relative]",
                                 "Laser",       "Sonar 0",        "Sonar 1",      "Sonar 2",
                                 "Sonar 3",     "Sonar 4",        "Sonar 5",      "Sonar 6",
-                                "Sonar 7",     "Sonar 8",        "Gyroscope",    "Accelerometer"};
+                                "Sonar 7",     "Sonar 8",        "Gyroscope",    "Accelerometer",
+                                "Laser Lease"};
   return IsKnownType(t) ? names[t - 1] : "unknown";
 }
 
@@ -66,6 +71,10 @@ std::optional<std::string> RangeProblem(const Packet& p) {
       return std::nullopt;
     case PacketType::kGyroscope:
     case PacketType::kAccelerometer:
+      return std::nullopt;
+    case PacketType::kLaserLease:
+      if (p.payload < kLeaseMinMs || p.payload > kLeaseMaxMs)
+        return "laser lease " + std::to_string(p.payload) + " ms is outside 50-2000";
       return std::nullopt;
     default:
       if (p.type >= uint8_t(PacketType::kSonar0) && p.type <= uint8_t(PacketType::kSonar8)) {
@@ -102,6 +111,9 @@ std::string Describe(const Packet& p) {
       break;
     case PacketType::kAccelerometer:
       std::snprintf(buf, sizeof(buf), "%s %d mm/s^2", name, s);
+      break;
+    case PacketType::kLaserLease:
+      std::snprintf(buf, sizeof(buf), "%s %u ms", name, p.payload);
       break;
     default:
       if (!IsKnownType(p.type))

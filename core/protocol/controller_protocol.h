@@ -26,6 +26,12 @@ enum class PacketType : uint8_t {
   kSonar8 = 14,
   kGyroscope = 15,      // ctl->host: yaw rate, signed, 0.01 deg/s per count, + = turning left
   kAccelerometer = 16,  // ctl->host: forward acceleration, signed, mm/s^2 per count
+  // host->ctl: the laser lease in ms (kLeaseMinMs-kLeaseMaxMs). The controller keeps the laser
+  // on only while "Laser 1" packets keep coming: one at least every lease ms renews it, and
+  // when they stop (host hung, cable out, a single forged or bit-flipped "on") the controller
+  // switches the laser off by itself. Until told, the lease is kLeaseDefaultMs.
+  // ctl->host: the lease now in force, in reply.
+  kLaserLease = 17,
 };
 
 inline constexpr int kSonarCount = 9;
@@ -33,6 +39,7 @@ inline constexpr int kSonarCount = 9;
 inline constexpr double kSonarBearingDeg[kSonarCount] = {0, 40, -40, 80, -80, 120, -120, 160, -160};
 inline constexpr uint16_t kSonarNoEcho = 645;  // cm: the sensor's maximum range
 inline constexpr uint16_t kPanCentre = 180, kPanMax = 360, kTiltCentre = 90, kTiltMax = 180;
+inline constexpr uint16_t kLeaseMinMs = 50, kLeaseMaxMs = 2000, kLeaseDefaultMs = 250;
 
 struct Packet {
   uint8_t type = 0;
@@ -46,6 +53,7 @@ Packet PanRelative(int degrees);   // clamped to +-360
 Packet TiltFixed(int degrees);     // clamped to 0-180
 Packet TiltRelative(int degrees);  // clamped to +-180
 Packet Laser(bool on);
+Packet LaserLease(int ms);  // clamped to kLeaseMinMs-kLeaseMaxMs
 Packet Sonar(int index, int cm);  // index 0-8, cm clamped to 0-645
 
 int16_t Signed(uint16_t payload);  // two's complement view of a payload

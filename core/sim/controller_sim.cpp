@@ -40,7 +40,15 @@ void ControllerSim::Apply(const Packet& p, double now_s) {
     case PacketType::kTiltRelative:
       tilt_target_ = tilt_target_ + s;
       break;
+    case PacketType::kLaserLease:
+      if (!protocol::RangeProblem(p)) lease_s_ = p.payload / 1000.0;
+      {
+        const auto b = protocol::Encode(protocol::LaserLease(int(std::lround(lease_s_ * 1000))));
+        replies_.insert(replies_.end(), b.begin(), b.end());
+      }
+      return;
     case PacketType::kLaser:
+      if (p.payload == 1) last_on_packet_s_ = now_s;  // renews the lease
       if (laser_dead_) break;
       if ((p.payload == 1) != laser_target_ || laser_switch_at_ >= 0) {
         laser_target_ = p.payload == 1;
@@ -58,6 +66,7 @@ void ControllerSim::Apply(const Packet& p, double now_s) {
 
 std::vector<uint8_t> ControllerSim::Advance(double now_s) {
   std::vector<uint8_t> out;
+  out.swap(replies_);
   if (last_ < 0) {
     last_ = now_s;
     next_report_ = now_s;
@@ -69,6 +78,17 @@ std::vector<uint8_t> ControllerSim::Advance(double now_s) {
   pan_ += std::clamp(pan_target_ - pan_, -step, step);
   tilt_ += std::clamp(tilt_target_ - tilt_, -step, step);
   pan_rate_ = dt > 0 ? (pan_ - before) / dt : 0;
+  // The lease: without a renewal for lease_s the laser loses power now (no switching delay).
+  if (!laser_dead_ && (laser_ || laser_target_) && now_s - last_on_packet_s_ > lease_s_) {
+    const bool was_on = laser_;
+    laser_ = laser_target_ = false;
+    laser_switch_at_ = -1;
+    ++lease_expiries_;
+    if (was_on) {
+      const auto b = protocol::Encode(protocol::Laser(false));
+      out.insert(out.end(), b.begin(), b.end());
+    }
+  }
   if (laser_switch_at_ >= 0 && now_s >= laser_switch_at_) {
     laser_ = laser_target_;
     laser_switch_at_ = -1;
@@ -81,6 +101,14 @@ std::vector<uint8_t> ControllerSim::Advance(double now_s) {
     if (next_report_ < now_s) next_report_ = now_s + params_.report_period_s;  // after a stall
   }
   return out;
+}
+
+void ControllerSim::HostGone(double now_s) {
+  (void)now_s;
+  if (laser_dead_) return;
+  laser_ = laser_target_ = false;
+  laser_switch_at_ = -1;
+  last_on_packet_s_ = -1e9;
 }
 
 int ControllerSim::SonarCm(int i) const {

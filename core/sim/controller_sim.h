@@ -2,7 +2,9 @@
 // finite rate within their mechanical limits, switches the laser after a delay, and reports
 // servo positions, laser state, 9 sonar ranges (cast in the world from the chair's pose),
 // gyroscope and accelerometer at a fixed rate. Time is passed in, so it is deterministic and
-// testable without a clock; DeviceServer puts it on a pseudo-terminal.
+// testable without a clock; DeviceServer puts it on a pseudo-terminal. Its laser obeys the
+// lease exactly as the firmware must (protocol::PacketType::kLaserLease): on only while
+// "Laser 1" packets keep coming, off by itself the moment the lease runs out or the host goes.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +44,10 @@ class ControllerSim {
   double pan() const { return pan_; }  // protocol degrees
   double tilt() const { return tilt_; }
   bool laser_on() const { return laser_; }
+  double lease_s() const { return lease_s_; }
+  int lease_expiries() const { return lease_expiries_; }  // times the lease switched it off
+  // The host's line went away (cable out, port closed): the laser goes off at once.
+  void HostGone(double now_s);
   const protocol::StreamParser& parser() const { return parser_; }
   int rejected_commands() const { return rejected_; }
   // Fault injection: a laser driver that ignores its commands (the laser stays as it is).
@@ -59,6 +65,10 @@ class ControllerSim {
   double pan_ = 180, tilt_ = 90, pan_target_ = 180, tilt_target_ = 90, pan_rate_ = 0;
   bool laser_ = false, laser_target_ = false, laser_dead_ = false;
   double laser_switch_at_ = -1;
+  double lease_s_ = protocol::kLeaseDefaultMs / 1000.0;
+  double last_on_packet_s_ = -1e9;  // the last "Laser 1" received
+  int lease_expiries_ = 0;
+  std::vector<uint8_t> replies_;  // answers to commands, sent with the next Advance
   double last_ = -1, next_report_ = 0;
   int rejected_ = 0;
 };

@@ -116,7 +116,8 @@ void DeviceServer::Unplug() {
   ClosePty(&ctl_);
   std::error_code ec;
   std::filesystem::remove(controller_link_, ec);
-  controller_.Receive({}, Now() - t0_);
+  controller_.HostGone(Now() - t0_);  // the controller loses its host: the laser goes off
+  link_->PublishRig(controller_.Rig());
   const char c = 'u';
   (void)!::write(wake_[1], &c, 1);
 }
@@ -134,6 +135,11 @@ bool DeviceServer::Replug(std::string* error) {
 void DeviceServer::InjectTowardsHost(const std::vector<uint8_t>& bytes) {
   std::lock_guard<std::mutex> lock(mu_);
   if (ctl_.master >= 0) WriteAll(ctl_.master, bytes);
+}
+
+void DeviceServer::InjectTowardsController(const std::vector<uint8_t>& bytes) {
+  std::lock_guard<std::mutex> lock(mu_);
+  controller_.Receive(bytes, Now() - t0_);
 }
 
 void DeviceServer::SetLaserDead(bool dead) {

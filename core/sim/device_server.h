@@ -51,6 +51,8 @@ class DeviceServer {
   // Line noise towards the host: raw bytes written on the controller's line between its
   // reports, as a loose connector or a second program on the port would.
   void InjectTowardsHost(const std::vector<uint8_t>& bytes);
+  // Bytes the controller receives as if from its line: a forged or bit-flipped command.
+  void InjectTowardsController(const std::vector<uint8_t>& bytes);
   // A laser driver that stops obeying (for verification timeouts); false restores it.
   void SetLaserDead(bool dead);
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/edit_distance.h"
+#include "core/util/json_read.h"
 
 namespace lintel::sim {
 namespace {
@@ -460,21 +461,13 @@ const char* ToString(TrapKind k) {
 
 SceneLoad ParseScene(const std::string& text, const std::string& origin) {
   SceneLoad load;
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    size_t line = 1, column = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n')
-        line++, column = 1;
-      else
-        column++;
-    }
-    load.errors.push_back(origin + ": not valid JSON at line " + std::to_string(line) +
-                          ", column " + std::to_string(column));
+  std::string parse_error;
+  const std::optional<json> parsed = ParseJsonStrict(text, &parse_error);
+  if (!parsed) {
+    load.errors.push_back(origin + ": " + parse_error);
     return load;
   }
+  json root = *parsed;
   if (!root.is_object()) {
     load.errors.push_back(origin + ": the top level must be an object");
     return load;
@@ -495,15 +488,13 @@ SceneLoad ParseScene(const std::string& text, const std::string& origin) {
 }
 
 SceneLoad LoadSceneFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text, error;
+  if (!ReadFileBounded(path, kMaxJsonFileBytes, &text, &error)) {
     SceneLoad load;
-    load.errors.push_back(path + ": cannot open scene file");
+    load.errors.push_back(error);
     return load;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseScene(text.str(), path);
+  return ParseScene(text, path);
 }
 
 std::string SceneToJson(const Scene& scene) {

@@ -1,6 +1,9 @@
 // The headless runner end to end: the real binary in a child process.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -129,6 +132,118 @@ TEST_F(RunnerTest, TruncatedVideoKeepsResultsAndExits3) {
   const auto lines = JsonLines(ReadFile(results));
   EXPECT_GT(lines.size(), 5u);
   EXPECT_LT(lines.size(), 30u);
+}
+
+// Issue 18: the outputs never destroy what they are pointed at.
+TEST_F(RunnerTest, ACharacterDeviceGivenAsOutIsStillADeviceAfterwards) {
+  const fs::path node = dir_ / "x";
+  if (::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0) GTEST_SKIP() << "SKIPPED: mknod needs root";
+  const Outcome r = Lintel({"--no-gui", "--max-frames", "2", "--quiet", "--out", node.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  struct stat st {};
+  ASSERT_EQ(::lstat(node.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the runner replaced a device node with a regular file";
+}
+
+TEST_F(RunnerTest, DashIsStandardOutput) {
+  const Outcome r = Lintel({"--no-gui", "--max-frames", "2", "--quiet", "--out", "-"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(JsonLines(r.out).size(), 2u);
+  EXPECT_FALSE(fs::exists("-"));
+  EXPECT_FALSE(fs::exists(dir_ / "-"));
+}
+
+TEST_F(RunnerTest, AFullFilesystemExits2AndKeepsTheOldResults) {
+  const fs::path full = dir_ / "full";
+  fs::create_directories(full);
+  if (::mount("tmpfs", full.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "SKIPPED: mounting a tmpfs needs root";
+  const std::string old = "{\"frame\": 0, \"old\": true}\n";
+  std::ofstream(full / "r.jsonl") << old;
+  {
+    std::ofstream fill(full / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (fill.write(block.data(), std::streamsize(block.size())) && fill.flush()) {
+    }
+  }
+  const Outcome r = Lintel({"--no-gui", "--max-frames", "200", "--quiet", "--out", (full / "r.jsonl").string()});
+  const std::string kept = ReadFile(full / "r.jsonl");
+  ::umount2(full.c_str(), MNT_DETACH);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("r.jsonl.partial: write failed: No space left on device"), std::string::npos) << r.err;
+  EXPECT_EQ(kept, old);
+}
+
+TEST_F(RunnerTest, AnInterruptedRunLeavesTheOldOutAndKeepsItsLinesInPartial) {
+  cv::imwrite((dir_ / "door.png").string(), test::DrawDoor().frame);
+  const fs::path images = dir_ / "many";
+  fs::create_directories(images);
+  for (int i = 0; i < 2000; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%04d.png", i);
+    fs::create_symlink(dir_ / "door.png", images / name);
+  }
+  const fs::path out = dir_ / "r.jsonl", partial = dir_ / "r.jsonl.partial";
+  std::ofstream(out) << "old\n";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(LINTEL_BINARY_PATH, LINTEL_BINARY_PATH, "--no-gui", "--source", images.c_str(), "--quiet", "--out",
+            out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait for the run to have written lines (a condition, with a generous bound), then stop it.
+  for (int i = 0; i < 6000 && ReadFile(partial).size() < 1000; ++i) ::usleep(5000);
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(ReadFile(out), "old\n");
+  const auto lines = JsonLines(ReadFile(partial));
+  EXPECT_GT(lines.size(), 1u);
+  EXPECT_LT(lines.size(), 2000u);
+}
+
+TEST_F(RunnerTest, AnImageWhoseHeaderLiesAboutItsSizeIsSkippedAndTheFolderGoesOn) {
+  const fs::path images = dir_ / "imgs";
+  fs::create_directories(images);
+  cv::imwrite((images / "a.png").string(), test::DrawDoor().frame);
+  std::vector<uchar> png;
+  cv::imencode(".png", cv::Mat(6, 8, CV_8UC3), png);
+  for (int i : {16, 20}) png[size_t(i)] = 0, png[size_t(i) + 1] = 0, png[size_t(i) + 2] = 0xEA, png[size_t(i) + 3] = 0x60;
+  std::ofstream(images / "b.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  cv::imwrite((images / "c.png").string(), test::DrawDoor().frame);
+  const Outcome r = Lintel({"--no-gui", "--source", images.string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("b.png: the header says 60000x60000 pixels, over the limit"), std::string::npos) << r.err;
+  EXPECT_EQ(JsonLines(r.out).size(), 2u) << "the images after the bad one were read";
+}
+
+TEST_F(RunnerTest, NumbersThatOverflowAndDuplicateKeysAreBadInputNotInternalErrors) {
+  const fs::path config = dir_ / "c.json";
+  std::ofstream(config) << R"({"lintel_config_version": 1, "params": {"vertical": {"edge_threshold": 1e309}}})";
+  Outcome r = Lintel({"--no-gui", "--config", config.string(), "--max-frames", "1"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("c.json: not valid JSON: number overflow"), std::string::npos) << r.err;
+  std::ofstream(config) << R"({"lintel_config_version": 1, "lintel_config_version": 1})";
+  r = Lintel({"--no-gui", "--config", config.string(), "--max-frames", "1"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("is given twice"), std::string::npos) << r.err;
+  r = Lintel({"--no-gui", "--config", "/dev/zero", "--max-frames", "1"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("larger than"), std::string::npos) << r.err;
+}
+
+TEST_F(RunnerTest, LoopOptionsAreValidated) {
+  for (const char* bad : {"unplug@1x", "unplug@nan", "unplug@-2", "stall@1+inf", "unplug@"}) {
+    const Outcome r = Lintel({"--no-gui", "loop", "--sim-fault", bad});
+    EXPECT_EQ(r.exit_code, 1) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("finite and not negative"), std::string::npos) << bad << ": " << r.err;
+  }
+  Outcome r = Lintel({"--no-gui", "loop", "--duration", "nan"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  r = Lintel({"--no-gui", "loop", "--sim-link", dir_.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("--sim-link"), std::string::npos) << r.err;
 }
 
 TEST_F(RunnerTest, BadConfigIsRefusedWithFileAndKey) {

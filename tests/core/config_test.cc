@@ -98,7 +98,8 @@ TEST(Config, OverrideIsCheckedAndLeavesParamsOnError) {
   EXPECT_FALSE(ApplyOverride("match.min_aspect=9", &p, &error)) << "min_aspect > max_aspect";
 }
 
-TEST(Config, SaveIsAtomicAndFailureKeepsTheOldFile) {
+// A failed save over an existing config (a full disk) is in output_safety_test.cc.
+TEST(Config, SaveIsAtomicAndAFailedSaveLeavesNoTemporary) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("lintel_cfg_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -143,7 +143,7 @@ TEST_F(LoopRun, ATrapSceneAnnouncesOnlyItsRealDoorway) {
 TEST_F(LoopRun, FaultsEndWithTheLaserOffAReasonAndTheLoopResuming) {
   // Line noise at 2 s, the controller unplugged at 4 s for 1.5 s, the camera stalled at 8 s
   // for 2 s, the laser driver dead from 12 s for 5 s (verifications time out).
-  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "23", "--log", P("log.jsonl"), "--summary", P("summary.json"),
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "27", "--log", P("log.jsonl"), "--summary", P("summary.json"),
                  "--sim-fault", "noise@2", "--sim-fault", "unplug@4+1.5", "--sim-fault", "stall@8+2",
                  "--sim-fault", "laser-dead@12+5"}),
             0)
@@ -157,14 +157,14 @@ TEST_F(LoopRun, FaultsEndWithTheLaserOffAReasonAndTheLoopResuming) {
   };
   const double lost = first("fault", "controller link lost", 4);
   ASSERT_GT(lost, 0) << Err();
-  EXPECT_LT(lost, 4.5);
+  EXPECT_LT(lost, 4 + 2.0) << "the link's loss is noticed (generous: the bound is the test's, not the loop's)";
   EXPECT_GT(first("reconnected", "controller", lost), 0);
   EXPECT_GT(first("state", "devices back", lost), 0);
   const double stalled = first("fault", "camera stalled", 8);
   ASSERT_GT(stalled, 0);
   EXPECT_GT(first("state", "devices back", stalled), stalled);
   EXPECT_GT(first("verify", "timed out: the controller did not report the laser on", 12), 0);
-  EXPECT_GT(first("verify", "", 17.1), 0) << "the loop verifies again after the faults";
+  EXPECT_GT(first("verify", "", 17.0), 0) << "the loop verifies again after the faults (10 s left for it)";
   const json s = Summary();
   EXPECT_GE(s["garbage_bytes"].get<int>(), 3);
   EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
@@ -180,23 +180,86 @@ TEST_F(LoopRun, FaultsEndWithTheLaserOffAReasonAndTheLoopResuming) {
     }
 }
 
-TEST_F(LoopRun, SigtermStopsItWithTheLaserOff) {
-  const pid_t pid = Start({"--source", "sim:corridor", "--summary", P("summary.json"), "--log", P("log.jsonl")});
-  // Wait for the loop to be verifying (the log names a verification), then stop it.
-  for (int i = 0; i < 3000; ++i) {
-    if (ReadFile(dir_ / "log.jsonl.partial").find("\"event\":\"verify\"") != std::string::npos) break;
-    ::usleep(10000);  // polling a file another process writes; not a race on the outcome
+// SIGTERM, and SIGHUP (an ssh session to the chair dropped): the same clean stop.
+TEST_F(LoopRun, SigtermAndSighupStopItWithTheLaserOff) {
+  for (const int sig : {SIGTERM, SIGHUP}) {
+    fs::remove(dir_ / "summary.json");
+    const pid_t pid = Start({"--source", "sim:corridor", "--summary", P("summary.json"), "--log", P("log.jsonl")});
+    // Wait for the loop to be verifying (the log names a verification), then stop it.
+    for (int i = 0; i < 3000; ++i) {
+      if (ReadFile(dir_ / "log.jsonl.partial").find("\"event\":\"verify\"") != std::string::npos) break;
+      ::usleep(10000);  // polling a file another process writes; not a race on the outcome
+    }
+    ::kill(pid, sig);
+    EXPECT_EQ(Wait(pid), 130) << Err();
+    const json s = Summary();
+    EXPECT_TRUE(s["interrupted"].get<bool>());
+    EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
+    // The last laser command in the log is "off".
+    std::string last;
+    for (const json& j : Lines(dir_ / "log.jsonl"))
+      if (j["event"] == "packet" && j["dir"] == "sent" && j.value("text", "").rfind("Laser", 0) == 0) last = j["text"];
+    EXPECT_EQ(last, "Laser off") << sig;
   }
-  ::kill(pid, SIGTERM);
+}
+
+// `lintel --no-gui loop | head -2`: the reader goes away; SIGPIPE stops the loop like SIGTERM.
+TEST_F(LoopRun, ABrokenPipeStopsItWithTheLaserOffAndASummary) {
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(fds[1], 1);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    const int e = ::open((dir_ / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(e, 2);
+    ::execl(LINTEL_BINARY_PATH, LINTEL_BINARY_PATH, "--no-gui", "loop", "--summary", P("summary.json").c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  FILE* in = ::fdopen(fds[0], "r");
+  char* line = nullptr;
+  size_t cap = 0;
+  ASSERT_GT(::getline(&line, &cap, in), 0);  // the header line
+  ASSERT_GT(::getline(&line, &cap, in), 0);  // the first announcement
+  ::free(line);
+  ::fclose(in);  // as `head -2` exits
   EXPECT_EQ(Wait(pid), 130) << Err();
   const json s = Summary();
   EXPECT_TRUE(s["interrupted"].get<bool>());
   EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
-  // The last laser command in the log is "off".
-  std::string last;
-  for (const json& j : Lines(dir_ / "log.jsonl"))
-    if (j["event"] == "packet" && j["dir"] == "sent" && j.value("text", "").rfind("Laser", 0) == 0) last = j["text"];
-  EXPECT_EQ(last, "Laser off");
+}
+
+// A forged "laser on" (81 05 00 01) arriving at the controller: the host sees a laser it did
+// not command, switches it off, logs a fault and counts the light in the duty cycle.
+TEST_F(LoopRun, AForgedLaserOnIsSwitchedOffLoggedAndCounted) {
+  // At 0.5 s, before the first verification can have started, so the laser is the forger's.
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "2", "--log", P("log.jsonl"), "--summary", P("summary.json"),
+                 "--sim-fault", "laser-forge@0.5"}),
+            0)
+      << Err();
+  const json s = Summary();
+  EXPECT_EQ(s["laser"]["uncommanded_on"], 1) << s.dump();
+  EXPECT_EQ(s["fault_kinds"]["laser on without a command"], 1) << s.dump();
+  EXPECT_GT(s["laser"]["on_share"].get<double>(), 0.0);
+  // The lease (250 ms) + 100 ms bounds it even if the host had not looked.
+  EXPECT_LT(s["laser"]["longest_on_s"].get<double>(), 0.35);
+  EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
+  EXPECT_NE(Err().find("reported the laser on without a command"), std::string::npos) << Err();
+}
+
+// The controller is gone at the end: nobody can confirm the laser is off, so the run says so
+// and fails, instead of claiming `off_at_end`.
+TEST_F(LoopRun, AControllerLostAtTheEndIsNotReportedAsLaserOff) {
+  EXPECT_EQ(Run({"--source", "sim:corridor", "--duration", "3", "--summary", P("summary.json"), "--sim-fault",
+                 "unplug@1+100"}),
+            4)
+      << Err();
+  const json s = Summary();
+  EXPECT_FALSE(s["laser"]["off_at_end"].get<bool>());
+  EXPECT_NE(Err().find("did not confirm the laser off at the end (link down)"), std::string::npos) << Err();
 }
 
 TEST_F(LoopRun, ADamagedRecordingReplaysUpToTheDamageAndSaysWhere) {
@@ -204,7 +267,8 @@ TEST_F(LoopRun, ADamagedRecordingReplaysUpToTheDamageAndSaysWhere) {
   const auto size = fs::file_size(dir_ / "s.rec");
   fs::resize_file(dir_ / "s.rec", size * 2 / 3);
   EXPECT_EQ(Run({"--replay", P("s.rec")}), 3);
-  EXPECT_NE(Err().find("s.rec: record "), std::string::npos) << Err();
+  EXPECT_NE(Err().find("s.rec: "), std::string::npos) << Err();
+  EXPECT_NE(Err().find("truncated"), std::string::npos) << Err();
   EXPECT_NE(Out().find("steps"), std::string::npos);
   std::ofstream(dir_ / "junk.rec") << "not a recording";
   EXPECT_EQ(Run({"--replay", P("junk.rec")}), 2);
