@@ -21,10 +21,21 @@ find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(cmake/LintelHelpers.cmake)
+
+# LINTEL_FUZZ: only the Qt-free readers of outside bytes and their libFuzzer targets, built
+# with clang, AddressSanitizer and UBSan (scripts/fuzz.sh).
+option(LINTEL_FUZZ "Build only core and the libFuzzer targets (clang)" OFF)
+if(LINTEL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 find_package(Ceres 2.1 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts SerialPort Test)
-
-include(cmake/LintelHelpers.cmake)
 
 add_subdirectory(core)
 add_subdirectory(calibration)

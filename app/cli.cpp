@@ -51,8 +51,10 @@ Commands (headless):
                       KIND@START[+DURATION] (unplug, stall, noise, laser-dead)
   run                 detect doorways in a source (the default command); on a sim:
                       source each frame is also scored against the ground truth
-  eval                score detections against YOLO labels (--images, --labels) or
-                      against a sim: source's ground truth (--source sim:SCENE)
+  eval                score detections against YOLO labels (--images, --labels), against a
+                      video's per-frame labels (--source VIDEO --labels FILE.jsonl, with
+                      --frames A-B for part of it), or against a sim: source's ground
+                      truth (--source sim:SCENE)
   tune                search the parameters (CMA-ES over the table's ranges) for the best
                       F1 at the best score threshold, with k-fold cross-validation, on
                       --images/--labels or --source sim:SCENE; writes tuned.json,
@@ -334,6 +336,17 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.tune_threshold = true;
     } else if (a == "--sim-repeat") {
       o.sim_repeat = true;
+    } else if (a == "--frames") {
+      if (!(v = need(i, a))) return std::nullopt;
+      const auto dash = v->find('-');
+      int first = 0, last = 0;
+      if (dash == std::string::npos || !ParseInt(v->substr(0, dash), &first) || !ParseInt(v->substr(dash + 1), &last) ||
+          first < 0 || last < first) {
+        *error = "--frames: expected A-B, frame numbers from 0 with A <= B, got '" + *v + "'";
+        return std::nullopt;
+      }
+      o.frames_first = first;
+      o.frames_last = last;
     } else if (a == "--duration") {
       if (!(v = need(i, a))) return std::nullopt;
       char* end = nullptr;
@@ -360,9 +373,11 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
     return std::nullopt;
   }
   const bool sim_eval = o.source.rfind("sim:", 0) == 0 && o.images_dir.empty();
-  if (o.command == "eval" && !o.help && !o.dump_config && o.save_config.empty() && !sim_eval &&
+  // A video (or recording) scored against a video labels file: --source with --labels FILE.
+  const bool video_eval = o.images_dir.empty() && !o.labels_dir.empty() && o.source_given && !sim_eval;
+  if (o.command == "eval" && !o.help && !o.dump_config && o.save_config.empty() && !sim_eval && !video_eval &&
       (o.images_dir.empty() || o.labels_dir.empty())) {
-    *error = "eval needs --images DIR and --labels DIR, or --source sim:SCENE";
+    *error = "eval needs --images DIR and --labels DIR, --source VIDEO and --labels FILE.jsonl, or --source sim:SCENE";
     return std::nullopt;
   }
   if (o.command == "tune" && !o.help && !sim_eval &&

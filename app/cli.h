@@ -76,7 +76,8 @@ struct CliOptions {
   std::string theme;              // --theme system|light|dark (else the saved choice)
   // eval
   std::string images_dir;
-  std::string labels_dir;
+  std::string labels_dir;  // YOLO folder, or a video labels file (JSON lines)
+  int frames_first = 0, frames_last = -1;  // --frames A-B: the labelled frames scored
   double min_iou = 0.3;
   double hard_negative_iou = 0.1;
   // tune

@@ -45,7 +45,7 @@ class ImageListSource : public FrameSource {
     r.image = ReadImageFile(file, &error);
     if (r.image.empty()) {
       r.status = FrameRead::Status::kError;
-      r.error = error + " (frame " + std::to_string(r.index) + ")";
+      r.error = file + ": frame " + std::to_string(r.index) + error.substr(std::min(error.size(), file.size()));
       return r;
     }
     r.status = FrameRead::Status::kFrame;

@@ -45,7 +45,7 @@ ApplyPlan PlanApply(const std::vector<ControlInfo>& controls, const CameraSettin
   ApplyPlan plan;
   for (const auto& [key, value] : saved) {
     const auto it = std::find_if(controls.begin(), controls.end(),
-                                 [&](const ControlInfo& c) { return c.key == key; });
+                                 [&key = key](const ControlInfo& c) { return c.key == key; });
     if (it == controls.end()) {
       plan.messages.push_back("camera setting '" + key + "': this camera has no such control; ignored");
       continue;

@@ -121,6 +121,64 @@ std::optional<LabelledSet> LoadSimSet(const std::string& spec, const SourceOptio
   return set;
 }
 
+std::optional<LabelledSet> LoadVideoSet(const std::string& source_spec, const std::string& labels_file,
+                                        FrameFit fit, int first, int last, const WorkControl& control,
+                                        std::string* error) {
+  auto labels = LoadVideoLabels(labels_file, error);
+  if (!labels) return std::nullopt;
+  std::vector<VideoFrameLabels> wanted;
+  for (VideoFrameLabels& f : *labels)
+    if (f.frame >= first && (last < 0 || f.frame <= last)) wanted.push_back(std::move(f));
+  if (wanted.empty()) {
+    *error = labels_file + ": no labelled frame in " + std::to_string(first) + "-" + (last < 0 ? "end" : std::to_string(last));
+    return std::nullopt;
+  }
+  std::unique_ptr<FrameSource> source = OpenFrameSource(source_spec, error);
+  if (!source) return std::nullopt;
+  LabelledSet set;
+  set.kind = LabelledSet::Kind::kVideo;
+  set.source = source_spec;
+  set.labels_dir = labels_file;
+  set.fit = fit;
+  // Decode order, as the labels count frames; a seek would be faster on a long video but is
+  // not exact on every codec.
+  size_t next = 0;
+  while (next < wanted.size()) {
+    if (control.Cancelled()) {
+      *error = "cancelled";
+      return std::nullopt;
+    }
+    FrameRead read = source->Read();
+    if (read.status == FrameRead::Status::kEnd) break;
+    if (read.status == FrameRead::Status::kError) {
+      set.problems.push_back(read.error);
+      if (!source->CanContinueAfterError()) break;
+      continue;
+    }
+    if (read.index != wanted[next].frame) continue;
+    const CameraFrame camera = ToCameraFrame(read.image, fit);
+    LabelledItem item;
+    item.name = "frame " + std::to_string(read.index);
+    item.path = source_spec;
+    item.source_index = read.index;
+    item.working = Preprocess(camera.image);
+    item.frame_size = camera.image.size();
+    item.scale = {camera.to_source_x, camera.to_source_y};
+    item.video = std::move(wanted[next]);
+    set.items.push_back(std::move(item));
+    ++next;
+    if (control.progress) control.progress(static_cast<int>(next), static_cast<int>(wanted.size()));
+  }
+  for (; next < wanted.size(); ++next)
+    set.problems.push_back(labels_file + ": frame " + std::to_string(wanted[next].frame) + " is past the end of " +
+                           source_spec + " (skipped)");
+  if (set.items.empty()) {
+    *error = source_spec + ": none of the labelled frames could be read";
+    return std::nullopt;
+  }
+  return set;
+}
+
 std::string GuessLabelsDir(const std::string& images_dir) {
   fs::path dir(images_dir);
   if (!dir.has_filename()) dir = dir.parent_path();  // "images/"

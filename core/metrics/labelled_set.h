@@ -15,6 +15,7 @@
 #include "core/frame_source.h"
 #include "core/result_json.h"
 #include "core/sim/truth.h"
+#include "core/video_labels.h"
 
 namespace lintel {
 
@@ -27,13 +28,14 @@ struct LabelledItem {
   SourceScale scale;     // camera frame px -> source px (labels are in source px)
   std::vector<LabelBox> labels;          // image sets
   std::optional<sim::FrameTruth> truth;  // sim sets
+  std::optional<VideoFrameLabels> video;  // video sets (labels in source px)
 };
 
 struct LabelledSet {
-  enum class Kind { kImages, kSim };
+  enum class Kind { kImages, kSim, kVideo };
   Kind kind = Kind::kImages;
   std::string source;  // what the GUI opens to show the items: the image folder or sim:SCENE
-  std::string labels_dir;
+  std::string labels_dir;  // images: the YOLO folder; video: the labels file
   FrameFit fit = FrameFit::kFit;
   std::vector<LabelledItem> items;
   std::vector<std::string> problems;  // items skipped, each "file: why"
@@ -59,6 +61,13 @@ std::optional<LabelledSet> LoadImageSet(const std::string& images_dir,
 std::optional<LabelledSet> LoadSimSet(const std::string& spec, const SourceOptions& options,
                                       int max_frames, int stride, const WorkControl& control,
                                       std::string* error);
+
+// The labelled frames of a video (or any seekable source) from a video labels file, those with
+// first <= frame <= last (last < 0: to the end). Frames are decoded in order. nullopt with
+// *error for a bad labels file (nothing loaded), a source that cannot be opened, or no
+// labelled frame in range; a labelled frame past the video's end is named in problems.
+std::optional<LabelledSet> LoadVideoSet(const std::string& source, const std::string& labels_file, FrameFit fit,
+                                        int first, int last, const WorkControl& control, std::string* error);
 
 // One labelled image as the set holds it (shared by eval, which streams them one by one).
 std::optional<LabelledItem> LoadImageItem(const std::string& image_path,

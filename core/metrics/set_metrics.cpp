@@ -27,6 +27,28 @@ ItemOutcome ScoreItem(const LabelledItem& item, const std::vector<cv::Rect2f>& b
     out.detections[i].box = boxes[i];
     out.detections[i].score = i < scores.size() ? scores[i] : 0.f;
   }
+  if (item.video) {
+    const VideoFrameScore s = ScoreVideoFrame(boxes, *item.video, rules.min_iou, rules.hard_negative_iou);
+    out.doors = s.required;
+    out.missed = s.missed;
+    for (size_t i = 0; i < boxes.size(); ++i) {
+      DetectionOutcome& d = out.detections[i];
+      const int door = s.detection_door[i];
+      if (door >= 0) {
+        d.match = door;
+        // A match on a far or partly visible door: neither found nor false.
+        if (item.video->doors[size_t(door)].Required())
+          d.true_positive = true;
+        else
+          d.counted = false;
+        continue;
+      }
+      const int x = s.detection_distractor[i];
+      d.hard_negative = x >= 0;
+      d.false_kind = x >= 0 ? item.video->distractors[size_t(x)].type : "background";
+    }
+    return out;
+  }
   if (item.truth) {
     const SimScoreRules sim_rules{rules.min_iou, rules.hard_negative_iou};
     const SimFrameScore s = ScoreSimFrame(boxes, *item.truth, sim_rules);
@@ -88,6 +110,7 @@ SetMetrics Summarise(std::vector<ItemOutcome> outcomes, std::vector<int> item_in
       m.true_positives += d.true_positive;
       m.false_positives += !d.true_positive;
       m.hard_negative_hits += d.hard_negative;
+      if (!d.true_positive && !d.false_kind.empty()) ++m.false_positives_by_kind[d.false_kind];
       all.push_back({d.score, d.true_positive, d.hard_negative});
     }
   }
@@ -154,7 +177,10 @@ SetMetrics EvaluateSet(const LabelledSet& set, const DetectorParams& params,
 nlohmann::json MetricsJson(const SetMetrics& m) {
   nlohmann::json curve = nlohmann::json::array();
   for (const PrPoint& p : m.curve) curve.push_back({p.threshold, p.recall, p.precision});
+  nlohmann::json by_kind = nlohmann::json::object();
+  for (const auto& [kind, n] : m.false_positives_by_kind) by_kind[kind] = n;
   return {{"items", m.items},
+          {"false_positives_by_kind", by_kind},
           {"doors", m.doors},
           {"detections", m.detections},
           {"true_positives", m.true_positives},

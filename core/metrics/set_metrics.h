@@ -3,6 +3,7 @@
 // ScoreItem and Summarise, so their numbers agree by construction.
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct DetectionOutcome {
   bool counted = true;  // false: matched a doorway that need not be found (sim), not scored
   bool true_positive = false;
   bool hard_negative = false;  // a false positive on a cabinet / fridge box or a sim trap
+  std::string false_kind;      // video sets, a false positive: its distractor's type, or "background"
 };
 
 struct ItemOutcome {
@@ -57,6 +59,7 @@ struct SetMetrics {
   std::vector<ItemOutcome> outcomes;  // per item evaluated, in item order
   std::vector<int> item_index;        // the set's item index of each outcome
   bool complete = true;               // false when cancelled part way
+  std::map<std::string, int> false_positives_by_kind;  // video sets: per distractor type
 };
 
 // The totals and the curve of already scored items.

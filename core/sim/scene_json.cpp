@@ -489,7 +489,7 @@ SceneLoad ParseScene(const std::string& text, const std::string& origin) {
 
 SceneLoad LoadSceneFile(const std::string& path) {
   std::string text, error;
-  if (!ReadFileBounded(path, kMaxJsonFileBytes, &text, &error)) {
+  if (!ReadFileBounded(path, kMaxJsonFileBytes, &text, &error, "scene file")) {
     SceneLoad load;
     load.errors.push_back(error);
     return load;

@@ -58,7 +58,7 @@ std::optional<json> ParseJsonStrict(std::string_view text, std::string* error) {
 }
 
 bool ReadFileBounded(const std::string& path, size_t max_bytes, std::string* text,
-                     std::string* error) {
+                     std::string* error, const std::string& what) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
     *error = path + ": is a directory";
@@ -66,7 +66,7 @@ bool ReadFileBounded(const std::string& path, size_t max_bytes, std::string* tex
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    *error = path + ": cannot open for reading: " + std::strerror(errno);
+    *error = path + ": cannot open " + what + ": " + std::strerror(errno);
     return false;
   }
   text->clear();

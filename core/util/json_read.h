@@ -19,8 +19,9 @@ std::optional<nlohmann::json> ParseJsonStrict(std::string_view text, std::string
 
 // Reads at most `max_bytes` of `path` into *text; false with *error ("PATH: ...") when it
 // cannot be opened, is a directory, or is larger.
+// `what` names the file in the message ("PATH: cannot open scene file: No such file ...").
 bool ReadFileBounded(const std::string& path, size_t max_bytes, std::string* text,
-                     std::string* error);
+                     std::string* error, const std::string& what = "file");
 
 // "line L, column C" of byte offset `byte` in `text` (both counted from 1).
 std::string LineColumnAt(std::string_view text, size_t byte);

@@ -214,7 +214,7 @@ TEST_F(RunnerTest, AnImageWhoseHeaderLiesAboutItsSizeIsSkippedAndTheFolderGoesOn
   cv::imwrite((images / "c.png").string(), test::DrawDoor().frame);
   const Outcome r = Lintel({"--no-gui", "--source", images.string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(r.err.find("b.png: the header says 60000x60000 pixels, over the limit"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("b.png: frame 1: the header says 60000x60000 pixels, over the limit"), std::string::npos) << r.err;
   EXPECT_EQ(JsonLines(r.out).size(), 2u) << "the images after the bad one were read";
 }
 

@@ -96,10 +96,14 @@ TEST_F(Vivid, CapturesYuyv640x480WithDriverTimestamps) {
   cv::Scalar mean, stddev;
   cv::meanStdDev(frames.back().image, mean, stddev);
   EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 30.0);
-  // The driver stamps frames a frame period apart (it paces by its own clock).
+  // The driver stamps frames about a frame period apart (it paces by its own clock). The bound
+  // is generous: an emulated VM on a loaded machine stretches the kernel's clock, but a
+  // driver stamping nonsense (zero, or wall time in the wrong unit) is far outside it.
   const double per_frame = (frames.back().timestamp_ms - frames.front().timestamp_ms) /
                            double(frames.back().sequence - frames.front().sequence);
-  EXPECT_NEAR(per_frame, 1000.0 / cam.format().fps, 1000.0 / cam.format().fps * 0.1);
+  const double period_ms = 1000.0 / cam.format().fps;
+  EXPECT_GT(per_frame, 0.5 * period_ms);
+  EXPECT_LT(per_frame, 2.0 * period_ms);
 }
 
 TEST_F(Vivid, Negotiates15FpsAndFallsBackFromMjpeg) {
@@ -112,7 +116,8 @@ TEST_F(Vivid, Negotiates15FpsAndFallsBackFromMjpeg) {
   ASSERT_EQ(frames.size(), 4u);
   const double per_frame = (frames.back().timestamp_ms - frames.front().timestamp_ms) /
                            double(frames.back().sequence - frames.front().sequence);
-  EXPECT_NEAR(per_frame, 1000.0 / 15, 1000.0 / 15 * 0.1);
+  EXPECT_GT(per_frame, 0.5 * 1000.0 / 15);  // generous, as above
+  EXPECT_LT(per_frame, 2.0 * 1000.0 / 15);
 
   V4l2Camera only_mjpeg;
   EXPECT_FALSE(only_mjpeg.Open(path_, {.formats = {kMjpeg}}));

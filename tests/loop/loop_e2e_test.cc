@@ -235,14 +235,16 @@ TEST_F(LoopRun, ABrokenPipeStopsItWithTheLaserOffAndASummary) {
 // A forged "laser on" (81 05 00 01) arriving at the controller: the host sees a laser it did
 // not command, switches it off, logs a fault and counts the light in the duty cycle.
 TEST_F(LoopRun, AForgedLaserOnIsSwitchedOffLoggedAndCounted) {
-  // At 0.5 s, before the first verification can have started, so the laser is the forger's.
-  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "2", "--log", P("log.jsonl"), "--summary", P("summary.json"),
-                 "--sim-fault", "laser-forge@0.5"}),
+  // A candidate must persist 30 frames (2 s at 15 fps) before the loop verifies it, so in this
+  // 1.8 s run the loop never commands the laser: whatever light there is, is the forger's.
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "1.8", "--set", "loop.persist_frames=30", "--log",
+                 P("log.jsonl"), "--summary", P("summary.json"), "--sim-fault", "laser-forge@0.5"}),
             0)
       << Err();
   const json s = Summary();
+  EXPECT_EQ(s["verifications"], 0) << s.dump();
   EXPECT_EQ(s["laser"]["uncommanded_on"], 1) << s.dump();
-  EXPECT_EQ(s["fault_kinds"]["laser on without a command"], 1) << s.dump();
+  EXPECT_EQ(s.value("fault_kinds", json::object()).value("laser on without a command", 0), 1) << s.dump();
   EXPECT_GT(s["laser"]["on_share"].get<double>(), 0.0);
   // The lease (250 ms) + 100 ms bounds it even if the host had not looked.
   EXPECT_LT(s["laser"]["longest_on_s"].get<double>(), 0.35);

@@ -8,9 +8,11 @@
 #include "core/laser/laser_frame.h"
 #include "core/loop/doorway_loop.h"
 #include "core/loop/doorway_memory.h"
+#include "core/loop/loop_score.h"
 #include "core/loop/pan_geometry.h"
 #include "core/loop/tracker.h"
 #include "core/params.h"
+#include "core/sim/scene_json.h"
 #include "core/sim_source.h"
 
 namespace lintel::loop {
@@ -43,12 +45,14 @@ class Bench {
     if (camera && index_ < sim_->FrameCount()) {
       sim::FrameTruth truth;
       in.frame = CameraFrame{now_, index_, sim_->RenderFrame(index_, laser_actual_, pan_ - 180, 0, &truth)};
+      last_truth_ = truth;
       ++index_;
     }
     outs.push_back(Apply(machine_->Step(in)));
     return outs;
   }
   bool done() const { return index_ >= sim_->FrameCount(); }
+  const sim::FrameTruth& last_truth() const { return last_truth_; }
   // What the ground truth has nearest an announcement, in the chair's frame (within 0.7 m).
   std::optional<sim::ObjectKind> TruthAt(const Announcement& a) {
     sim::FrameTruth truth;
@@ -106,6 +110,7 @@ class Bench {
   bool laser_actual_ = false, laser_target_ = false;
   double pan_ = 180, pan_target_ = 180;  // protocol degrees
   double switch_at_ = -1;
+  sim::FrameTruth last_truth_;
 };
 
 bool HasEvent(const std::vector<StepOutput>& outs, const std::string& kind, const std::string& text = "") {
@@ -366,6 +371,41 @@ TEST(DoorwayLoop, TheDutyCycleLimitHoldsWhateverTheCandidates) {
   EXPECT_LE(worst, 0.08 + 1e-9);
   EXPECT_TRUE(HasEvent(outs, "skip", "duty cycle"));
 }
+
+
+// Every built-in scene through the loop in simulated time (no clock), scored against the
+// ground truth by the loop's own scorer: every doorway the chair passes within 3 m is
+// announced, and no trap, nothing, duplicate or wrong side is.
+class EveryScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryScene, AnnouncesEveryDoorwayPassedWithin3mAndNothingElse) {
+  const DetectorParams params;
+  Bench bench(GetParam(), params);
+  LoopScorer scorer(params.verify.min_width, params.verify.max_width);
+  int announcements = 0;
+  while (!bench.done()) {
+    const std::vector<StepOutput> outs = bench.Frame();
+    scorer.OnFrame(bench.last_truth());
+    for (const StepOutput& o : outs)
+      if (o.announcement) {
+        scorer.OnAnnouncement(*o.announcement);
+        ++announcements;
+      }
+  }
+  const LoopScore s = scorer.Finish();
+  std::string missed;
+  for (const auto& m : s.missed) missed += m + "; ";
+  std::printf("%s: %d of %d doorways announced, %d announcements\n", GetParam().c_str(), s.doors_announced,
+              s.doors_passed, announcements);
+  EXPECT_EQ(s.doors_announced, s.doors_passed) << "missed: " << missed;
+  EXPECT_EQ(s.trap_announcements, 0);
+  EXPECT_EQ(s.false_announcements, 0);
+  EXPECT_EQ(s.duplicate_announcements, 0);
+  EXPECT_EQ(s.wrong_side, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, EveryScene, ::testing::ValuesIn(sim::BuiltinSceneNames()),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace lintel::loop

@@ -49,6 +49,7 @@ TEST(ControllerProtocol, EveryTypeEncodesAndParsesBack) {
       {Sonar(8, 645), {0x81, 14, 0x02, 0x85}, "Sonar 8 no echo"},
       {{15, uint16_t(int16_t(-1234))}, {0x81, 15, 0xFB, 0x2E}, "Gyroscope -12.34 deg/s"},
       {{16, 981}, {0x81, 16, 0x03, 0xD5}, "Accelerometer 981 mm/s^2"},
+      {LaserLease(250), {0x81, 17, 0x00, 0xFA}, "Laser Lease 250 ms"},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(Encode(c.packet), c.bytes) << c.text;
@@ -61,7 +62,8 @@ TEST(ControllerProtocol, EveryTypeEncodesAndParsesBack) {
     EXPECT_EQ(events[0].packet, c.packet) << c.text;
   }
   for (int t = 6; t <= 14; ++t) EXPECT_EQ(TypeName(uint8_t(t)), "Sonar " + std::to_string(t - 6));
-  EXPECT_STREQ(TypeName(17), "unknown");
+  EXPECT_STREQ(TypeName(17), "Laser Lease");
+  EXPECT_STREQ(TypeName(18), "unknown");
 }
 
 TEST(ControllerProtocol, ConstructorsClampToTheProtocolRange) {
@@ -69,6 +71,9 @@ TEST(ControllerProtocol, ConstructorsClampToTheProtocolRange) {
   EXPECT_EQ(TiltFixed(-3).payload, 0);
   EXPECT_EQ(Signed(PanRelative(-999).payload), -360);
   EXPECT_EQ(Sonar(12, 9999), (Packet{14, 645}));
+  EXPECT_EQ(LaserLease(10).payload, kLeaseMinMs);
+  EXPECT_EQ(LaserLease(99999).payload, kLeaseMaxMs);
+  EXPECT_TRUE(RangeProblem({17, 10}));
 }
 
 TEST(StreamParser, AnyChunkingGivesTheSameEvents) {

@@ -148,8 +148,18 @@ TEST(Renderer, LaserStripeLandsOnTheTriangulatedRowOfAFlatWall) {
         ASSERT_GT(sum, 50) << "no stripe in column " << x;
         EXPECT_NEAR(moment / sum, v, 0.3) << "column " << x << " at " << distance << " m";
       }
-      // Nothing is red with the laser off.
-      EXPECT_EQ(cv::norm(off, Render(s, 0.0, false, nullptr), cv::NORM_INF), 0);
+      // The laser draws the stripe and nothing else: away from its row the laser-on frame is
+      // the laser-off frame to the pixel, and the off frame has no laser truth.
+      FrameTruth off_truth;
+      Render(s, 0.0, false, &off_truth);
+      for (const float r : off_truth.laser.row) EXPECT_TRUE(std::isnan(r)) << "laser truth with the laser off";
+      cv::Mat differs;
+      const cv::Rect end_wall(170, 0, 301, on.rows);  // the columns that see the end wall
+      cv::compare(on(end_wall), off(end_wall), differs, cv::CMP_NE);
+      cv::Mat any;
+      cv::reduce(differs.reshape(1, differs.rows), any, 1, cv::REDUCE_MAX);  // per row
+      for (int y = 0; y < any.rows; ++y)
+        if (std::abs(y - v) > 8) EXPECT_EQ(any.at<uchar>(y), 0) << "row " << y << " changed by the laser at " << distance << " m";
     }
   }
 }

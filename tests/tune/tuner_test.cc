@@ -104,8 +104,23 @@ TEST(Tuner, NeverWorsensAHeldOutFoldOnTheDoorPhotos) {
   const auto set = LoadImageSet(dir + "/images", dir + "/labels", FrameFit::kFit, {}, &error);
   ASSERT_TRUE(set) << error;
   TuneOptions o;  // the command's defaults: 5 folds, 200 evaluations per search
-  const TuneResult r = Tune(*set, MakePreset(Preset::kDefault), o);
+  const DetectorParams base = MakePreset(Preset::kDefault);
+  const TuneResult r = Tune(*set, base, o);
   ExpectNotWorseAndBetter(r, -1);
+  // "Not worse" could hold by returning the base untouched; so the search must have run its
+  // budget, and every figure it reports must be the set's own, re-counted here through the
+  // shared tally (a tuner that misreported a fold or the whole set fails).
+  EXPECT_EQ(static_cast<int>(r.history.size()), (o.folds + 1) * o.evaluations);
+  EXPECT_NEAR(r.base_all, EvaluateSet(*set, base, o.rules).F1(), 1e-12);
+  EXPECT_NEAR(r.tuned_all, EvaluateSet(*set, r.tuned, o.rules).F1(), 1e-12);
+  const auto folds = MakeFolds(*set, o.folds, o.seed);
+  ASSERT_EQ(r.folds.size(), folds.size());
+  for (const FoldResult& f : r.folds) {
+    const SetMetrics held_out = EvaluateSet(*set, base, o.rules, &folds[size_t(f.fold)]);
+    EXPECT_EQ(f.test_items, static_cast<int>(folds[size_t(f.fold)].size()));
+    EXPECT_EQ(f.base_test_metrics.true_positives, held_out.true_positives) << "fold " << f.fold + 1;
+    EXPECT_NEAR(f.base_test, held_out.F1(), 1e-12) << "fold " << f.fold + 1;
+  }
 }
 
 TEST(Tuner, ATimeBudgetEndsTheSearch) {
