@@ -37,7 +37,8 @@ GUI options: --source SPEC (else the last session's), --config FILE, --preset NA
   --screenshot, grab them instead), --sim-devices (start the simulated controller and
   glove on pseudo-terminals and connect to them), --run SCENE (run mode: the closed loop on
   sim:SCENE, followed live; with --screenshot, 12 s of it, then the last verified doorway),
-  --metrics DIR|sim:SCENE (attach a labelled set to the metrics panel; --labels DIR,
+  --metrics DIR|sim:SCENE|VIDEO (attach a labelled set to the metrics panel; --labels DIR,
+  or --labels FILE.jsonl for a video, with --frames A-B;
   --max-frames N; with --screenshot, grab the window and FILE-panel.png once computed),
   --tune-demo N (then tune on it, 3 folds of N evaluations; with --screenshot, also
   FILE-tune.png)

@@ -40,9 +40,13 @@ int RunTune(const CliOptions& o, const Config& config) {
     Progress loading(0, !o.quiet, o.images_dir.empty() ? "frames loaded" : "images loaded");
     WorkControl control;
     control.progress = [&](int done, int) { loading.Update(done); };
-    set = o.images_dir.empty()
-              ? LoadSimSet(o.source, o.sim, o.max_frames, o.tune_stride, control, &error)
-              : LoadImageSet(o.images_dir, o.labels_dir, o.frame_fit, control, &error);
+    std::error_code ec;
+    if (o.images_dir.empty() && !o.labels_dir.empty() && std::filesystem::is_regular_file(o.labels_dir, ec))
+      set = LoadVideoSet(o.source, o.labels_dir, o.frame_fit, o.frames_first, o.frames_last, control, &error);
+    else if (o.images_dir.empty())
+      set = LoadSimSet(o.source, o.sim, o.max_frames, o.tune_stride, control, &error);
+    else
+      set = LoadImageSet(o.images_dir, o.labels_dir, o.frame_fit, control, &error);
   }
   if (!set) {
     std::cerr << "lintel: " << error << "\n";

@@ -121,6 +121,36 @@ const std::vector<ParamSpec>& Table() {
       LINTEL_PARAM("match.border_jambs", kBool, match.border_jambs, 1, 0, 0, 1, 1, "",
                    "A lintel reaching the image border may use the border as its second jamb "
                    "(near doors cut by the frame; coverage matching only)"),
+      LINTEL_PARAM("leaf.enabled", kBool, leaf.enabled, 1, 0, 0, 1, 1, "",
+                   "Also take a pair of jambs as a doorway when the leaf between them is darker than "
+                   "the wall on both sides (no lintel needed: side doors, lintels cut by the frame)"),
+      LINTEL_PARAM("leaf.min_contrast", kDouble, leaf.min_contrast, 0.4, 0.4, 0, 1, 0.01, "fraction",
+                   "How much darker the leaf must be than the brighter wall beside it: (wall - leaf) / wall"),
+      LINTEL_PARAM("leaf.min_height", kDouble, leaf.min_height, 60, 60, 0, 240, 1, "px240",
+                   "Shortest jamb of a leaf (px240: pixels at 240 working rows)"),
+      LINTEL_PARAM("leaf.min_width", kDouble, leaf.min_width, 4, 4, 1, 320, 1, "px240",
+                   "Narrowest leaf, jamb to jamb"),
+      LINTEL_PARAM("leaf.max_width", kDouble, leaf.max_width, 130, 130, 1, 320, 1, "px240",
+                   "Widest leaf, jamb to jamb"),
+      LINTEL_PARAM("leaf.min_aspect", kDouble, leaf.min_aspect, 2.5, 2.5, 0, 30, 0.1, "h/w",
+                   "Smallest leaf height / width (a door seen head-on, 2.4, shows its lintel and is "
+                   "matched by it; leaves are the doors seen obliquely)"),
+      LINTEL_PARAM("leaf.max_aspect", kDouble, leaf.max_aspect, 14, 14, 1, 100, 0.5, "h/w",
+                   "Largest leaf height / width (a side door at a grazing angle is narrow)"),
+      LINTEL_PARAM("leaf.min_overlap", kDouble, leaf.min_overlap, 0.6, 0.6, 0, 1, 0.05, "fraction",
+                   "Rows both jambs cover / rows of the shorter jamb"),
+      LINTEL_PARAM("leaf.min_jamb_ratio", kDouble, leaf.min_jamb_ratio, 0.4, 0.4, 0, 1, 0.05, "fraction",
+                   "Shorter jamb / longer jamb (perspective makes the near jamb the longer)"),
+      LINTEL_PARAM("leaf.spans_horizon", kBool, leaf.spans_horizon, 1, 1, 0, 1, 1, "",
+                   "Both jambs of a leaf cross the middle row: a doorway stands on the floor and is taller "
+                   "than the camera, so it spans a level camera's horizon (a picture frame does not)"),
+      LINTEL_PARAM("leaf.horizon_margin", kDouble, leaf.horizon_margin, 0, 0, -120, 120, 1, "px240",
+                   "How far beyond the middle row each way the jambs must reach (negative: tolerance "
+                   "for a camera tilted down or up)"),
+      LINTEL_PARAM("leaf.filter_contrast", kDouble, leaf.filter_contrast, 0.15, -2, -2, 1, 0.01, "fraction",
+                   "A lintel-matched candidate whose inside is neither darker nor lighter than the wall beside "
+                   "it by this ((wall - inside) / wall, either sign) is dropped: the corridor's bright far end "
+                   "between two walls (< 0: keep all)"),
       LINTEL_PARAM("score.min", kDouble, score.min, 0, 0, 0, 1, 0.01, "score",
                    "Candidates scoring below this are dropped: the one threshold that trades "
                    "recall for precision"),

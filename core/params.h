@@ -72,6 +72,25 @@ struct MatchParams {
   bool border_jambs = true;      // a lintel reaching the image border may use it as a jamb
 };
 
+// Doorway leaves between jamb pairs (core/leaf_match.h): the real corridor's cue. Off in the
+// thesis preset (the thesis has no such stage).
+struct LeafParams {
+  bool enabled = true;
+  double min_contrast = 0.4;   // (wall - leaf) / wall: how much darker the leaf is
+  double min_height = 60;      // px240, the shorter jamb
+  double min_width = 4;        // px240, between the jambs
+  double max_width = 130;      // px240
+  double min_aspect = 2.5;     // height / width (head-on doors show their lintel)
+  double max_aspect = 14;      // a side door seen at a grazing angle is tall and narrow
+  double min_overlap = 0.6;    // rows both jambs cover / the shorter jamb's rows
+  double min_jamb_ratio = 0.4;  // shorter / longer jamb
+  bool spans_horizon = true;   // both jambs cross the middle row (a level camera's horizon)
+  double horizon_margin = 0;   // px240 beyond it, each way
+  // Lintel-matched candidates whose inside differs from the wall beside them by less than
+  // filter_contrast, either way, are dropped (the corridor's far end); < -1 keeps them all.
+  double filter_contrast = 0.15;
+};
+
 // The candidate score: a weighted mean of its evidence (ScoreParts), so detections can be
 // ranked and one threshold trades recall for precision. Weights are relative.
 struct ScoreParams {
@@ -143,6 +162,7 @@ struct DetectorParams {
   HorizontalParams horizontal;
   HorizontalMergeParams hmerge;
   MatchParams match;
+  LeafParams leaf;
   ScoreParams score;
   StripeParams stripe;
   VerifyParams verify;

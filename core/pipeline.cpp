@@ -2,13 +2,16 @@
 #include "core/pipeline.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "core/candidate_score.h"
 #include "core/chain_segments.h"
 #include "core/collinear_merge.h"
 #include "core/coverage_match.h"
 #include "core/edges.h"
+#include "core/leaf_match.h"
 #include "core/preprocess.h"
 #include "core/thesis_stages.h"
 
@@ -48,6 +51,46 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return DetectInWorking(std::move(working), frame.size(), p, ms);
 }
+
+namespace {
+
+// Doorway leaves between jamb pairs join the lintel-matched candidates (a leaf overlapping one
+// of them is the same doorway and is dropped); lintel-matched candidates that are not darker
+// than the wall beside them may be dropped first.
+void AddLeaves(FrameResult& r, const DetectorParams& p) {
+  const int rows = r.working.rows;
+  auto px = [&](double px240) { return ScaledPx(p.geometry, px240, rows); };
+  LeafOptions o;
+  o.min_height = px(p.leaf.min_height);
+  o.min_width = px(p.leaf.min_width);
+  o.max_width = px(p.leaf.max_width);
+  o.min_aspect = p.leaf.min_aspect;
+  o.max_aspect = p.leaf.max_aspect;
+  o.min_overlap = p.leaf.min_overlap;
+  o.min_jamb_ratio = p.leaf.min_jamb_ratio;
+  o.min_contrast = p.leaf.min_contrast;
+  o.nms_iou = p.match.nms_iou;
+  if (p.leaf.spans_horizon) {
+    o.horizon_row = rows / 2.0;
+    o.horizon_margin = px(p.leaf.horizon_margin);
+  }
+  if (p.leaf.filter_contrast > -1) {
+    cv::Mat integral;
+    cv::integral(r.working, integral, CV_64F);
+    // A candidate with no wall in view (a door filling the frame) cannot be told by contrast.
+    std::erase_if(r.doors, [&](const DoorCandidate& d) {
+      const LeafLevels levels = MeasureLeaf(integral, d.left_jamb, d.right_jamb, o.wall_strip);
+      return levels.Contrast() > -1 && std::abs(levels.Contrast()) < p.leaf.filter_contrast;
+    });
+  }
+  for (DoorCandidate& leaf : FindLeaves(r.working, r.merged_vertical, o)) {
+    const bool known = std::any_of(r.doors.begin(), r.doors.end(),
+                                   [&](const DoorCandidate& d) { return IoU(d.bbox, leaf.bbox) > o.nms_iou; });
+    if (!known) r.doors.push_back(leaf);
+  }
+}
+
+}  // namespace
 
 FrameResult DetectInWorking(cv::Mat working, cv::Size frame_size, const DetectorParams& p,
                             double preprocess_ms) {
@@ -172,6 +215,7 @@ FrameResult DetectInWorking(cv::Mat working, cv::Size frame_size, const Detector
       o.image_cols = p.match.border_jambs ? r.working.cols : 0;
       r.doors = MatchByCoverage(r.merged_vertical, r.merged_horizontal, o);
     }
+    if (p.leaf.enabled) AddLeaves(r, p);
     // The survivors are scored from their evidence and ranked by it; the threshold comes
     // last, so a higher one keeps a prefix of the same ranked list and the precision-recall
     // curve over score.min is exactly what each threshold gives.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds every reader of outside bytes (the protocol parsers, config, scenes, recordings, YOLO
-# labels, bookmarks) with clang's libFuzzer, AddressSanitizer and UBSan (CMake LINTEL_FUZZ, no
+# and video labels, bookmarks) with clang's libFuzzer, AddressSanitizer and UBSan (CMake LINTEL_FUZZ, no
 # Qt), and runs each target for a bounded time (FUZZ_SECONDS, default 20). Any crash, uncaught
 # exception, leak or sanitizer report fails the script. Corpora stay in build-fuzz/.
 set -euo pipefail
@@ -9,7 +9,7 @@ seconds="${FUZZ_SECONDS:-20}"
 out=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B "$out" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLINTEL_FUZZ=ON >/dev/null
 cmake --build "$out" -j "$(nproc)" >/dev/null
-for target in controller_parser glove_decoder config scene recording yolo_labels bookmarks; do
+for target in controller_parser glove_decoder config scene recording yolo_labels bookmarks video_labels; do
   mkdir -p "$out/corpus_${target}"
   echo "fuzz: ${target} for ${seconds} s" >&2
   "$out/tests/fuzz/${target}_fuzz" -max_total_time="$seconds" -rss_limit_mb=4096 -print_final_stats=1 \

@@ -99,8 +99,8 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
     return app.exec();
   }
   if (!o.metrics_spec.empty()) {
-    window.AttachMetrics(QString::fromStdString(o.metrics_spec),
-                         QString::fromStdString(o.labels_dir), o.max_frames);
+    window.AttachMetrics(QString::fromStdString(o.metrics_spec), QString::fromStdString(o.labels_dir), o.max_frames,
+                         o.frames_first, o.frames_last);
     MetricsPanel* panel = window.metrics_panel();
     const QString path = QString::fromStdString(o.screenshot);
     auto grab_and_exit = [&window, panel, path](QWidget* extra, const QString& suffix) {

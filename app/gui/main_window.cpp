@@ -294,6 +294,11 @@ void MainWindow::BuildDocks() {
     }
     AttachMetrics(dir, labels);
   });
+  connect(metrics_, &MetricsPanel::attachVideoRequested, this, [this] {
+    const QString labels = QFileDialog::getOpenFileName(this, "Video labels for " + source_, QFileInfo(source_).path(),
+                                                        "Video labels (*.jsonl);;All files (*)");
+    if (!labels.isEmpty()) AttachMetrics(source_, labels);
+  });
   connect(metrics_, &MetricsPanel::attachSimRequested, this, [this] {
     QStringList names;
     for (const std::string& scene : sim::BuiltinSceneNames()) names << QString::fromStdString(scene);
@@ -906,9 +911,12 @@ void MainWindow::LoadPreset(const QString& name) {
                                                [this](const DetectorParams& q) { ApplyParams(q); }));
 }
 
-void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, int max_frames) {
+void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, int max_frames, int first,
+                               int last) {
   if (spec.startsWith("sim:")) {
     metrics_->AttachSim(spec, max_frames);
+  } else if (QFileInfo(labels_dir).isFile()) {  // a video labels file: the spec is the video
+    metrics_->AttachVideo(spec, labels_dir, options_.frame_fit, first, last);
   } else {
     const QString labels =
         labels_dir.isEmpty() ? QString::fromStdString(GuessLabelsDir(spec.toStdString())) : labels_dir;

@@ -76,7 +76,10 @@ class MainWindow : public QMainWindow {
   MetricsPanel* metrics_panel() { return metrics_; }
   // Attaches a labelled set to the metrics panel: an images folder (labels beside it in
   // "labels", or `labels_dir`) or sim:SCENE. Shows the panel.
-  void AttachMetrics(const QString& spec, const QString& labels_dir = {}, int max_frames = -1);
+  // spec: an images folder, sim:SCENE, or a video with labels_dir naming its labels file
+  // (frames first..last of it).
+  void AttachMetrics(const QString& spec, const QString& labels_dir = {}, int max_frames = -1, int first = 0,
+                     int last = -1);
   TuneDialog* OpenTuneDialog();  // nullptr when no set is attached
   // Loads a preset by name (built-in or saved), as one undo step.
   void LoadPreset(const QString& name);

@@ -55,6 +55,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   auto* menu = new QMenu(attach);
   menu->addAction("Labelled images (YOLO)...", this, [this] { emit attachImagesRequested(); });
   menu->addAction("Synthetic scene (ground truth)...", this, [this] { emit attachSimRequested(); });
+  menu->addAction("Video labels for this video (JSON lines)...", this, [this] { emit attachVideoRequested(); });
   attach->setMenu(menu);
   top->addWidget(attach);
   set_label_ = new QLabel("No labelled set attached", this);
@@ -177,6 +178,15 @@ void MetricsPanel::AttachSim(const QString& spec, int max_frames) {
   });
 }
 
+void MetricsPanel::AttachVideo(const QString& source, const QString& labels_file, FrameFit fit, int first,
+                               int last) {
+  set_label_->setText("Decoding " + source + " ...");
+  const std::string s = source.toStdString(), labels = labels_file.toStdString();
+  engine_->Attach([s, labels, fit, first, last](const WorkControl& c, std::string* error) {
+    return LoadVideoSet(s, labels, fit, first, last, c, error);
+  });
+}
+
 void MetricsPanel::SetParams(const DetectorParams& params) {
   params_ = params;
   engine_->SetParams(params);
@@ -197,9 +207,10 @@ void MetricsPanel::OnFinished(std::shared_ptr<const MetricsResult> r) {
 
 void MetricsPanel::ShowMetrics() {
   const SetMetrics& m = current_->metrics;
-  const bool sim = set() && set()->kind == LabelledSet::Kind::kSim;
+  const bool sim = set() && set()->kind != LabelledSet::Kind::kImages;  // frames, not images
   titles_["fp_per_item"]->setText(sim ? "False positives / frame:" : "False positives / image:");
-  titles_["hard_negatives"]->setText(sim ? "Trap hits:" : "Hard-negative hits:");
+  const bool video = set() && set()->kind == LabelledSet::Kind::kVideo;
+  titles_["hard_negatives"]->setText(video ? "Distractor hits:" : sim ? "Trap hits:" : "Hard-negative hits:");
   for (const Metric& metric : kMetrics) {
     const double v = Value(m, metric.key);
     QString text = metric.integer ? QString::number(static_cast<int>(v)) : QString::number(v, 'f', 3);
@@ -217,13 +228,20 @@ void MetricsPanel::ShowMetrics() {
     }
     values_[metric.key]->setText(text);
   }
-  status_->setText(QString("%1 %2, %3 %4, %5 detections%6")
+  // Video sets: false positives per frame by what they overlap, as `eval` prints them.
+  QString kinds;
+  for (const auto& [kind, n] : m.false_positives_by_kind)
+    kinds += QString("%1%2 %3").arg(kinds.isEmpty() ? "; false positives/frame: " : ", ", QString::fromStdString(kind),
+                                    QString::number(m.items ? double(n) / m.items : 0.0, 'f', 3));
+  status_->setText(QString("%1 %2, %3 %4, %5 detections%6%7")
                        .arg(m.items)
                        .arg(sim ? "frames" : "images")
                        .arg(m.doors)
-                       .arg(sim ? "doorways to find" : "doors")
+                       .arg(video ? "near, fully visible doors" : sim ? "doorways to find" : "doors")
                        .arg(m.detections)
-                       .arg(sim ? " (hard negatives: traps)" : " (hard negatives: cabinet and fridge doors)"));
+                       .arg(video ? " (hard negatives: labelled distractors)"
+                                  : sim ? " (hard negatives: traps)" : " (hard negatives: cabinet and fridge doors)")
+                       .arg(kinds));
   progress_->setFormat("done");
 }
 

@@ -29,6 +29,8 @@ class MetricsPanel : public QWidget {
   // Attaches a set; evaluation follows SetParams.
   void AttachImages(const QString& images_dir, const QString& labels_dir, FrameFit fit);
   void AttachSim(const QString& spec, int max_frames = -1);
+  // A video (or recording) with a video labels file (JSON lines), frames first..last.
+  void AttachVideo(const QString& source, const QString& labels_file, FrameFit fit, int first = 0, int last = -1);
   void SetParams(const DetectorParams& params);
 
   MetricsEngine* engine() { return engine_; }
@@ -45,6 +47,7 @@ class MetricsPanel : public QWidget {
   void tuneRequested();
   void attachImagesRequested();
   void attachSimRequested();
+  void attachVideoRequested();
 
  private:
   void OnFinished(std::shared_ptr<const MetricsResult> r);

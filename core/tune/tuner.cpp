@@ -199,7 +199,7 @@ std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsig
 std::vector<std::vector<int>> MakeFolds(LabelledSet::Kind kind, int n, int folds, unsigned seed) {
   folds = std::clamp(folds, 1, std::max(1, n));
   std::vector<std::vector<int>> out(static_cast<size_t>(folds));
-  if (kind == LabelledSet::Kind::kSim) {
+  if (kind == LabelledSet::Kind::kSim || kind == LabelledSet::Kind::kVideo) {  // neighbours are alike
     for (int i = 0; i < n; ++i) out[static_cast<size_t>(i * folds / n)].push_back(i);
     return out;
   }

@@ -246,6 +246,35 @@ TEST_F(RunnerTest, LoopOptionsAreValidated) {
   EXPECT_NE(r.err.find("--sim-link"), std::string::npos) << r.err;
 }
 
+// Issue 15: a video scored against per-frame labels, part of it with --frames.
+TEST_F(RunnerTest, EvalScoresAVideoAgainstItsLabelsAndNamesABadLine) {
+  const std::string video = DoorVideo(6);  // frame i: a door from x 200+i to 400+i, rows 90-440
+  const fs::path labels = dir_ / "labels.jsonl";
+  {
+    std::ofstream out(labels);
+    for (int i : {0, 2, 4})
+      out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 200 + i << ", 90, " << 400 + i
+          << ", 440], \"visible\": \"full\", \"near\": \"yes\"}], \"distractors\": [{\"bbox\": [0, 0, 60, 60], "
+             "\"type\": \"bulletin_board\"}]}\n";
+  }
+  const fs::path summary = dir_ / "summary.json";
+  Outcome r = Lintel({"--no-gui", "eval", "--source", video, "--labels", labels.string(), "--frames", "0-3",
+                      "--summary", summary.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("frames 2  doors 2"), std::string::npos) << r.out;
+  const auto s = nlohmann::json::parse(ReadFile(summary));
+  EXPECT_EQ(s["items"], 2);
+  EXPECT_EQ(s["true_positives"], 2) << s.dump();
+  EXPECT_TRUE(s.contains("false_positives_by_kind"));
+  // A bad line: named with its number, nothing scored.
+  std::ofstream(labels, std::ios::app) << "{\"frame\": 5, \"doors\": [{\"bbox\": [1, 2, 3]}]}\n";
+  r = Lintel({"--no-gui", "eval", "--source", video, "--labels", labels.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("labels.jsonl:4: doors[0]: bbox must be [x0, y0, x1, y1]"), std::string::npos) << r.err;
+  r = Lintel({"--no-gui", "eval", "--source", video, "--labels", labels.string(), "--frames", "9-3"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+}
+
 TEST_F(RunnerTest, BadConfigIsRefusedWithFileAndKey) {
   const fs::path config = dir_ / "bad.json";
   std::ofstream(config)

@@ -292,7 +292,8 @@ class MainWindowTest : public QObject {
              qPrintable(ok.out));
     QVERIFY(ok.out.contains("2 bookmarks"));
     // A configuration that finds nothing breaks the frame marked correct.
-    Run bad = Lintel({"--no-gui", "check", "--bookmarks", file, "--set", "match.min_height=240"});
+    Run bad = Lintel({"--no-gui", "check", "--bookmarks", file, "--set", "match.min_height=240", "--set",
+                      "leaf.enabled=false"});
     QCOMPARE(bad.exit_code, 4);
     QVERIFY2(bad.out.contains("regressed"), qPrintable(bad.out));
   }

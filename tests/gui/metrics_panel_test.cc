@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "app/gui/main_window.h"
 #include "app/gui/metrics_panel.h"
@@ -139,6 +140,37 @@ class MetricsPanelTest : public QObject {
     QCOMPARE(panel->current()->metrics.items, 50);
     CompareWithEval(*panel, RunEvalSummary({"--source", "sim:corridor", "--max-frames", "50"},
                                         dir_.filePath("sim.json")));
+  }
+
+  // A video with per-frame labels (the real corridor's format): the panel's numbers, the false
+  // positives by distractor among them, are eval's.
+  void panelNumbersEqualEvalOnAVideoWithLabels() {
+    const QString video = dir_.filePath("doors.avi");
+    {
+      cv::VideoWriter out(video.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
+                          cv::Size(640, 480));
+      for (int i = 0; i < 8; ++i) out.write(test::DrawDoor(150 + 20 * i, 330 + 20 * i, 90, 440).frame);
+    }
+    const QString labels = dir_.filePath("doors.jsonl");
+    {
+      std::ofstream out(labels.toStdString());
+      for (int i : {1, 3, 5, 7})
+        out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 150 + 20 * i << ", 90, " << 330 + 20 * i
+            << ", 440]}], \"distractors\": [{\"bbox\": [0, 0, 100, 479], \"type\": \"display_case\"}]}\n";
+    }
+    MainWindow w(Options());
+    w.show();
+    w.AttachMetrics(video, labels, -1, 0, 5);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    QCOMPARE(panel->current()->metrics.items, 3);  // frames 1, 3 and 5
+    const QJsonObject j = RunEvalSummary({"--source", video, "--labels", labels, "--frames", "0-5"},
+                                         dir_.filePath("video.json"));
+    CompareWithEval(*panel, j);
+    const QJsonObject kinds = j["false_positives_by_kind"].toObject();
+    for (const auto& [kind, n] : panel->current()->metrics.false_positives_by_kind)
+      QCOMPARE(n, kinds[QString::fromStdString(kind)].toInt());
+    QCOMPARE(qsizetype(panel->current()->metrics.false_positives_by_kind.size()), kinds.size());
   }
 
   void parameterChangeCancelsAndRestarts() {

@@ -1,0 +1,154 @@
+// Video labels (core/video_labels.h): the real corridor's format read and written back, every
+// kind of bad line named with its line number and nothing loaded from a bad file; per-frame
+// scoring; and the leaf cue (core/leaf_match.h) on drawn side doors.
+#include "core/video_labels.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/leaf_match.h"
+#include "core/param_table.h"
+#include "core/pipeline.h"
+
+namespace lintel {
+namespace {
+
+constexpr const char* kGood =
+    R"({"frame": 0, "doors": [{"bbox": [78, 12, 153, 435], "visible": "full", "near": "yes"}, {"bbox": [250, 122, 263, 240], "visible": "full", "near": "no"}], "distractors": [{"bbox": [305, 148, 360, 197], "type": "corridor_end"}]}
+{"frame": 15, "doors": [{"bbox": [0, 60, 27, 360], "visible": "partial", "near": "yes"}], "distractors": []}
+
+{"frame": 30}
+)";
+
+TEST(VideoLabels, ReadsTheCorridorFormatAndWritesItBack) {
+  std::string error;
+  const auto labels = ParseVideoLabels(kGood, "dev.jsonl", &error);
+  ASSERT_TRUE(labels) << error;
+  ASSERT_EQ(labels->size(), 3u);
+  const VideoFrameLabels& f = (*labels)[0];
+  EXPECT_EQ(f.frame, 0);
+  ASSERT_EQ(f.doors.size(), 2u);
+  EXPECT_EQ(f.doors[0].box, cv::Rect2f(78, 12, 76, 424));  // inclusive corners
+  EXPECT_TRUE(f.doors[0].Required());
+  EXPECT_FALSE(f.doors[1].Required());
+  EXPECT_EQ(f.distractors[0].type, "corridor_end");
+  EXPECT_FALSE((*labels)[1].doors[0].full);
+  EXPECT_TRUE((*labels)[2].doors.empty());
+  const auto again = ParseVideoLabels(VideoLabelsToJsonl(*labels), "again", &error);
+  ASSERT_TRUE(again) << error;
+  ASSERT_EQ(again->size(), 3u);
+  EXPECT_EQ((*again)[0].doors[0].box, f.doors[0].box);
+  EXPECT_EQ((*again)[1].doors[0].full, false);
+  EXPECT_EQ((*again)[0].distractors[0].type, "corridor_end");
+}
+
+TEST(VideoLabels, ABadLineIsNamedAndNothingIsLoaded) {
+  const std::string good = "{\"frame\": 0, \"doors\": []}\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"{\"frame\": 3, \"doors\": [}", "dev.jsonl:2: not valid JSON"},
+      {"{\"frame\": 3, \"dors\": []}", "dev.jsonl:2: unknown key \"dors\""},
+      {"{\"frame\": 3, \"doors\": [{\"bbox\": [10, 10, 5, 40]}]}", "dev.jsonl:2: doors[0]: bbox has x1 < x0"},
+      {"{\"frame\": 3, \"doors\": [{\"bbox\": [1, 2, 3]}]}", "dev.jsonl:2: doors[0]: bbox must be"},
+      {"{\"frame\": 3, \"doors\": [{\"bbox\": [1, 2, 3, 4.5]}]}", "whole pixels"},
+      {"{\"frame\": 3, \"doors\": [{\"bbox\": [1, 2, 3, 4], \"visible\": \"most\"}]}", "full or partial"},
+      {"{\"frame\": 3, \"distractors\": [{\"bbox\": [1, 2, 3, 4]}]}", "dev.jsonl:2: distractors[0]"},
+      {"{\"frame\": 0, \"doors\": []}", "dev.jsonl:2: frame 0 after frame 0: lines must be sorted"},
+      {"{\"frame\": -1}", "\"frame\" must be a whole number"},
+      {"{\"frame\": 1e309}", "number overflow"},
+      {"{\"frame\": 4, \"frame\": 5}", "is given twice"},
+      {"[1, 2]", "each line must be a JSON object"},
+  };
+  for (const auto& [line, want] : bad) {
+    std::string error;
+    EXPECT_FALSE(ParseVideoLabels(good + line + "\n" + good, "dev.jsonl", &error)) << line;
+    EXPECT_NE(error.find(want), std::string::npos) << line << " -> " << error;
+  }
+  std::string error;
+  EXPECT_FALSE(LoadVideoLabels("/nonexistent/labels.jsonl", &error));
+  EXPECT_NE(error.find("cannot open labels file"), std::string::npos) << error;
+}
+
+TEST(VideoLabels, ScoringCountsNearFullDoorsAndGroupsFalsePositivesByDistractor) {
+  std::string error;
+  const auto labels = ParseVideoLabels(kGood, "dev.jsonl", &error);
+  ASSERT_TRUE(labels) << error;
+  const VideoFrameLabels& f = (*labels)[0];
+  const std::vector<cv::Rect2f> detections = {
+      {80, 20, 70, 400},    // the near door
+      {80, 20, 70, 400},    // again: the door is taken, so this one is false (background)
+      {249, 120, 16, 122},  // the far door: matched, but not required
+      {300, 140, 70, 70},   // the corridor's end
+  };
+  const VideoFrameScore s = ScoreVideoFrame(detections, f, 0.3, 0.1);
+  EXPECT_EQ(s.required, 1);
+  EXPECT_EQ(s.detection_door, (std::vector<int>{0, -1, 1, -1}));
+  EXPECT_EQ(s.detection_distractor[1], -1);
+  EXPECT_EQ(s.detection_distractor[3], 0);
+  EXPECT_TRUE(s.missed.empty());
+  const VideoFrameScore none = ScoreVideoFrame({}, f, 0.3, 0.1);
+  EXPECT_EQ(none.missed, (std::vector<int>{0}));
+}
+
+// A near side door seen obliquely, drawn: a dark leaf on a white wall between a tall near jamb
+// and a shorter far one, its lintel above the top of the frame (as near doors' are).
+cv::Mat SideDoor(bool dark_leaf, int top_left = -40, int top_right = -10) {
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(215, 215, 215));
+  cv::rectangle(img, {0, 400}, {639, 479}, cv::Scalar(170, 170, 170), cv::FILLED);  // floor
+  const std::vector<cv::Point> leaf = {{300, top_left}, {350, top_right}, {350, 340}, {300, 430}};
+  cv::fillConvexPoly(img, leaf, dark_leaf ? cv::Scalar(45, 40, 50) : cv::Scalar(235, 235, 235));
+  cv::Mat noise(img.size(), img.type());
+  cv::randn(noise, 0, 3);
+  img += noise;
+  return img;
+}
+
+TEST(LeafMatch, FindsASideDoorWithNoLintelThatTheThesisMisses) {
+  const cv::Mat door = SideDoor(true);
+  const FrameResult found = DetectDoorways(door, MakePreset(Preset::kDefault));
+  ASSERT_FALSE(found.doors.empty());
+  const cv::Rect2f box(found.doors[0].bbox.x * 2, found.doors[0].bbox.y * 2, found.doors[0].bbox.width * 2,
+                       found.doors[0].bbox.height * 2);  // working px -> frame px
+  EXPECT_NEAR(box.x, 300, 8);
+  EXPECT_NEAR(box.x + box.width, 350, 8);
+  EXPECT_LT(box.y, 12);  // from the frame's top
+  EXPECT_NEAR(box.y + box.height, 430, 12);
+  EXPECT_TRUE(DetectDoorways(door, MakePreset(Preset::kThesis)).doors.empty());
+  DetectorParams off = MakePreset(Preset::kDefault);
+  off.leaf.enabled = false;
+  EXPECT_TRUE(DetectDoorways(door, off).doors.empty()) << "without the leaf cue nothing finds it";
+}
+
+TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
+  // The same outline, but as light as the wall: two edges, nothing between them.
+  EXPECT_TRUE(DetectDoorways(SideDoor(false), MakePreset(Preset::kDefault)).doors.empty());
+  // The cue itself, on given jambs: a dark leaf spanning the middle row is a doorway; the same
+  // leaf entirely above it (a picture frame on the wall) is not, unless the rule is off; a
+  // leaf as bright as the wall never is.
+  auto leaves = [](int top, int bottom, uchar leaf, double horizon_row) {
+    cv::Mat w(240, 320, CV_8U, cv::Scalar(200));
+    w(cv::Range(top, bottom), cv::Range(150, 180)).setTo(leaf);
+    LeafOptions o;
+    o.horizon_row = horizon_row;
+    return FindLeaves(w, {{{150, float(bottom)}, {150, float(top)}}, {{180, float(bottom)}, {180, float(top)}}}, o)
+        .size();
+  };
+  EXPECT_EQ(leaves(20, 220, 50, 120), 1u);
+  EXPECT_EQ(leaves(10, 110, 50, 120), 0u);
+  EXPECT_EQ(leaves(10, 110, 50, -1), 1u);
+  EXPECT_EQ(leaves(20, 220, 200, 120), 0u);
+  // The measured levels themselves.
+  cv::Mat working(240, 320, CV_8U, cv::Scalar(200));
+  working(cv::Rect(150, 20, 30, 200)).setTo(50);
+  cv::Mat integral;
+  cv::integral(working, integral, CV_64F);
+  const LeafLevels l = MeasureLeaf(integral, {{150, 220}, {150, 20}}, {{180, 220}, {180, 20}}, 0.5);
+  EXPECT_NEAR(l.leaf, 50, 1);
+  EXPECT_NEAR(l.left_wall, 200, 1);
+  EXPECT_NEAR(l.Contrast(), 0.75, 0.01);
+  const LeafLevels edge = MeasureLeaf(integral, {{1, 220}, {1, 20}}, {{30, 220}, {30, 20}}, 0.5);
+  EXPECT_LT(edge.left_wall, 0) << "a wall strip outside the image is not measured";
+}
+
+}  // namespace
+}  // namespace lintel
