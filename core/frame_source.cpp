@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "core/image_file.h"
+#include "core/recording_source.h"
 #include "core/sim_source.h"
 
 namespace lintel {
@@ -134,6 +135,7 @@ std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::strin
     return std::make_unique<ImageListSource>(spec, std::move(files));
   }
   if (IsImageFile(spec)) return std::make_unique<ImageListSource>(spec, std::vector{spec});
+  if (fs::path(spec).extension() == ".rec") return OpenRecordingSource(spec, error);
   cv::VideoCapture capture;
   if (!capture.open(spec, cv::CAP_FFMPEG) || !capture.isOpened()) {
     *error = spec + ": cannot open as video (OpenCV FFmpeg backend) or image";

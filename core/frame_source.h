@@ -50,8 +50,8 @@ struct SourceOptions {
   std::vector<std::string>* camera_messages = nullptr;  // where v4l2: says what it adjusted
 };
 
-// Opens `spec`: a video file, an image file, a directory of images, "sim:SCENE" (a
-// built-in scene name or a scene file), or a camera: "v4l2:/dev/video0" or "/dev/video0". On failure returns nullptr with *error set.
+// Opens `spec`: a video file, an image file, a directory of images, a loop recording (.rec),
+// "sim:SCENE" (a built-in scene name or a scene file), or a camera: "v4l2:/dev/video0" or "/dev/video0". On failure returns nullptr with *error set.
 std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, std::string* error,
                                              const SourceOptions& options = {});
 

@@ -201,6 +201,14 @@ std::unique_ptr<RecordingReader> RecordingReader::Open(const std::string& path, 
   return r;
 }
 
+long RecordingReader::Tell() const { return std::ftell(file_); }
+
+bool RecordingReader::SeekTo(long offset) {
+  std::clearerr(file_);
+  ended_ = false;
+  return std::fseek(file_, offset, SEEK_SET) == 0;
+}
+
 RecordingReader::~RecordingReader() {
   if (file_) std::fclose(file_);
 }

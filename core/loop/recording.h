@@ -78,6 +78,9 @@ class RecordingReader {
   // Following a recording still being written: a record cut off at the end is not damage
   // but not there yet; Next() returns nullopt without an error and reads it once complete.
   void SetFollow(bool follow) { follow_ = follow; }
+  // Where the next record starts, and back to one such place (a frame index for random access).
+  long Tell() const;
+  bool SeekTo(long offset);
 
  private:
   RecordingReader() = default;

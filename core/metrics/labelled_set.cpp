@@ -18,15 +18,17 @@ std::string LabelledSet::Description() const {
   for (const LabelledItem& item : items) {
     if (item.truth) {
       for (const auto& o : item.truth->objects) doors += Required(o, SimScoreRules{});
+    } else if (item.video) {
+      for (const VideoDoorLabel& d : item.video->doors) doors += d.Required();
     } else {
       for (const LabelBox& l : item.labels) doors += l.cls == 0;
     }
   }
   std::string name = kind == Kind::kSim ? source : fs::path(source).filename().string();
   if (name.empty()) name = source;
-  return name + ": " + std::to_string(items.size()) +
-         (kind == Kind::kSim ? " frames, " : " images, ") + std::to_string(doors) +
-         (kind == Kind::kSim ? " doorways to find" : " doors");
+  const bool frames = kind != Kind::kImages;
+  return name + ": " + std::to_string(items.size()) + (frames ? " frames, " : " images, ") + std::to_string(doors) +
+         (kind == Kind::kSim ? " doorways to find" : kind == Kind::kVideo ? " near, fully visible doors" : " doors");
 }
 
 std::optional<LabelledItem> LoadImageItem(const std::string& image_path,

@@ -164,6 +164,7 @@ class MetricsPanelTest : public QObject {
     MetricsPanel* panel = w.metrics_panel();
     QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
     QCOMPARE(panel->current()->metrics.items, 3);  // frames 1, 3 and 5
+    QCOMPARE(QString::fromStdString(panel->set()->Description()), QString("doors.avi: 3 frames, 3 near, fully visible doors"));
     const QJsonObject j = RunEvalSummary({"--source", video, "--labels", labels, "--frames", "0-5"},
                                          dir_.filePath("video.json"));
     CompareWithEval(*panel, j);

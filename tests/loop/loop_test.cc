@@ -405,7 +405,7 @@ TEST_P(EveryScene, AnnouncesEveryDoorwayPassedWithin3mAndNothingElse) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, EveryScene, ::testing::ValuesIn(sim::BuiltinSceneNames()),
-                         [](const auto& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& scene) { return scene.param; });
 
 }  // namespace
 }  // namespace lintel::loop

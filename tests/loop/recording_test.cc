@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/frame_source.h"
 #include "core/loop/recording.h"
 
 namespace lintel::loop {
@@ -112,6 +113,42 @@ TEST_F(RecordingFile, ADamagedHeaderIsDamageNotAMissingFile) {
   EXPECT_NE(error.find("checksum mismatch"), std::string::npos) << error;
   EXPECT_FALSE(RecordingReader::Open((dir_ / "none.rec").string(), &error, &damaged));
   EXPECT_FALSE(damaged);
+}
+
+// The bench and eval open a recording as a frame source: every camera frame, seekable, exact.
+TEST_F(RecordingFile, IsAFrameSourceSteppedAndSeekedExactly) {
+  std::string error;
+  auto source = OpenFrameSource(path_, &error);
+  ASSERT_TRUE(source) << error;
+  EXPECT_EQ(source->FrameCount(), 3);
+  EXPECT_TRUE(source->CanSeek());
+  for (int i = 0; i < 3; ++i) {
+    const FrameRead r = source->Read();
+    ASSERT_EQ(r.status, FrameRead::Status::kFrame) << r.error;
+    EXPECT_EQ(r.index, i);
+    EXPECT_EQ(r.image.at<cv::Vec3b>(5, 5)[1], 2 * i);
+  }
+  EXPECT_EQ(source->Read().status, FrameRead::Status::kEnd);
+  ASSERT_TRUE(source->Seek(1));
+  const FrameRead again = source->Read();
+  EXPECT_EQ(again.index, 1);
+  EXPECT_EQ(again.image.at<cv::Vec3b>(5, 5)[2], 3);
+  EXPECT_DOUBLE_EQ(again.timestamp_ms, 14000);
+}
+
+TEST_F(RecordingFile, ACutRecordingGivesItsFramesThenSaysWhy) {
+  fs::resize_file(path_, fs::file_size(path_) - 60);  // into the last packet record
+  std::string error;
+  auto source = OpenFrameSource(path_, &error);
+  ASSERT_TRUE(source) << error;
+  EXPECT_EQ(source->FrameCount(), 3);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(source->Read().status, FrameRead::Status::kFrame);
+  const FrameRead end = source->Read();
+  EXPECT_EQ(end.status, FrameRead::Status::kError);
+  EXPECT_NE(end.error.find("truncated"), std::string::npos) << end.error;
+  std::ofstream(dir_ / "junk.rec") << "not a recording";
+  EXPECT_FALSE(OpenFrameSource((dir_ / "junk.rec").string(), &error));
+  EXPECT_NE(error.find("not a lintel recording"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -158,8 +158,11 @@ TEST(Renderer, LaserStripeLandsOnTheTriangulatedRowOfAFlatWall) {
       cv::compare(on(end_wall), off(end_wall), differs, cv::CMP_NE);
       cv::Mat any;
       cv::reduce(differs.reshape(1, differs.rows), any, 1, cv::REDUCE_MAX);  // per row
-      for (int y = 0; y < any.rows; ++y)
-        if (std::abs(y - v) > 8) EXPECT_EQ(any.at<uchar>(y), 0) << "row " << y << " changed by the laser at " << distance << " m";
+      for (int y = 0; y < any.rows; ++y) {
+        if (std::abs(y - v) > 8) {
+          EXPECT_EQ(any.at<uchar>(y), 0) << "row " << y << " changed by the laser at " << distance << " m";
+        }
+      }
     }
   }
 }

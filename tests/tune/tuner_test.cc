@@ -70,7 +70,9 @@ void ExpectNotWorseAndBetter(const TuneResult& r, double min_mean_gain, double m
                 f.tuned_test, f.base_train, f.tuned_train);
   }
   std::printf("mean held out %.3f -> %.3f\n", r.MeanBaseTest(), r.MeanTunedTest());
-  if (min_mean_gain >= 0) EXPECT_GT(r.MeanTunedTest(), r.MeanBaseTest() + min_mean_gain);
+  if (min_mean_gain >= 0) {
+    EXPECT_GT(r.MeanTunedTest(), r.MeanBaseTest() + min_mean_gain);
+  }
   EXPECT_GE(r.tuned_all, r.base_all);
 }
 
