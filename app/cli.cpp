@@ -49,7 +49,8 @@ Commands (headless):
                       the simulated controller and glove on ptys, else with the config's
                       devices. --log FILE (JSON lines), --summary FILE, --record FILE,
                       --replay FILE, --duration S, --sim-repeat, --sim-fault
-                      KIND@START[+DURATION] (unplug, stall, noise, laser-dead)
+                      KIND@START[+DURATION] (unplug, stall, noise, laser-dead,
+                      laser-forge: a "laser on" the host never sent, at the controller)
   run                 detect doorways in a source (the default command); on a sim:
                       source each frame is also scored against the ground truth
   eval                score detections against YOLO labels (--images, --labels), against a
