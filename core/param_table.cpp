@@ -150,7 +150,7 @@ const std::vector<ParamSpec>& Table() {
       LINTEL_PARAM("leaf.filter_contrast", kDouble, leaf.filter_contrast, 0.15, -2, -2, 1, 0.01, "fraction",
                    "A lintel-matched candidate whose inside is neither darker nor lighter than the wall beside "
                    "it by this ((wall - inside) / wall, either sign) is dropped: the corridor's bright far end "
-                   "between two walls (< 0: keep all)"),
+                   "between two walls (< 0: keep all; applies with leaf.enabled)"),
       LINTEL_PARAM("score.min", kDouble, score.min, 0, 0, 0, 1, 0.01, "score",
                    "Candidates scoring below this are dropped: the one threshold that trades "
                    "recall for precision"),
