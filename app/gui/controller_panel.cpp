@@ -43,6 +43,10 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
   laser_ = new QPushButton("Laser on");
   laser_->setObjectName("laser");
   laser_->setCheckable(true);
+  // Never keyboard focus: Space (play/pause elsewhere) or Enter must not command the laser;
+  // only a deliberate click does (issue 17).
+  laser_->setFocusPolicy(Qt::NoFocus);
+  laser_->setAutoDefault(false);
   laser_->setToolTip("The laser switches itself off after the configured maximum on-time");
   laser_time_ = new QProgressBar;
   laser_time_->setObjectName("laser-time");
@@ -99,6 +103,7 @@ QWidget* ControllerPanel::MakeAxis(const QString& name, bool pan, Axis* axis) {
   const int centre = pan ? protocol::kPanCentre : protocol::kTiltCentre;
   axis->slider = new QSlider(Qt::Horizontal);
   axis->slider->setObjectName(pan ? "pan" : "tilt");
+  axis->slider->setFocusPolicy(Qt::NoFocus);  // arrow keys meant for playback move no servo
   axis->slider->setRange(lo, hi);
   axis->slider->setValue(centre);
   // Pan grows to the left (180 ahead): the slider runs the same way as the chair sees it.
@@ -120,11 +125,13 @@ QWidget* ControllerPanel::MakeAxis(const QString& name, bool pan, Axis* axis) {
     b->setText(QString("%1 %2").arg(d > 0 ? plus : minus).arg(std::abs(d)));
     b->setObjectName(QString("%1-nudge%2").arg(pan ? "pan" : "tilt").arg(d));
     b->setAutoRepeat(true);
+    b->setFocusPolicy(Qt::NoFocus);  // a device command: a click, never a key
     connect(b, &QToolButton::clicked, this, [this, pan, d] { Nudge(pan, d); });
     g->addWidget(b, 1, col++);
   }
   auto* centre_b = new QToolButton;
   centre_b->setText(pan ? "ahead" : "level");
+  centre_b->setFocusPolicy(Qt::NoFocus);
   connect(centre_b, &QToolButton::clicked, this, [this, pan, centre] { Command(pan, centre); });
   g->addWidget(centre_b, 1, col);
   g->addWidget(axis->reported, 2, 1, 1, 6);

@@ -96,6 +96,42 @@ class DevicesWindowTest : public QObject {
     QTRY_COMPARE(window_->hub()->controller().state().laser, std::optional<bool>(false));
   }
 
+  // Space (play/pause in the bench) and Enter, pressed with any widget of the devices window
+  // focused, never command the laser: the laser button cannot take focus at all.
+  void SpaceAndEnterNeverCommandTheLaserFromAnyFocusedWidget() {
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    auto* laser = window_->findChild<QPushButton*>("laser");
+    QVERIFY(laser);
+    QTRY_VERIFY(laser->isEnabled());
+    QCOMPARE(laser->focusPolicy(), Qt::NoFocus);
+    // A deliberate click still commands it.
+    laser->click();
+    QVERIFY(window_->hub()->controller().laser_commanded());
+    laser->click();
+    QVERIFY(!window_->hub()->controller().laser_commanded());
+    const uint64_t before = window_->hub()->controller().log_serial();
+    auto laser_on_sent = [&] {
+      const auto& log = window_->hub()->controller().log();
+      const uint64_t fresh = std::min<uint64_t>(window_->hub()->controller().log_serial() - before, log.size());
+      for (size_t i = log.size() - fresh; i < log.size(); ++i)
+        if (log[i].sent && log[i].packet == protocol::Laser(true)) return true;
+      return false;
+    };
+    int tried = 0;
+    for (QWidget* w : window_->findChildren<QWidget*>()) {
+      if (w->focusPolicy() == Qt::NoFocus || !w->isVisible() || !w->isEnabled()) continue;
+      w->setFocus(Qt::OtherFocusReason);
+      if (QApplication::focusWidget() != w) continue;
+      ++tried;
+      QTest::keyClick(w, Qt::Key_Space);
+      QTest::keyClick(w, Qt::Key_Return);
+      QVERIFY2(!window_->hub()->controller().laser_commanded(), qPrintable(w->objectName() + " " + w->metaObject()->className()));
+    }
+    QVERIFY(tried > 3);
+    QVERIFY(!laser_on_sent());
+  }
+
   void EscapeIsTheEmergencyStop() {
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
