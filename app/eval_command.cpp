@@ -42,25 +42,20 @@ void SaveEvalImage(const std::string& path, const cv::Mat& camera_image, const S
   cv::imwrite(path, out);
 }
 
-}  // namespace
-
-namespace {
-
-// Prints a set's figures the way eval does for every kind of set; writes --summary.
-int ReportSet(const CliOptions& o, const Config& config, const SetMetrics& m, const char* items) {
-  std::printf("%s %d  doors %d  detections %d  true positives %d\n", items, m.items, m.doors, m.detections,
+// Prints a set's figures the way eval does for every kind of set (`item`: "image" or "frame");
+// writes --summary.
+int ReportSet(const CliOptions& o, const Config& config, const SetMetrics& m, const char* item) {
+  std::printf("%ss %d  doors %d  detections %d  true positives %d\n", item, m.items, m.doors, m.detections,
               m.true_positives);
   std::printf("recall %.3f  precision %.3f  false positives/%s %.3f  hard-negative hits %d\n", m.Recall(),
-              m.Precision(), std::string(items).substr(0, std::string(items).size() - 1).c_str(),
-              m.FalsePositivesPerItem(), m.hard_negative_hits);
+              m.Precision(), item, m.FalsePositivesPerItem(), m.hard_negative_hits);
   std::printf("F1 %.3f at score >= %.2f (score.min); best F1 %.3f at score >= %.2f "
               "(recall %.3f, precision %.3f)\n",
               m.F1(), config.detector.score.min, m.best.f1, m.best.threshold, m.best.recall, m.best.precision);
   if (!m.false_positives_by_kind.empty()) {
     std::printf("false positives by what they overlap:");
     for (const auto& [kind, n] : m.false_positives_by_kind)
-      std::printf("  %s %d (%.3f/%s)", kind.c_str(), n, m.items ? double(n) / m.items : 0.0,
-                  std::string(items).substr(0, std::string(items).size() - 1).c_str());
+      std::printf("  %s %d (%.3f/%s)", kind.c_str(), n, m.items ? double(n) / m.items : 0.0, item);
     std::printf("\n");
   }
   if (!o.summary_file.empty() && !WriteSummary(o.summary_file, MetricsJson(m))) return kExitCannotOpen;
@@ -82,7 +77,7 @@ int RunVideoEval(const CliOptions& o, const Config& config) {
   const SetMetrics m = EvaluateSet(*set, config.detector, rules);
   std::printf("%s, labels %s, frames %d-%s\n", o.source.c_str(), o.labels_dir.c_str(), o.frames_first,
               o.frames_last < 0 ? "end" : std::to_string(o.frames_last).c_str());
-  const int code = ReportSet(o, config, m, "frames");
+  const int code = ReportSet(o, config, m, "frame");
   std::printf("(doors: near and fully visible; match: IoU >= %.2f with a labelled door, one detection per door, "
               "a match on a far or partial door counts neither way; a false positive is grouped with the "
               "distractor it overlaps with IoU >= %.2f)\n",
@@ -161,7 +156,7 @@ int RunEval(const CliOptions& o, const Config& config) {
   }
   progress.Finish(done);
   const SetMetrics m = Summarise(std::move(outcomes), std::move(item_index));
-  const int code = ReportSet(o, config, m, "images");
+  const int code = ReportSet(o, config, m, "image");
   std::printf(
       "(match: IoU >= %.2f with a class-0 box, one detection per door; hard negative: "
       "an unmatched detection with IoU >= %.2f on a class 2 or 3 box)\n",

@@ -33,6 +33,12 @@ double LeafLevels::Contrast() const {
   return (wall - leaf) / wall;
 }
 
+bool LeafLevels::NoBrighterThanEitherWall() const {
+  for (const double wall : {left_wall, right_wall})
+    if (wall >= 0 && leaf > wall) return false;
+  return true;
+}
+
 LeafLevels MeasureLeaf(const cv::Mat& integral, const Segment& l, const Segment& r, double wall_strip) {
   LeafLevels out;
   const double y0 = std::max(Top(l), Top(r)), y1 = std::min(Bottom(l), Bottom(r));
@@ -48,9 +54,7 @@ LeafLevels MeasureLeaf(const cv::Mat& integral, const Segment& l, const Segment&
   return out;
 }
 
-DoorCandidates FindLeaves(const cv::Mat& working, const Segments& jambs, const LeafOptions& o) {
-  cv::Mat integral;
-  cv::integral(working, integral, CV_64F);
+DoorCandidates FindLeaves(const cv::Mat& integral, const Segments& jambs, const LeafOptions& o) {
   Segments sorted = jambs;
   std::sort(sorted.begin(), sorted.end(), [](const Segment& a, const Segment& b) { return MidX(a) < MidX(b); });
   DoorCandidates out;

@@ -34,15 +34,20 @@ struct LeafLevels {
   double leaf = 0, left_wall = -1, right_wall = -1;
   // (wall - leaf) / wall with the brighter wall that is in the image; -1 when neither is.
   double Contrast() const;
+  // Not brighter than the darker wall in the image either (a dark strip beside a darker picture
+  // or casing is not a leaf). True when no wall is in the image.
+  bool NoBrighterThanEitherWall() const;
 };
 
-// `integral` is cv::integral of the working image (CV_64F or CV_32S, one row and column more).
+// `integral` is cv::integral of the working image as CV_64F (one row and column more).
 LeafLevels MeasureLeaf(const cv::Mat& integral, const Segment& left_jamb, const Segment& right_jamb,
                        double wall_strip);
 
 // Candidates from every pair of jambs (a = bottom, b = top) whose leaf is darker than the wall
-// by min_contrast, with bbox set and the lintel the line between the jamb tops; overlapping
+// by min_contrast (and no brighter than the wall on its other side), with bbox set and the lintel the line between the jamb tops; overlapping
 // candidates keep the higher contrast. Best (highest contrast) first.
-DoorCandidates FindLeaves(const cv::Mat& working, const Segments& jambs, const LeafOptions& options);
+// `integral` as for MeasureLeaf: computed once per frame by the caller, which measures other
+// candidates against it too.
+DoorCandidates FindLeaves(const cv::Mat& integral, const Segments& jambs, const LeafOptions& options);
 
 }  // namespace lintel

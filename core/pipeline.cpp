@@ -55,8 +55,8 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
 namespace {
 
 // Doorway leaves between jamb pairs join the lintel-matched candidates (a leaf overlapping one
-// of them is the same doorway and is dropped); lintel-matched candidates that are not darker
-// than the wall beside them may be dropped first.
+// of them is the same doorway and is dropped); lintel-matched candidates whose inside differs
+// from the wall beside them too little, either way, are dropped first.
 void AddLeaves(FrameResult& r, const DetectorParams& p) {
   const int rows = r.working.rows;
   auto px = [&](double px240) { return ScaledPx(p.geometry, px240, rows); };
@@ -74,16 +74,16 @@ void AddLeaves(FrameResult& r, const DetectorParams& p) {
     o.horizon_row = rows / 2.0;
     o.horizon_margin = px(p.leaf.horizon_margin);
   }
+  cv::Mat integral;  // one per frame, for the filter and the leaves alike
+  cv::integral(r.working, integral, CV_64F);
   if (p.leaf.filter_contrast > -1) {
-    cv::Mat integral;
-    cv::integral(r.working, integral, CV_64F);
     // A candidate with no wall in view (a door filling the frame) cannot be told by contrast.
     std::erase_if(r.doors, [&](const DoorCandidate& d) {
       const LeafLevels levels = MeasureLeaf(integral, d.left_jamb, d.right_jamb, o.wall_strip);
       return levels.Contrast() > -1 && std::abs(levels.Contrast()) < p.leaf.filter_contrast;
     });
   }
-  for (DoorCandidate& leaf : FindLeaves(r.working, r.merged_vertical, o)) {
+  for (DoorCandidate& leaf : FindLeaves(integral, r.merged_vertical, o)) {
     const bool known = std::any_of(r.doors.begin(), r.doors.end(),
                                    [&](const DoorCandidate& d) { return IoU(d.bbox, leaf.bbox) > o.nms_iou; });
     if (!known) r.doors.push_back(leaf);

@@ -10,7 +10,7 @@ namespace {
 
 class RecordingSource : public FrameSource {
  public:
-  RecordingSource(std::string path, std::unique_ptr<loop::RecordingReader> reader, std::vector<long> offsets,
+  RecordingSource(std::string path, std::unique_ptr<loop::RecordingReader> reader, std::vector<loop::RecordingReader::Position> offsets,
                   std::string damage)
       : path_(std::move(path)), reader_(std::move(reader)), offsets_(std::move(offsets)), damage_(std::move(damage)) {}
   std::string Description() const override { return path_; }
@@ -53,7 +53,7 @@ class RecordingSource : public FrameSource {
  private:
   std::string path_;
   std::unique_ptr<loop::RecordingReader> reader_;
-  std::vector<long> offsets_;
+  std::vector<loop::RecordingReader::Position> offsets_;
   std::string damage_;
   bool damage_said_ = false;
   int next_ = 0;
@@ -64,10 +64,10 @@ class RecordingSource : public FrameSource {
 std::unique_ptr<FrameSource> OpenRecordingSource(const std::string& path, std::string* error) {
   auto reader = loop::RecordingReader::Open(path, error);
   if (!reader) return nullptr;
-  std::vector<long> offsets;
+  std::vector<loop::RecordingReader::Position> offsets;
   std::string damage;
   for (;;) {
-    const long at = reader->Tell();
+    const loop::RecordingReader::Position at = reader->Tell();
     const auto record = reader->Next(&damage);
     if (!record) break;
     if (std::holds_alternative<loop::StepInput>(*record) && std::get<loop::StepInput>(*record).frame)

@@ -201,12 +201,13 @@ std::unique_ptr<RecordingReader> RecordingReader::Open(const std::string& path, 
   return r;
 }
 
-long RecordingReader::Tell() const { return std::ftell(file_); }
+RecordingReader::Position RecordingReader::Tell() const { return {std::ftell(file_), record_}; }
 
-bool RecordingReader::SeekTo(long offset) {
+bool RecordingReader::SeekTo(const Position& at) {
   std::clearerr(file_);
   ended_ = false;
-  return std::fseek(file_, offset, SEEK_SET) == 0;
+  record_ = at.record;
+  return std::fseek(file_, at.offset, SEEK_SET) == 0;
 }
 
 RecordingReader::~RecordingReader() {

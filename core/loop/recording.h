@@ -78,9 +78,13 @@ class RecordingReader {
   // Following a recording still being written: a record cut off at the end is not damage
   // but not there yet; Next() returns nullopt without an error and reads it once complete.
   void SetFollow(bool follow) { follow_ = follow; }
-  // Where the next record starts, and back to one such place (a frame index for random access).
-  long Tell() const;
-  bool SeekTo(long offset);
+  // Where the next record starts (file offset and record number), and back to one such place:
+  // a frame index for random access. Errors after a seek still name the right record.
+  struct Position {
+    long offset = 0, record = 0;
+  };
+  Position Tell() const;
+  bool SeekTo(const Position& at);
 
  private:
   RecordingReader() = default;

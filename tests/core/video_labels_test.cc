@@ -130,7 +130,9 @@ TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
     w(cv::Range(top, bottom), cv::Range(150, 180)).setTo(leaf);
     LeafOptions o;
     o.horizon_row = horizon_row;
-    return FindLeaves(w, {{{150, float(bottom)}, {150, float(top)}}, {{180, float(bottom)}, {180, float(top)}}}, o)
+    cv::Mat integral;
+    cv::integral(w, integral, CV_64F);
+    return FindLeaves(integral, {{{150, float(bottom)}, {150, float(top)}}, {{180, float(bottom)}, {180, float(top)}}}, o)
         .size();
   };
   EXPECT_EQ(leaves(20, 220, 50, 120), 1u);
