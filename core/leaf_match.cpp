@@ -83,7 +83,7 @@ DoorCandidates FindLeaves(const cv::Mat& integral, const Segments& jambs, const 
       if (aspect < o.min_aspect || aspect > o.max_aspect) continue;
       const LeafLevels levels = MeasureLeaf(integral, d.left_jamb, d.right_jamb, o.wall_strip);
       const double contrast = levels.Contrast();
-      if (contrast < o.min_contrast) continue;
+      if (contrast < o.min_contrast || !levels.NoBrighterThanEitherWall()) continue;
       d.score = float(contrast);
       out.push_back(d);
     }

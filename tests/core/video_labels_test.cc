@@ -139,6 +139,18 @@ TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
   EXPECT_EQ(leaves(10, 110, 50, 120), 0u);
   EXPECT_EQ(leaves(10, 110, 50, -1), 1u);
   EXPECT_EQ(leaves(20, 220, 200, 120), 0u);
+  // A dark strip between the wall and something darker still (a picture's frame, a casing):
+  // darker than the wall on one side, brighter than the other, so not a leaf.
+  {
+    cv::Mat w(240, 320, CV_8U, cv::Scalar(200));
+    w(cv::Range(20, 220), cv::Range(150, 180)).setTo(60);
+    w(cv::Range(20, 220), cv::Range(183, 240)).setTo(30);
+    cv::Mat integral;
+    cv::integral(w, integral, CV_64F);
+    LeafOptions o;
+    o.horizon_row = 120;
+    EXPECT_TRUE(FindLeaves(integral, {{{150, 220}, {150, 20}}, {{180, 220}, {180, 20}}}, o).empty());
+  }
   // The measured levels themselves.
   cv::Mat working(240, 320, CV_8U, cv::Scalar(200));
   working(cv::Rect(150, 20, 30, 200)).setTo(50);
