@@ -75,6 +75,7 @@ DoorCandidates FindLeaves(const cv::Mat& integral, const Segments& jambs, const 
                                  std::min(Bottom(l), Bottom(r)) < o.horizon_row + o.horizon_margin))
         continue;
       DoorCandidate d;
+      d.cue = DoorCandidate::Cue::kLeaf;
       d.left_jamb = {{l.a.x, Bottom(l)}, {l.b.x, Top(l)}};
       d.right_jamb = {{r.a.x, Bottom(r)}, {r.b.x, Top(r)}};
       d.lintel = {d.left_jamb.b, d.right_jamb.b};

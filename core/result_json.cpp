@@ -52,7 +52,8 @@ nlohmann::json FrameResultJson(const FrameResult& r, const std::string& source, 
          {"right_jamb", SegmentJson({d.right_jamb.b, d.right_jamb.a}, kx, ky)},
          {"lintel", SegmentJson(d.lintel, kx, ky)},
          {"score", Round2(d.score)},
-         {"score_parts", ScorePartsJson(d.parts)}});
+         {"score_parts", ScorePartsJson(d.parts)},
+         {"cue", d.cue == DoorCandidate::Cue::kLeaf ? "leaf" : "lintel"}});
   }
   nlohmann::json timings = nlohmann::json::object();
   for (const StageTime& t : r.timings) timings[t.stage] = std::round(t.ms * 1000.0) / 1000.0;

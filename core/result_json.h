@@ -14,7 +14,8 @@ struct SourceScale {
 };
 
 // {"source", "frame", "width", "height", "doors": [{"bbox", "left_jamb", "right_jamb",
-//  "lintel", "score"}], "timings_ms": {...}}; width/height are the source image's.
+//  "lintel", "score", "score_parts", "cue": "lintel"|"leaf"}], "timings_ms": {...}};
+// width/height are the source image's.
 nlohmann::json FrameResultJson(const FrameResult& result, const std::string& source, int frame,
                                const std::string& name, const SourceScale& scale);
 

@@ -37,6 +37,9 @@ struct DoorCandidate {
   cv::Rect2f bbox;     // tops of the jambs / lintel down to the lower jamb bottom
   float score = 0.f;   // evidence in [0, 1]: higher is more door-like
   ScoreParts parts;
+  // Which cue proposed it: jambs joined by a lintel edge, or a dark leaf between two jambs
+  // (leaf_match.h). Shown to the user so a false doorway can be traced to its cue.
+  enum class Cue { kLintel, kLeaf } cue = Cue::kLintel;
 };
 using DoorCandidates = std::vector<DoorCandidate>;
 

@@ -10,6 +10,7 @@
 #include "core/leaf_match.h"
 #include "core/param_table.h"
 #include "core/pipeline.h"
+#include "core/result_json.h"
 
 namespace lintel {
 namespace {
@@ -113,6 +114,8 @@ TEST(LeafMatch, FindsASideDoorWithNoLintelThatTheThesisMisses) {
   EXPECT_NEAR(box.x + box.width, 350, 8);
   EXPECT_LT(box.y, 12);  // from the frame's top
   EXPECT_NEAR(box.y + box.height, 430, 12);
+  EXPECT_EQ(found.doors[0].cue, DoorCandidate::Cue::kLeaf) << "the cue that found it is reported";
+  EXPECT_EQ(FrameResultJson(found, "side", 0, "", {}).at("doors").at(0).at("cue"), "leaf");
   EXPECT_TRUE(DetectDoorways(door, MakePreset(Preset::kThesis)).doors.empty());
   DetectorParams off = MakePreset(Preset::kDefault);
   off.leaf.enabled = false;
