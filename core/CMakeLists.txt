@@ -6,7 +6,7 @@ add_subdirectory(camera)
 # core: the Qt-free detector, configuration, frame sources and evaluation.
 lintel_add_library(lintel_core
   SOURCES
-    atomic_file.cpp image_file.cpp leaf_match.cpp recording_source.cpp video_labels.cpp camera_frame.cpp candidate_score.cpp chain_segments.cpp collinear_merge.cpp config.cpp
+    atomic_file.cpp image_file.cpp label_edit.cpp leaf_match.cpp recording_source.cpp video_labels.cpp camera_frame.cpp candidate_score.cpp chain_segments.cpp collinear_merge.cpp config.cpp
     bookmarks.cpp coverage_match.cpp draw.cpp edges.cpp eval.cpp frame_cache.cpp frame_source.cpp
     param_table.cpp pipeline.cpp preprocess.cpp result_json.cpp sim_eval.cpp sim_source.cpp
     thesis_stages.cpp devices/controller.cpp devices/devices_config.cpp devices/glove.cpp

@@ -42,11 +42,13 @@
 
 #include "app/gui/calibration_page.h"
 #include "app/gui/devices_window.h"
+#include "app/gui/label_mode.h"
 #include "app/gui/metrics_panel.h"
 #include "app/gui/run_window.h"
 #include "app/gui/tune_dialog.h"
 #include "app/gui/param_command.h"
 #include "core/param_table.h"
+#include "core/result_json.h"
 #include "core/sim/scene_json.h"
 #include "widgets/image_view.h"
 #include "widgets/param_panel.h"
@@ -307,6 +309,26 @@ void MainWindow::BuildDocks() {
     if (ok) AttachMetrics("sim:" + name);
   });
 
+  undo_group_.addStack(&undo_);
+  undo_group_.addStack(&label_undo_);
+  undo_group_.setActiveStack(&undo_);
+  auto* labels_dock = new QDockWidget("Labels", this);
+  labels_dock->setObjectName("dock-labels");
+  label_mode_ = new LabelMode({panes_[0], panes_[3]}, &label_undo_, this);
+  labels_dock->setWidget(label_mode_->MakePanel(labels_dock));
+  addDockWidget(Qt::RightDockWidgetArea, labels_dock);
+  connect(label_mode_, &LabelMode::changed, this, [this] {
+    panes_[0]->update();
+    panes_[3]->update();
+  });
+  connect(label_mode_, &LabelMode::jumpTo, this, &MainWindow::GoToFrame);
+  connect(label_mode_, &LabelMode::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  connect(label_mode_, &LabelMode::saved, this, [this](const QString& path) {
+    // The metrics follow the labels at once: the set is re-read from what was just saved.
+    AttachMetrics(source_, path);
+    statusBar()->showMessage("Labels saved to " + path + "; the metrics panel scores them", 8000);
+  });
+
   auto* cal = new QDockWidget("Calibration", this);
   cal->setObjectName("dock-calibration");
   calibration_page_ = new CalibrationPage(cal);
@@ -314,6 +336,7 @@ void MainWindow::BuildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, cal);
   tabifyDockWidget(params, cal);
   tabifyDockWidget(params, metrics_dock);
+  tabifyDockWidget(params, labels_dock);
   params->raise();
   connect(calibration_page_, &CalibrationPage::saveRequested, this,
           [this](const LaserCalibration& c) {
@@ -467,14 +490,44 @@ void MainWindow::BuildMenus() {
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu("&Edit");
-  QAction* undo = undo_.createUndoAction(this, "&Undo");
+  QAction* undo = undo_group_.createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_.createRedoAction(this, "&Redo");
+  QAction* redo = undo_group_.createRedoAction(this, "&Redo");
   redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addAction("Add &bookmark...", QKeySequence(Qt::CTRL | Qt::Key_B), this,
                   &MainWindow::AddBookmarkDialog);
+  edit->addSeparator();
+  label_action_ = edit->addAction("&Label mode", QKeySequence(Qt::Key_L), this, [this](bool on) { SetLabelMode(on); });
+  label_action_->setCheckable(true);
+  label_action_->setObjectName("action-label-mode");
+  // Keys of the labelling mode, live only while it is on.
+  QMenu* labels = edit->addMenu("La&bels");
+  auto add = [&](QKeySequence seq, const QString& text, auto fn) {
+    QAction* a = labels->addAction(text);
+    a->setShortcut(seq);
+    a->setShortcutContext(Qt::WindowShortcut);
+    a->setEnabled(false);
+    connect(a, &QAction::triggered, this, fn);
+    connect(label_action_, &QAction::toggled, a, &QAction::setEnabled);
+  };
+  add(QKeySequence(Qt::Key_Delete), "Delete the selected box", [this] { label_mode_->DeleteSelected(); });
+  add(QKeySequence(Qt::Key_V), "Toggle fully visible", [this] { label_mode_->ToggleSelectedVisible(); });
+  add(QKeySequence(Qt::Key_N), "Toggle near", [this] { label_mode_->ToggleSelectedNear(); });
+  add(QKeySequence(Qt::Key_C), "Copy the previous labelled frame", [this] { label_mode_->CopyPrevious(); });
+  add(QKeySequence(Qt::Key_E), "No door here (label the frame empty)", [this] { label_mode_->MarkEmpty(); });
+  add(QKeySequence(Qt::Key_BracketLeft), "Previous labelled frame", [this] {
+    if (auto f = label_mode_->PreviousLabelled()) GoToFrame(*f);
+  });
+  add(QKeySequence(Qt::Key_BracketRight), "Next labelled frame", [this] {
+    if (auto f = label_mode_->NextLabelled()) GoToFrame(*f);
+  });
+  add(QKeySequence(Qt::Key_Period), "Next sampled frame", [this] { GoToFrame(label_mode_->NextSampled()); });
+  add(QKeySequence(Qt::CTRL | Qt::Key_L), "Save labels", [this] {
+    QString error;
+    if (!label_mode_->Save(&error)) ShowError(error);
+  });
 
   QMenu* view = menuBar()->addMenu("&View");
   view->addAction("&Fit", QKeySequence(Qt::Key_F), this, [this] { sync_->Fit(panes_[0]->size()); });
@@ -628,7 +681,11 @@ void MainWindow::OnOpened(const OpenResult& r) {
     Request();  // the worker kept the previous source; show its frame again
     return;
   }
-  if (spec != source_) frame_ = std::exchange(restore_frame_, 0);  // the saved frame, once
+  if (spec != source_) {
+    frame_ = std::exchange(restore_frame_, 0);  // the saved frame, once
+    label_mode_->SetSource(spec, QFileInfo(spec).isDir(), video_labels_.first == spec ? video_labels_.second : "");
+    label_undo_.clear();
+  }
   source_ = spec;
   frame_count_ = r.frame_count;
   fps_ = 15;
@@ -911,12 +968,34 @@ void MainWindow::LoadPreset(const QString& name) {
                                                [this](const DetectorParams& q) { ApplyParams(q); }));
 }
 
+void MainWindow::SetLabelMode(bool on) {
+  if (label_action_->isChecked() != on) label_action_->setChecked(on);
+  label_mode_->SetActive(on);
+  undo_group_.setActiveStack(on ? &label_undo_ : &undo_);
+  if (on) {
+    SetPlaying(false);  // labels are drawn on a still frame
+    if (auto* dock = findChild<QDockWidget*>("dock-labels")) {
+      dock->show();
+      dock->raise();
+    }
+  }
+  statusBar()->showMessage(on ? "Label mode: drag a box on the Original or Doors pane (Edit > Labels for the keys)"
+                              : "Label mode off",
+                           6000);
+}
+
 void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, int max_frames, int first,
                                int last) {
   if (spec.startsWith("sim:")) {
     metrics_->AttachSim(spec, max_frames);
   } else if (QFileInfo(labels_dir).isFile()) {  // a video labels file: the spec is the video
     metrics_->AttachVideo(spec, labels_dir, options_.frame_fit, first, last);
+    // The labels drawn on the panes are the ones scored (unless some are being edited).
+    video_labels_ = {spec, labels_dir};
+    if (spec == source_ && !label_mode_->dirty() && label_mode_->path() != labels_dir) {
+      QString error;
+      if (!label_mode_->Open(labels_dir, &error)) ShowError(error);
+    }
   } else {
     const QString labels =
         labels_dir.isEmpty() ? QString::fromStdString(GuessLabelsDir(spec.toStdString())) : labels_dir;

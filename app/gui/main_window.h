@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QUndoGroup>
 #include <QUndoStack>
 #include <memory>
 #include <optional>
@@ -27,6 +28,7 @@ class QToolButton;
 namespace lintel {
 
 class CalibrationPage;
+class LabelMode;
 class MetricsPanel;
 class TuneDialog;
 class DevicesWindow;
@@ -74,6 +76,10 @@ class MainWindow : public QMainWindow {
   DevicesWindow* devices_window() { return devices_window_; }
   RunWindow* run_window();  // made on first use
   MetricsPanel* metrics_panel() { return metrics_; }
+  // The labelling mode (Edit > Label mode, L) and its own undo history, active while it is on.
+  LabelMode* label_mode() { return label_mode_; }
+  QUndoStack* label_undo_stack() { return &label_undo_; }
+  void SetLabelMode(bool on);
   // Attaches a labelled set to the metrics panel: an images folder (labels beside it in
   // "labels", or `labels_dir`) or sim:SCENE. Shows the panel.
   // spec: an images folder, sim:SCENE, or a video with labels_dir naming its labels file
@@ -186,6 +192,11 @@ class MainWindow : public QMainWindow {
   DevicesWindow* devices_window_ = nullptr;
   RunWindow* run_window_ = nullptr;
   MetricsPanel* metrics_ = nullptr;
+  QUndoStack label_undo_;
+  QUndoGroup undo_group_;  // Edit > Undo acts on the labels while labelling, else on the parameters
+  LabelMode* label_mode_ = nullptr;
+  QAction* label_action_ = nullptr;
+  std::pair<QString, QString> video_labels_;  // the video the metrics score, and its labels file
   TuneDialog* tune_dialog_ = nullptr;
   std::vector<double> metrics_params_;  // the parameter values the panel was last given
 };

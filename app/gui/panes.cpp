@@ -6,6 +6,7 @@
 #include <QPainterPath>
 #include <opencv2/imgproc.hpp>
 
+#include "app/gui/label_mode.h"
 #include "app/gui/main_window.h"
 #include "core/result_json.h"
 #include "widgets/image_view.h"
@@ -88,10 +89,21 @@ void MainWindow::UpdatePanes() {
   for (ImageView* p : panes_) p->SetSerial(w.serial);
   const bool truth = show_truth_->isChecked() && w.truth.has_value();
   auto result = shown_;  // overlays keep the result alive
+  LabelFrame lf;
+  lf.frame = w.frame;
+  lf.to_source_x = w.camera.to_source_x;
+  lf.to_source_y = w.camera.to_source_y;
+  lf.source_size = cv::Size(int(std::lround(w.camera.image.cols * w.camera.to_source_x)),
+                            int(std::lround(w.camera.image.rows * w.camera.to_source_y)));
+  lf.name = w.read.name;
+  lf.candidates = DoorBoxesInSource(r, {w.camera.to_source_x, w.camera.to_source_y});
+  label_mode_->SetFrame(lf);
+  const LabelMode* labels = label_mode_;  // draws its current state, edits included
   // Original.
   panes_[0]->SetImage(ToQImage(w.camera.image));
-  panes_[0]->SetOverlay([result, truth](QPainter& p) {
+  panes_[0]->SetOverlay([result, truth, labels](QPainter& p) {
     if (truth) DrawTruth(p, *result->truth);
+    labels->Draw(p);
     if (result->laser) {  // the stripe as extracted from the laser-on frame
       p.setPen(Qt::NoPen);
       p.setBrush(QColor(255, 40, 40));
@@ -140,9 +152,10 @@ void MainWindow::UpdatePanes() {
   // Doors: candidates over the original.
   panes_[3]->SetImage(ToQImage(w.camera.image));
   const bool doors = show_doors_->isChecked();
-  panes_[3]->SetOverlay([result, doors, truth](QPainter& p) {
+  panes_[3]->SetOverlay([result, doors, truth, labels](QPainter& p) {
     if (truth) DrawTruth(p, *result->truth);
     if (doors) DrawCandidates(p, result->result, result->verifications);
+    labels->Draw(p);
   });
   int verified = 0;
   for (const Verification& v : w.verifications) verified += v.verified;

@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <opencv2/imgproc.hpp>
 
+#include "core/label_edit.h"
 #include "core/leaf_match.h"
 #include "core/param_table.h"
 #include "core/pipeline.h"
@@ -165,6 +169,84 @@ TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
   EXPECT_NEAR(l.Contrast(), 0.75, 0.01);
   const LeafLevels edge = MeasureLeaf(integral, {{1, 220}, {1, 20}}, {{30, 220}, {30, 20}}, 0.5);
   EXPECT_LT(edge.left_wall, 0) << "a wall strip outside the image is not measured";
+}
+
+TEST(LabelEdit, HitsTheEdgeGrabbedAndTheSmallestBoxInside) {
+  VideoFrameLabels f;
+  f.doors.push_back(ProposeDoor({100, 100, 200, 300}));  // x 100-299, y 100-399
+  f.doors.push_back(ProposeDoor({150, 150, 40, 40}));    // inside the first
+  f.distractors.push_back({{400, 100, 50, 50}, "bulletin_board"});
+  EXPECT_EQ(HitLabel(f, {160, 160}, 3), (LabelHit{LabelHit::Kind::kDoor, 1, 0}));
+  EXPECT_EQ(HitLabel(f, {120, 250}, 3), (LabelHit{LabelHit::Kind::kDoor, 0, 0}));
+  EXPECT_EQ(HitLabel(f, {301, 250}, 3), (LabelHit{LabelHit::Kind::kDoor, 0, LabelHit::kRight}));
+  EXPECT_EQ(HitLabel(f, {99, 399}, 3), (LabelHit{LabelHit::Kind::kDoor, 0, LabelHit::kLeft | LabelHit::kBottom}));
+  EXPECT_EQ(HitLabel(f, {420, 120}, 3), (LabelHit{LabelHit::Kind::kDistractor, 0, 0}));
+  EXPECT_EQ(HitLabel(f, {50, 50}, 3).kind, LabelHit::Kind::kNone);
+  EXPECT_TRUE(ProposeDoor({0, 0, 10, 150}).near);
+  EXPECT_FALSE(ProposeDoor({0, 0, 10, 149}).near);
+}
+
+TEST(LabelEdit, DragsResizesAndSnapsBoxes) {
+  const cv::Rect2f b(100, 100, 50, 200);
+  EXPECT_EQ(DragBox(b, 0, {10, -5}), cv::Rect2f(110, 95, 50, 200));
+  EXPECT_EQ(DragBox(b, LabelHit::kRight, {20, 0}), cv::Rect2f(100, 100, 70, 200));
+  // The left edge dragged past the right one: the box turns over, it does not go negative.
+  EXPECT_EQ(DragBox(b, LabelHit::kLeft, {80, 0}), cv::Rect2f(150, 100, 30, 200));
+  EXPECT_EQ(BoxFromCorners({120, 300}, {100, 100}), cv::Rect2f(100, 100, 21, 201));
+  EXPECT_EQ(BoxFromCorners({-20, -5}, {700, 600}, {640, 480}), cv::Rect2f(0, 0, 640, 480));
+  // Corners 10.4-39.6 and 20.6-59.6 round to 10-40 and 21-60.
+  EXPECT_EQ(SnapToPixels({10.4f, 20.6f, 30.2f, 40.f}), cv::Rect2f(10, 21, 31, 40));
+}
+
+TEST(LabelEdit, YoloRoundTripAndWhatItCannotHold) {
+  VideoFrameLabels f;
+  f.frame = 4;
+  f.doors.push_back(ProposeDoor({100, 50, 200, 400}));
+  f.distractors.push_back({{10, 10, 40, 80}, "cabinet_door"});
+  std::string error;
+  const auto text = ToYoloText(f, {1000, 800}, &error);
+  ASSERT_TRUE(text) << error;
+  EXPECT_EQ(*text, "0 0.200000 0.312500 0.200000 0.500000\n2 0.030000 0.062500 0.040000 0.100000\n");
+  const std::string path = (std::filesystem::temp_directory_path() / "lintel_label_edit_yolo.txt").string();
+  std::ofstream(path) << *text;
+  const auto boxes = LoadYoloLabels(path, {1000, 800}, &error);
+  ASSERT_TRUE(boxes) << error;
+  const VideoFrameLabels back = FromYoloBoxes(4, *boxes);
+  ASSERT_EQ(back.doors.size(), 1u);
+  EXPECT_NEAR(back.doors[0].box.x, 100, 0.01);
+  EXPECT_NEAR(back.doors[0].box.height, 400, 0.01);
+  ASSERT_EQ(back.distractors.size(), 1u);
+  EXPECT_EQ(back.distractors[0].type, "cabinet_door");
+  f.distractors.push_back({{10, 10, 40, 80}, "corridor_end"});
+  EXPECT_FALSE(ToYoloText(f, {1000, 800}, &error));
+  EXPECT_NE(error.find("corridor_end"), std::string::npos) << error;
+  std::filesystem::remove(path);
+}
+
+TEST(LabelEdit, ALabelSetKnowsLabelledFramesAndSavesAtomically) {
+  LabelSet set;
+  VideoFrameLabels a;
+  a.frame = 30;
+  set.Set(a);  // labelled, with nothing in it
+  a.frame = 10;
+  a.doors.push_back(ProposeDoor({1, 2, 30, 200}));
+  set.Set(a);
+  EXPECT_TRUE(set.Has(30));
+  EXPECT_FALSE(set.Has(20));
+  EXPECT_EQ(set.Next(10), 30);
+  EXPECT_EQ(set.Previous(30), 10);
+  EXPECT_FALSE(set.Previous(10));
+  EXPECT_EQ(set.Next(15), 30);
+  const std::string path = (std::filesystem::temp_directory_path() / "lintel_label_set.jsonl").string();
+  std::string error;
+  ASSERT_TRUE(set.SaveJsonl(path, &error)) << error;
+  const auto back = LabelSet::LoadJsonl(path, &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(back->size(), 2);
+  EXPECT_TRUE(back->Get(30).doors.empty());
+  EXPECT_EQ(back->Get(10).doors[0].box, cv::Rect2f(1, 2, 30, 200));
+  EXPECT_FALSE(set.SaveJsonl("/nonexistent-dir/x.jsonl", &error));
+  std::filesystem::remove(path);
 }
 
 }  // namespace
