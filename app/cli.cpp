@@ -32,6 +32,8 @@ GUI options: --source SPEC (else the last session's), --config FILE, --preset NA
   --set KEY=VALUE, --frame N, --theme system|light|dark, --fresh (do not restore the
   last session),
   --screenshot FILE (grab the window once the first frame is painted, then exit),
+  --label-mode (start in the labelling mode: the labels file beside a video, or YOLO files
+  beside an image folder; Edit > Labels lists the keys),
   --calibration-demo (capture samples of the synthetic target at 0.8-4.2 m and fit them),
   --devices controller|glove|camera|packets (open the device panels on that tab; with
   --screenshot, grab them instead), --sim-devices (start the simulated controller and
@@ -166,6 +168,8 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.scene_docs = true;
     } else if (a == "--calibration-demo") {
       o.calibration_demo = true;
+    } else if (a == "--label-mode") {
+      o.label_mode = true;
     } else if (a == "--devices") {
       if (!(v = need(i, a))) return std::nullopt;
       if (*v != "controller" && *v != "glove" && *v != "camera" && *v != "packets") {

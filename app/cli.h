@@ -66,6 +66,7 @@ struct CliOptions {
   bool source_given = false;      // --source on the command line (else the last one is restored)
   bool gui_fresh = false;         // --fresh: do not restore the last session
   std::string screenshot;         // --screenshot FILE: grab the window once painted, then exit
+  bool label_mode = false;  // --label-mode: open the bench in the labelling mode
   bool calibration_demo = false;  // --calibration-demo: capture synthetic samples and fit
   std::string devices_tab;        // --devices TAB: open the device panels on TAB
   bool sim_devices = false;       // --sim-devices: start the simulated controller and glove

@@ -98,6 +98,7 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
     }
     return app.exec();
   }
+  if (o.label_mode) window.SetLabelMode(true);
   if (!o.metrics_spec.empty()) {
     window.AttachMetrics(QString::fromStdString(o.metrics_spec), QString::fromStdString(o.labels_dir), o.max_frames,
                          o.frames_first, o.frames_last);
