@@ -9,6 +9,7 @@
 #include <QClipboard>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -47,6 +48,7 @@
 #include "app/gui/run_window.h"
 #include "app/gui/tune_dialog.h"
 #include "app/gui/param_command.h"
+#include "core/loop/recording.h"
 #include "core/param_table.h"
 #include "core/result_json.h"
 #include "core/sim/scene_json.h"
@@ -138,7 +140,11 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   UpdateTransport();
 }
 
-MainWindow::~MainWindow() { worker_.reset(); }
+MainWindow::~MainWindow() {
+  QString error;
+  StopRecording(&error);  // a recording is finished, never left as .partial by a close
+  worker_.reset();
+}
 
 // --- layout -----------------------------------------------------------------------------
 
@@ -225,6 +231,20 @@ void MainWindow::BuildTransport(QWidget* parent) {
   h->addWidget(speed_);
   loop_ = new QCheckBox("Loop", bar);
   h->addWidget(loop_);
+  record_button_ = button("Record", "Record what is shown, with the devices' state, to a .rec file (Ctrl+Shift+R)", [this] {
+    QString error;
+    if (recording()) {
+      if (!StopRecording(&error)) ShowError(error);
+      return;
+    }
+    const QString path = QFileDialog::getSaveFileName(this, "Record to", "lintel-" +
+                                                          QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss") + ".rec",
+                                                      "Recordings (*.rec)");
+    if (!path.isEmpty() && !StartRecording(path, &error)) ShowError(error);
+  });
+  record_button_->setObjectName("record");
+  record_button_->setCheckable(true);
+  record_button_->setFocusPolicy(Qt::NoFocus);
   parent->layout()->addWidget(bar);
 }
 
@@ -487,6 +507,7 @@ void MainWindow::BuildMenus() {
     if (!path.isEmpty() && !SaveSnapshot(path, &error)) ShowError(error);
   });
   file->addSeparator();
+  file->addAction("&Record what is shown", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), record_button_, &QToolButton::click);
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu("&Edit");
@@ -808,6 +829,7 @@ void MainWindow::OnResult(std::shared_ptr<WorkResult> r) {
   if (!banner_->isHidden() && banner_->text().startsWith("Frame ")) ClearError();
   UpdatePanes();
   UpdateTiming();
+  RecordShown();
   emit resultShown(r->serial);
 }
 
@@ -966,6 +988,66 @@ void MainWindow::LoadPreset(const QString& name) {
   }
   undo_.push(new ParamsCommand<DetectorParams>("preset " + name, config_.detector, p,
                                                [this](const DetectorParams& q) { ApplyParams(q); }));
+}
+
+bool MainWindow::StartRecording(const QString& path, QString* error) {
+  if (recorder_) {
+    *error = "Already recording to " + record_path_;
+    return false;
+  }
+  std::string why;
+  recorder_ = loop::RecordingWriter::Open(path.toStdString(), &why);
+  if (!recorder_) {
+    *error = "Cannot record to " + path + ": " + QString::fromStdString(why);
+    record_button_->setChecked(false);
+    return false;
+  }
+  recorder_->Header({ConfigToJson(config_), devices_window_->hub()->now_s(), source_.toStdString()});
+  record_path_ = path;
+  recorded_frames_ = 0;
+  last_recorded_frame_ = -1;
+  record_button_->setChecked(true);
+  record_button_->setText("Stop (0)");
+  RecordShown();  // the frame on screen now is the first
+  return true;
+}
+
+bool MainWindow::StopRecording(QString* error) {
+  if (!recorder_) return true;
+  std::string why;
+  const bool ok = recorder_->Close(&why);
+  recorder_.reset();
+  record_button_->setChecked(false);
+  record_button_->setText("Record");
+  if (!ok) {
+    *error = "Recording " + record_path_ + " failed: " + QString::fromStdString(why) +
+             " (what was written is in " + record_path_ + ".partial)";
+    return false;
+  }
+  statusBar()->showMessage(QString("Recorded %1 frames to %2 (File > Open opens it as a source)")
+                               .arg(recorded_frames_)
+                               .arg(record_path_),
+                           10000);
+  return true;
+}
+
+void MainWindow::RecordShown() {
+  if (!recorder_ || !shown_ || shown_->read.status != FrameRead::Status::kFrame) return;
+  if (shown_->frame == last_recorded_frame_) return;  // a parameter change, not a new frame
+  last_recorded_frame_ = shown_->frame;
+  DeviceHub* hub = devices_window_->hub();
+  const devices::ControllerState& c = hub->controller().state();
+  loop::StepInput in;
+  in.now_s = hub->now_s();
+  in.frame = loop::CameraFrame{in.now_s, recorded_frames_, shown_->camera.image.clone()};
+  in.devices.controller_ok = hub->controller_link().status == LinkStatus::kConnected;
+  in.devices.glove_ok = hub->glove_link().status == LinkStatus::kConnected;
+  in.devices.laser_on = c.laser;
+  in.devices.pan = c.pan.value_or(180);
+  in.devices.last_report_s = in.now_s;
+  recorder_->Step(in);
+  ++recorded_frames_;
+  record_button_->setText(QString("Stop (%1)").arg(recorded_frames_));
 }
 
 void MainWindow::SetLabelMode(bool on) {
@@ -1133,6 +1215,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
+  QString error;
+  if (!StopRecording(&error)) QMessageBox::warning(this, "Recording", error);
   devices_window_->close();
   if (options_.restore_settings) SaveSettings();
   e->accept();

@@ -25,6 +25,10 @@ class QTableWidget;
 class QTimer;
 class QToolButton;
 
+namespace lintel::loop {
+class RecordingWriter;
+}
+
 namespace lintel {
 
 class CalibrationPage;
@@ -80,6 +84,12 @@ class MainWindow : public QMainWindow {
   LabelMode* label_mode() { return label_mode_; }
   QUndoStack* label_undo_stack() { return &label_undo_; }
   void SetLabelMode(bool on);
+  // Record (File > Record, the transport's Record button): every new frame shown, with the
+  // devices' state (laser as reported, pan), to a loop recording (.rec) that opens as a source.
+  bool StartRecording(const QString& path, QString* error);
+  bool StopRecording(QString* error);
+  bool recording() const { return recorder_ != nullptr; }
+  int recorded_frames() const { return recorded_frames_; }
   // Attaches a labelled set to the metrics panel: an images folder (labels beside it in
   // "labels", or `labels_dir`) or sim:SCENE. Shows the panel.
   // spec: an images folder, sim:SCENE, or a video with labels_dir naming its labels file
@@ -196,6 +206,11 @@ class MainWindow : public QMainWindow {
   QUndoGroup undo_group_;  // Edit > Undo acts on the labels while labelling, else on the parameters
   LabelMode* label_mode_ = nullptr;
   QAction* label_action_ = nullptr;
+  std::unique_ptr<loop::RecordingWriter> recorder_;
+  QString record_path_;
+  int recorded_frames_ = 0, last_recorded_frame_ = -1;
+  QToolButton* record_button_ = nullptr;
+  void RecordShown();
   std::pair<QString, QString> video_labels_;  // the video the metrics score, and its labels file
   TuneDialog* tune_dialog_ = nullptr;
   std::vector<double> metrics_params_;  // the parameter values the panel was last given

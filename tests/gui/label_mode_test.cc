@@ -2,7 +2,9 @@
 // and Doors panes of the real main window: draw, move, resize, delete, undo, near and
 // visible, a candidate turned into a label, copy of the previous labelled frame, save and
 // reload (JSON lines for a video, YOLO for a folder), and the metrics scoring what was saved.
+// And the bench's Record button: what a live source showed, opened again as a source.
 #include <QAction>
+#include <QToolButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -16,6 +18,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/metrics_panel.h"
 #include "core/eval.h"
+#include "core/loop/recording.h"
 #include "core/video_labels.h"
 #include "tests/core/test_scenes.h"
 #include "widgets/image_view.h"
@@ -283,6 +286,59 @@ class LabelModeTest : public QObject {
     QVERIFY(!again.label_mode()->Save(&error));
     QVERIFY2(error.contains("bulletin_board"), qPrintable(error));
     QVERIFY(LoadYoloLabels(dir_.filePath("photos/labels/p0.txt").toStdString(), cv::Size(1280, 960), &why)->size() == 1);
+  }
+
+  void recordWhatIsShownAndStepItAsASource() {
+    MainWindow w(Options());
+    w.show();
+    w.OpenSource("sim:corridor");
+    QVERIFY(ShowFrame(w, 0));
+    auto* button = w.findChild<QToolButton*>("record");
+    QVERIFY(button);
+    QCOMPARE(button->focusPolicy(), Qt::NoFocus);
+    const QString path = dir_.filePath("bench.rec");
+    QString error;
+    QVERIFY2(w.StartRecording(path, &error), qPrintable(error));
+    QVERIFY(button->isChecked());
+    std::vector<cv::Mat> shown = {w.shown()->camera.image.clone()};
+    for (int f : {1, 2, 3, 4}) {
+      QVERIFY(ShowFrame(w, f));
+      shown.push_back(w.shown()->camera.image.clone());
+    }
+    // A parameter change re-shows frame 4: not a new frame, not recorded again.
+    w.SetParam("vertical.edge_threshold", w.params().vertical.edge_threshold + 2);
+    QVERIFY(WaitFor([&] { return w.idle(); }));
+    QCOMPARE(w.recorded_frames(), 5);
+    QVERIFY(QFile::exists(path + ".partial"));
+    QVERIFY(!QFile::exists(path));  // only a finished recording has the name
+    QVERIFY2(w.StopRecording(&error), qPrintable(error));
+    QVERIFY(!button->isChecked());
+    QVERIFY(QFile::exists(path));
+
+    // Its records: five frames with the devices' state (none connected here: laser unknown).
+    std::string why;
+    auto reader = loop::RecordingReader::Open(path.toStdString(), &why);
+    QVERIFY2(reader, why.c_str());
+    QCOMPARE(QString::fromStdString(reader->header().source), QString("sim:corridor"));
+    int steps = 0;
+    while (auto r = reader->Next(&why)) {
+      if (auto* in = std::get_if<loop::StepInput>(&*r)) {
+        QVERIFY(in->frame.has_value());
+        QVERIFY(!in->devices.controller_ok);
+        QVERIFY(!in->devices.laser_on.has_value());
+        ++steps;
+      }
+    }
+    QVERIFY2(why.empty(), why.c_str());
+    QCOMPARE(steps, 5);
+
+    // The bench opens it as a source and steps it frame by frame, pixel for pixel.
+    w.OpenSource(path);
+    QVERIFY(WaitFor([&] { return w.source() == path && w.frame_count() == 5; }));
+    for (int f : {3, 0, 4}) {
+      QVERIFY(ShowFrame(w, f));
+      QCOMPARE(cv::norm(w.shown()->camera.image, shown[size_t(f)], cv::NORM_INF), 0.0);
+    }
   }
 };
 
