@@ -40,6 +40,9 @@ ChairPose ChairAt(const Scene& scene, double time_s, double speed) {
   c.pitch_deg = p.wobble_pitch_deg * (0.7 * std::sin(w + ph) + 0.3 * std::sin(2.71 * w + 2 * ph));
   c.roll_deg =
       p.wobble_roll_deg * (0.6 * std::sin(1.37 * w + 3 * ph) + 0.4 * std::sin(3.1 * w + ph));
+  // Looking left and right, not quite periodically (a person, not a metronome).
+  const double sw = 2 * 3.14159265358979323846 * p.sway_hz * time_s;
+  c.yaw_deg = p.sway_deg * (0.8 * std::sin(sw + ph) + 0.2 * std::sin(2.3 * sw + 2 * ph));
   return c;
 }
 

@@ -346,13 +346,17 @@ struct Renderer::Impl {
   }
 
   // Rasterises quads into (depth, id, u, v); glass writes its own depth layer.
-  void Rasterise(const std::vector<Quad>& quads, const CameraPose& pose, bool glass) {
+  // A quad of the floor plane (the corridor's, a room's): what a polished floor mirrors in.
+  static bool OnFloor(const Quad& q) { return q.n[1] > 0.9 && std::abs(q.p0[1]) < 1e-3; }
+
+  void Rasterise(const std::vector<Quad>& quads, const CameraPose& pose, bool glass, bool skip_floor = false) {
     cv::Vec3d d0, dx, dy;
     Rays(pose, &d0, &dx, &dy);
     float* zb = glass ? glass_depth.data() : depth.data();
     int32_t* ib = glass ? glass_id.data() : gid.data();
     for (size_t qi = 0; qi < quads.size(); ++qi) {
       const Quad& q = quads[qi];
+      if (skip_floor && OnFloor(q)) continue;
       const double side = q.n.dot(pose.centre - q.p0);
       if (side <= 0 && !q.two_sided) continue;  // seen from behind
       int x0, y0, x1, y1;
@@ -772,7 +776,37 @@ struct Renderer::Impl {
     }
   }
 
+  // The scene as its reflection in the floor shows it: the camera mirrored in the floor plane
+  // (centre and every axis with y negated) sees, without the floor, what the real camera sees
+  // reflected in it, pixel for pixel.
+  cv::Mat RenderMirror(const CameraPose& pose) {
+    CameraPose m = pose;
+    m.centre[1] = -m.centre[1];
+    for (int j = 0; j < 3; ++j) m.R(1, j) = -m.R(1, j);
+    std::fill(depth.begin(), depth.end(), kInf);
+    std::fill(gid.begin(), gid.end(), -1);
+    Rasterise(world.quads, m, false, true);
+    cv::Mat img(ch, cw, CV_8UC3);
+    Shade(m, &img);
+    return img;
+  }
+
+  void BlendMirror(const cv::Mat& mirror, cv::Mat* img) const {
+    const float r = float(world.scene.lighting.floor_mirror);
+    for (int y = 0; y < ch; ++y) {
+      cv::Vec3b* row = img->ptr<cv::Vec3b>(y);
+      const cv::Vec3b* mr = mirror.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < cw; ++x) {
+        const int qi = gid[size_t(y) * cw + x];
+        if (qi < 0 || !OnFloor(world.quads[size_t(qi)])) continue;
+        for (int c = 0; c < 3; ++c) row[x][c] = cv::saturate_cast<uchar>((1 - r) * row[x][c] + r * mr[x][c]);
+      }
+    }
+  }
+
   cv::Mat Render(const RenderRequest& req, FrameTruth* truth) {
+    cv::Mat mirror;
+    if (world.scene.lighting.floor_mirror > 0) mirror = RenderMirror(req.pose);
     std::fill(depth.begin(), depth.end(), kInf);
     std::fill(gid.begin(), gid.end(), -1);
     Rasterise(world.quads, req.pose, false);
@@ -782,6 +816,7 @@ struct Renderer::Impl {
     }
     cv::Mat img(ch, cw, CV_8UC3);
     Shade(req.pose, &img);
+    if (!mirror.empty()) BlendMirror(mirror, &img);
     if (!world.glass.empty()) ShadeGlass(req.pose, &img);
     std::vector<Return> returns;
     if (req.rig.laser_on) {

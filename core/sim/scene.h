@@ -75,6 +75,8 @@ struct Corridor {
   Rgb floor_colour{150, 140, 122};
   FloorKind floor = FloorKind::kTiles;
   bool end_wall = true;
+  // A window in the end wall (bright daylight, emissive), centred; width 0: none.
+  double window_width = 0, window_height = 1.5, window_bottom = 0.7;  // m
 };
 
 struct Lighting {
@@ -84,6 +86,9 @@ struct Lighting {
   double room_light = 0.55;      // relative light in rooms behind doors
   double specular_floor = 0.35;  // strength of light reflections on the floor
   double exposure = 1.0;         // camera exposure multiplier
+  // Share of the scene mirrored in the floor, as in polished stone that shows every door
+  // frame upside down below the floor line (0: none; each frame is then rendered twice).
+  double floor_mirror = 0.0;
 };
 
 struct CameraModel {
@@ -110,6 +115,8 @@ struct Path {
   double speed = 0.8;              // m/s
   double wobble_pitch_deg = 0.6, wobble_roll_deg = 0.5;
   double wobble_hz = 1.3;
+  // A hand-held camera looking left and right as it walks: yaw amplitude and rate.
+  double sway_deg = 0.0, sway_hz = 0.15;
 };
 
 struct Scene {

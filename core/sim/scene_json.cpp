@@ -324,6 +324,9 @@ void Visit(Io& io, Scene& s) {
             {"polished", FloorKind::kPolished},
             {"carpet", FloorKind::kCarpet}});
     c.Bool("end_wall", &k.end_wall);
+    c.Num("window_width", &k.window_width, 0.0, 30.0, "m");
+    c.Num("window_height", &k.window_height, 0.1, 6.0, "m");
+    c.Num("window_bottom", &k.window_bottom, 0.0, 5.0, "m");
   });
   VisitObject(io, "lighting", [&](Io& c) {
     Lighting& l = s.lighting;
@@ -333,6 +336,7 @@ void Visit(Io& io, Scene& s) {
     c.Num("room_light", &l.room_light, 0.0, 2.0, "");
     c.Num("specular_floor", &l.specular_floor, 0.0, 1.0, "");
     c.Num("exposure", &l.exposure, 0.1, 5.0, "");
+    c.Num("floor_mirror", &l.floor_mirror, 0.0, 1.0, "");
   });
   VisitObject(io, "camera", [&](Io& c) {
     CameraModel& m = s.camera;
@@ -363,6 +367,8 @@ void Visit(Io& io, Scene& s) {
     c.Num("wobble_pitch_deg", &p.wobble_pitch_deg, 0.0, 5.0, "deg");
     c.Num("wobble_roll_deg", &p.wobble_roll_deg, 0.0, 5.0, "deg");
     c.Num("wobble_hz", &p.wobble_hz, 0.0, 10.0, "Hz");
+    c.Num("sway_deg", &p.sway_deg, 0.0, 45.0, "deg");
+    c.Num("sway_hz", &p.sway_hz, 0.0, 5.0, "Hz");
   });
   VisitList(io, "doors", &s.doors);
   VisitList(io, "junctions", &s.junctions);

@@ -200,6 +200,12 @@ class Builder {
       s = d->at + d->width;
     }
     WallRect(f, s, c.width / 2, 0, c.height, 0, wall_, -1);
+    if (c.window_width > 0) {
+      // Daylight through a window: brighter than anything lit inside, just proud of the wall.
+      const double hw = std::min(c.window_width, c.width) / 2;
+      const double top = std::min(c.height - 0.05, c.window_bottom + c.window_height);
+      WallRect(f, -hw, hw, c.window_bottom, top, 0.01, Material({250, 250, 255}, Texture::kFlat), -1, Shade::kEmissive);
+    }
     // The wall behind the start, which only the rear sonars see.
     Rect({-c.width / 2, 0, 0}, {1, 0, 0}, c.width, {0, 1, 0}, c.height, {0, 0, 1}, wall_, -1);
   }

@@ -78,6 +78,38 @@ TEST(Renderer, DoorAtKnownDistanceProjectsToHandComputedPixels) {
   EXPECT_NEAR(edge, u_near, 1.0);
 }
 
+TEST(Renderer, APolishedFloorMirrorsTheDoorAndTheEndWallHasAWindow) {
+  Scene s = QuietScene();
+  Doorway d;
+  d.wall = Wall::kLeft;
+  d.at = 4.5;
+  d.width = 0.9;
+  d.leaf_colour = {60, 40, 30};
+  s.doors.push_back(d);
+  s.corridor.wall_colour = {236, 236, 232};
+  const auto grey_at = [](const cv::Mat& img, int x, int y) {
+    const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+    return (p[0] + p[1] + p[2]) / 3.0;
+  };
+  const cv::Mat plain = Render(s, 0.0, false, nullptr);
+  s.lighting.floor_mirror = 0.5;
+  s.corridor.window_width = 1.2;
+  const cv::Mat mirrored = Render(s, 0.0, false, nullptr);
+  // The leaf (4.0 to 4.9 m ahead, 1.1 m left and set back 0.1 m) 0.3 m above the floor, seen
+  // mirrored in it: the camera (1.105 m up) sees its middle's reflection 1.405 m below eye level.
+  const int u = int(std::lround(kCx - kF * 1.15 / 4.45)), v = int(std::lround(kCy + kF * 1.405 / 4.45));
+  EXPECT_LT(grey_at(mirrored, u, v), grey_at(plain, u, v) - 20) << "the dark leaf darkens the floor below it";
+  // The white wall 7 m ahead, mirrored the same way, darkens the floor far less, if at all.
+  const int uw = int(std::lround(kCx - kF * 1.1 / 7)), vw = int(std::lround(kCy + kF * 1.405 / 7));
+  EXPECT_GT(grey_at(mirrored, uw, vw) - grey_at(plain, uw, vw), grey_at(mirrored, u, v) - grey_at(plain, u, v) + 20);
+  // Above the floor nothing changes: the leaf itself.
+  EXPECT_EQ(grey_at(mirrored, u, 300), grey_at(plain, u, 300));
+  // The window: daylight at the middle of the end wall, 29.5 m ahead, 1.5 m up.
+  const int vwin = int(std::lround(kCy - kF * (1.5 - 1.105) / 29.5));
+  EXPECT_GT(grey_at(mirrored, 320, vwin), 245);
+  EXPECT_LT(grey_at(plain, 320, vwin), 235);
+}
+
 TEST(Renderer, RadialDistortionBendsTheImageAndTheTruthAlike) {
   Scene s = QuietScene();
   s.camera.k1 = -0.15;  // barrel
