@@ -28,7 +28,7 @@ std::string UsageText() {
 
 Without --no-gui, lintel opens the tuning bench (GUI). With --no-gui it runs headless.
 
-GUI options: --source SPEC (else the last session's), --config FILE, --preset NAME,
+GUI options: --source SPEC or just SPEC (`lintel walk.mp4`; else the last session's), --config FILE, --preset NAME,
   --set KEY=VALUE, --frame N, --theme system|light|dark, --fresh (do not restore the
   last session),
   --screenshot FILE (grab the window once the first frame is painted, then exit),
@@ -365,6 +365,10 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
                                  a == "calibrate" || a == "verify" || a == "loop")) {
       o.command = a;
       command_seen = true;
+    } else if (!o.no_gui && !o.source_given && !a.empty() && a[0] != '-') {
+      // `lintel walk.mp4`: a viewer takes a plain file (or sim:SCENE) argument as its source.
+      o.source = a;
+      o.source_given = true;
     } else {
       *error = "unknown argument '" + a + "' (see lintel --help)";
       return std::nullopt;

@@ -10,6 +10,8 @@ namespace lintel {
 ImageView::ImageView(const QString& title, ViewSync* sync, QWidget* parent)
     : QWidget(parent), title_(title), sync_(sync) {
   setMouseTracking(true);
+  // A click on a pane takes the keyboard from a field, so the transport keys work again.
+  setFocusPolicy(Qt::ClickFocus);
   setMinimumSize(160, 120);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setObjectName("pane:" + title);
@@ -98,6 +100,7 @@ void ImageView::wheelEvent(QWheelEvent* e) {
 }
 
 void ImageView::mousePressEvent(QMouseEvent* e) {
+  setFocus(Qt::MouseFocusReason);
   if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
     dragging_ = true;
     last_ = e->position();

@@ -64,11 +64,13 @@ bool DeviceHub::TryOpen(Link* link, bool is_controller) {
   link->path = where.path;
   if (is_controller) {
     // A fresh Controller picks up limits changed since the last connect.
+    const bool stopped = controller_->stopped();
     if (!(controller_->limits() == limits_)) {
       controller_->Detach();
       controller_ = std::make_unique<devices::Controller>(nullptr, limits_);
     }
     controller_->Attach(std::move(transport), now_s());
+    if (stopped) controller_->EmergencyStop(now_s());  // a reconnect does not lift the stop
   } else {
     glove_->Attach(std::move(transport), now_s());
   }
@@ -96,6 +98,13 @@ void DeviceHub::Disconnect(bool is_controller) {
 void DeviceHub::EmergencyStop() {
   controller_->EmergencyStop(now_s());
   glove_->Stop(now_s());
+  emit stoppedChanged(true);
+  emit ticked();
+}
+
+void DeviceHub::ResetStop() {
+  controller_->ResetStop();
+  emit stoppedChanged(false);
   emit ticked();
 }
 

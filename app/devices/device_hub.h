@@ -36,7 +36,10 @@ class DeviceHub : public QObject {
   devices::Controller& controller() { return *controller_; }
   devices::Glove& glove() { return *glove_; }
   double now_s() const { return double(clock_.nsecsElapsed()) / 1e9; }
+  // Latched (core/devices/controller.h): device commands are refused until ResetStop().
   void EmergencyStop();
+  void ResetStop();
+  bool stopped() const { return controller_->stopped(); }
 
   struct Link {
     std::optional<devices::PortChoice> choice;
@@ -54,6 +57,7 @@ class DeviceHub : public QObject {
  signals:
   void statusChanged();
   void ticked();  // state, logs or the laser's remaining time may have changed
+  void stoppedChanged(bool stopped);
 
  private:
   void Connect(bool is_controller, const devices::PortChoice& choice);

@@ -2,6 +2,7 @@
 // Pane drawing is in panes.cpp, bookmarks and snapshots in bookmarks_snapshots.cpp.
 #include "app/gui/main_window.h"
 
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -20,6 +21,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -131,6 +133,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
         QMetaObject::invokeMethod(
             this, [this, r] { OnOpened(r); }, Qt::QueuedConnection);
       });
+  qApp->installEventFilter(this);
   RefreshPresets();
   if (options_.restore_settings) {
     ApplyTheme(QSettings().value("theme", "system").toString());
@@ -160,6 +163,24 @@ void MainWindow::BuildPanes() {
   banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   banner_->hide();
   v->addWidget(banner_);
+  // After an emergency stop, until Reset: the rig is latched (laser off, servos held).
+  stop_banner_ = new QWidget(central);
+  stop_banner_->setObjectName("stop-banner");
+  stop_banner_->setStyleSheet("#stop-banner { background: #7f0000; border-radius: 3px; } QLabel { color: white; }");
+  auto* sh = new QHBoxLayout(stop_banner_);
+  sh->setContentsMargins(8, 4, 8, 4);
+  auto* stop_text = new QLabel(
+      "<b>STOPPED</b>: emergency stop. Laser off, servos held, glove stopped; device commands are "
+      "refused until Reset.",
+      stop_banner_);
+  stop_text->setWordWrap(true);
+  sh->addWidget(stop_text, 1);
+  auto* reset = new QPushButton("Reset", stop_banner_);
+  reset->setObjectName("stop-reset");
+  reset->setFocusPolicy(Qt::NoFocus);  // a deliberate click, never a stray Space or Enter
+  sh->addWidget(reset);
+  stop_banner_->hide();
+  v->addWidget(stop_banner_);
   sync_ = new ViewSync(this);
   auto* grid = new QGridLayout();
   grid->setSpacing(4);
@@ -255,12 +276,22 @@ void MainWindow::BuildDocks() {
   params->setWidget(panel_);
   addDockWidget(Qt::RightDockWidgetArea, params);
   connect(panel_, &ParamPanel::liveChange, this, [this](const QString& key, double v) {
+    if (!dragging_) {  // a drag starts: its metrics are measured against the values before it
+      dragging_ = true;
+      metrics_->SetBaseline(config_.detector);
+    }
     DetectorParams p = config_.detector;
     FindParam(key.toStdString())->set(p, v);
     config_.detector = p;
     Request();
   });
   connect(panel_, &ParamPanel::committed, this, [this](const QString& key, double old, double now) {
+    if (!dragging_) {  // a typed value: no live changes came first
+      DetectorParams before = config_.detector;
+      FindParam(key.toStdString())->set(before, old);
+      metrics_->SetBaseline(before);
+    }
+    dragging_ = false;
     undo_.push(new ParamCommand(key, old, now, [this](const QString& k, double v) {
       DetectorParams p = config_.detector;
       FindParam(k.toStdString())->set(p, v);
@@ -488,6 +519,19 @@ void MainWindow::BuildMenus() {
     dialog.setWindowTitle("Run the same configuration headless");
     auto* v = new QVBoxLayout(&dialog);
     v->addWidget(new QLabel("This command reproduces what the bench shows:", &dialog));
+    const devices::ControllerState& c = devices_window_->hub()->controller().state();
+    if ((c.pan && *c.pan != 180) || (c.tilt && *c.tilt != 90)) {
+      // The runner starts with the pan/tilt unit where its config puts it, not where the bench left it.
+      auto* warn = new QLabel(QString("Not reproducible as it stands: the camera is panned to %1 and tilted to %2 "
+                                      "(protocol degrees); the headless run starts with the unit ahead (180, 90).")
+                                  .arg(c.pan.value_or(180))
+                                  .arg(c.tilt.value_or(90)),
+                              &dialog);
+      warn->setObjectName("export-warning");
+      warn->setWordWrap(true);
+      warn->setStyleSheet("color: #b3261e;");
+      v->addWidget(warn);
+    }
     auto* line = new QLineEdit(command, &dialog);
     line->setReadOnly(true);
     line->setMinimumWidth(700);
@@ -611,7 +655,10 @@ void MainWindow::BuildMenus() {
     QString error;
     if (!devices_window_->StartSimulatedDevices("corridor", &error)) ShowError(error);
   });
-  devices->addAction("&Emergency stop (Esc)", devices_window_->hub(), &DeviceHub::EmergencyStop);
+  QAction* estop = devices->addAction("&Emergency stop", QKeySequence(Qt::Key_Escape), devices_window_->hub(),
+                                      &DeviceHub::EmergencyStop);
+  estop->setObjectName("action-emergency-stop");
+  estop->setShortcutContext(Qt::WindowShortcut);
   devices->addSeparator();
   devices->addAction("&Run mode (the closed loop)...", QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
     run_window()->show();
@@ -630,22 +677,22 @@ void MainWindow::BuildMenus() {
                   &MainWindow::ShowShortcuts);
 
   // Transport keys work wherever the focus is, except in text fields.
-  auto key = [&](QKeySequence seq, auto fn) {
-    auto* a = new QAction(this);
+  auto key = [&](QKeySequence seq, const QString& text, auto fn) {
+    auto* a = new QAction(text, this);
     a->setShortcut(seq);
     a->setShortcutContext(Qt::WindowShortcut);
     connect(a, &QAction::triggered, this, fn);
     addAction(a);
   };
-  key(Qt::Key_Space, [this] { SetPlaying(!playing_); });
-  key(Qt::Key_Right, [this] { Step(1); });
-  key(Qt::Key_Left, [this] { Step(-1); });
-  key(QKeySequence(Qt::SHIFT | Qt::Key_Right), [this] { Step(10); });
-  key(QKeySequence(Qt::SHIFT | Qt::Key_Left), [this] { Step(-10); });
-  key(Qt::Key_PageDown, [this] { Step(100); });
-  key(Qt::Key_PageUp, [this] { Step(-100); });
-  key(Qt::Key_Home, [this] { GoToFrame(0); });
-  key(Qt::Key_End, [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
+  key(Qt::Key_Space, "play / pause", [this] { SetPlaying(!playing_); });
+  key(Qt::Key_Right, "next frame", [this] { Step(1); });
+  key(Qt::Key_Left, "previous frame", [this] { Step(-1); });
+  key(QKeySequence(Qt::SHIFT | Qt::Key_Right), "forward 10 frames", [this] { Step(10); });
+  key(QKeySequence(Qt::SHIFT | Qt::Key_Left), "back 10 frames", [this] { Step(-10); });
+  key(Qt::Key_PageDown, "forward 100 frames", [this] { Step(100); });
+  key(Qt::Key_PageUp, "back 100 frames", [this] { Step(-100); });
+  key(Qt::Key_Home, "first frame", [this] { GoToFrame(0); });
+  key(Qt::Key_End, "last frame", [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
 }
 
 void MainWindow::AddBookmarkDialog() {
@@ -670,17 +717,41 @@ void MainWindow::AddBookmarkDialog() {
 }
 
 void MainWindow::ShowShortcuts() {
-  QMessageBox::information(this, "Keyboard shortcuts",
-                           "Space\tplay / pause\n"
-                           "Left / Right\tprevious / next frame\n"
-                           "Shift+Left / Shift+Right\tback / forward 10 frames\n"
-                           "Page Up / Page Down\tback / forward 100 frames\n"
-                           "Home / End\tfirst / last frame\n"
-                           "Ctrl+Z / Ctrl+Shift+Z\tundo / redo a parameter change\n"
-                           "Ctrl+B\tbookmark this frame\n"
-                           "F / 1\tfit / 1:1 zoom (wheel zooms, drag pans, double-click fits)\n"
-                           "Ctrl+S\tsave config, Ctrl+E export for headless\n"
-                           "F12\tsnapshot of all panes");
+  // Every shortcut the window has, read from its actions, so the list cannot drift from the keys.
+  QDialog dialog(this);
+  dialog.setWindowTitle("Keyboard shortcuts");
+  auto* v = new QVBoxLayout(&dialog);
+  auto* table = new QTableWidget(0, 2, &dialog);
+  table->setObjectName("shortcuts");
+  table->setHorizontalHeaderLabels({"Keys", "Does"});
+  table->verticalHeader()->hide();
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  std::vector<std::pair<QString, QString>> rows;
+  for (QAction* a : findChildren<QAction*>()) {
+    if (a->shortcuts().isEmpty() || a->text().isEmpty()) continue;
+    QStringList keys;
+    for (const QKeySequence& k : a->shortcuts()) keys << k.toString(QKeySequence::NativeText);
+    QString text = a->text();
+    text.remove('&');
+    rows.emplace_back(keys.join(", "), text);
+  }
+  rows.emplace_back("Wheel / drag / double-click", "zoom / pan / fit the panes");
+  std::sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  for (const auto& [keys, text] : rows) {
+    const int r = table->rowCount();
+    table->insertRow(r);
+    table->setItem(r, 0, new QTableWidgetItem(keys));
+    table->setItem(r, 1, new QTableWidgetItem(text));
+  }
+  table->resizeColumnsToContents();
+  table->horizontalHeader()->setStretchLastSection(true);
+  table->setMinimumSize(560, 480);
+  v->addWidget(table);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  v->addWidget(buttons);
+  dialog.exec();
 }
 
 // --- sources and transport ----------------------------------------------------------------
@@ -765,7 +836,9 @@ void MainWindow::UpdateTransport() {
     goto_->setRange(0, frame_count_ > 0 ? last : 1 << 30);
     goto_->setValue(frame_);
   }
-  frame_label_->setText(frame_count_ > 0 ? QString("/ %1").arg(last) : "/ ?");
+  // Frames count from 0: "of 432" for frames 0-431 (not "/ 431", read as 431 frames).
+  frame_label_->setText(frame_count_ > 0 ? QString("of %1").arg(frame_count_) : "of ?");
+  frame_label_->setToolTip(frame_count_ > 0 ? QString("frames 0 to %1").arg(last) : QString("length not known yet"));
 }
 
 void MainWindow::Request() {
@@ -867,6 +940,10 @@ void MainWindow::UpdateTiming() {
 // --- parameters and configuration ---------------------------------------------------------
 
 void MainWindow::ApplyParams(const DetectorParams& params) {
+  // An undo, redo, preset or reset is one step: the metrics compare with the state before it.
+  bool differs = false;
+  for (const ParamSpec& spec : ParamTable()) differs = differs || spec.get(params) != spec.get(config_.detector);
+  if (differs) metrics_->SetBaseline(config_.detector);
   config_.detector = params;
   panel_->SetParams(params);
   Request();
@@ -930,7 +1007,8 @@ bool MainWindow::ExportForHeadless(const QString& config_path, QString* command,
     static const QRegularExpression plain("^[A-Za-z0-9_./:=+-]+$");
     return plain.match(s).hasMatch() ? s : "'" + QString(s).replace("'", "'\\''") + "'";
   };
-  QString c = "lintel --no-gui --config " + quote(QFileInfo(config_path).absoluteFilePath());
+  const QString binary = options_.binary.isEmpty() ? QCoreApplication::applicationFilePath() : options_.binary;
+  QString c = quote(binary) + " --no-gui --config " + quote(QFileInfo(config_path).absoluteFilePath());
   if (!source_.isEmpty()) {
     const QString src =
         source_.startsWith("sim:") ? source_ : QFileInfo(source_).absoluteFilePath();
@@ -1049,6 +1127,8 @@ void MainWindow::RecordShown() {
   ++recorded_frames_;
   record_button_->setText(QString("Stop (%1)").arg(recorded_frames_));
 }
+
+bool MainWindow::stop_banner_shown() const { return !stop_banner_->isHidden(); }
 
 void MainWindow::SetLabelMode(bool on) {
   if (label_action_->isChecked() != on) label_action_->setChecked(on);
@@ -1192,6 +1272,9 @@ RunWindow* MainWindow::run_window() {
 
 void MainWindow::BuildDevices() {
   devices_window_ = new DevicesWindow(this);
+  DeviceHub* hub = devices_window_->hub();
+  connect(hub, &DeviceHub::stoppedChanged, stop_banner_, &QWidget::setVisible);
+  connect(stop_banner_->findChild<QPushButton*>("stop-reset"), &QPushButton::clicked, hub, &DeviceHub::ResetStop);
   connect(devices_window_, &DevicesWindow::devicesChanged, this, [this](const devices::DevicesConfig& d) {
     config_.devices = d;
     config_dirty_ = true;
@@ -1208,6 +1291,20 @@ void MainWindow::BuildDevices() {
     options_.sim.sim_link = dir.toStdString();
     if (source_.startsWith("sim:")) OpenSource(source_);
   });
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // Enter in a number field commits it and hands the keyboard back to the panes, so Left and
+  // Right step frames again (the field keeps them while it has focus).
+  if (event->type() == QEvent::KeyPress) {
+    const int key = static_cast<QKeyEvent*>(event)->key();
+    QWidget* focus = QApplication::focusWidget();
+    if ((key == Qt::Key_Return || key == Qt::Key_Enter) && focus && focus->window() == this &&
+        (qobject_cast<QAbstractSpinBox*>(focus) || qobject_cast<QAbstractSpinBox*>(focus->parentWidget()))) {
+      QTimer::singleShot(0, this, [this] { panes_[0]->setFocus(Qt::OtherFocusReason); });
+    }
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

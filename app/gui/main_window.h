@@ -49,6 +49,9 @@ struct MainWindowOptions {
   bool restore_settings = true;  // last layout, source, frame and parameters
   FrameFit frame_fit = FrameFit::kFit;
   SourceOptions sim;
+  // The lintel binary the exported command names (absolute, so it runs as copied from a build
+  // tree); empty: this program's own path.
+  QString binary;
 };
 
 class MainWindow : public QMainWindow {
@@ -110,6 +113,7 @@ class MainWindow : public QMainWindow {
   // What is on screen.
   const WorkResult* shown() const { return shown_.get(); }
   QString error_text() const;
+  bool stop_banner_shown() const;
   bool idle() const;  // nothing requested that is not yet shown
   double last_latency_ms() const { return last_latency_ms_; }
   std::vector<ImageView*> panes() const { return panes_; }
@@ -121,6 +125,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
@@ -178,6 +183,7 @@ class MainWindow : public QMainWindow {
   std::vector<ImageView*> panes_;
   ParamPanel* panel_ = nullptr;
   QLabel* banner_ = nullptr;
+  QWidget* stop_banner_ = nullptr;  // STOPPED after an emergency stop, until Reset
   QLabel* inspector_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QSlider* timeline_ = nullptr;
@@ -213,7 +219,8 @@ class MainWindow : public QMainWindow {
   void RecordShown();
   std::pair<QString, QString> video_labels_;  // the video the metrics score, and its labels file
   TuneDialog* tune_dialog_ = nullptr;
-  std::vector<double> metrics_params_;  // the parameter values the panel was last given
+  std::vector<double> metrics_params_;
+  bool dragging_ = false;  // live slider changes since the last committed step  // the parameter values the panel was last given
 };
 
 }  // namespace lintel

@@ -1,6 +1,8 @@
 // Metrics panel layout and updates.
 #include "app/gui/metrics_panel.h"
 
+#include "core/param_table.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QFileInfo>
@@ -151,6 +153,8 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
     tune_->setEnabled(true);
     previous_.reset();
     current_.reset();
+    seen_.clear();  // results of another set
+    baseline_.clear();
     status_->setText(problems.isEmpty() ? QString()
                                         : QString("%1 skipped: %2").arg(problems.size()).arg(problems.front()));
   });
@@ -197,8 +201,31 @@ QString MetricsPanel::MetricText(const QString& name) const {
   return it == values_.end() ? QString() : it->second->text();
 }
 
+namespace {
+std::vector<double> Values(const DetectorParams& p) {
+  std::vector<double> v;
+  for (const ParamSpec& spec : ParamTable()) v.push_back(spec.get(p));
+  return v;
+}
+}  // namespace
+
+void MetricsPanel::SetBaseline(const DetectorParams& params) {
+  baseline_ = Values(params);
+  const auto it = seen_.find(baseline_);
+  previous_ = it == seen_.end() ? nullptr : it->second;
+  if (current_) {
+    ShowMetrics();
+    ShowCurve();
+  }
+}
+
 void MetricsPanel::OnFinished(std::shared_ptr<const MetricsResult> r) {
-  if (current_) previous_ = current_;
+  const std::vector<double> key = Values(r->params);
+  if (seen_.size() > 16) seen_.clear();  // a bound, not a cache policy: the baseline is re-set often
+  seen_[key] = r;
+  if (baseline_.empty()) baseline_ = key;  // the first result is the first baseline
+  const auto base = seen_.find(baseline_);
+  previous_ = base != seen_.end() && base->second != r ? base->second : nullptr;
   current_ = std::move(r);
   ShowMetrics();
   ShowCurve();

@@ -32,6 +32,10 @@ class MetricsPanel : public QWidget {
   // A video (or recording) with a video labels file (JSON lines), frames first..last.
   void AttachVideo(const QString& source, const QString& labels_file, FrameFit fit, int first = 0, int last = -1);
   void SetParams(const DetectorParams& params);
+  // What the changes are measured against: the parameters before the current undo step (the
+  // bench sets them when a drag or an edit starts), not whatever was computed last (a value
+  // mid-drag). Results are kept per parameter set, so the baseline's is shown once known.
+  void SetBaseline(const DetectorParams& params);
 
   MetricsEngine* engine() { return engine_; }
   std::shared_ptr<const MetricsResult> current() const { return current_; }
@@ -57,7 +61,9 @@ class MetricsPanel : public QWidget {
 
   MetricsEngine* engine_;
   std::optional<DetectorParams> params_;
-  std::shared_ptr<const MetricsResult> current_, previous_;
+  std::shared_ptr<const MetricsResult> current_, previous_;  // previous_: the baseline's result
+  std::vector<double> baseline_;
+  std::map<std::vector<double>, std::shared_ptr<const MetricsResult>> seen_;  // the last few
   QLabel* set_label_;
   QProgressBar* progress_;
   QLabel* status_;

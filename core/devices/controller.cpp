@@ -145,19 +145,32 @@ void Controller::Send(const protocol::Packet& p, double now_s) {
 }
 
 void Controller::SetPan(int degrees) {
+  if (stopped_) {
+    error_ = "emergency stop: the servos are held until Reset";
+    return;
+  }
   pending_pan_ = std::clamp(degrees, limits_.pan_min, limits_.pan_max);
 }
 void Controller::SetTilt(int degrees) {
+  if (stopped_) {
+    error_ = "emergency stop: the servos are held until Reset";
+    return;
+  }
   pending_tilt_ = std::clamp(degrees, limits_.tilt_min, limits_.tilt_max);
 }
 
 void Controller::SetLaser(bool on, double now_s) {
+  if (on && stopped_) {
+    error_ = "emergency stop: the laser stays off until Reset";
+    return;
+  }
   if (on && !laser_on_) laser_since_s_ = now_s;
   laser_on_ = on;
   Send(protocol::Laser(on), now_s);
 }
 
 void Controller::EmergencyStop(double now_s) {
+  stopped_ = true;
   laser_on_ = false;
   Send(protocol::Laser(false), now_s);
   // Hold the servos: drop what is pending and command where they are now.

@@ -74,7 +74,11 @@ class Controller {
   void SetPan(int degrees);  // clamped; sent at the next allowed Tick
   void SetTilt(int degrees);
   void SetLaser(bool on, double now_s);
+  // Laser off and servos held where they are, and latched: until ResetStop() the laser cannot
+  // be switched on and the servos do not move (a refused command says so in last_error()).
   void EmergencyStop(double now_s);
+  void ResetStop() { stopped_ = false; }
+  bool stopped() const { return stopped_; }
   // Sends what is due, enforces the laser's on-time, reads and parses reports.
   void Tick(double now_s, int read_timeout_ms = 0);
 
@@ -108,6 +112,7 @@ class Controller {
   double laser_off_sent_s_ = -1e9;    // the last time the host commanded off
   bool stray_on_ = false;             // an uncommanded laser-on is being switched off
   bool failed_ = false;
+  bool stopped_ = false;  // emergency stop latched
   std::string error_;
   std::deque<PacketLogEntry> log_;
   uint64_t log_serial_ = 0;

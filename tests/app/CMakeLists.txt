@@ -2,3 +2,7 @@ lintel_add_test(lintel_runner_tests
   SOURCES runner_test.cc ../core/test_scenes.cc
   DEPS lintel_core opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
 add_dependencies(lintel_runner_tests lintel)
+
+lintel_add_test(lintel_cli_tests
+  SOURCES cli_test.cc
+  DEPS lintel_app_lib)

@@ -1,6 +1,8 @@
 // The tuning bench as a user drives it, on the offscreen platform: sliders, undo, exact
 // stepping over a real video, config export checked against the runner, bad sources,
 // bookmarks checked by the runner, snapshots.
+#include "app/gui/devices_window.h"
+#include "widgets/image_view.h"
 #include "app/gui/main_window.h"
 
 #include <QDir>
@@ -14,6 +16,7 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <QSpinBox>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -64,6 +67,7 @@ class MainWindowTest : public QObject {
   MainWindowOptions Options() {
     MainWindowOptions o;
     o.restore_settings = false;
+    o.binary = LINTEL_BINARY_PATH;  // what the exported command names, as the real bench names itself
     return o;
   }
 
@@ -224,18 +228,20 @@ class MainWindowTest : public QObject {
     QVERIFY(command.contains("--config " + config));
     QVERIFY(command.contains("--source sim:corridor"));
     QVERIFY(!w.isWindowModified());
-    // Run what the dialog shows (up to frame 90) and compare that frame's detections.
-    QStringList args = QProcess::splitCommand(command).mid(1);
-    args.removeLast();
-    args.removeLast();  // --out results.jsonl: read standard output instead
-    args << "--max-frames"
-         << "91"
-         << "--quiet";
-    const Run r = Lintel(args);
-    QCOMPARE(r.exit_code, 0);
-    const QStringList lines = r.out.split('\n', Qt::SkipEmptyParts);
-    QCOMPARE(lines.size(), 91);
-    const QJsonObject last = QJsonDocument::fromJson(lines.last().toUtf8()).object();
+    QVERIFY2(command.startsWith(QString(LINTEL_BINARY_PATH) + " --no-gui"), qPrintable(command));
+    // Run the command exactly as the dialog shows it (a shell, in a fresh folder: it writes
+    // results.jsonl there) and compare frame 90's detections.
+    QTemporaryDir run_dir;
+    QProcess shell;
+    shell.setWorkingDirectory(run_dir.path());
+    shell.start("/bin/sh", {"-c", command});
+    QVERIFY(shell.waitForFinished(300000));
+    QCOMPARE(shell.exitCode(), 0);
+    QFile results(run_dir.filePath("results.jsonl"));
+    QVERIFY(results.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(results.readAll()).split('\n', Qt::SkipEmptyParts);
+    QVERIFY(lines.size() > 90);
+    const QJsonObject last = QJsonDocument::fromJson(lines[90].toUtf8()).object();
     QCOMPARE(last["frame"].toInt(), 90);
     const QJsonArray doors = last["doors"].toArray();
     QCOMPARE(doors.size(), qsizetype(gui.size()));
@@ -244,6 +250,56 @@ class MainWindowTest : public QObject {
       QVERIFY(std::abs(b[0].toDouble() - gui[size_t(i)].x) < 0.01);
       QVERIFY(std::abs(b[3].toDouble() - (gui[size_t(i)].y + gui[size_t(i)].height)) < 0.01);
     }
+  }
+
+  void aClickOnAPaneGivesTheArrowKeysBackToTheTransport() {
+    MainWindow w(Options());
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.OpenSource("sim:corridor");
+    QVERIFY(WaitShown(w, 0));
+    auto* field = w.findChild<QSpinBox*>("goto");
+    QVERIFY(field);
+    QTest::mouseClick(field, Qt::LeftButton);
+    QCOMPARE(QApplication::focusWidget() == field || QApplication::focusWidget()->parentWidget() == field, true);
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Right);  // moves the cursor in the field
+    QCOMPARE(w.frame(), 0);
+    ImageView* pane = w.panes()[2];
+    QTest::mouseClick(pane, Qt::LeftButton, {}, pane->rect().center());
+    QCOMPARE(QApplication::focusWidget(), static_cast<QWidget*>(pane));
+    QTest::keyClick(pane, Qt::Key_Right);
+    QCOMPARE(w.frame(), 1);
+    // Enter in a field commits it and hands the keys back too.
+    QTest::mouseClick(field, Qt::LeftButton);
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Return);
+    QTRY_VERIFY(qobject_cast<ImageView*>(QApplication::focusWidget()) != nullptr);
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Right);
+    QCOMPARE(w.frame(), 2);
+  }
+
+  void anEmergencyStopShowsABannerUntilReset() {
+    MainWindow w(Options());
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    DeviceHub* hub = w.devices_window()->hub();
+    QVERIFY(!w.stop_banner_shown());
+    QTest::keyClick(&w, Qt::Key_Escape);
+    QVERIFY(hub->stopped());
+    QVERIFY(w.stop_banner_shown());
+    for (int i = 0; i < 20; ++i) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    QVERIFY2(w.stop_banner_shown(), "the banner lasts");
+    hub->controller().SetLaser(true, hub->now_s());
+    QVERIFY2(!hub->controller().laser_commanded(), "latched: the laser stays off");
+    QVERIFY(QString::fromStdString(hub->controller().last_error()).contains("Reset"));
+    auto* reset = w.findChild<QPushButton*>("stop-reset");
+    QVERIFY(reset);
+    QCOMPARE(reset->focusPolicy(), Qt::NoFocus);
+    QTest::mouseClick(reset, Qt::LeftButton);
+    QVERIFY(!w.stop_banner_shown());
+    QVERIFY(!hub->stopped());
+    hub->controller().SetLaser(true, hub->now_s());
+    QVERIFY(hub->controller().laser_commanded());
+    hub->controller().SetLaser(false, hub->now_s());
   }
 
   void aBadSourceShowsWhyAndTheWindowStaysUsable() {

@@ -206,6 +206,44 @@ class MetricsPanelTest : public QObject {
     QCOMPARE(panel->engine()->runs_started(), started + 2);
   }
 
+  void deltasAfterADragAreAgainstThePreDragValues() {
+    MainWindow w(Options());
+    w.show();
+    w.AttachMetrics("sim:corridor", {}, 40);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr && !panel->engine()->busy(); }));
+    const auto before = panel->current();
+    const int v0 = w.params().vertical.edge_threshold;
+    // A drag: live values, each computed to the end (so the last computed is mid-drag), then the
+    // release commits the last one.
+    ParamPanel* params = w.param_panel();
+    for (int v : {v0 + 20, v0 + 40}) {
+      emit params->liveChange("vertical.edge_threshold", v);
+      QVERIFY(WaitFor([&] {
+        return panel->current()->params.vertical.edge_threshold == v && !panel->engine()->busy();
+      }));
+    }
+    const auto mid = panel->current();
+    emit params->liveChange("vertical.edge_threshold", v0 + 60);
+    emit params->committed("vertical.edge_threshold", v0, v0 + 60);
+    QVERIFY(WaitFor([&] {
+      return panel->current()->params.vertical.edge_threshold == v0 + 60 && !panel->engine()->busy();
+    }));
+    const SetMetrics& now = panel->current()->metrics;
+    QVERIFY(panel->previous());
+    QCOMPARE(panel->previous()->params.vertical.edge_threshold, v0);  // not the mid-drag value
+    QVERIFY(now.Recall() != mid->metrics.Recall() || now.Recall() != before->metrics.Recall());
+    const double d = now.Recall() - before->metrics.Recall();
+    const QString shown = panel->MetricText("recall");
+    if (std::abs(d) > 1e-9)
+      QVERIFY2(shown.contains(QString("%1%2").arg(d > 0 ? "+" : "").arg(d, 0, 'f', 3)), qPrintable(shown));
+    // Undo is one step: the metrics then compare with the dragged value.
+    w.undo_stack()->undo();
+    QVERIFY(WaitFor([&] { return panel->current()->params.vertical.edge_threshold == v0 && !panel->engine()->busy(); }));
+    QVERIFY(panel->previous());
+    QCOMPARE(panel->previous()->params.vertical.edge_threshold, v0 + 60);
+  }
+
   void clickingAFindingShowsItsFrame() {
     MainWindow w(Options());
     w.show();
