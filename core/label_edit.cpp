@@ -132,6 +132,7 @@ std::optional<LabelSet> LabelSet::LoadJsonl(const std::string& path, std::string
 }
 
 std::optional<int> YoloClassOf(const std::string& type) {
+  if (type == "handle") return 1;
   if (type == "cabinet_door") return 2;
   if (type == "fridge_door") return 3;
   int cls = 0;
@@ -141,6 +142,7 @@ std::optional<int> YoloClassOf(const std::string& type) {
 }
 
 const char* DistractorTypeOfYoloClass(int cls) {
+  if (cls == 1) return "handle";
   if (cls == 2) return "cabinet_door";
   if (cls == 3) return "fridge_door";
   return nullptr;

@@ -70,8 +70,9 @@ class LabelSet {
   std::map<int, VideoFrameLabels> frames_;
 };
 
-// YOLO classes for image folders (eval.h): doors are 0; the hard-negative distractor types
-// "cabinet_door" and "fridge_door" are 2 and 3. nullopt for a type YOLO has no class for.
+// YOLO classes for image folders (eval.h, DoorDetect's): doors are 0, "handle" 1, and the
+// hard-negative distractor types "cabinet_door" and "fridge_door" 2 and 3. nullopt for a type
+// YOLO has no class for.
 std::optional<int> YoloClassOf(const std::string& distractor_type);
 const char* DistractorTypeOfYoloClass(int cls);  // nullptr for 0 and unknown classes
 

@@ -26,7 +26,7 @@ namespace {
 // Distractor types of the corridor labels (video_labels.h); the first entry of the box-kind
 // menu is "door".
 const char* const kDistractorTypes[] = {"corridor_end", "display_case", "bulletin_board", "doorway_reveal",
-                                        "painted_stripe", "cabinet_door", "fridge_door", "other"};
+                                        "painted_stripe", "cabinet_door", "fridge_door", "handle", "other"};
 
 constexpr double kGrabPx = 6;  // screen px: how near an edge counts as grabbing it
 

@@ -217,6 +217,8 @@ TEST(LabelEdit, YoloRoundTripAndWhatItCannotHold) {
   EXPECT_NEAR(back.doors[0].box.height, 400, 0.01);
   ASSERT_EQ(back.distractors.size(), 1u);
   EXPECT_EQ(back.distractors[0].type, "cabinet_door");
+  EXPECT_EQ(YoloClassOf("handle"), 1);  // DoorDetect's class 1
+  EXPECT_STREQ(DistractorTypeOfYoloClass(1), "handle");
   f.distractors.push_back({{10, 10, 40, 80}, "corridor_end"});
   EXPECT_FALSE(ToYoloText(f, {1000, 800}, &error));
   EXPECT_NE(error.find("corridor_end"), std::string::npos) << error;
