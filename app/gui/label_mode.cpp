@@ -393,8 +393,12 @@ bool LabelMode::HandleMouse(ImageView* pane, QEvent* event) {
   return true;
 }
 
-void LabelMode::Draw(QPainter& p) const {
+void LabelMode::Draw(QPainter& p, bool score) const {
   if (frame_.frame < 0 || (!active_ && !set_.Has(frame_.frame))) return;
+  // The same tally as eval and the metrics panel (video_labels.h), on this frame.
+  const VideoFrameScore tally = ScoreVideoFrame(frame_.candidates, current_, 0.3, 0.1);
+  std::vector<bool> missed(current_.doors.size(), false);
+  for (const int m : tally.missed) missed[size_t(m)] = true;
   QFont font = p.font();
   font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.85));
   p.setFont(font);
@@ -415,8 +419,37 @@ void LabelMode::Draw(QPainter& p) const {
   // distractor.
   for (size_t i = 0; i < current_.doors.size(); ++i) {
     const VideoDoorLabel& d = current_.doors[i];
+    if (score && missed[i] && drag_ == Drag::kNone) {
+      box(ToFrame(d.box), QColor(255, 60, 200), Qt::DashLine, true, "MISSED " + DoorText(d));
+      continue;
+    }
     box(ToFrame(d.box), d.Required() ? QColor(90, 200, 255) : QColor(150, 170, 200), Qt::DashLine,
         sel_kind_ == LabelHit::Kind::kDoor && int(i) == sel_index_, DoorText(d));
+  }
+  if (score) {
+    // TP / FP beside each candidate's top right corner (its own colour stays the laser's verdict).
+    for (size_t k = 0; k < frame_.candidates.size(); ++k) {
+      const QRectF r = ToFrame(frame_.candidates[k]);
+      const bool tp = tally.detection_door[k] >= 0;
+      const QString tag = tp ? "TP" : "FP";
+      const QRectF tr = p.fontMetrics().boundingRect(tag).adjusted(-2, -1, 2, 1);
+      const QRectF at(r.right() - tr.width(), r.top(), tr.width(), tr.height());
+      p.fillRect(at, tp ? QColor(20, 120, 40, 200) : QColor(170, 30, 30, 200));
+      p.setPen(Qt::white);
+      p.drawText(at, Qt::AlignCenter, tag);
+    }
+    // The legend, bottom left of the frame.
+    const QStringList lines = {"dashed blue: door label (grey-blue: need not be found)", "dashed magenta: MISSED door",
+                               "dash-dot orange: distractor", "TP / FP: candidate matches a door or not"};
+    const double lh = p.fontMetrics().height();
+    double w = 0;
+    for (const QString& l : lines) w = std::max(w, double(p.fontMetrics().horizontalAdvance(l)));
+    const double bottom = frame_.source_size.height / frame_.to_source_y - 4;
+    const QRectF legend(4, bottom - lh * lines.size() - 4, w + 8, lh * lines.size() + 4);
+    p.fillRect(legend, QColor(0, 0, 0, 160));
+    p.setPen(Qt::white);
+    for (int i = 0; i < lines.size(); ++i)
+      p.drawText(QPointF(legend.left() + 4, legend.top() + 2 + lh * (i + 0.8)), lines[i]);
   }
   for (size_t i = 0; i < current_.distractors.size(); ++i) {
     const VideoDistractor& d = current_.distractors[i];

@@ -52,8 +52,10 @@ class LabelMode : public QObject {
   // the default place beside the source when there is something there.
   void SetSource(const QString& spec, bool image_folder, const QString& labels = {});
   void SetFrame(const LabelFrame& frame);
-  // Draws the current frame's labels in camera-frame coordinates (the panes' painter).
-  void Draw(QPainter& p) const;
+  // Draws the current frame's labels in camera-frame coordinates (the panes' painter). With
+  // `score`, as the Doors pane does: each candidate tagged TP (it matches a door label) or FP,
+  // each near, fully visible door no candidate matched drawn thick as MISSED, and a legend.
+  void Draw(QPainter& p, bool score = false) const;
 
   // Where Save writes: the labels file, or the YOLO folder for images.
   QString path() const { return path_; }

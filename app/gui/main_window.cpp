@@ -899,6 +899,10 @@ void MainWindow::OnResult(std::shared_ptr<WorkResult> r) {
   }
   last_shown_ = now;
   shown_ = r;
+  if (QString::fromStdString(r->read.name) != shown_name_) {
+    shown_name_ = QString::fromStdString(r->read.name);
+    UpdateTitle();
+  }
   if (!banner_->isHidden() && banner_->text().startsWith("Frame ")) ClearError();
   UpdatePanes();
   UpdateTiming();
@@ -1026,8 +1030,9 @@ void MainWindow::UpdateTitle() {
   const QString name =
       config_path_.isEmpty() ? "untitled config" : QFileInfo(config_path_).fileName();
   setWindowModified(!undo_.isClean() || config_dirty_);
-  setWindowTitle(
-      QString("%1[*] - %2 - lintel").arg(name, source_.isEmpty() ? "no source" : source_));
+  // A folder's current image by name, so a missed door in the metrics list can be found again.
+  const QString shown = source_.isEmpty() ? "no source" : shown_name_.isEmpty() ? source_ : source_ + " : " + shown_name_;
+  setWindowTitle(QString("%1[*] - %2 - lintel").arg(name, shown));
 }
 
 bool MainWindow::MaybeSave() {

@@ -165,6 +165,7 @@ class MainWindow : public QMainWindow {
   QUndoStack undo_;
   std::unique_ptr<PipelineWorker> worker_;
   QString source_, pending_source_;
+  QString shown_name_;  // the image file shown (folders), for the title
   int frame_ = 0, frame_count_ = -1;
   int restore_frame_ = 0;  // the last session's frame, for the source it reopens
   double fps_ = 15;

@@ -67,7 +67,7 @@ void DrawTruth(QPainter& p, const sim::FrameTruth& t) {
     if (!o.Seen()) continue;
     const QColor c = o.kind == sim::ObjectKind::kTrap       ? QColor(200, 200, 200)
                      : o.kind == sim::ObjectKind::kJunction ? QColor(0, 200, 200)
-                                                            : QColor(0, 220, 0);
+                                                            : QColor(90, 200, 255);  // as door labels; green is "verified"
     QPen pen(c, 1.0, Qt::DashLine);
     pen.setCosmetic(true);
     p.setPen(pen);
@@ -155,7 +155,7 @@ void MainWindow::UpdatePanes() {
   panes_[3]->SetOverlay([result, doors, truth, labels](QPainter& p) {
     if (truth) DrawTruth(p, *result->truth);
     if (doors) DrawCandidates(p, result->result, result->verifications);
-    labels->Draw(p);
+    labels->Draw(p, doors);
   });
   int verified = 0;
   for (const Verification& v : w.verifications) verified += v.verified;

@@ -225,6 +225,39 @@ class LabelModeTest : public QObject {
     QVERIFY(!again.label_mode()->dirty());
   }
 
+  void theDoorsPaneTellsFoundFromMissed() {
+    const QString video = dir_.filePath("missed.avi");
+    {
+      cv::VideoWriter out(video.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
+                          cv::Size(640, 480));
+      for (int i = 0; i < 2; ++i) out.write(test::DrawDoor(150, 330, 90, 440).frame);
+    }
+    MainWindow w(Options());
+    w.resize(1400, 900);
+    w.show();
+    w.OpenSource(video);
+    QVERIFY(ShowFrame(w, 0));
+    auto magenta = [&] {
+      const QImage img = w.panes()[3]->Render(QSizeF(640, 480));
+      int n = 0;
+      for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+          const QColor c = img.pixelColor(x, y);
+          n += c.red() > 230 && c.green() < 90 && c.blue() > 170;
+        }
+      return n;
+    };
+    QCOMPARE(magenta(), 0);
+    // A door where no candidate is: missed, drawn thick magenta on the Doors pane.
+    VideoFrameLabels f;
+    f.doors.push_back(ProposeDoor({430, 60, 60, 300}));
+    w.label_mode()->ReplaceCurrent(f, "test");
+    QVERIFY(magenta() > 200);
+    // Undone, the frame is unlabelled again and nothing is drawn.
+    w.label_undo_stack()->undo();
+    QCOMPARE(magenta(), 0);
+  }
+
   void aBadLabelsFileLoadsNothingAndSaysWhere() {
     const QString video = dir_.filePath("bad.avi");
     {
