@@ -60,7 +60,11 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   connect(refresh, &QPushButton::clicked, this, &CameraPanel::RefreshDevices);
   connect(open, &QPushButton::clicked, this, [this] { OpenDevice(devices_->currentData().toString()); });
   connect(use, &QPushButton::clicked, this, [this] {
-    if (!devices_->currentData().toString().isEmpty()) emit useAsSource("v4l2:" + devices_->currentData().toString());
+    if (devices_->currentData().toString().isEmpty())
+      return SetStatus("No camera to use: none was found (plug one in and press Refresh, or open a video or sim: "
+                       "scene from File)",
+                       true);
+    emit useAsSource("v4l2:" + devices_->currentData().toString());
   });
   connect(lock, &QPushButton::clicked, this, [this] {
     if (!device_) return SetStatus("Open a camera first", true);

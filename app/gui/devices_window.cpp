@@ -50,10 +50,16 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   stop->setContext(Qt::ApplicationShortcut);
   connect(stop, &QShortcut::activated, hub_.get(), &DeviceHub::EmergencyStop);
 
-  connect(sim, &QPushButton::clicked, this, [this] {
+  connect(sim, &QPushButton::clicked, this, [this, sim] {
+    if (sim_) {
+      StopSimulatedDevices();
+      return;
+    }
     QString error;
     if (!StartSimulatedDevices("corridor", &error)) sim_label_->setText(error);
   });
+  connect(this, &DevicesWindow::simulatedDevicesStarted, sim, [sim] { sim->setText("Stop simulated devices"); });
+  connect(this, &DevicesWindow::simulatedDevicesStopped, sim, [sim] { sim->setText("Start simulated devices"); });
   connect(controller_->port_picker(), &PortPicker::connectRequested, this, [this](const devices::PortChoice& c) {
     hub_->ConnectController(c);
     devices_.controller = c;
@@ -109,6 +115,19 @@ void DevicesWindow::ShowTab(const QString& name) {
 
 QString DevicesWindow::simulated_dir() const {
   return sim_ ? QString::fromStdString(sim_->link_dir()) : QString();
+}
+
+void DevicesWindow::StopSimulatedDevices() {
+  if (!sim_) return;
+  // The links go first (the laser off while the controller can still hear it), then the ptys.
+  hub_->DisconnectController();
+  hub_->DisconnectGlove();
+  hub_->SetExtraPorts({});
+  sim_.reset();
+  controller_->port_picker()->Refresh();
+  glove_->port_picker()->Refresh();
+  sim_label_->setText("Simulated devices stopped");
+  emit simulatedDevicesStopped();
 }
 
 bool DevicesWindow::StartSimulatedDevices(const QString& scene, QString* error) {

@@ -43,12 +43,15 @@ class DevicesWindow : public QWidget {
   // Starts the simulated controller and glove (scene: the world its sonars see) and
   // connects to them. False with *error when the ptys cannot be made.
   bool StartSimulatedDevices(const QString& scene, QString* error);
+  void StopSimulatedDevices();  // the Start button reads Stop while they run
+  bool simulated_devices_running() const { return sim_ != nullptr; }
   QString simulated_dir() const;
 
  signals:
   void devicesChanged(const devices::DevicesConfig& devices);  // a port or camera chosen
   void glovePatternsChanged(const devices::GlovePatterns& patterns);
   void simulatedDevicesStarted(const QString& link_dir);
+  void simulatedDevicesStopped();
   void useAsSource(const QString& spec);
 
  private:

@@ -663,6 +663,11 @@ void MainWindow::BuildMenus() {
   devices->addAction("&Run mode (the closed loop)...", QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
     run_window()->show();
     run_window()->raise();
+    // On a synthetic scene the run starts at once, on that scene; elsewhere the window says how.
+    if (source_.startsWith("sim:") && !run_window()->live()) {
+      QString error;
+      if (!run_window()->StartLive(source_.mid(4), 0, &error)) ShowError("Run mode: " + error);
+    }
   });
 
   QMenu* metrics = menuBar()->addMenu("&Metrics");

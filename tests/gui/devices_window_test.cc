@@ -132,6 +132,21 @@ class DevicesWindowTest : public QObject {
     QVERIFY(!laser_on_sent());
   }
 
+  void TheStartButtonBecomesStopAndStops() {
+    auto* button = window_->findChild<QPushButton*>("start-sim-devices");
+    QVERIFY(button);
+    QCOMPARE(button->text(), QString("Stop simulated devices"));  // started by init()
+    button->click();
+    QVERIFY(!window_->simulated_devices_running());
+    QCOMPARE(button->text(), QString("Start simulated devices"));
+    QVERIFY(window_->hub()->controller_link().status != LinkStatus::kConnected);
+    QVERIFY(!window_->hub()->controller().laser_commanded());
+    button->click();
+    QVERIFY(window_->simulated_devices_running());
+    QCOMPARE(button->text(), QString("Stop simulated devices"));
+    QTRY_COMPARE(window_->hub()->controller_link().status, LinkStatus::kConnected);
+  }
+
   void EscapeIsTheEmergencyStop() {
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
@@ -139,6 +154,14 @@ class DevicesWindowTest : public QObject {
     QTRY_COMPARE(window_->hub()->controller().state().laser, std::optional<bool>(true));
     QTest::keyClick(window_.get(), Qt::Key_Escape);
     QVERIFY(!window_->hub()->controller().laser_commanded());
+    // Latched: the laser refuses until Reset, then obeys again.
+    window_->hub()->controller().SetLaser(true, window_->hub()->now_s());
+    QVERIFY(!window_->hub()->controller().laser_commanded());
+    QVERIFY(window_->hub()->stopped());
+    window_->hub()->ResetStop();
+    window_->hub()->controller().SetLaser(true, window_->hub()->now_s());
+    QVERIFY(window_->hub()->controller().laser_commanded());
+    window_->hub()->controller().SetLaser(false, window_->hub()->now_s());
     QTRY_COMPARE(window_->hub()->controller().state().laser, std::optional<bool>(false));
   }
 

@@ -325,6 +325,19 @@ TEST_F(DeviceServerTest, EmergencyStopTurnsTheLaserOffAndHoldsTheServos) {
       c, [] { return false; }, 0.3);               // let the servo settle on the hold command
   EXPECT_LE(std::abs(*c.state().pan - held), 10);  // it stopped near where it was, not at 260
   EXPECT_LT(*c.state().pan, 255);
+  // Latched until Reset: neither the laser nor the servos obey.
+  EXPECT_TRUE(c.stopped());
+  c.SetLaser(true, Seconds());
+  c.SetPan(100);
+  EXPECT_FALSE(c.laser_commanded());
+  EXPECT_FALSE(c.pending_pan().has_value());
+  EXPECT_NE(c.last_error().find("Reset"), std::string::npos) << c.last_error();
+  c.ResetStop();
+  c.SetPan(100);
+  EXPECT_EQ(c.pending_pan(), 100);
+  c.SetLaser(true, Seconds());
+  EXPECT_TRUE(c.laser_commanded());
+  c.SetLaser(false, Seconds());
 }
 
 TEST_F(DeviceServerTest, GarbageOnTheLineIsSkippedAndCountedAndReportsKeepComing) {
