@@ -49,8 +49,12 @@ LeafLevels MeasureLeaf(const cv::Mat& integral, const Segment& l, const Segment&
   out.leaf = BoxMean(integral, xl + inset, y0, xr - inset, y1);
   const double strip = std::max(2.0, w * wall_strip);
   const double gap = std::max(1.0, w / 8);
-  if (xl - gap - strip >= 0) out.left_wall = BoxMean(integral, xl - gap - strip, y0, xl - gap, y1);
-  if (xr + gap + strip <= integral.cols - 1) out.right_wall = BoxMean(integral, xr + gap, y0, xr + gap + strip, y1);
+  // A strip cut by the frame edge still counts when a quarter of it is in the image: a far
+  // end framed by walls near the edge is measured against the wall that is there.
+  const double need = std::max(2.0, strip / 4);
+  const double cols = integral.cols - 1;
+  if (xl - gap - need >= 0) out.left_wall = BoxMean(integral, std::max(0.0, xl - gap - strip), y0, xl - gap, y1);
+  if (xr + gap + need <= cols) out.right_wall = BoxMean(integral, xr + gap, y0, std::min(cols, xr + gap + strip), y1);
   return out;
 }
 

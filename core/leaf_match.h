@@ -15,7 +15,7 @@ namespace lintel {
 struct LeafOptions {  // working-image px where not said
   double min_height = 60;     // the shorter jamb's span over both
   double min_width = 4, max_width = 130;
-  double min_aspect = 1.8, max_aspect = 14;  // height / width of the box
+  double min_aspect = 4.5, max_aspect = 14;  // height / width of the box (param table's defaults)
   double min_overlap = 0.6;   // rows both jambs cover / the shorter jamb's rows
   double min_jamb_ratio = 0.4;  // shorter / longer jamb (perspective makes them unequal)
   double min_contrast = 0.3;  // (wall - leaf) / wall, from the mean grey levels
@@ -29,7 +29,8 @@ struct LeafOptions {  // working-image px where not said
 };
 
 // Mean grey levels of a candidate's leaf (between its jambs, inset) and of the wall strips
-// just outside each jamb, over the rows both jambs cover; a strip outside the image is < 0.
+// just outside each jamb, over the rows both jambs cover; a strip cut by the image edge is
+// measured on what is inside when at least a quarter of it is, else it is < 0.
 struct LeafLevels {
   double leaf = 0, left_wall = -1, right_wall = -1;
   // (wall - leaf) / wall with the brighter wall that is in the image; -1 when neither is.

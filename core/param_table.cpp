@@ -132,9 +132,9 @@ const std::vector<ParamSpec>& Table() {
                    "Narrowest leaf, jamb to jamb"),
       LINTEL_PARAM("leaf.max_width", kDouble, leaf.max_width, 130, 130, 1, 320, 1, "px240",
                    "Widest leaf, jamb to jamb"),
-      LINTEL_PARAM("leaf.min_aspect", kDouble, leaf.min_aspect, 2.5, 2.5, 0, 30, 0.1, "h/w",
+      LINTEL_PARAM("leaf.min_aspect", kDouble, leaf.min_aspect, 4.5, 4.5, 0, 30, 0.1, "h/w",
                    "Smallest leaf height / width (a door seen head-on, 2.4, shows its lintel and is "
-                   "matched by it; leaves are the doors seen obliquely)"),
+                   "matched by it; leaves are the doors seen at a grazing angle, 5 to 10)"),
       LINTEL_PARAM("leaf.max_aspect", kDouble, leaf.max_aspect, 14, 14, 1, 100, 0.5, "h/w",
                    "Largest leaf height / width (a side door at a grazing angle is narrow)"),
       LINTEL_PARAM("leaf.min_overlap", kDouble, leaf.min_overlap, 0.6, 0.6, 0, 1, 0.05, "fraction",

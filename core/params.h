@@ -80,7 +80,7 @@ struct LeafParams {
   double min_height = 60;      // px240, the shorter jamb
   double min_width = 4;        // px240, between the jambs
   double max_width = 130;      // px240
-  double min_aspect = 2.5;     // height / width (head-on doors show their lintel)
+  double min_aspect = 4.5;     // height / width (head-on doors show their lintel; leaves are seen edge-on)
   double max_aspect = 14;      // a side door seen at a grazing angle is tall and narrow
   double min_overlap = 0.6;    // rows both jambs cover / the shorter jamb's rows
   double min_jamb_ratio = 0.4;  // shorter / longer jamb

@@ -77,10 +77,13 @@ void AddLeaves(FrameResult& r, const DetectorParams& p) {
   cv::Mat integral;  // one per frame, for the filter and the leaves alike
   cv::integral(r.working, integral, CV_64F);
   if (p.leaf.filter_contrast > -1) {
-    // A candidate with no wall in view (a door filling the frame) cannot be told by contrast.
+    // Only a candidate with wall in view on both sides is told by contrast: a door at the frame
+    // edge, or filling the frame, has one wall or none to compare with (five such doors of the
+    // door photos were lost when one wall was enough).
     std::erase_if(r.doors, [&](const DoorCandidate& d) {
       const LeafLevels levels = MeasureLeaf(integral, d.left_jamb, d.right_jamb, o.wall_strip);
-      return levels.Contrast() > -1 && std::abs(levels.Contrast()) < p.leaf.filter_contrast;
+      const bool both_walls = levels.left_wall >= 0 && levels.right_wall >= 0;
+      return both_walls && std::abs(levels.Contrast()) < p.leaf.filter_contrast;
     });
   }
   for (DoorCandidate& leaf : FindLeaves(integral, r.merged_vertical, o)) {

@@ -35,8 +35,10 @@ class DoorsDataset : public ::testing::Test {
 TEST_F(DoorsDataset, DefaultPresetReachesRecallAndPrecisionTargets) {
   const SetMetrics s = Evaluate(Preset::kDefault);
   EXPECT_EQ(s.items, 133);
-  EXPECT_GE(s.Recall(), 0.30);
-  EXPECT_GE(s.Precision(), 0.30);
+  // No worse than before the real-corridor cues (recall 0.381, precision 0.368): the corridor's
+  // leaves and far-end filter must not cost the head-on photos.
+  EXPECT_GE(s.Recall(), 0.380);
+  EXPECT_GE(s.Precision(), 0.368);
 }
 
 TEST_F(DoorsDataset, ThesisPresetStaysNearThePublishedPortsFigures) {

@@ -134,18 +134,29 @@ TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
   // leaf as bright as the wall never is.
   auto leaves = [](int top, int bottom, uchar leaf, double horizon_row) {
     cv::Mat w(240, 320, CV_8U, cv::Scalar(200));
-    w(cv::Range(top, bottom), cv::Range(150, 180)).setTo(leaf);
+    // 20 px wide: tall and narrow (height / width 5 to 10) like a door seen edge-on.
+    w(cv::Range(top, bottom), cv::Range(150, 170)).setTo(leaf);
     LeafOptions o;
     o.horizon_row = horizon_row;
     cv::Mat integral;
     cv::integral(w, integral, CV_64F);
-    return FindLeaves(integral, {{{150, float(bottom)}, {150, float(top)}}, {{180, float(bottom)}, {180, float(top)}}}, o)
+    return FindLeaves(integral, {{{150, float(bottom)}, {150, float(top)}}, {{170, float(bottom)}, {170, float(top)}}}, o)
         .size();
   };
   EXPECT_EQ(leaves(20, 220, 50, 120), 1u);
   EXPECT_EQ(leaves(10, 110, 50, 120), 0u);
   EXPECT_EQ(leaves(10, 110, 50, -1), 1u);
   EXPECT_EQ(leaves(20, 220, 200, 120), 0u);
+  {
+    // As wide as a door seen head-on (200 / 60 = 3.3): the lintel cue's, not a leaf.
+    cv::Mat w(240, 320, CV_8U, cv::Scalar(200));
+    w(cv::Range(20, 220), cv::Range(150, 210)).setTo(50);
+    cv::Mat integral;
+    cv::integral(w, integral, CV_64F);
+    LeafOptions o;
+    o.horizon_row = 120;
+    EXPECT_TRUE(FindLeaves(integral, {{{150, 220}, {150, 20}}, {{210, 220}, {210, 20}}}, o).empty());
+  }
   // A dark strip between the wall and something darker still (a picture's frame, a casing):
   // darker than the wall on one side, brighter than the other, so not a leaf.
   {
@@ -169,6 +180,9 @@ TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
   EXPECT_NEAR(l.Contrast(), 0.75, 0.01);
   const LeafLevels edge = MeasureLeaf(integral, {{1, 220}, {1, 20}}, {{30, 220}, {30, 20}}, 0.5);
   EXPECT_LT(edge.left_wall, 0) << "a wall strip outside the image is not measured";
+  // A strip cut by the edge but with more than a quarter of it inside is measured on that part.
+  const LeafLevels cut = MeasureLeaf(integral, {{10, 220}, {10, 20}}, {{50, 220}, {50, 20}}, 0.5);
+  EXPECT_NEAR(cut.left_wall, 200, 1) << "strip 20 px wide from x = -15: 5 px inside";
 }
 
 TEST(LabelEdit, HitsTheEdgeGrabbedAndTheSmallestBoxInside) {
