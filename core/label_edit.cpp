@@ -150,10 +150,11 @@ const char* DistractorTypeOfYoloClass(int cls) {
 
 std::optional<std::string> ToYoloText(const VideoFrameLabels& labels, cv::Size size, std::string* error) {
   std::ostringstream out;
+  const double w = size.width, h = size.height;
   auto line = [&](int cls, const cv::Rect2f& b) {
     char buf[128];
-    std::snprintf(buf, sizeof buf, "%d %.6f %.6f %.6f %.6f\n", cls, (b.x + b.width / 2) / size.width,
-                  (b.y + b.height / 2) / size.height, b.width / size.width, b.height / size.height);
+    std::snprintf(buf, sizeof buf, "%d %.6f %.6f %.6f %.6f\n", cls, (b.x + b.width / 2.0) / w, (b.y + b.height / 2.0) / h,
+                  b.width / w, b.height / h);
     out << buf;
   };
   for (const VideoDoorLabel& d : labels.doors) line(0, d.box);

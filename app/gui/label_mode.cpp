@@ -445,7 +445,8 @@ void LabelMode::Draw(QPainter& p, bool score) const {
     double w = 0;
     for (const QString& l : lines) w = std::max(w, double(p.fontMetrics().horizontalAdvance(l)));
     const double bottom = frame_.source_size.height / frame_.to_source_y - 4;
-    const QRectF legend(4, bottom - lh * lines.size() - 4, w + 8, lh * lines.size() + 4);
+    const double n = double(lines.size());
+    const QRectF legend(4, bottom - lh * n - 4, w + 8, lh * n + 4);
     p.fillRect(legend, QColor(0, 0, 0, 160));
     p.setPen(Qt::white);
     for (int i = 0; i < lines.size(); ++i)
