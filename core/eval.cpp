@@ -25,8 +25,10 @@ std::optional<std::vector<LabelBox>> LoadYoloLabels(const std::string& path, cv:
     int cls = -1;
     double cx = 0, cy = 0, w = 0, h = 0;
     std::string extra;
-    if (!(fields >> cls >> cx >> cy >> w >> h) || (fields >> extra) || cls < 0 || w < 0 || h < 0 ||
-        cx < -0.01 || cx > 1.01 || cy < -0.01 || cy > 1.01) {
+    // Widths and heights are fractions of the image too: 4e75 is not a box (found by fuzzing:
+    // it overflowed to an infinite pixel width).
+    if (!(fields >> cls >> cx >> cy >> w >> h) || (fields >> extra) || cls < 0 || w < 0 || h < 0 || w > 1.01 ||
+        h > 1.01 || cx < -0.01 || cx > 1.01 || cy < -0.01 || cy > 1.01) {
       *error = path + ":" + std::to_string(number) +
                ": expected '<class> <x_center> <y_center> <width> <height>' normalised to 0..1";
       return std::nullopt;

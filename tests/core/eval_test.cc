@@ -35,6 +35,10 @@ TEST(YoloLabels, BadLineNamesFileAndLine) {
   EXPECT_FALSE(LoadYoloLabels(path, {100, 100}, &error));
   EXPECT_NE(error.find(path + ":2:"), std::string::npos) << error;
   EXPECT_FALSE(LoadYoloLabels("/nonexistent/x.txt", {100, 100}, &error));
+  // A width of 4e75 (the fuzzer's find) is not a fraction of the image: refused, not infinite.
+  const std::string huge = WriteTemp("huge.txt", "4 0 0 4" + std::string(75, '8') + " 0.5\n");
+  EXPECT_FALSE(LoadYoloLabels(huge, {640, 480}, &error));
+  EXPECT_NE(error.find(huge + ":1:"), std::string::npos) << error;
 }
 
 TEST(ScoreImage, OneDetectionPerDoorAndHardNegatives) {
