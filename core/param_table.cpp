@@ -376,6 +376,12 @@ std::vector<std::string> Validate(const DetectorParams& params) {
   return problems;
 }
 
+std::vector<double> ParamValues(const DetectorParams& params) {
+  std::vector<double> v;
+  for (const ParamSpec& spec : ParamTable()) v.push_back(spec.get(params));
+  return v;
+}
+
 std::vector<std::string> ChangedKeys(const DetectorParams& params) {
   std::vector<std::string> keys;
   for (const ParamSpec& spec : Table()) {

@@ -50,6 +50,8 @@ std::vector<std::string> Validate(const DetectorParams& params);
 
 // Keys whose value differs from the `default` preset.
 std::vector<std::string> ChangedKeys(const DetectorParams& params);
+// Every parameter's value in table order: one set of parameters as a comparable key.
+std::vector<double> ParamValues(const DetectorParams& params);
 
 // Markdown reference of the whole table (docs/parameters.md is generated from this).
 std::string ParamTableMarkdown();

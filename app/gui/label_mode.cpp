@@ -238,20 +238,21 @@ void LabelMode::DeleteSelected() {
   ReplaceCurrent(after, "delete box");
 }
 
-void LabelMode::ToggleSelectedVisible() {
+void LabelMode::ToggleSelected(bool VideoDoorLabel::*flag, const QString& what) {
   if (sel_kind_ != LabelHit::Kind::kDoor) return;
   VideoFrameLabels after = set_.Get(frame_.frame);
   if (sel_index_ >= int(after.doors.size())) return;
-  after.doors[size_t(sel_index_)].full = !after.doors[size_t(sel_index_)].full;
-  ReplaceCurrent(after, "visible");
+  bool& value = after.doors[size_t(sel_index_)].*flag;
+  value = !value;
+  ReplaceCurrent(after, what);
 }
 
-void LabelMode::ToggleSelectedNear() {
-  if (sel_kind_ != LabelHit::Kind::kDoor) return;
-  VideoFrameLabels after = set_.Get(frame_.frame);
-  if (sel_index_ >= int(after.doors.size())) return;
-  after.doors[size_t(sel_index_)].near = !after.doors[size_t(sel_index_)].near;
-  ReplaceCurrent(after, "near");
+void LabelMode::ToggleSelectedVisible() { ToggleSelected(&VideoDoorLabel::full, "visible"); }
+void LabelMode::ToggleSelectedNear() { ToggleSelected(&VideoDoorLabel::near, "near"); }
+
+cv::Rect2f& LabelMode::SelectedBox(VideoFrameLabels& labels) const {
+  return sel_kind_ == LabelHit::Kind::kDoor ? labels.doors[size_t(sel_index_)].box
+                                            : labels.distractors[size_t(sel_index_)].box;
 }
 
 void LabelMode::CopyPrevious() {
@@ -323,8 +324,7 @@ bool LabelMode::HandleMouse(ImageView* pane, QEvent* event) {
     } else {
       drag_ = Drag::kEdit;
       drag_edges_ = hit.edges;
-      drag_box_ = hit.kind == LabelHit::Kind::kDoor ? current_.doors[size_t(hit.index)].box
-                                                    : current_.distractors[size_t(hit.index)].box;
+      drag_box_ = SelectedBox(current_);
     }
     UpdatePanel();
     emit changed();
@@ -350,11 +350,9 @@ bool LabelMode::HandleMouse(ImageView* pane, QEvent* event) {
     if (drag_ == Drag::kDraw) {
       drag_box_ = BoxFromCorners(drag_start_, p, frame_.source_size);
     } else {
-      const cv::Rect2f original = sel_kind_ == LabelHit::Kind::kDoor ? current_.doors[size_t(sel_index_)].box
-                                                                     : current_.distractors[size_t(sel_index_)].box;
-      drag_box_ = DragBox(original, drag_edges_, p - drag_start_);
-      if (sel_kind_ == LabelHit::Kind::kDoor) current_.doors[size_t(sel_index_)].box = drag_box_;
-      else current_.distractors[size_t(sel_index_)].box = drag_box_;
+      cv::Rect2f& box = SelectedBox(current_);
+      drag_box_ = DragBox(box, drag_edges_, p - drag_start_);
+      box = drag_box_;
     }
     emit changed();
     return false;
@@ -384,21 +382,23 @@ bool LabelMode::HandleMouse(ImageView* pane, QEvent* event) {
     ReplaceCurrent(after, kind == 0 ? "new door" : "new distractor");
     return true;
   }
-  const cv::Rect2f& old = sel_kind_ == LabelHit::Kind::kDoor ? after.doors[size_t(sel_index_)].box
-                                                             : after.distractors[size_t(sel_index_)].box;
-  if (old == drag_box_) return true;  // a click that selected
-  if (sel_kind_ == LabelHit::Kind::kDoor) after.doors[size_t(sel_index_)].box = drag_box_;
-  else after.distractors[size_t(sel_index_)].box = drag_box_;
+  cv::Rect2f& box = SelectedBox(after);
+  if (box == drag_box_) return true;  // a click that selected
+  box = drag_box_;
   ReplaceCurrent(after, drag_edges_ ? "resize box" : "move box");
   return true;
 }
 
 void LabelMode::Draw(QPainter& p, bool score) const {
   if (frame_.frame < 0 || (!active_ && !set_.Has(frame_.frame))) return;
-  // The same tally as eval and the metrics panel (video_labels.h), on this frame.
-  const VideoFrameScore tally = ScoreVideoFrame(frame_.candidates, current_, 0.3, 0.1);
+  // The same tally as eval and the metrics panel (video_labels.h), on this frame; only the
+  // Doors pane, which shows the candidates, needs it.
+  VideoFrameScore tally;
   std::vector<bool> missed(current_.doors.size(), false);
-  for (const int m : tally.missed) missed[size_t(m)] = true;
+  if (score) {
+    tally = ScoreVideoFrame(frame_.candidates, current_, 0.3, 0.1);
+    for (const int m : tally.missed) missed[size_t(m)] = true;
+  }
   QFont font = p.font();
   font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.85));
   p.setFont(font);

@@ -99,6 +99,8 @@ class LabelMode : public QObject {
 
  private:
   bool HandleMouse(ImageView* pane, QEvent* event);
+  void ToggleSelected(bool VideoDoorLabel::*flag, const QString& what);
+  cv::Rect2f& SelectedBox(VideoFrameLabels& labels) const;  // the selected door's or distractor's
   cv::Point2f ToSource(QPointF frame_point) const;
   QRectF ToFrame(const cv::Rect2f& source_box) const;
   void LoadFolderFrame();  // YOLO labels of the shown image, once

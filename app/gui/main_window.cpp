@@ -848,8 +848,7 @@ void MainWindow::UpdateTransport() {
 
 void MainWindow::Request() {
   // The metrics panel recomputes only when a parameter changed, not on a frame step.
-  std::vector<double> values;
-  for (const ParamSpec& spec : ParamTable()) values.push_back(spec.get(config_.detector));
+  const std::vector<double> values = ParamValues(config_.detector);
   if (values != metrics_params_) {
     metrics_params_ = values;
     metrics_->SetParams(config_.detector);
@@ -950,9 +949,7 @@ void MainWindow::UpdateTiming() {
 
 void MainWindow::ApplyParams(const DetectorParams& params) {
   // An undo, redo, preset or reset is one step: the metrics compare with the state before it.
-  bool differs = false;
-  for (const ParamSpec& spec : ParamTable()) differs = differs || spec.get(params) != spec.get(config_.detector);
-  if (differs) metrics_->SetBaseline(config_.detector);
+  if (ParamValues(params) != ParamValues(config_.detector)) metrics_->SetBaseline(config_.detector);
   config_.detector = params;
   panel_->SetParams(params);
   Request();

@@ -201,16 +201,8 @@ QString MetricsPanel::MetricText(const QString& name) const {
   return it == values_.end() ? QString() : it->second->text();
 }
 
-namespace {
-std::vector<double> Values(const DetectorParams& p) {
-  std::vector<double> v;
-  for (const ParamSpec& spec : ParamTable()) v.push_back(spec.get(p));
-  return v;
-}
-}  // namespace
-
 void MetricsPanel::SetBaseline(const DetectorParams& params) {
-  baseline_ = Values(params);
+  baseline_ = ParamValues(params);
   const auto it = seen_.find(baseline_);
   previous_ = it == seen_.end() ? nullptr : it->second;
   if (current_) {
@@ -220,7 +212,7 @@ void MetricsPanel::SetBaseline(const DetectorParams& params) {
 }
 
 void MetricsPanel::OnFinished(std::shared_ptr<const MetricsResult> r) {
-  const std::vector<double> key = Values(r->params);
+  const std::vector<double> key = ParamValues(r->params);
   if (seen_.size() > 16) seen_.clear();  // a bound, not a cache policy: the baseline is re-set often
   seen_[key] = r;
   if (baseline_.empty()) baseline_ = key;  // the first result is the first baseline

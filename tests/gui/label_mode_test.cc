@@ -68,6 +68,13 @@ QAction* UndoAction(MainWindow& w) {
   return nullptr;
 }
 
+// An MJPEG video of `frames` drawn doorways, jambs at x0 + step * i and x1 + step * i.
+void WriteDoorVideo(const QString& path, int frames, int x0, int x1, int step) {
+  cv::VideoWriter out(path.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
+                      cv::Size(640, 480));
+  for (int i = 0; i < frames; ++i) out.write(test::DrawDoor(x0 + step * i, x1 + step * i, 90, 440).frame);
+}
+
 // One pane pixel is a frame pixel or more; boxes land within a couple of them.
 constexpr float kPx = 2.5f;
 
@@ -95,11 +102,7 @@ class LabelModeTest : public QObject {
 
   void drawEditUndoSaveReloadOnAVideo() {
     const QString video = dir_.filePath("walk.avi");
-    {
-      cv::VideoWriter out(video.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
-                          cv::Size(640, 480));
-      for (int i = 0; i < 8; ++i) out.write(test::DrawDoor(150 + 20 * i, 330 + 20 * i, 90, 440).frame);
-    }
+    WriteDoorVideo(video, 8, 150, 330, 20);
     MainWindow w(Options());
     w.resize(1400, 900);
     w.show();
@@ -227,11 +230,7 @@ class LabelModeTest : public QObject {
 
   void theDoorsPaneTellsFoundFromMissed() {
     const QString video = dir_.filePath("missed.avi");
-    {
-      cv::VideoWriter out(video.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
-                          cv::Size(640, 480));
-      for (int i = 0; i < 2; ++i) out.write(test::DrawDoor(150, 330, 90, 440).frame);
-    }
+    WriteDoorVideo(video, 2, 150, 330, 0);
     MainWindow w(Options());
     w.resize(1400, 900);
     w.show();
@@ -260,11 +259,7 @@ class LabelModeTest : public QObject {
 
   void aBadLabelsFileLoadsNothingAndSaysWhere() {
     const QString video = dir_.filePath("bad.avi");
-    {
-      cv::VideoWriter out(video.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
-                          cv::Size(640, 480));
-      for (int i = 0; i < 3; ++i) out.write(test::DrawDoor(150, 330, 90, 440).frame);
-    }
+    WriteDoorVideo(video, 3, 150, 330, 0);
     const QString labels = dir_.filePath("bad.jsonl");
     std::ofstream(labels.toStdString()) << "{\"frame\": 0, \"doors\": []}\n{\"frame\": 1, \"doors\": [{\"bbox\": [1, 2]}]}\n";
     MainWindow w(Options());
