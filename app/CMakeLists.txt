@@ -1,6 +1,6 @@
 # app: the `lintel` executable: the headless runner (--no-gui) and the GUI in one binary.
 lintel_add_library(lintel_app_lib
-  SOURCES calibrate_command.cpp check_command.cpp cli.cpp eval_command.cpp interrupt.cpp progress.cpp run_command.cpp sheet_command.cpp
+  SOURCES calibrate_command.cpp calibrate_capture_command.cpp check_command.cpp cli.cpp eval_command.cpp interrupt.cpp progress.cpp run_command.cpp sheet_command.cpp
           loop_command.cpp replay_command.cpp sim_eval_command.cpp sim_report.cpp
           tune_command.cpp verify_command.cpp
   PUBLIC_DEPS lintel_core lintel_tune lintel_calibration

@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "calibration/laser_calibration.h"
+#include "calibration/samples_file.h"
 #include "core/atomic_file.h"
 #include "core/util/json_read.h"
 #include "core/laser/laser_frame.h"
@@ -16,35 +17,6 @@ namespace lintel {
 namespace {
 
 using nlohmann::json;
-
-std::optional<std::vector<LaserCalibration::Sample>> LoadSamples(const std::string& path,
-                                                                 std::string* error) {
-  std::string text;
-  if (!ReadFileBounded(path, kMaxJsonFileBytes, &text, error)) return std::nullopt;
-  std::string parse_error;
-  const std::optional<json> parsed = ParseJsonStrict(text, &parse_error);
-  if (!parsed) {
-    *error = path + ": " + parse_error;
-    return std::nullopt;
-  }
-  try {
-    const json& root = *parsed;
-    const json& list = root.is_array() ? root : root.at("samples");
-    std::vector<LaserCalibration::Sample> out;
-    for (size_t i = 0; i < list.size(); ++i) {
-      LaserCalibration::Sample s;
-      s.distance_m = list[i].at("distance_m").get<double>();
-      s.row = list[i].at("row").is_number() ? list[i]["row"].get<double>() : std::nan("");
-      s.columns = list[i].value("columns", 1);
-      out.push_back(s);
-    }
-    return out;
-  } catch (const std::exception& e) {
-    *error = path + ": " + e.what() +
-             " (expected {\"samples\": [{\"distance_m\": 1.0, \"row\": 312.4}, ...]})";
-    return std::nullopt;
-  }
-}
 
 }  // namespace
 
@@ -77,13 +49,14 @@ std::optional<LaserCalibration> ConfigOrSimCalibration(const Config& config) {
 int RunCalibrate(const CliOptions& o, const Config& config) {
   std::vector<LaserCalibration::Sample> samples;
   std::string error;
+  if (o.capture) return RunCalibrateCapture(o, config);
   if (!o.samples_file.empty()) {
-    auto loaded = LoadSamples(o.samples_file, &error);
+    auto loaded = calibration::LoadSamplesFile(o.samples_file, false, &error);
     if (!loaded) {
       std::cerr << "lintel: " << error << "\n";
       return kExitCannotOpen;
     }
-    samples = *loaded;
+    samples = loaded->Plain();
   } else {
     unsigned seed = o.sim.sim_seed ? o.sim.sim_seed : 100;
     for (double d : o.sim_distances) {

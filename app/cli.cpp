@@ -69,7 +69,13 @@ Commands (headless):
   calibrate           fit the laser range finder (--samples FILE, or --sim-distances
                       0.8,1.2,... to capture them from the synthetic world); prints
                       the fit, residuals, leave-one-out error and gates;
-                      --save-calibration CONFIG writes it only if accepted (exit 4 if not)
+                      --save-calibration CONFIG writes it only if accepted (exit 4 if not);
+                      --capture --distance M --append FILE measures a sample from the rig:
+                      laser pairs of a flat target M metres away (tape-measured) from
+                      the config's camera and controller, or --source (sim:calibration
+                      places the synthetic target at M, with simulated devices, or
+                      --sim-link DIR); --pairs N (default 5), --columns A-B (the
+                      target's image columns; default the widest flat stripe)
   verify              laser verification over a sim: scene against its ground truth
                       (--source sim:SCENE); exit 4 if anything false was verified
   sheet               contact sheet of every built-in scene: laser off, laser on, and
@@ -340,6 +346,34 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       }
     } else if (a == "--tune-threshold") {
       o.tune_threshold = true;
+    } else if (a == "--capture") {
+      o.capture = true;
+    } else if (a == "--distance") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (!ParseDouble(*v, &o.distance_m) || !(o.distance_m >= 0.3 && o.distance_m <= 10)) {
+        *error = "--distance: expected metres from 0.3 to 10 (tape-measured, laser to target), got '" + *v + "'";
+        return std::nullopt;
+      }
+    } else if (a == "--append") {
+      if (!(v = need(i, a))) return std::nullopt;
+      o.append_file = *v;
+    } else if (a == "--pairs") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (!ParseInt(*v, &o.capture_pairs) || o.capture_pairs < 1 || o.capture_pairs > 50) {
+        *error = "--pairs: expected 1 to 50 laser pairs, got '" + *v + "'";
+        return std::nullopt;
+      }
+    } else if (a == "--columns") {
+      if (!(v = need(i, a))) return std::nullopt;
+      const auto dash = v->find('-');
+      int first = 0, last = 0;
+      if (dash == std::string::npos || !ParseInt(v->substr(0, dash), &first) || !ParseInt(v->substr(dash + 1), &last) ||
+          first < 0 || last < first + 19 || last > 639) {
+        *error = "--columns: expected A-B, image columns 0-639 at least 20 wide, got '" + *v + "'";
+        return std::nullopt;
+      }
+      o.columns_first = first;
+      o.columns_last = last;
     } else if (a == "--sim-repeat") {
       o.sim_repeat = true;
     } else if (a == "--frames") {
@@ -399,8 +433,13 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
     *error = "check needs --bookmarks FILE";
     return std::nullopt;
   }
-  if (o.command == "calibrate" && o.samples_file.empty() && o.sim_distances.empty() && !o.help) {
-    *error = "calibrate needs --samples FILE or --sim-distances LIST";
+  if (o.command == "calibrate" && o.capture && !o.help) {
+    if (o.distance_m <= 0 || o.append_file.empty()) {
+      *error = "calibrate --capture needs --distance M (the tape-measured distance) and --append FILE";
+      return std::nullopt;
+    }
+  } else if (o.command == "calibrate" && o.samples_file.empty() && o.sim_distances.empty() && !o.help) {
+    *error = "calibrate needs --samples FILE, --sim-distances LIST or --capture --distance M --append FILE";
     return std::nullopt;
   }
   if (o.command == "sheet" && o.out.empty()) {

@@ -54,6 +54,11 @@ struct CliOptions {
   std::string samples_file;
   std::vector<double> sim_distances;
   std::string save_calibration;  // --save-calibration CONFIG
+  bool capture = false;          // --capture: measure a sample from the rig (laser pairs)
+  double distance_m = 0;         // --distance M: the tape-measured distance to the target
+  std::string append_file;       // --append FILE: the samples file the capture adds to
+  int capture_pairs = 5;         // --pairs N
+  int columns_first = -1, columns_last = -1;  // --columns A-B: the target's columns (px)
   // loop
   std::string log_file;      // --log FILE: JSON lines of everything the loop did
   std::string summary_file;  // --summary FILE

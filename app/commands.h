@@ -32,6 +32,8 @@ int RunCheck(const CliOptions& options, const Config& config);
 // Fits the laser model (samples file or captured from the synthetic world); saves it into a
 // config only when it passes its gates.
 int RunCalibrate(const CliOptions& options, const Config& config);
+// `calibrate --capture`: one sample measured from laser pairs on the rig, appended to a file.
+int RunCalibrateCapture(const CliOptions& options, const Config& config);
 // The calibration the synthetic camera gets when the config has none (nullopt if it fails).
 std::optional<LaserCalibration> SimCalibration(const DetectorParams& params, std::string* report);
 // Opens a source for a headless command: a camera gets the config's camera settings, and

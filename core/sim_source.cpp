@@ -13,7 +13,7 @@ SimSource::SimSource(sim::Scene scene, const SourceOptions& options)
   if (options_.sim_speed > 0) scene_.path.speed = options_.sim_speed;
   description_ = "sim:" + scene_.name;
   renderer_ = std::make_unique<sim::Renderer>(sim::BuildWorld(scene_));
-  const double seconds = (scene_.path.end - scene_.path.start) / scene_.path.speed;
+  const double seconds = (scene_.path.end - scene_.path.start) / scene_.path.speed + scene_.path.hold_s;
   frame_count_ = static_cast<int>(std::floor(seconds * scene_.camera.fps)) + 1;
 }
 

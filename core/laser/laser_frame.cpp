@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/laser/target_row.h"
+#include "core/sim/calibration_target.h"
 #include "core/sim_source.h"
 
 namespace lintel {
@@ -36,32 +38,18 @@ std::optional<LaserCalibration::Sample> CaptureSimSample(double distance_m, unsi
     *error = "the target must be 0.3 to 10 m away";
     return std::nullopt;
   }
-  sim::Scene s;
-  s.name = "calibration target";
-  s.seed = seed;
-  s.corridor.width = 4.0;
-  s.corridor.length = 1.0 + distance_m;
-  s.path.start = 1.0;
-  s.path.end = 1.5;
-  s.path.wobble_pitch_deg = s.path.wobble_roll_deg = 0;  // the chair stands still,
-  s.camera.motion_blur = false;                          // so nothing smears
-  SimSource source(s, {});
+  SimSource source(sim::CalibrationTargetScene(distance_m, seed), {});
   const cv::Mat on = source.RenderFrame(0, true, nullptr);
   const cv::Mat off = source.RenderFrame(0, false, nullptr);
-  const StripeProfile stripe = ExtractStripe(on, off, params);
-  std::vector<float> rows;
-  for (int x = 220; x <= 420; ++x)
-    if (stripe.status[size_t(x)] == StripeStatus::kFound) rows.push_back(stripe.row[size_t(x)]);
+  const TargetRow row = MeasureTargetRow(ExtractStripe(on, off, params), kSimTargetColumns);
   LaserCalibration::Sample sample;
   sample.distance_m = distance_m;
-  sample.columns = int(rows.size());
-  if (rows.size() < 20) {
+  sample.columns = row.columns;
+  sample.row = row.error.empty() ? row.row : std::nan("");
+  if (!row.error.empty()) {
     *error = "no laser stripe found on the target";
-    sample.row = std::nan("");
     return sample;
   }
-  std::nth_element(rows.begin(), rows.begin() + long(rows.size() / 2), rows.end());
-  sample.row = rows[rows.size() / 2];
   return sample;
 }
 

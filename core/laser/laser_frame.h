@@ -7,6 +7,7 @@
 
 #include "core/laser/laser_model.h"
 #include "core/laser/stripe.h"
+#include "core/laser/target_row.h"
 #include "core/laser/verify.h"
 #include "core/params.h"
 
@@ -31,6 +32,9 @@ std::optional<LaserCalibration::Sample> CaptureSimSample(double distance_m, unsi
 // The distances (m) at which the synthetic calibration captures its samples: 0.8 to 4.2 m,
 // closer together near the chair where the range changes fastest with the row.
 inline constexpr double kSimCalibrationDistances[] = {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6, 4.2};
+
+// The central columns of the synthetic target (px): square to the camera, nothing else there.
+inline constexpr ColumnSpan kSimTargetColumns{220, 420};
 
 // The true model of the synthetic camera (for comparing a calibration with the truth).
 LaserModel SimTrueModel();

@@ -152,6 +152,11 @@ std::vector<ReceivedPattern> DeviceServer::Patterns() const {
   return patterns_;
 }
 
+std::vector<std::pair<double, double>> DeviceServer::LaserSpans() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return laser_spans_;
+}
+
 LinkRig DeviceServer::Rig() const {
   std::lock_guard<std::mutex> lock(mu_);
   return controller_.Rig();
@@ -223,6 +228,10 @@ void DeviceServer::Loop() {
     }
     controller_.SetChair(link_->Chair());
     const std::vector<uint8_t> out = controller_.Advance(now);
+    if (controller_.laser_on() && (laser_spans_.empty() || laser_spans_.back().second >= 0))
+      laser_spans_.push_back({now, -1});
+    if (!controller_.laser_on() && !laser_spans_.empty() && laser_spans_.back().second < 0)
+      laser_spans_.back().second = now;
     if (ctl_.master >= 0 && !out.empty()) WriteAll(ctl_.master, out);
     link_->PublishRig(controller_.Rig());
   }

@@ -58,6 +58,8 @@ class DeviceServer {
 
   std::vector<ReceivedPattern> Patterns() const;
   LinkRig Rig() const;
+  // When the simulated laser was actually lit (server seconds, on..off; off < 0 while on).
+  std::vector<std::pair<double, double>> LaserSpans() const;
   size_t garbage_bytes() const;
 
  private:
@@ -78,6 +80,7 @@ class DeviceServer {
   ControllerSim controller_;
   protocol::GloveDecoder glove_;
   std::vector<ReceivedPattern> patterns_;
+  std::vector<std::pair<double, double>> laser_spans_;
   Pty ctl_, glv_;
   std::string controller_link_, glove_link_, controller_pty_, glove_pty_;
   int wake_[2] = {-1, -1};

@@ -117,6 +117,9 @@ struct Path {
   double wobble_hz = 1.3;
   // A hand-held camera looking left and right as it walks: yaw amplitude and rate.
   double sway_deg = 0.0, sway_hz = 0.15;
+  // The chair stands at path.end this long after arriving (s): a calibration target, or a
+  // doorway watched from one place.
+  double hold_s = 0.0;
 };
 
 struct Scene {

@@ -369,6 +369,7 @@ void Visit(Io& io, Scene& s) {
     c.Num("wobble_hz", &p.wobble_hz, 0.0, 10.0, "Hz");
     c.Num("sway_deg", &p.sway_deg, 0.0, 45.0, "deg");
     c.Num("sway_hz", &p.sway_hz, 0.0, 5.0, "Hz");
+    c.Num("hold_s", &p.hold_s, 0.0, 86400.0, "s");
   });
   VisitList(io, "doors", &s.doors);
   VisitList(io, "junctions", &s.junctions);

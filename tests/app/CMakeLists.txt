@@ -6,3 +6,9 @@ add_dependencies(lintel_runner_tests lintel)
 lintel_add_test(lintel_cli_tests
   SOURCES cli_test.cc
   DEPS lintel_app_lib)
+
+# calibrate --capture over ptys: real time, about 10 s.
+lintel_add_test(lintel_capture_tests SERIAL
+  SOURCES capture_test.cc
+  DEPS lintel_core opencv_imgcodecs nlohmann_json::nlohmann_json)
+add_dependencies(lintel_capture_tests lintel)

@@ -1,0 +1,82 @@
+#include "core/loop/target_capture.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/protocol/controller_protocol.h"
+
+namespace lintel::loop {
+
+std::optional<double> FrontSonarM(const devices::ControllerState& state) {
+  const std::optional<int>& cm = state.sonar_cm[0];  // bearing 0: straight ahead
+  if (!cm || *cm <= 0 || *cm >= protocol::kSonarNoEcho) return std::nullopt;
+  return *cm / 100.0;
+}
+
+std::string SonarDisagreement(double typed_m, std::optional<double> sonar_m) {
+  if (!sonar_m) return "";
+  if (std::abs(*sonar_m - typed_m) <= 0.10 * typed_m) return "";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "the front sonar reads %.2f m, the typed distance is %.2f m (%.0f%% apart): check the tape "
+                "and that the target faces the chair",
+                *sonar_m, typed_m, 100 * std::abs(*sonar_m - typed_m) / typed_m);
+  return buf;
+}
+
+TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controller,
+                            const TargetCaptureOptions& options, const std::function<bool()>& stop) {
+  TargetCapture out;
+  PairTaker taker(options.taker);
+  taker.Request(options.pairs);
+  const double t0 = MonotonicS();
+  size_t packets = controller.state().packets;
+  double last_report_s = t0;
+  while (taker.busy()) {
+    std::optional<Grabbed> g = grabber.Take(5);
+    const double now = MonotonicS();
+    controller.Tick(now, 0);
+    if (controller.state().packets != packets) {
+      packets = controller.state().packets;
+      last_report_s = now;
+    }
+    PairTick tick;
+    if ((stop && stop()) || now - t0 > options.timeout_s || (!g && grabber.ended())) {
+      out.error = stop && stop() ? "interrupted"
+                  : !g && grabber.ended() ? "the camera stopped: " + grabber.error()
+                                          : "timed out after " + std::to_string(int(options.timeout_s)) + " s";
+      tick = taker.Stop(now);
+    } else {
+      DeviceView view;
+      view.controller_ok = controller.link_ok();
+      view.laser_on = controller.link_ok() ? controller.state().laser : std::nullopt;
+      view.last_report_s = last_report_s;
+      std::optional<CameraFrame> frame;
+      if (g) frame = std::move(g->frame);
+      tick = taker.Step(now, frame, view);
+    }
+    if (tick.laser) controller.SetLaser(*tick.laser, now);
+    if (!tick.failure.empty()) out.error = tick.failure;
+    if (tick.pair) {
+      out.rows.push_back(MeasureTargetRow(ExtractStripe(tick.pair->on.image, tick.pair->off.image, options.stripe),
+                                          options.span));
+      out.pairs.push_back(std::move(*tick.pair));
+    }
+  }
+  out.sonar_m = FrontSonarM(controller.state());
+  // The laser off, and the controller's word that it is.
+  controller.SetLaser(false, MonotonicS());
+  for (const double until = MonotonicS() + 0.5; MonotonicS() < until;) {
+    controller.Tick(MonotonicS(), 10);
+    if (controller.link_ok() && controller.state().laser == std::optional<bool>(false)) break;
+  }
+  out.laser_off_at_end = controller.link_ok() && controller.state().laser == std::optional<bool>(false);
+  out.seconds = MonotonicS() - t0;
+  if (out.error.empty()) {
+    out.combined = CombinePairRows(out.rows);
+    out.error = out.combined.error;
+  }
+  return out;
+}
+
+}  // namespace lintel::loop

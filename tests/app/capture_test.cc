@@ -1,0 +1,150 @@
+// `calibrate --capture` end to end: the real binary in a child process captures laser pairs
+// of the synthetic target through its controller on a pty (the simulated devices run here, so
+// the test reads the simulated laser's own state), appends the samples with their frames, and
+// `calibrate --samples` fits and saves them.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "core/laser/laser_frame.h"
+#include "core/sim/calibration_target.h"
+#include "core/sim/device_server.h"
+
+namespace lintel {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string ReadFile(const fs::path& p) {
+  std::stringstream s;
+  s << std::ifstream(p, std::ios::binary).rdbuf();
+  return s.str();
+}
+
+class CaptureTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lintel_capture_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    samples_ = (dir_ / "samples.json").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Outcome Lintel(std::vector<std::string> args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      std::freopen(out.c_str(), "w", stdout);
+      std::freopen(err.c_str(), "w", stderr);
+      std::vector<char*> argv = {const_cast<char*>(LINTEL_BINARY_PATH)};
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(LINTEL_BINARY_PATH, argv.data());
+      ::_exit(127);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
+  }
+
+  // The simulated controller on a pty, its sonars facing the target at `distance_m`.
+  std::unique_ptr<sim::DeviceServer> Devices(double distance_m, const std::string& name) {
+    std::string error;
+    auto server = sim::DeviceServer::Start({(dir_ / name).string(), sim::CalibrationTargetScene(distance_m), {}, ""}, &error);
+    EXPECT_TRUE(server) << error;
+    return server;
+  }
+
+  Outcome Capture(double distance_m, const sim::DeviceServer& server, int pairs) {
+    return Lintel({"--no-gui", "calibrate", "--capture", "--distance", std::to_string(distance_m), "--append",
+                   samples_, "--pairs", std::to_string(pairs), "--source", "sim:calibration", "--sim-link",
+                   server.link_dir()});
+  }
+
+  fs::path dir_;
+  std::string samples_;
+};
+
+TEST_F(CaptureTest, EightDistancesCapturedThroughTheControllerFitTheTrueCamera) {
+  const double distances[] = {0.8, 1.2, 1.6, 2.0, 2.5, 3.0, 3.6, 4.2};
+  constexpr int kPairs = 3;
+  int n = 0;
+  for (double d : distances) {
+    auto server = Devices(d, "dev" + std::to_string(n++));
+    ASSERT_TRUE(server);
+    const Outcome c = Capture(d, *server, kPairs);
+    ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
+    EXPECT_NE(c.out.find("appended to"), std::string::npos) << c.out;
+    // The simulated laser itself: lit once per pair, briefly, and off between pairs and at the end.
+    const auto spans = server->LaserSpans();
+    EXPECT_EQ(spans.size(), size_t(kPairs)) << "at " << d << " m";
+    for (const auto& [on, off] : spans) {
+      EXPECT_GE(off, on) << "the laser is still on after the capture at " << d << " m";
+      EXPECT_LT(off - on, 0.7) << "a pair kept the laser on for " << off - on << " s";
+    }
+    EXPECT_FALSE(server->Rig().laser_on);
+    // The front sonar agrees with the typed distance: no warning.
+    EXPECT_EQ(c.err.find("front sonar"), std::string::npos) << c.err;
+  }
+  const auto file = nlohmann::json::parse(ReadFile(samples_));
+  ASSERT_EQ(file["samples"].size(), 8u);
+  // Each sample keeps its pairs' rows and frames: an on frame that differs from its off frame.
+  const auto& first = file["samples"][0];
+  ASSERT_EQ(first["pairs"].size(), size_t(kPairs));
+  EXPECT_NEAR(first["sonar_m"].get<double>(), 0.8, 0.03);
+  const cv::Mat on = cv::imread((dir_ / first["pairs"][0]["on"].get<std::string>()).string());
+  const cv::Mat off = cv::imread((dir_ / first["pairs"][0]["off"].get<std::string>()).string());
+  ASSERT_FALSE(on.empty());
+  ASSERT_EQ(on.size(), off.size());
+  EXPECT_GT(cv::norm(on, off, cv::NORM_L1), 1000.0);
+
+  const std::string config = (dir_ / "chair.json").string();
+  const Outcome fit = Lintel({"--no-gui", "calibrate", "--samples", samples_, "--save-calibration", config});
+  ASSERT_EQ(fit.exit_code, 0) << fit.out << fit.err;
+  const auto model = nlohmann::json::parse(ReadFile(config))["calibration"]["model"];
+  const LaserModel truth = SimTrueModel();
+  EXPECT_NEAR(model["fy"].get<double>(), truth.fy, 0.005 * truth.fy);
+  EXPECT_NEAR(model["cy"].get<double>(), truth.cy, 2.0);
+}
+
+TEST_F(CaptureTest, AControllerThatNeverConfirmsTheLaserGivesNoSampleAndAMessage) {
+  auto server = Devices(1.2, "dev");
+  ASSERT_TRUE(server);
+  ASSERT_EQ(Capture(1.2, *server, 1).exit_code, 0);
+  const std::string before = ReadFile(samples_);
+  server->SetLaserDead(true);
+  const Outcome c = Capture(2.0, *server, 2);
+  EXPECT_EQ(c.exit_code, 4) << c.out << c.err;
+  EXPECT_NE(c.err.find("did not confirm the laser on"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("is unchanged"), std::string::npos) << c.err;
+  EXPECT_EQ(ReadFile(samples_), before);
+  EXPECT_EQ(server->LaserSpans().size(), 1u);  // only the first capture's pair lit it
+}
+
+TEST_F(CaptureTest, ASamplesFileThatCannotBeReadIsNeverReplaced) {
+  std::ofstream(samples_) << "{\"samples\": [{\"distance_m\": 1.0, \"row\": }";
+  const std::string before = ReadFile(samples_);
+  auto server = Devices(1.2, "dev");
+  ASSERT_TRUE(server);
+  const Outcome c = Capture(1.2, *server, 1);
+  EXPECT_EQ(c.exit_code, 2) << c.out << c.err;
+  EXPECT_NE(c.err.find("samples.json"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("line 1"), std::string::npos) << c.err;
+  EXPECT_EQ(ReadFile(samples_), before);
+  EXPECT_TRUE(server->LaserSpans().empty());  // refused before the laser was touched
+}
+
+}  // namespace
+}  // namespace lintel
