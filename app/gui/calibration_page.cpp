@@ -17,7 +17,16 @@
 #include <QValueAxis>
 #include <cmath>
 
+#include <QFileDialog>
+#include <QImage>
+#include <QPainter>
+#include <QPixmap>
+#include <QSpinBox>
+
+#include "app/devices/device_hub.h"
+#include "app/gui/rig_pairs.h"
 #include "core/laser/laser_frame.h"
+#include "core/loop/target_capture.h"
 
 namespace lintel {
 
@@ -33,10 +42,30 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   distance_->setSuffix(" m");
   distance_->setToolTip("Tape-measured distance from the laser to the flat target");
   auto* capture = new QPushButton("Capture sample", this);
+  capture_button_ = capture;
+  pairs_ = new QSpinBox(this);
+  pairs_->setObjectName("calibration-pairs");
+  pairs_->setRange(1, 20);
+  pairs_->setValue(5);
+  pairs_->setSuffix(" pairs");
+  pairs_->setToolTip("Laser pairs per sample; the sample's row is their median");
+  sonar_ = new QLabel(this);
+  sonar_->setToolTip("The front sonar's range: a check on the typed distance (warned beyond 10%)");
+  auto* open = new QPushButton("Open samples...", this);
+  auto* save_samples = new QPushButton("Save samples...", this);
   row->addWidget(new QLabel("Target at", this));
   row->addWidget(distance_);
+  row->addWidget(pairs_);
   row->addWidget(capture);
+  row->addWidget(sonar_, 1);
+  row->addWidget(open);
+  row->addWidget(save_samples);
   v->addLayout(row);
+  preview_ = new QLabel(this);
+  preview_->setMinimumSize(320, 120);
+  preview_->setMaximumHeight(240);
+  preview_->setAlignment(Qt::AlignCenter);
+  preview_->setText("The last laser pair and the stripe it measured show here");
   table_ = new QTableWidget(this);
   table_->setColumnCount(5);
   table_->setHorizontalHeaderLabels(
@@ -44,7 +73,10 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  v->addWidget(table_, 1);
+  auto* table_row = new QHBoxLayout();
+  table_row->addWidget(table_, 1);
+  table_row->addWidget(preview_);
+  v->addLayout(table_row, 1);
   auto* buttons = new QHBoxLayout();
   auto* remove = new QPushButton("Delete sample", this);
   fit_ = new QPushButton("Fit", this);
@@ -80,6 +112,16 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   text_->setMaximumHeight(170);
   v->addWidget(text_);
   connect(capture, &QPushButton::clicked, this, [this] { Capture(distance_->value()); });
+  connect(open, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open samples", {}, "Samples (*.json)");
+    QString error;
+    if (!path.isEmpty() && !LoadSamples(path, &error)) status_->setText(error);
+  });
+  connect(save_samples, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Save samples", "samples.json", "Samples (*.json)");
+    QString error;
+    if (!path.isEmpty() && !SaveSamples(path, &error)) status_->setText(error);
+  });
   connect(remove, &QPushButton::clicked, this, [this] { DeleteSample(table_->currentRow()); });
   connect(fit_, &QPushButton::clicked, this, &CalibrationPage::Fit);
   connect(cancel_button_, &QPushButton::clicked, this, [this] { cancel_ = true; });
@@ -97,32 +139,205 @@ CalibrationPage::~CalibrationPage() {
 
 QString CalibrationPage::message() const { return status_->text(); }
 
-bool CalibrationPage::Capture(double distance_m) {
-  std::string error;
-  LaserCalibration::Sample s;
-  s.distance_m = distance_m;
-  s.row = std::nan("");
-  if (distance_m >= 0.3 && distance_m <= 10) {
-    if (auto c = CaptureSimSample(distance_m, seed_++, stripe_, &error)) s = *c;
-  }
-  if (auto problem = calibration::SampleProblem(s, samples_)) {
+void CalibrationPage::SetRig(DeviceHub* hub, RigPairs* pairs, CameraFactory camera) {
+  hub_ = hub;
+  camera_ = std::move(camera);
+  rig_pairs_ = pairs;
+  connect(rig_pairs_, &RigPairs::pairTaken, this, [this](std::shared_ptr<const loop::LaserPair> p) {
+    if (capturing_) OnPair(*p);
+  });
+  connect(rig_pairs_, &RigPairs::finished, this, [this] {
+    if (capturing_) FinishCapture();
+  });
+  connect(rig_pairs_, &RigPairs::failed, this, [this](const QString& why) {
+    if (!capturing_) return;
+    capturing_ = false;
+    status_->setText("No sample: " + why);
+    capture_button_->setEnabled(true);
+    emit captureDone(false);
+  });
+  connect(hub_, &DeviceHub::ticked, this, [this] {
+    const auto sonar = loop::FrontSonarM(hub_->controller().state());
+    sonar_->setText(hub_->controller().link_ok() && sonar ? QString("front sonar %1 m").arg(*sonar, 0, 'f', 2)
+                                                          : QString());
+  });
+}
+
+bool CalibrationPage::rig_connected() const { return hub_ && camera_ && hub_->controller().link_ok(); }
+
+bool CalibrationPage::capturing() const { return capturing_; }
+
+bool CalibrationPage::AddSample(const calibration::StoredSample& stored, const QString& how) {
+  if (auto problem = calibration::SampleProblem(stored.sample, samples_)) {
     status_->setText("Sample refused: " + QString::fromStdString(*problem));
     return false;
   }
-  samples_.push_back(s);
+  samples_.push_back(stored.sample);
+  stored_.push_back(stored);
+  frames_.push_back(capture_frames_);
   history_.push_back(std::nullopt);
-  status_->setText(QString("Captured %1 m: row %2 over %3 columns")
-                       .arg(s.distance_m)
-                       .arg(s.row, 0, 'f', 2)
-                       .arg(s.columns));
+  // A new sample makes any earlier verdict stale: the fit must be run again.
+  status_->setText(QString("Captured %1 m: row %2 over %3 columns%4. Fit again when the samples are in.")
+                       .arg(stored.sample.distance_m)
+                       .arg(stored.sample.row, 0, 'f', 2)
+                       .arg(stored.sample.columns)
+                       .arg(how));
   RefreshTable();
   return true;
 }
 
+bool CalibrationPage::Capture(double distance_m) {
+  if (capturing() || fitting_) return false;
+  if (!(distance_m >= 0.3 && distance_m <= 10)) {
+    status_->setText("Sample refused: the target must be 0.3 to 10 m away (tape-measured, laser to target)");
+    return false;
+  }
+  capture_frames_.clear();
+  if (rig_connected()) {
+    QString error;
+    if (rig_pairs_->active()) {
+      status_->setText("No sample: laser pairs mode is on (Devices > Laser pairs): end it first");
+      return false;
+    }
+    std::unique_ptr<FrameSource> camera = camera_(distance_m, &error);
+    if (!camera) {
+      status_->setText("No sample: " + error);
+      return false;
+    }
+    loop::PairTakerOptions o = loop::PairTakerOptions::FromLoop(loop_);
+    if (!rig_pairs_->Start(std::move(camera), pairs_->value(), o, &error)) {
+      status_->setText("No sample: " + error);
+      return false;
+    }
+    capturing_ = true;
+    capture_distance_m_ = distance_m;
+    capture_rows_.clear();
+    capture_button_->setEnabled(false);
+    status_->setText(QString("Capturing %1 laser pairs of the target at %2 m...").arg(pairs_->value()).arg(distance_m));
+    return true;
+  }
+  std::string error;
+  calibration::StoredSample s;
+  s.sample.distance_m = distance_m;
+  s.sample.row = std::nan("");
+  if (auto c = CaptureSimSample(distance_m, seed_++, stripe_, &error)) s.sample = *c;
+  s.source = "synthetic target (no controller connected)";
+  const bool ok = AddSample(s, " (synthetic target: no controller connected)");
+  emit captureDone(ok);
+  return ok;
+}
+
+void CalibrationPage::OnPair(const loop::LaserPair& pair) {
+  const TargetRow row = MeasureTargetRow(ExtractStripe(pair.on.image, pair.off.image, stripe_), std::nullopt);
+  capture_rows_.push_back(row);
+  capture_frames_.push_back({pair.off.image, pair.on.image});
+  ShowPair(pair, row);
+}
+
+void CalibrationPage::ShowPair(const loop::LaserPair& pair, const TargetRow& row) {
+  const cv::Mat& m = pair.on.image;
+  QImage image(m.data, m.cols, m.rows, int(m.step), QImage::Format_BGR888);
+  QImage shown = image.copy();
+  QPainter p(&shown);
+  if (row.error.empty()) {
+    // The columns measured, and the row found there.
+    p.setPen(QPen(QColor(0, 220, 255), 2));
+    p.drawLine(QPointF(row.span.first, row.row), QPointF(row.span.last, row.row));
+    p.drawLine(QPointF(row.span.first, row.row - 12), QPointF(row.span.first, row.row + 12));
+    p.drawLine(QPointF(row.span.last, row.row - 12), QPointF(row.span.last, row.row + 12));
+  }
+  p.setPen(Qt::white);
+  p.setFont(QFont("sans", 14));
+  p.drawText(QRectF(8, 8, m.cols - 16, 30), row.error.empty()
+                                                ? QString("pair %1: row %2 px, columns %3-%4")
+                                                      .arg(pair.serial).arg(row.row, 0, 'f', 2)
+                                                      .arg(row.span.first).arg(row.span.last)
+                                                : QString("pair %1: %2").arg(pair.serial).arg(QString::fromStdString(row.error)));
+  p.end();
+  preview_->setPixmap(QPixmap::fromImage(shown).scaled(320, 240, Qt::KeepAspectRatio, Qt::SmoothTransformation));
+}
+
+void CalibrationPage::FinishCapture() {
+  capturing_ = false;
+  capture_button_->setEnabled(true);
+  const CombinedRow c = CombinePairRows(capture_rows_);
+  if (!c.error.empty()) {
+    status_->setText("No sample: " + QString::fromStdString(c.error));
+    emit captureDone(false);
+    return;
+  }
+  calibration::StoredSample s;
+  s.sample = {capture_distance_m_, c.row, c.columns};
+  for (const TargetRow& r : capture_rows_)
+    if (r.error.empty()) {
+      s.span_first = r.span.first;
+      s.span_last = r.span.last;
+      break;
+    }
+  s.sonar_m = loop::FrontSonarM(hub_->controller().state());
+  s.source = "rig";
+  for (const TargetRow& r : capture_rows_) s.pairs.push_back({r.row, "", ""});
+  const std::string sonar = loop::SonarDisagreement(capture_distance_m_, s.sonar_m);
+  const QString how = QString(" (median of %1 laser pairs%2)").arg(c.valid).arg(
+      s.sonar_m ? QString(", front sonar %1 m").arg(*s.sonar_m, 0, 'f', 2) : QString());
+  const bool ok = AddSample(s, how);
+  if (ok && !sonar.empty()) status_->setText(status_->text() + "\nWarning: " + QString::fromStdString(sonar));
+  emit captureDone(ok);
+}
+
+bool CalibrationPage::SaveSamples(const QString& path, QString* error) {
+  calibration::SamplesFile file;
+  std::string e;
+  for (size_t i = 0; i < stored_.size(); ++i) {
+    calibration::StoredSample s = stored_[i];
+    s.sample = samples_[i];
+    if (!frames_[i].empty()) {
+      const std::vector<calibration::StoredPair> rows = s.pairs;
+      if (!calibration::SavePairFrames(path.toStdString(), int(i) + 1, frames_[i], &s, &e)) {
+        *error = QString::fromStdString(e);
+        return false;
+      }
+      for (size_t k = 0; k < rows.size() && k < s.pairs.size(); ++k) s.pairs[k].row = rows[k].row;
+    }
+    file.samples.push_back(s);
+  }
+  if (!calibration::SaveSamplesFile(path.toStdString(), file, &e)) {
+    *error = QString::fromStdString(e);
+    return false;
+  }
+  status_->setText(QString("Saved %1 samples to %2").arg(samples_.size()).arg(path));
+  return true;
+}
+
+bool CalibrationPage::LoadSamples(const QString& path, QString* error) {
+  std::string e;
+  const auto file = calibration::LoadSamplesFile(path.toStdString(), false, &e);
+  if (!file) {
+    *error = "Samples not opened: " + QString::fromStdString(e);
+    return false;
+  }
+  samples_ = file->Plain();
+  stored_ = file->samples;
+  frames_.assign(samples_.size(), {});
+  for (size_t i = 0; i < stored_.size(); ++i)
+    for (const calibration::StoredPair& p : stored_[i].pairs)
+      frames_[i].push_back({calibration::LoadStoredFrame(path.toStdString(), p.off),
+                            calibration::LoadStoredFrame(path.toStdString(), p.on)});
+  for (auto& f : frames_)
+    if (!f.empty() && (f.front().off.empty() || f.front().on.empty())) f.clear();  // frames missing: rows only
+  history_.assign(samples_.size() + 1, std::nullopt);
+  report_.reset();
+  status_->setText(QString("Opened %1 samples from %2; Fit to calibrate").arg(samples_.size()).arg(path));
+  ShowReport();
+  return true;
+}
+
 void CalibrationPage::DeleteSample(int row) {
-  if (row < 0 || row >= int(samples_.size()) || fitting_) return;
+  if (row < 0 || row >= int(samples_.size()) || fitting_ || capturing()) return;
   const bool last = row == int(samples_.size()) - 1;
   samples_.erase(samples_.begin() + row);
+  stored_.erase(stored_.begin() + row);
+  frames_.erase(frames_.begin() + row);
   history_.erase(history_.begin() + row + 1);
   // The fit for the remaining samples is the one made before the deleted one was added, if
   // it was the last; otherwise there is none until the next Fit.

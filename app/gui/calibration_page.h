@@ -1,5 +1,8 @@
-// The calibration page: capture samples (a distance typed in; laser-on and laser-off frames
-// of a flat target taken from the synthetic world until devices exist), a sample table
+// The calibration page: capture samples (a distance typed in; with the controller connected,
+// N laser pairs of the flat target taken through it and the camera, the median row kept with
+// its frames; without one, a synthetic target rendered here), the front sonar as a check on
+// the typed distance, a samples file to save and reopen (the one `calibrate --samples` reads),
+// a sample table
 // with delete (deleting the last sample restores the previous fit), Fit with progress and
 // Cancel, residual and range-uncertainty plots, a hint of where to sample next, and Save
 // into the config (only an accepted calibration).
@@ -7,11 +10,17 @@
 
 #include <QWidget>
 #include <atomic>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <thread>
 #include <vector>
 
 #include "calibration/laser_calibration.h"
+#include "calibration/samples_file.h"
+#include "core/frame_source.h"
+#include "core/laser/target_row.h"
+#include "core/loop/pair_taker.h"
 #include "core/params.h"
 
 class QDoubleSpinBox;
@@ -19,9 +28,13 @@ class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
+class QSpinBox;
 class QTableWidget;
 
 namespace lintel {
+
+class DeviceHub;
+class RigPairs;
 
 class CalibrationPage : public QWidget {
   Q_OBJECT
@@ -29,8 +42,20 @@ class CalibrationPage : public QWidget {
   explicit CalibrationPage(QWidget* parent = nullptr);
   ~CalibrationPage() override;
   void SetStripeParams(const StripeParams& p) { stripe_ = p; }
-  // Captures a sample at `distance_m` (false with the reason shown when refused).
+  void SetLoopParams(const LoopParams& p) { loop_ = p; }
+  // The rig: the controller, and the camera for a target at a distance (a sim: camera places
+  // the synthetic target there). Without a connected controller captures are synthetic.
+  using CameraFactory = std::function<std::unique_ptr<FrameSource>(double distance_m, QString* error)>;
+  void SetRig(DeviceHub* hub, RigPairs* pairs, CameraFactory camera);
+  bool rig_connected() const;
+  // Captures a sample at `distance_m`: from the rig (asynchronous: captureDone follows) or
+  // synthetic (done at once). False with the reason shown when refused.
   bool Capture(double distance_m);
+  bool capturing() const;
+  RigPairs* rig_pairs() { return rig_pairs_; }
+  // The samples with their frames, as `calibrate --samples` reads them.
+  bool SaveSamples(const QString& path, QString* error);
+  bool LoadSamples(const QString& path, QString* error);
   void DeleteSample(int row);
   void Fit();  // starts the fit on a worker thread
   bool fitting() const { return fitting_; }
@@ -40,15 +65,31 @@ class CalibrationPage : public QWidget {
 
  signals:
   void fitted();
+  void captureDone(bool ok);
   void saveRequested(const LaserCalibration& calibration);
 
  private:
   void ShowReport();
+  bool AddSample(const calibration::StoredSample& s, const QString& how);
+  void OnPair(const loop::LaserPair& pair);
+  void FinishCapture();
+  void ShowPair(const loop::LaserPair& pair, const TargetRow& row);
   void RefreshTable();
   void Plot();
 
   StripeParams stripe_;
+  LoopParams loop_;
+  DeviceHub* hub_ = nullptr;
+  CameraFactory camera_;
+  RigPairs* rig_pairs_ = nullptr;  // shared with the laser pairs mode: one laser
+  bool capturing_ = false;
+  double capture_distance_m_ = 0;
+  std::vector<TargetRow> capture_rows_;
+  std::vector<calibration::PairImages> capture_frames_;
   std::vector<LaserCalibration::Sample> samples_;
+  // Per sample: how it was measured, and its pairs' frames (empty for synthetic ones).
+  std::vector<calibration::StoredSample> stored_;
+  std::vector<std::vector<calibration::PairImages>> frames_;
   // The fit for each number of samples, so that removing the last sample restores the fit
   // that was there before it.
   std::vector<std::optional<calibration::Report>> history_;
@@ -58,6 +99,10 @@ class CalibrationPage : public QWidget {
   bool fitting_ = false;
   unsigned seed_ = 200;
   QDoubleSpinBox* distance_ = nullptr;
+  QSpinBox* pairs_ = nullptr;
+  QLabel* sonar_ = nullptr;
+  QLabel* preview_ = nullptr;
+  QPushButton* capture_button_ = nullptr;
   QTableWidget* table_ = nullptr;
   QPlainTextEdit* text_ = nullptr;
   QLabel* status_ = nullptr;

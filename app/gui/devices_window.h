@@ -46,6 +46,7 @@ class DevicesWindow : public QWidget {
   void StopSimulatedDevices();  // the Start button reads Stop while they run
   bool simulated_devices_running() const { return sim_ != nullptr; }
   QString simulated_dir() const;
+  sim::DeviceServer* simulated_server() { return sim_.get(); }
 
  signals:
   void devicesChanged(const devices::DevicesConfig& devices);  // a port or camera chosen

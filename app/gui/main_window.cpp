@@ -46,6 +46,7 @@
 #include "app/gui/calibration_page.h"
 #include "app/gui/devices_window.h"
 #include "app/gui/label_mode.h"
+#include "app/gui/rig_pairs.h"
 #include "app/gui/metrics_panel.h"
 #include "app/gui/run_window.h"
 #include "app/gui/tune_dialog.h"
@@ -118,6 +119,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   BuildPanes();
   BuildDocks();
   BuildDevices();
+  BuildRig();
   BuildMenus();
   play_timer_ = new QTimer(this);
   play_timer_->setTimerType(Qt::PreciseTimer);
@@ -144,6 +146,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+  // The rig first: its laser goes off through the hub, which the devices window owns.
+  if (rig_pairs_) rig_pairs_->Stop();
   QString error;
   StopRecording(&error);  // a recording is finished, never left as .partial by a close
   worker_.reset();
@@ -655,6 +659,7 @@ void MainWindow::BuildMenus() {
     QString error;
     if (!devices_window_->StartSimulatedDevices("corridor", &error)) ShowError(error);
   });
+  devices->addAction(pairs_action_);
   QAction* estop = devices->addAction("&Emergency stop", QKeySequence(Qt::Key_Escape), devices_window_->hub(),
                                       &DeviceHub::EmergencyStop);
   estop->setObjectName("action-emergency-stop");
@@ -763,6 +768,9 @@ void MainWindow::ShowShortcuts() {
 
 void MainWindow::OpenSource(const QString& spec) {
   SetPlaying(false);
+  if (laser_pairs()) SetLaserPairs(false);
+  last_pair_.reset();
+  camera_released_ = false;
   pending_source_ = spec;
   statusBar()->showMessage("Opening " + spec + "...");
   worker_->Open(spec.toStdString(), options_.sim);
@@ -801,7 +809,8 @@ void MainWindow::OnOpened(const OpenResult& r) {
 void MainWindow::GoToFrame(int frame) {
   if (frame_count_ > 0) frame = std::clamp(frame, 0, frame_count_ - 1);
   frame = std::max(0, frame);
-  if (frame == frame_ && shown_ && shown_->frame == frame) return;
+  if (last_pair_ && !laser_pairs()) last_pair_.reset();  // a step leaves the held pair
+  if (frame == frame_ && shown_ && shown_->frame == frame && shown_->pair_serial == 0) return;
   frame_ = frame;
   UpdateTransport();
   Request();
@@ -861,6 +870,10 @@ void MainWindow::Request() {
   r.fit = options_.frame_fit;
   if (use_laser_->isChecked() && source_.startsWith("sim:"))
     r.laser = config_.calibration ? config_.calibration->model : SimTrueModel();
+  if (last_pair_) {  // the rig's laser pair: analysed with the config's calibration
+    r.pair = last_pair_;
+    r.laser = config_.calibration ? config_.calibration->model : SimTrueModel();
+  }
   r.requested = std::chrono::steady_clock::now();
   requested_serial_ = r.serial;
   requested_at_ = r.requested;

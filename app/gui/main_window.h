@@ -40,6 +40,7 @@ class RunWindow;
 class ImageView;
 class ParamPanel;
 class RangePlot;
+class RigPairs;
 class ViewSync;
 
 // "system", "light" or "dark".
@@ -93,6 +94,16 @@ class MainWindow : public QMainWindow {
   bool StopRecording(QString* error);
   bool recording() const { return recorder_ != nullptr; }
   int recorded_frames() const { return recorded_frames_; }
+  // Laser pairs (Devices > Laser pairs, Ctrl+Shift+P): with the controller connected and a
+  // camera source (v4l2:, or sim: linked to the simulated devices), laser-off/laser-on pairs
+  // taken the loop's way and shown live: the stripe on Original, the range dock, verdicts on
+  // the candidates. The stripe and verify sliders act on the last pair at once; it stays shown
+  // after the mode ends (laser off) until the frame changes. Ends on a device fault and on Esc.
+  bool SetLaserPairs(bool on, QString* error = nullptr);
+  bool laser_pairs() const;
+  RigPairs* rig_pairs() { return rig_pairs_; }
+  std::shared_ptr<const loop::LaserPair> last_pair() const { return last_pair_; }
+  QString pairs_status() const;
   // Attaches a labelled set to the metrics panel: an images folder (labels beside it in
   // "labels", or `labels_dir`) or sim:SCENE. Shows the panel.
   // spec: an images folder, sim:SCENE, or a video with labels_dir naming its labels file
@@ -135,6 +146,11 @@ class MainWindow : public QMainWindow {
   void BuildTransport(QWidget* parent);
   void BuildDocks();
   void BuildDevices();
+  void BuildRig();
+  // The rig's camera: the v4l2: source (released by the worker), or the sim: scene linked to
+  // the simulated devices; with target_m, the synthetic calibration target at that distance.
+  std::unique_ptr<FrameSource> RigCamera(std::optional<double> target_m, QString* error);
+  void ReturnCamera();  // the worker opens a released camera again
   void Request();
   void ApplyParams(const DetectorParams& params);  // no undo step
   void OnOpened(const OpenResult& r);
@@ -220,6 +236,11 @@ class MainWindow : public QMainWindow {
   void RecordShown();
   std::pair<QString, QString> video_labels_;  // the video the metrics score, and its labels file
   TuneDialog* tune_dialog_ = nullptr;
+  RigPairs* rig_pairs_ = nullptr;
+  QAction* pairs_action_ = nullptr;
+  QLabel* pairs_status_ = nullptr;
+  std::shared_ptr<const loop::LaserPair> last_pair_;
+  bool camera_released_ = false;
   std::vector<double> metrics_params_;
   bool dragging_ = false;  // live slider changes since the last committed step  // the parameter values the panel was last given
 };

@@ -37,6 +37,8 @@ void PipelineWorker::Submit(const WorkRequest& request) {
   cv_.notify_all();
 }
 
+void PipelineWorker::Close() { Open("", {}); }
+
 bool PipelineWorker::busy() const {
   std::lock_guard<std::mutex> lock(mu_);
   return working_ || pending_ || open_;
@@ -61,6 +63,10 @@ void PipelineWorker::Loop() {
     if (open) {
       OpenResult r;
       r.spec = open->first;
+      if (open->first.empty()) {  // Close()
+        frames_.reset();
+        continue;
+      }
       auto frames = FrameCache::Open(open->first, open->second, &r.error);
       if (frames) {
         frames_ = std::move(frames);
@@ -78,7 +84,30 @@ void PipelineWorker::Loop() {
     out->frame = request->frame;
     out->params = request->params;
     out->requested = request->requested;
-    if (!frames_) {
+    if (request->pair) {
+      // A laser pair from the rig: the off frame is searched, the pair verifies.
+      const loop::LaserPair& pair = *request->pair;
+      out->pair_serial = pair.serial;
+      out->read.status = FrameRead::Status::kFrame;
+      out->read.index = pair.off.index;
+      out->read.image = pair.off.image;
+      out->frame_count = frames_ ? frames_->FrameCount() : -1;
+      out->camera = ToCameraFrame(pair.off.image, request->fit);
+      out->result = DetectDoorways(out->camera.image, request->params);
+      out->laser_on = pair.on.image;
+      if (request->laser) {
+        const LaserKey key{-pair.serial, request->params.stripe, request->params.verify.split_tolerance,
+                           *request->laser};
+        if (!laser_cache_ || !(laser_key_ == key)) {
+          laser_cache_ = AnalyseLaser(pair.on.image, pair.off.image, *request->laser, request->params);
+          laser_key_ = key;
+        }
+        out->laser = laser_cache_;
+        for (const cv::Rect2f& b : DoorBoxesInSource(out->result, {}))
+          out->verifications.push_back(VerifyOpening(out->laser->range, out->laser->walls, b.x, b.x + b.width,
+                                                     request->params.verify, *request->laser));
+      }
+    } else if (!frames_) {
       out->read.status = FrameRead::Status::kError;
       out->read.error = "no source open";
     } else {

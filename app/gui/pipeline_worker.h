@@ -16,6 +16,7 @@
 #include "core/camera_frame.h"
 #include "core/frame_cache.h"
 #include "core/laser/laser_frame.h"
+#include "core/loop/pair_taker.h"
 #include "core/params.h"
 #include "core/pipeline.h"
 #include "core/sim/truth.h"
@@ -29,7 +30,9 @@ struct WorkRequest {
   int frame = 0;
   DetectorParams params;
   FrameFit fit = FrameFit::kFit;
-  std::optional<LaserModel> laser;  // verify with the laser (sim: sources)
+  std::optional<LaserModel> laser;  // verify with the laser (sim: sources, laser pairs)
+  // A laser pair from the rig (laser pairs mode): analysed instead of the source's frame.
+  std::shared_ptr<const loop::LaserPair> pair;
   SteadyTime requested{};
 };
 
@@ -47,6 +50,7 @@ struct WorkResult {
   std::optional<LaserFrame> laser;
   cv::Mat laser_on;
   std::vector<Verification> verifications;
+  int pair_serial = 0;  // the rig's laser pair analysed (0: the source's frame)
   SteadyTime requested{}, done{};
 };
 
@@ -64,6 +68,7 @@ class PipelineWorker {
   ~PipelineWorker();
   void Open(const std::string& spec, const SourceOptions& options);
   void Submit(const WorkRequest& request);
+  void Close();  // lets the source go (a camera the rig needs); results say "no source open"
   bool busy() const;
 
  private:

@@ -42,6 +42,8 @@ class PairTaker {
  public:
   explicit PairTaker(const PairTakerOptions& options) : options_(options) {}
 
+  // New limits for the next request; the laser's history (the duty cycle) is kept.
+  void SetOptions(const PairTakerOptions& options) { options_ = options; }
   // Takes `pairs` pairs (0: one after another until Stop).
   void Request(int pairs);
   // Ends the request; the laser goes off if it was on.

@@ -152,6 +152,12 @@ std::vector<ReceivedPattern> DeviceServer::Patterns() const {
   return patterns_;
 }
 
+void DeviceServer::SetScene(const Scene& scene) {
+  World world = BuildWorld(scene);
+  std::lock_guard<std::mutex> lock(mu_);
+  world_ = std::move(world);  // the controller model holds a reference to world_: same object
+}
+
 std::vector<std::pair<double, double>> DeviceServer::LaserSpans() const {
   std::lock_guard<std::mutex> lock(mu_);
   return laser_spans_;

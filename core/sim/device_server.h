@@ -53,6 +53,9 @@ class DeviceServer {
   void InjectTowardsHost(const std::vector<uint8_t>& bytes);
   // Bytes the controller receives as if from its line: a forged or bit-flipped command.
   void InjectTowardsController(const std::vector<uint8_t>& bytes);
+  // The world the sonars see from now on (a calibration target placed at the typed distance).
+  void SetScene(const Scene& scene);
+  const Scene& scene() const { return options_.scene; }
   // A laser driver that stops obeying (for verification timeouts); false restores it.
   void SetLaserDead(bool dead);
 

@@ -23,3 +23,5 @@ lintel_add_gui_test(lintel_run_gui_tests 180 run_window_test.cc)
 lintel_add_gui_test(lintel_metrics_gui_tests 300 metrics_panel_test.cc ../core/test_scenes.cc)
 # The labelling mode: real mouse events on the panes, undo, save and reload, YOLO for folders.
 lintel_add_gui_test(lintel_label_gui_tests 180 label_mode_test.cc ../core/test_scenes.cc)
+# The rig over ptys: calibration captured from laser pairs, the laser pairs mode.
+lintel_add_gui_test(lintel_rig_gui_tests 240 rig_test.cc)

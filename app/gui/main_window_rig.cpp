@@ -1,0 +1,155 @@
+// The main window's rig: laser pairs mode and the calibration page's camera.
+#include <QAction>
+#include <QLabel>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QToolButton>
+
+#include "app/devices/device_hub.h"
+#include "app/gui/calibration_page.h"
+#include "app/gui/devices_window.h"
+#include "app/gui/main_window.h"
+#include "app/gui/rig_pairs.h"
+#include "core/sim/calibration_target.h"
+#include "core/sim/device_server.h"
+#include "core/sim/scene_json.h"
+#include "core/sim_source.h"
+
+namespace lintel {
+
+void MainWindow::BuildRig() {
+  DeviceHub* hub = devices_window_->hub();
+  rig_pairs_ = new RigPairs(hub, this);
+  pairs_action_ = new QAction("Laser &pairs", this);
+  pairs_action_->setObjectName("action-laser-pairs");
+  pairs_action_->setCheckable(true);
+  pairs_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
+  pairs_action_->setShortcutContext(Qt::WindowShortcut);
+  pairs_action_->setToolTip(
+      "Laser-off / laser-on pairs from the camera and controller, analysed live (Ctrl+Shift+P; Esc stops)");
+  connect(pairs_action_, &QAction::triggered, this, [this](bool on) {
+    QString error;
+    if (!SetLaserPairs(on, &error) && on) ShowError("Laser pairs: " + error);
+  });
+  auto* bar = addToolBar("Rig");
+  bar->setObjectName("toolbar-rig");
+  bar->addAction(pairs_action_);
+  // A device command never takes the keyboard: Space stays play/pause.
+  if (QWidget* button = bar->widgetForAction(pairs_action_)) button->setFocusPolicy(Qt::NoFocus);
+  pairs_status_ = new QLabel(this);
+  pairs_status_->setObjectName("pairs-status");
+  statusBar()->addPermanentWidget(pairs_status_);
+  connect(rig_pairs_, &RigPairs::pairTaken, this, [this](std::shared_ptr<const loop::LaserPair> pair) {
+    if (!pairs_action_->isChecked()) return;  // a calibration capture's
+    last_pair_ = std::move(pair);
+    pairs_status_->setText(pairs_status());
+    Request();
+  });
+  connect(rig_pairs_, &RigPairs::failed, this, [this](const QString& why) {
+    if (!pairs_action_->isChecked()) return;
+    pairs_action_->setChecked(false);
+    pairs_status_->setText(pairs_status());
+    ShowError("Laser pairs ended: " + why);
+    ReturnCamera();
+  });
+
+  calibration_page_->SetLoopParams(config_.detector.loop);
+  calibration_page_->SetRig(hub, rig_pairs_, [this](double distance_m, QString* error) { return RigCamera(distance_m, error); });
+  connect(calibration_page_, &CalibrationPage::captureDone, this, [this] {
+    // The simulated sonars see the bench's scene again, and a released camera goes back.
+    if (sim::DeviceServer* server = devices_window_->simulated_server())
+      if (source_.startsWith("sim:"))
+        if (auto scene = sim::ResolveScene(source_.mid(4).toStdString()).scene) server->SetScene(*scene);
+    ReturnCamera();
+  });
+}
+
+bool MainWindow::laser_pairs() const { return rig_pairs_ && rig_pairs_->active() && pairs_action_->isChecked(); }
+
+QString MainWindow::pairs_status() const {
+  if (!rig_pairs_ || rig_pairs_->pairs_taken() == 0) return laser_pairs() ? "Laser pairs: waiting for the first" : "";
+  return QString("Laser pairs%1: %2 taken, %3 pairs/s, duty %4% (limit %5%)")
+      .arg(laser_pairs() ? "" : " (off; the last is held)")
+      .arg(rig_pairs_->pairs_taken())
+      .arg(rig_pairs_->pair_rate_hz(), 0, 'f', 1)
+      .arg(100 * rig_pairs_->duty(), 0, 'f', 0)
+      .arg(100 * config_.detector.loop.laser_duty_max, 0, 'f', 0);
+}
+
+std::unique_ptr<FrameSource> MainWindow::RigCamera(std::optional<double> target_m, QString* error) {
+  std::string e;
+  if (source_.startsWith("sim:")) {
+    sim::DeviceServer* server = devices_window_->simulated_server();
+    if (options_.sim.sim_link.empty() || !server) {
+      *error = "a sim: camera needs the simulated devices (Devices > Start simulated devices)";
+      return nullptr;
+    }
+    std::unique_ptr<SimSource> camera;
+    if (target_m) {
+      // The typed distance places the synthetic target, for the camera and the sonars alike.
+      const sim::Scene target = sim::CalibrationTargetScene(*target_m);
+      server->SetScene(target);
+      camera = std::make_unique<SimSource>(target, options_.sim);
+    } else {
+      camera = OpenSimSource(source_.toStdString(), options_.sim, &e);
+    }
+    if (!camera || !camera->AttachLink(options_.sim.sim_link, &e)) {
+      *error = QString::fromStdString(e);
+      return nullptr;
+    }
+    return camera;
+  }
+  if (!source_.startsWith("v4l2:")) {
+    *error = "the source is a file; laser pairs need a camera: open v4l2:/dev/videoN, or a sim: scene with the "
+             "simulated devices";
+    return nullptr;
+  }
+  // The camera is the worker's: it lets it go, and gets it back when the rig is done.
+  worker_->Close();
+  camera_released_ = true;
+  SourceOptions options = options_.sim;
+  if (config_.devices.camera) options.camera = *config_.devices.camera;
+  options.camera.lock_exposure = true;  // two frames that differ only by the laser
+  auto camera = OpenFrameSource(source_.toStdString(), &e, options);
+  if (!camera) {
+    *error = QString::fromStdString(e);
+    ReturnCamera();
+  }
+  return camera;
+}
+
+void MainWindow::ReturnCamera() {
+  if (!camera_released_) return;
+  camera_released_ = false;
+  worker_->Open(source_.toStdString(), options_.sim);
+}
+
+bool MainWindow::SetLaserPairs(bool on, QString* error) {
+  QString e;
+  if (!on) {
+    const bool was = rig_pairs_->active();
+    rig_pairs_->Stop();  // laser off
+    pairs_action_->setChecked(false);
+    pairs_status_->setText(pairs_status());
+    if (was) ReturnCamera();
+    return true;
+  }
+  if (calibration_page_->capturing()) {
+    if (error) *error = "a calibration capture is taking pairs";
+    pairs_action_->setChecked(false);
+    return false;
+  }
+  if (label_mode_ && label_action_->isChecked()) SetLabelMode(false);
+  SetPlaying(false);
+  std::unique_ptr<FrameSource> camera = RigCamera(std::nullopt, &e);
+  if (camera && !rig_pairs_->Start(std::move(camera), 0, loop::PairTakerOptions::FromLoop(config_.detector.loop), &e))
+    ReturnCamera();
+  const bool ok = rig_pairs_->active();
+  pairs_action_->setChecked(ok);
+  if (!ok && error) *error = e;
+  if (ok) ClearError();
+  pairs_status_->setText(pairs_status());
+  return ok;
+}
+
+}  // namespace lintel
