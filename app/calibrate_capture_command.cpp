@@ -13,6 +13,7 @@
 #include "calibration/laser_calibration.h"
 #include "calibration/samples_file.h"
 #include "core/devices/serial_lookup.h"
+#include "core/loop/recorded_pairs.h"
 #include "core/loop/target_capture.h"
 #include "core/sim/calibration_target.h"
 #include "core/sim/device_server.h"
@@ -22,6 +23,93 @@ namespace lintel {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+void PrintRows(const std::vector<loop::LaserPair>& pairs, const std::vector<TargetRow>& rows) {
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const TargetRow& r = rows[i];
+    if (r.error.empty())
+      std::printf("pair %zu: row %.2f px over %d columns (%d-%d), laser on %.0f ms\n", i + 1, r.row, r.columns,
+                  r.span.first, r.span.last, pairs[i].laser_on_ms);
+    else
+      std::printf("pair %zu: no row: %s\n", i + 1, r.error.c_str());
+  }
+}
+
+// The sample from its pairs, appended with their frames; the file is unchanged on any failure.
+int AppendSample(const CliOptions& o, calibration::SamplesFile* file, const std::vector<loop::LaserPair>& pairs,
+                 const std::vector<TargetRow>& rows, const CombinedRow& combined, std::optional<double> sonar_m,
+                 const std::string& source) {
+  std::string error;
+  const std::string sonar = loop::SonarDisagreement(o.distance_m, sonar_m);
+  if (!sonar.empty()) std::cerr << "lintel: warning: " << sonar << "\n";
+
+  calibration::StoredSample s;
+  s.sample.distance_m = o.distance_m;
+  s.sample.row = combined.row;
+  s.sample.columns = combined.columns;
+  s.sonar_m = sonar_m;
+  s.source = source;
+  for (const TargetRow& r : rows)
+    if (r.error.empty()) {  // the columns the first valid pair measured
+      s.span_first = r.span.first;
+      s.span_last = r.span.last;
+      break;
+    }
+  if (auto problem = calibration::SampleProblem(s.sample, file->Plain())) {
+    std::cerr << "lintel: sample refused: " << *problem << "; " << o.append_file << " is unchanged\n";
+    return kExitCheckFailed;
+  }
+  std::vector<calibration::PairImages> frames;
+  for (const loop::LaserPair& p : pairs) frames.push_back({p.off.image, p.on.image});
+  if (!calibration::SavePairFrames(o.append_file, int(file->samples.size()) + 1, frames, &s, &error)) {
+    std::cerr << "lintel: " << error << "; " << o.append_file << " is unchanged\n";
+    return kExitCannotOpen;
+  }
+  for (size_t i = 0; i < rows.size() && i < s.pairs.size(); ++i) s.pairs[i].row = rows[i].row;
+  file->samples.push_back(s);
+  if (!calibration::SaveSamplesFile(o.append_file, *file, &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::printf("sample: %.3f m, row %.2f px (median of %d pairs), %d columns%s\n", o.distance_m, s.sample.row,
+              combined.valid, s.sample.columns,
+              sonar_m ? (", front sonar " + std::to_string(int(std::lround(*sonar_m * 100))) + " cm").c_str() : "");
+  std::printf("appended to %s (%zu samples); frames in %s.frames/\n", o.append_file.c_str(), file->samples.size(),
+              fs::path(o.append_file).filename().c_str());
+  return kExitOk;
+}
+
+// A recording's laser pairs (the target stood at --distance while it was recorded).
+int CaptureFromRecording(const CliOptions& o, const Config& config, calibration::SamplesFile* file) {
+  std::string error;
+  auto reader = loop::RecordingReader::Open(o.source, &error);
+  if (!reader) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::vector<loop::LaserPair> pairs = loop::RecordedPairs(*reader, config.detector.loop.settle_ms, 1.0, &error);
+  if (!error.empty()) std::cerr << "lintel: " << o.source << ": " << error << " (the pairs before it are used)\n";
+  if (o.capture_pairs_given && int(pairs.size()) > o.capture_pairs) pairs.resize(size_t(o.capture_pairs));
+  std::optional<ColumnSpan> span;
+  if (o.columns_first >= 0) span = ColumnSpan{o.columns_first, o.columns_last};
+  std::vector<TargetRow> rows;
+  for (const loop::LaserPair& p : pairs)
+    rows.push_back(MeasureTargetRow(ExtractStripe(p.on.image, p.off.image, config.detector.stripe), span));
+  std::printf("lintel calibrate: %zu laser pairs in %s, the target at %.3f m\n", pairs.size(), o.source.c_str(),
+              o.distance_m);
+  PrintRows(pairs, rows);
+  const CombinedRow combined = CombinePairRows(rows);
+  if (!combined.error.empty()) {
+    std::cerr << "lintel: no sample: " << (pairs.empty() ? "the recording has no laser pairs" : combined.error) << "; "
+              << o.append_file << " is unchanged\n";
+    return kExitCheckFailed;
+  }
+  return AppendSample(o, file, pairs, rows, combined, std::nullopt, o.source);
+}
+
+}  // namespace
+
 int RunCalibrateCapture(const CliOptions& o, const Config& config) {
   std::string error;
   // The file first: a samples file that cannot be read is never replaced by a new one.
@@ -30,6 +118,7 @@ int RunCalibrateCapture(const CliOptions& o, const Config& config) {
     std::cerr << "lintel: " << error << "; nothing captured, the file is unchanged\n";
     return kExitCannotOpen;
   }
+  if (o.source_given && fs::path(o.source).extension() == ".rec") return CaptureFromRecording(o, config, &*file);
   std::string spec = o.source;
   if (!o.source_given) {
     if (!config.devices.camera) {
@@ -108,14 +197,7 @@ int RunCalibrateCapture(const CliOptions& o, const Config& config) {
               o.distance_m, source->Description().c_str(), controller_port.c_str(), server ? " (simulated)" : "");
   std::fflush(stdout);
   const loop::TargetCapture c = loop::CaptureTarget(grabber, controller, options, [] { return InterruptRequested(); });
-  for (size_t i = 0; i < c.rows.size(); ++i) {
-    const TargetRow& r = c.rows[i];
-    if (r.error.empty())
-      std::printf("pair %zu: row %.2f px over %d columns (%d-%d), laser on %.0f ms\n", i + 1, r.row, r.columns,
-                  r.span.first, r.span.last, c.pairs[i].laser_on_ms);
-    else
-      std::printf("pair %zu: no row: %s\n", i + 1, r.error.c_str());
-  }
+  PrintRows(c.pairs, c.rows);
   if (!c.laser_off_at_end)
     std::cerr << "lintel: the controller did not confirm the laser off at the end; its lease switches it off "
               << int(1000 * config.devices.safety.laser_lease_s) << " ms after the last renewal\n";
@@ -123,40 +205,7 @@ int RunCalibrateCapture(const CliOptions& o, const Config& config) {
     std::cerr << "lintel: no sample: " << c.error << "; " << o.append_file << " is unchanged\n";
     return InterruptRequested() ? kExitInterrupted : kExitCheckFailed;
   }
-  const std::string sonar = loop::SonarDisagreement(o.distance_m, c.sonar_m);
-  if (!sonar.empty()) std::cerr << "lintel: warning: " << sonar << "\n";
-
-  calibration::StoredSample s;
-  s.sample.distance_m = o.distance_m;
-  s.sample.row = c.combined.row;
-  s.sample.columns = c.combined.columns;
-  s.sonar_m = c.sonar_m;
-  s.source = source->Description();
-  const ColumnSpan span = c.rows.front().span;
-  s.span_first = span.first;
-  s.span_last = span.last;
-  if (auto problem = calibration::SampleProblem(s.sample, file->Plain())) {
-    std::cerr << "lintel: sample refused: " << *problem << "; " << o.append_file << " is unchanged\n";
-    return kExitCheckFailed;
-  }
-  std::vector<calibration::PairImages> frames;
-  for (const loop::LaserPair& p : c.pairs) frames.push_back({p.off.image, p.on.image});
-  if (!calibration::SavePairFrames(o.append_file, int(file->samples.size()) + 1, frames, &s, &error)) {
-    std::cerr << "lintel: " << error << "; " << o.append_file << " is unchanged\n";
-    return kExitCannotOpen;
-  }
-  for (size_t i = 0; i < c.rows.size() && i < s.pairs.size(); ++i) s.pairs[i].row = c.rows[i].row;
-  file->samples.push_back(s);
-  if (!calibration::SaveSamplesFile(o.append_file, *file, &error)) {
-    std::cerr << "lintel: " << error << "\n";
-    return kExitCannotOpen;
-  }
-  std::printf("sample: %.3f m, row %.2f px (median of %d pairs), %d columns%s\n", o.distance_m, s.sample.row,
-              c.combined.valid, s.sample.columns,
-              c.sonar_m ? (", front sonar " + std::to_string(int(std::lround(*c.sonar_m * 100))) + " cm").c_str() : "");
-  std::printf("appended to %s (%zu samples); frames in %s.frames/\n", o.append_file.c_str(), file->samples.size(),
-              fs::path(o.append_file).filename().c_str());
-  return kExitOk;
+  return AppendSample(o, &*file, c.pairs, c.rows, c.combined, c.sonar_m, source->Description());
 }
 
 }  // namespace lintel

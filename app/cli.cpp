@@ -75,7 +75,8 @@ Commands (headless):
                       the config's camera and controller, or --source (sim:calibration
                       places the synthetic target at M, with simulated devices, or
                       --sim-link DIR); --pairs N (default 5), --columns A-B (the
-                      target's image columns; default the widest flat stripe)
+                      target's image columns; default the widest flat stripe); a
+                      recording (--source FILE.rec) gives its laser pairs instead
   verify              laser verification over a sim: scene against its ground truth
                       (--source sim:SCENE); exit 4 if anything false was verified
   sheet               contact sheet of every built-in scene: laser off, laser on, and
@@ -359,6 +360,7 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
       o.append_file = *v;
     } else if (a == "--pairs") {
       if (!(v = need(i, a))) return std::nullopt;
+      o.capture_pairs_given = true;
       if (!ParseInt(*v, &o.capture_pairs) || o.capture_pairs < 1 || o.capture_pairs > 50) {
         *error = "--pairs: expected 1 to 50 laser pairs, got '" + *v + "'";
         return std::nullopt;

@@ -49,7 +49,8 @@ std::optional<SamplesFile> LoadSamplesFile(const std::string& path, bool missing
       if (j.contains("sonar_m") && j["sonar_m"].is_number()) s.sonar_m = j["sonar_m"].get<double>();
       s.source = j.value("source", "");
       for (const json& p : j.value("pairs", json::array()))
-        s.pairs.push_back({p.at("row").get<double>(), p.value("off", ""), p.value("on", "")});
+        s.pairs.push_back({p.at("row").is_null() ? std::nan("") : p["row"].get<double>(), p.value("off", ""),
+                           p.value("on", "")});
       out.samples.push_back(std::move(s));
     }
   } catch (const std::exception& e) {
@@ -70,7 +71,8 @@ bool SaveSamplesFile(const std::string& path, const SamplesFile& file, std::stri
     if (!s.source.empty()) j["source"] = s.source;
     if (!s.pairs.empty()) {
       j["pairs"] = json::array();
-      for (const StoredPair& p : s.pairs) j["pairs"].push_back({{"row", p.row}, {"off", p.off}, {"on", p.on}});
+      for (const StoredPair& p : s.pairs)  // a pair that found no row: null
+        j["pairs"].push_back({{"row", std::isfinite(p.row) ? json(p.row) : json(nullptr)}, {"off", p.off}, {"on", p.on}});
     }
     list.push_back(j);
   }

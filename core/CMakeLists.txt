@@ -12,7 +12,7 @@ lintel_add_library(lintel_core
     thesis_stages.cpp devices/controller.cpp devices/devices_config.cpp devices/glove.cpp
     devices/glove_patterns.cpp v4l2_source.cpp laser/align.cpp laser/laser_frame.cpp laser/laser_model.cpp laser/stripe.cpp
     laser/verify.cpp loop/doorway_loop.cpp loop/doorway_memory.cpp loop/frame_grabber.cpp
-    loop/laser_account.cpp loop/loop_score.cpp loop/recording.cpp loop/tracker.cpp loop/pan_geometry.cpp loop/pair_measure.cpp loop/pair_taker.cpp loop/target_capture.cpp laser/target_row.cpp devices/serial_lookup.cpp
+    loop/laser_account.cpp loop/loop_score.cpp loop/recording.cpp loop/tracker.cpp loop/pan_geometry.cpp loop/pair_measure.cpp loop/pair_taker.cpp loop/target_capture.cpp loop/recorded_pairs.cpp laser/target_row.cpp devices/serial_lookup.cpp
   PUBLIC_DEPS lintel_util lintel_sim lintel_protocol lintel_camera Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
   PRIVATE_DEPS opencv_imgcodecs opencv_video opencv_videoio)
 

@@ -49,6 +49,16 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   pairs_->setValue(5);
   pairs_->setSuffix(" pairs");
   pairs_->setToolTip("Laser pairs per sample; the sample's row is their median");
+  first_column_ = new QSpinBox(this);
+  last_column_ = new QSpinBox(this);
+  for (QSpinBox* b : {first_column_, last_column_}) {
+    b->setRange(-1, 639);
+    b->setValue(-1);
+    b->setSpecialValueText("auto");
+    b->setToolTip("The target's image columns (px); auto: the widest flat run of the laser stripe");
+  }
+  first_column_->setObjectName("calibration-first-column");
+  last_column_->setObjectName("calibration-last-column");
   sonar_ = new QLabel(this);
   sonar_->setToolTip("The front sonar's range: a check on the typed distance (warned beyond 10%)");
   auto* open = new QPushButton("Open samples...", this);
@@ -56,6 +66,10 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   row->addWidget(new QLabel("Target at", this));
   row->addWidget(distance_);
   row->addWidget(pairs_);
+  row->addWidget(new QLabel("columns", this));
+  row->addWidget(first_column_);
+  row->addWidget(new QLabel("to", this));
+  row->addWidget(last_column_);
   row->addWidget(capture);
   row->addWidget(sonar_, 1);
   row->addWidget(open);
@@ -227,8 +241,19 @@ bool CalibrationPage::Capture(double distance_m) {
   return ok;
 }
 
+void CalibrationPage::SetTargetColumns(std::optional<ColumnSpan> span) {
+  first_column_->setValue(span ? span->first : -1);
+  last_column_->setValue(span ? span->last : -1);
+}
+
+std::optional<ColumnSpan> CalibrationPage::target_columns() const {
+  const int a = first_column_->value(), b = last_column_->value();
+  if (a < 0 || b < 0) return std::nullopt;
+  return ColumnSpan{std::min(a, b), std::max(a, b)};
+}
+
 void CalibrationPage::OnPair(const loop::LaserPair& pair) {
-  const TargetRow row = MeasureTargetRow(ExtractStripe(pair.on.image, pair.off.image, stripe_), std::nullopt);
+  const TargetRow row = MeasureTargetRow(ExtractStripe(pair.on.image, pair.off.image, stripe_), target_columns());
   capture_rows_.push_back(row);
   capture_frames_.push_back({pair.off.image, pair.on.image});
   ShowPair(pair, row);

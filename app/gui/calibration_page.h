@@ -56,6 +56,9 @@ class CalibrationPage : public QWidget {
   // The samples with their frames, as `calibrate --samples` reads them.
   bool SaveSamples(const QString& path, QString* error);
   bool LoadSamples(const QString& path, QString* error);
+  // The target's image columns (nullopt: the widest flat run of the stripe).
+  void SetTargetColumns(std::optional<ColumnSpan> span);
+  std::optional<ColumnSpan> target_columns() const;
   void DeleteSample(int row);
   void Fit();  // starts the fit on a worker thread
   bool fitting() const { return fitting_; }
@@ -100,6 +103,8 @@ class CalibrationPage : public QWidget {
   unsigned seed_ = 200;
   QDoubleSpinBox* distance_ = nullptr;
   QSpinBox* pairs_ = nullptr;
+  QSpinBox* first_column_ = nullptr;  // the target's columns; "auto": the widest flat stripe
+  QSpinBox* last_column_ = nullptr;
   QLabel* sonar_ = nullptr;
   QLabel* preview_ = nullptr;
   QPushButton* capture_button_ = nullptr;

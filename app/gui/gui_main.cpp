@@ -144,9 +144,32 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
   }
   if (o.calibration_demo) {
     CalibrationPage* page = window.calibration_page();
-    for (double d : kSimCalibrationDistances) page->Capture(d);
     if (auto* dock = window.findChild<QDockWidget*>("dock-calibration")) dock->raise();
-    page->Fit();
+    // With --sim-devices each sample is captured from laser pairs through the controller, one
+    // after the other once the controller reports; without, from the synthetic target at once.
+    auto next = std::make_shared<size_t>(0);
+    auto capture_next = [page, next] {
+      if (*next < std::size(kSimCalibrationDistances)) {
+        if (!page->Capture(kSimCalibrationDistances[(*next)++])) {
+          std::cerr << "lintel: calibration demo: " << page->message().toStdString() << "\n";
+          QApplication::exit(1);
+        }
+      } else if (*next == std::size(kSimCalibrationDistances)) {
+        ++*next;
+        page->Fit();
+      }
+    };
+    QObject::connect(page, &CalibrationPage::captureDone, &window,
+                     [capture_next] { QTimer::singleShot(0, capture_next); });
+    auto start = std::make_shared<QTimer>();
+    start->setInterval(50);
+    QObject::connect(start.get(), &QTimer::timeout, &window, [&window, page, start, capture_next, devices_wanted = o.sim_devices] {
+      // The source and the devices are still opening.
+      if (devices_wanted && (!page->rig_connected() || !window.shown())) return;
+      start->stop();
+      capture_next();
+    });
+    start->start();
     if (!o.screenshot.empty()) {
       const QString path = QString::fromStdString(o.screenshot);
       QObject::connect(page, &CalibrationPage::fitted, &window, [&window, path] {

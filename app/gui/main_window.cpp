@@ -1131,6 +1131,7 @@ bool MainWindow::StopRecording(QString* error) {
 
 void MainWindow::RecordShown() {
   if (!recorder_ || !shown_ || shown_->read.status != FrameRead::Status::kFrame) return;
+  if (shown_->pair_serial > 0) return;  // laser pairs are recorded whole (RecordPair)
   if (shown_->frame == last_recorded_frame_) return;  // a parameter change, not a new frame
   last_recorded_frame_ = shown_->frame;
   DeviceHub* hub = devices_window_->hub();

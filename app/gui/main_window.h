@@ -234,6 +234,7 @@ class MainWindow : public QMainWindow {
   int recorded_frames_ = 0, last_recorded_frame_ = -1;
   QToolButton* record_button_ = nullptr;
   void RecordShown();
+  void RecordPair(const loop::LaserPair& pair);  // both frames, with the laser as reported
   std::pair<QString, QString> video_labels_;  // the video the metrics score, and its labels file
   TuneDialog* tune_dialog_ = nullptr;
   RigPairs* rig_pairs_ = nullptr;

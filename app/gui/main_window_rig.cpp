@@ -5,6 +5,8 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "core/loop/recording.h"
+
 #include "app/devices/device_hub.h"
 #include "app/gui/calibration_page.h"
 #include "app/gui/devices_window.h"
@@ -41,6 +43,7 @@ void MainWindow::BuildRig() {
   statusBar()->addPermanentWidget(pairs_status_);
   connect(rig_pairs_, &RigPairs::pairTaken, this, [this](std::shared_ptr<const loop::LaserPair> pair) {
     if (!pairs_action_->isChecked()) return;  // a calibration capture's
+    RecordPair(*pair);
     last_pair_ = std::move(pair);
     pairs_status_->setText(pairs_status());
     Request();
@@ -62,6 +65,32 @@ void MainWindow::BuildRig() {
         if (auto scene = sim::ResolveScene(source_.mid(4).toStdString()).scene) server->SetScene(*scene);
     ReturnCamera();
   });
+}
+
+void MainWindow::RecordPair(const loop::LaserPair& pair) {
+  if (!recorder_) return;
+  DeviceHub* hub = devices_window_->hub();
+  const devices::ControllerState& c = hub->controller().state();
+  // As the pair was taken (its own clock): the off frame with the laser reported off, the
+  // report of it on settle_ms before the on frame's exposure, the on frame, the laser off again.
+  // A recording calibrates from these (`calibrate --capture --source FILE.rec`).
+  const double settle_s = config_.detector.loop.settle_ms / 1000;
+  auto step = [&](double t, std::optional<bool> laser, const loop::CameraFrame* f) {
+    loop::StepInput in;
+    in.now_s = t;
+    if (f) in.frame = loop::CameraFrame{f->time_s, recorded_frames_++, f->image.clone()};
+    in.devices.controller_ok = true;
+    in.devices.glove_ok = hub->glove_link().status == LinkStatus::kConnected;
+    in.devices.laser_on = laser;
+    in.devices.pan = c.pan.value_or(180);
+    in.devices.last_report_s = t;
+    recorder_->Step(in);
+  };
+  step(pair.off.time_s, false, &pair.off);
+  step(pair.on.time_s - settle_s, true, nullptr);
+  step(pair.on.time_s, true, &pair.on);
+  step(pair.on.time_s + 1e-3, false, nullptr);
+  record_button_->setText(QString("Stop (%1)").arg(recorded_frames_));
 }
 
 bool MainWindow::laser_pairs() const { return rig_pairs_ && rig_pairs_->active() && pairs_action_->isChecked(); }

@@ -173,7 +173,7 @@ void MainWindow::UpdatePanes() {
     range_->SetMessage(
         source_.startsWith("sim:")
             ? "laser verification is off (View)"
-            : "no laser on this source (synthetic scenes have one; run mode uses the real laser)");
+            : "no laser on this frame: Devices > Laser pairs (Ctrl+Shift+P) takes laser pairs from the camera and controller");
   }
 }
 

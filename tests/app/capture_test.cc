@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "core/laser/laser_frame.h"
+#include "core/loop/recording.h"
+#include "core/sim_source.h"
 #include "core/sim/calibration_target.h"
 #include "core/sim/device_server.h"
 
@@ -144,6 +146,60 @@ TEST_F(CaptureTest, ASamplesFileThatCannotBeReadIsNeverReplaced) {
   EXPECT_NE(c.err.find("line 1"), std::string::npos) << c.err;
   EXPECT_EQ(ReadFile(samples_), before);
   EXPECT_TRUE(server->LaserSpans().empty());  // refused before the laser was touched
+}
+
+TEST_F(CaptureTest, ARecordingWithLaserPairsCalibratesLikeTheLiveCapture) {
+  // The bench's laser pairs mode records each pair this way: off frame, the laser reported on
+  // settle_ms before the on frame, the on frame, the laser off. A frame with the laser on but
+  // not yet settled, and one with no off frame before it, are not pairs.
+  const std::string rec = (dir_ / "target.rec").string();
+  std::string error;
+  auto writer = loop::RecordingWriter::Open(rec, &error);
+  ASSERT_TRUE(writer) << error;
+  writer->Header({"{}", 0.5, "sim:calibration"});
+  SimSource target(sim::CalibrationTargetScene(1.6), {});
+  int index = 0;
+  auto step = [&](double t, bool laser, bool frame) {
+    loop::StepInput in;
+    in.now_s = t;
+    in.devices.controller_ok = true;
+    in.devices.laser_on = laser;
+    in.devices.last_report_s = t;
+    if (frame) in.frame = loop::CameraFrame{t, index, target.RenderFrame(index, laser, nullptr)}, ++index;
+    writer->Step(in);
+  };
+  double t = 1;
+  step(t, true, true);  // on, with no off frame before it
+  step(t += 0.1, false, false);
+  for (int k = 0; k < 3; ++k) {
+    step(t += 0.05, false, true);   // off frame
+    step(t += 0.03, true, false);   // reported on
+    step(t += 0.005, true, true);   // not settled (10 ms): not the partner
+    step(t += 0.03, true, true);    // the on frame
+    step(t += 0.002, false, false);
+  }
+  ASSERT_TRUE(writer->Close(&error)) << error;
+
+  const Outcome c = Lintel({"--no-gui", "calibrate", "--capture", "--distance", "1.6", "--append", samples_,
+                            "--source", rec});
+  ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
+  EXPECT_NE(c.out.find("3 laser pairs in"), std::string::npos) << c.out;
+  const auto file = nlohmann::json::parse(ReadFile(samples_));
+  ASSERT_EQ(file["samples"].size(), 1u);
+  std::string e;
+  const auto live = CaptureSimSample(1.6, 1, StripeParams{}, &e);
+  ASSERT_TRUE(live) << e;
+  EXPECT_NEAR(file["samples"][0]["row"].get<double>(), live->row, 0.05);
+  EXPECT_EQ(file["samples"][0]["pairs"].size(), 3u);
+  // A recording without pairs gives no sample and says so.
+  auto empty = loop::RecordingWriter::Open((dir_ / "none.rec").string(), &error);
+  ASSERT_TRUE(empty);
+  empty->Header({"{}", 0.5, "x"});
+  ASSERT_TRUE(empty->Close(&error));
+  const Outcome none = Lintel({"--no-gui", "calibrate", "--capture", "--distance", "2.0", "--append", samples_,
+                               "--source", (dir_ / "none.rec").string()});
+  EXPECT_EQ(none.exit_code, 4);
+  EXPECT_NE(none.err.find("no laser pairs"), std::string::npos) << none.err;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/rig_pairs.h"
 #include "core/laser/laser_frame.h"
+#include "core/loop/recorded_pairs.h"
 #include "core/sim/device_server.h"
 
 using namespace lintel;
@@ -119,6 +120,8 @@ class RigTest : public QObject {
   void LaserPairsModeShowsPairsAndTheSlidersActOnTheLastOne() {
     OpenBench();
     QString error;
+    const QString rec = dir_.filePath("pairs.rec");
+    QVERIFY2(w_->StartRecording(rec, &error), qPrintable(error));
     QVERIFY2(w_->SetLaserPairs(true, &error), qPrintable(error));
     QTRY_VERIFY_WITH_TIMEOUT(w_->shown() && w_->shown()->pair_serial > 0 && w_->shown()->laser, 20000);
     QVERIFY(w_->pairs_status().contains("pairs/s"));
@@ -141,6 +144,15 @@ class RigTest : public QObject {
     QVERIFY(w_->shown()->laser->stripe.found() < found / 2);
     QCOMPARE(w_->rig_pairs()->pairs_taken(), taken);
     QCOMPARE(server_->LaserSpans().size(), spans);
+    // The recording holds every pair, as a calibration would find them again.
+    QVERIFY2(w_->StopRecording(&error), qPrintable(error));
+    std::string e;
+    auto reader = loop::RecordingReader::Open(rec.toStdString(), &e);
+    QVERIFY2(reader, e.c_str());
+    const auto pairs = loop::RecordedPairs(*reader, w_->params().loop.settle_ms, 1.0, &e);
+    QVERIFY2(e.empty(), e.c_str());
+    QCOMPARE(int(pairs.size()), taken);
+    QVERIFY(cv::norm(pairs.back().on.image, pairs.back().off.image, cv::NORM_L1) > 1000);
     // Latched: the mode refuses to start until the stop is reset.
     QVERIFY(!w_->SetLaserPairs(true, &error));
     QVERIFY2(error.contains("Reset"), qPrintable(error));
