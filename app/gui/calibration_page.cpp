@@ -203,7 +203,8 @@ bool CalibrationPage::AddSample(const calibration::StoredSample& stored, const Q
 bool CalibrationPage::Capture(double distance_m) {
   if (capturing() || fitting_) return false;
   if (!(distance_m >= 0.3 && distance_m <= 10)) {
-    status_->setText("Sample refused: the target must be 0.3 to 10 m away (tape-measured, laser to target)");
+    status_->setText(QString("Sample refused: distance %1 m is outside 0.3 to 10 m (tape-measured, laser to target)")
+                         .arg(distance_m));
     return false;
   }
   capture_frames_.clear();
