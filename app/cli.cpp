@@ -30,7 +30,8 @@ Without --no-gui, lintel opens the tuning bench (GUI). With --no-gui it runs hea
 
 GUI options: --source SPEC or just SPEC (`lintel walk.mp4`; else the last session's), --config FILE, --preset NAME,
   --set KEY=VALUE, --frame N, --theme system|light|dark, --fresh (do not restore the
-  last session),
+  last session), --layout tune|metrics|devices|run (View > Layout), --geometry WxH (the
+  window's size, e.g. 1024x700),
   --screenshot FILE (grab the window once the first frame is painted, then exit),
   --label-mode (start in the labelling mode: the labels file beside a video, or YOLO files
   beside an image folder; Edit > Labels lists the keys),
@@ -198,6 +199,21 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
         return std::nullopt;
       }
       o.theme = *v;
+    } else if (a == "--layout") {
+      if (!(v = need(i, a))) return std::nullopt;
+      if (*v != "tune" && *v != "metrics" && *v != "devices" && *v != "run") {
+        *error = "--layout: expected tune, metrics, devices or run, got '" + *v + "'";
+        return std::nullopt;
+      }
+      o.layout = *v;
+    } else if (a == "--geometry") {
+      if (!(v = need(i, a))) return std::nullopt;
+      const auto x = v->find('x');
+      if (x == std::string::npos || !ParseInt(v->substr(0, x), &o.window_width) ||
+          !ParseInt(v->substr(x + 1), &o.window_height) || o.window_width < 640 || o.window_height < 480) {
+        *error = "--geometry: expected WxH in pixels, at least 640x480, got '" + *v + "'";
+        return std::nullopt;
+      }
     } else if (a == "--screenshot") {
       if (!(v = need(i, a))) return std::nullopt;
       o.screenshot = *v;

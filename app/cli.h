@@ -81,6 +81,8 @@ struct CliOptions {
   std::string run_scene;          // --run SCENE: open run mode and run the loop on sim:SCENE
   int start_frame = 0;            // --frame N
   std::string theme;              // --theme system|light|dark (else the saved choice)
+  std::string layout;             // --layout tune|metrics|devices|run
+  int window_width = 0, window_height = 0;  // --geometry WxH
   // eval
   std::string images_dir;
   std::string labels_dir;  // YOLO folder, or a video labels file (JSON lines)

@@ -13,12 +13,46 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QToolButton>
+#include <QLineEdit>
+#include <QMouseEvent>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "core/param_table.h"
 
 namespace lintel {
+
+namespace {
+
+// A slider whose drag moves a tenth as fast with Shift held: a 150 px slider over 255 steps
+// otherwise cannot set one value in its range (a 1 px move is nearly 2 steps).
+class FineSlider : public QSlider {
+ public:
+  using QSlider::QSlider;
+
+ protected:
+  void mousePressEvent(QMouseEvent* e) override {
+    press_x_ = e->position().x();
+    press_value_ = value();
+    QSlider::mousePressEvent(e);
+  }
+  void mouseMoveEvent(QMouseEvent* e) override {
+    if (!(e->modifiers() & Qt::ShiftModifier) || !isSliderDown() || width() <= 0) {
+      QSlider::mouseMoveEvent(e);
+      return;
+    }
+    const double per_px = double(maximum() - minimum()) / width();
+    setSliderPosition(press_value_ + int(std::lround((e->position().x() - press_x_) * per_px / 10)));
+  }
+
+ private:
+  double press_x_ = 0;
+  int press_value_ = 0;
+};
+
+QString Unit(const ParamSpec& spec) { return QString::fromUtf8(spec.unit.data(), qsizetype(spec.unit.size())); }
+
+}  // namespace
 
 struct ParamPanel::Row {
   const ParamSpec* spec = nullptr;
@@ -28,6 +62,9 @@ struct ParamPanel::Row {
   QCheckBox* check = nullptr;
   QComboBox* combo = nullptr;
   QToolButton* reset = nullptr;
+  QWidget* field = nullptr;
+  QGroupBox* group = nullptr;
+  QString haystack;  // key, name and help, lower case, for the search box
   double value = 0;
   double drag_start = 0;  // value when the slider was pressed
   int ToSlider(double v) const { return int(std::lround((v - spec->min) / spec->step)); }
@@ -53,6 +90,19 @@ void ParamPanel::Build() {
   top->addWidget(save);
   top->addWidget(reset_all);
   outer->addLayout(top);
+  auto* filter_row = new QHBoxLayout();
+  search_ = new QLineEdit(this);
+  search_->setObjectName("param-search");
+  search_->setPlaceholderText("Search parameters (name, key or help)");
+  search_->setClearButtonEnabled(true);
+  changed_only_ = new QCheckBox("Changed only", this);
+  changed_only_->setObjectName("changed-only");
+  changed_only_->setToolTip("Show only the parameters that differ from the default preset");
+  filter_row->addWidget(search_, 1);
+  filter_row->addWidget(changed_only_);
+  outer->addLayout(filter_row);
+  connect(search_, &QLineEdit::textChanged, this, &ParamPanel::Filter);
+  connect(changed_only_, &QCheckBox::toggled, this, &ParamPanel::Filter);
   connect(presets_, &QComboBox::activated, this,
           [this](int i) { emit presetRequested(presets_->itemText(i)); });
   connect(save, &QPushButton::clicked, this, &ParamPanel::savePresetRequested);
@@ -64,11 +114,21 @@ void ParamPanel::Build() {
   auto* groups = new QVBoxLayout(inner);
   QString group;
   QFormLayout* form = nullptr;
+  QGroupBox* box = nullptr;
+  // One label column wide enough for the longest name in bold with its "changed" dot, so a
+  // changed parameter never shifts the sliders.
+  QFont bold = font();
+  bold.setBold(true);
+  int label_width = 0;
+  for (const ParamSpec& spec : ParamTable()) {
+    const QString key = QString::fromUtf8(spec.key.data(), qsizetype(spec.key.size()));
+    label_width = std::max(label_width, QFontMetrics(bold).horizontalAdvance("\u25CF " + key.mid(key.indexOf('.') + 1)));
+  }
   for (const ParamSpec& spec : ParamTable()) {
     const QString g = QString::fromUtf8(spec.Group().data(), qsizetype(spec.Group().size()));
     if (g != group) {
       group = g;
-      auto* box = new QGroupBox(g, inner);
+      box = new QGroupBox(g, inner);
       form = new QFormLayout(box);
       form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
       groups->addWidget(box);
@@ -79,6 +139,8 @@ void ParamPanel::Build() {
     rows_.insert(key, row);
     const QString name = key.mid(key.indexOf('.') + 1);
     row->name = new QLabel(name, inner);
+    row->name->setFixedWidth(label_width + 4);
+    row->group = box;
     QString tip = QString::fromUtf8(spec.help.data(), qsizetype(spec.help.size())) + "\n\n" + key +
                   "\ndefault " + QString::fromStdString(spec.Format(spec.default_value)) +
                   ", thesis " + QString::fromStdString(spec.Format(spec.thesis_value));
@@ -86,9 +148,16 @@ void ParamPanel::Build() {
       tip += QString("\nrange %1 to %2 %3")
                  .arg(spec.min)
                  .arg(spec.max)
-                 .arg(QString::fromUtf8(spec.unit.data(), qsizetype(spec.unit.size())));
+                 .arg(Unit(spec));
+    if (Unit(spec) == "px240")
+      tip += "\npx240: pixels of the 320x240 image the detector works on (half the camera's 640x480;"
+             " 1 px240 = 2 camera pixels)";
+    if (row->slider || spec.type == ParamType::kInt || spec.type == ParamType::kDouble)
+      tip += "\nDrag with Shift held for fine steps";
     row->name->setToolTip(tip);
+    row->haystack = (key + " " + name + " " + QString::fromUtf8(spec.help.data(), qsizetype(spec.help.size()))).toLower();
     auto* field = new QWidget(inner);
+    row->field = field;
     auto* h = new QHBoxLayout(field);
     h->setContentsMargins(0, 0, 0, 0);
     if (spec.type == ParamType::kBool) {
@@ -106,7 +175,8 @@ void ParamPanel::Build() {
       connect(row->combo, &QComboBox::currentIndexChanged, this,
               [this, row](int i) { Emit(*row, i, true); });
     } else {
-      row->slider = new QSlider(Qt::Horizontal, field);
+      row->slider = new FineSlider(Qt::Horizontal, field);
+      row->slider->setToolTip(row->name->toolTip());
       row->slider->setObjectName("slider:" + key);
       row->slider->setRange(0, row->ToSlider(spec.max));
       row->spin = new QDoubleSpinBox(field);
@@ -181,11 +251,31 @@ void ParamPanel::Show(Row& row, double value) {
   const QString name = key.mid(key.indexOf('.') + 1);
   row.name->setText(changed ? "\u25CF " + name : name);
   row.reset->setEnabled(changed);
+  if (changed_only_ && changed_only_->isChecked()) Filter();
 }
 
 void ParamPanel::SetParams(const DetectorParams& params) {
   shown_ = params;
   for (Row* row : rows_) Show(*row, row->spec->get(params));
+}
+
+void ParamPanel::Filter() {
+  const QStringList words = search_->text().toLower().split(' ', Qt::SkipEmptyParts);
+  QHash<QGroupBox*, bool> any;
+  for (Row* row : rows_) {
+    bool show = !changed_only_->isChecked() || row->value != row->spec->default_value;
+    for (const QString& w : words) show = show && row->haystack.contains(w);
+    row->name->setVisible(show);
+    row->field->setVisible(show);
+    any[row->group] = any.value(row->group) || show;
+  }
+  for (auto it = any.begin(); it != any.end(); ++it) it.key()->setVisible(it.value());
+}
+
+int ParamPanel::visible_rows() const {
+  int n = 0;
+  for (Row* row : rows_) n += !row->field->isHidden();
+  return n;
 }
 
 void ParamPanel::SetUserPresets(const QStringList& names) {

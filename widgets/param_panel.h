@@ -10,7 +10,9 @@
 
 #include "core/params.h"
 
+class QCheckBox;
 class QComboBox;
+class QLineEdit;
 class QLabel;
 
 namespace lintel {
@@ -26,6 +28,9 @@ class ParamPanel : public QWidget {
   // Names in the preset list after the built-in ones.
   void SetUserPresets(const QStringList& names);
   QComboBox* preset_box() const { return presets_; }
+  // Rows shown by the search box and the "changed only" filter.
+  void Filter();
+  int visible_rows() const;
 
  signals:
   void liveChange(const QString& key, double value);  // apply now, no undo step
@@ -41,6 +46,8 @@ class ParamPanel : public QWidget {
   void Show(Row& row, double value);
   QHash<QString, Row*> rows_;
   QComboBox* presets_ = nullptr;
+  QLineEdit* search_ = nullptr;
+  QCheckBox* changed_only_ = nullptr;
   DetectorParams shown_;
 };
 

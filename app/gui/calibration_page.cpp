@@ -63,20 +63,24 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   sonar_->setToolTip("The front sonar's range: a check on the typed distance (warned beyond 10%)");
   auto* open = new QPushButton("Open samples...", this);
   auto* save_samples = new QPushButton("Save samples...", this);
+  // Two rows, so the page fits the right column of a 1024 px wide window.
   row->addWidget(new QLabel("Target at", this));
   row->addWidget(distance_);
   row->addWidget(pairs_);
-  row->addWidget(new QLabel("columns", this));
-  row->addWidget(first_column_);
-  row->addWidget(new QLabel("to", this));
-  row->addWidget(last_column_);
   row->addWidget(capture);
   row->addWidget(sonar_, 1);
-  row->addWidget(open);
-  row->addWidget(save_samples);
   v->addLayout(row);
+  auto* row2 = new QHBoxLayout();
+  row2->addWidget(new QLabel("Target columns", this));
+  row2->addWidget(first_column_);
+  row2->addWidget(new QLabel("to", this));
+  row2->addWidget(last_column_);
+  row2->addStretch(1);
+  row2->addWidget(open);
+  row2->addWidget(save_samples);
+  v->addLayout(row2);
   preview_ = new QLabel(this);
-  preview_->setMinimumSize(320, 120);
+  preview_->setMinimumSize(160, 90);
   preview_->setMaximumHeight(240);
   preview_->setAlignment(Qt::AlignCenter);
   preview_->setText("The last laser pair and the stripe it measured show here");
@@ -113,8 +117,8 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   auto* charts = new QHBoxLayout();
   auto* rc = new QChartView(this);
   auto* sc = new QChartView(this);
-  rc->setMinimumHeight(180);
-  sc->setMinimumHeight(180);
+  rc->setMinimumHeight(110);
+  sc->setMinimumHeight(110);
   residual_chart_ = rc;
   sigma_chart_ = sc;
   charts->addWidget(rc);
@@ -124,6 +128,7 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   text_->setReadOnly(true);
   text_->setFont(QFont("monospace"));
   text_->setMaximumHeight(170);
+  text_->setMinimumHeight(50);
   v->addWidget(text_);
   connect(capture, &QPushButton::clicked, this, [this] { Capture(distance_->value()); });
   connect(open, &QPushButton::clicked, this, [this] {

@@ -53,6 +53,9 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
         },
         Qt::SingleShotConnection);
   }
+  if (o.window_width > 0) window.resize(o.window_width, o.window_height);
+  if (!o.layout.empty()) window.ApplyLayout(QString::fromStdString(o.layout));
+  if (o.window_width > 0) window.resize(o.window_width, o.window_height);  // the layout may allow it now
   window.show();
   DevicesWindow* devices = window.devices_window();
   if (o.sim_devices) {
@@ -61,6 +64,7 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
   }
   if (!o.run_scene.empty()) {
     RunWindow* run = window.run_window();
+    if (o.window_width > 0) run->resize(o.window_width, o.window_height);
     run->show();
     QString error;
     if (!run->StartLive(QString::fromStdString(o.run_scene), o.screenshot.empty() ? 0 : 12, &error)) {
@@ -87,6 +91,7 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
   }
   if (!o.devices_tab.empty()) {
     devices->ShowTab(QString::fromStdString(o.devices_tab));
+    if (o.window_width > 0) devices->resize(o.window_width, o.window_height);
     devices->show();
     if (!o.screenshot.empty()) {
       // Reports arrive at 20 Hz; a second and a half fills the sonars and the packet log.

@@ -20,6 +20,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QScrollArea>
 #include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
@@ -62,6 +63,16 @@
 
 namespace lintel {
 namespace {
+
+// A dock's page in a scroll area: a tall page scrolls instead of making the window taller
+// than a 700 px screen.
+QScrollArea* Scrolled(QWidget* page) {
+  auto* area = new QScrollArea;
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  area->setWidget(page);
+  return area;
+}
 
 double Ms(SteadyTime a, SteadyTime b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -207,6 +218,10 @@ void MainWindow::BuildPanes() {
 }
 
 void MainWindow::BuildTransport(QWidget* parent) {
+  // The timeline has a row of its own, full width, so the buttons never squeeze it.
+  auto* timeline_row = new QWidget(parent);
+  auto* th = new QHBoxLayout(timeline_row);
+  th->setContentsMargins(0, 0, 0, 0);
   auto* bar = new QWidget(parent);
   auto* h = new QHBoxLayout(bar);
   h->setContentsMargins(0, 0, 0, 0);
@@ -229,33 +244,35 @@ void MainWindow::BuildTransport(QWidget* parent) {
   button("+10", "Forward 10 frames (Shift+Right)", [this] { Step(10); });
   button("+100", "Forward 100 frames (Page Down)", [this] { Step(100); });
   button(">|", "Last frame (End)", [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
-  timeline_ = new QSlider(Qt::Horizontal, bar);
+  timeline_ = new QSlider(Qt::Horizontal, timeline_row);
   timeline_->setObjectName("timeline");
   timeline_->setFocusPolicy(Qt::NoFocus);
-  h->addWidget(timeline_, 1);
+  timeline_->setMinimumWidth(200);
+  th->addWidget(timeline_, 1);
+  h->addStretch(1);
   connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
     if (v != frame_) GoToFrame(v);
   });
-  goto_ = new QSpinBox(bar);
+  goto_ = new QSpinBox(timeline_row);
   goto_->setObjectName("goto");
   goto_->setToolTip("Go to frame N");
   goto_->setKeyboardTracking(false);
   connect(goto_, &QSpinBox::valueChanged, this, [this](int v) {
     if (v != frame_) GoToFrame(v);
   });
-  h->addWidget(goto_);
-  frame_label_ = new QLabel(bar);
-  h->addWidget(frame_label_);
-  speed_ = new QComboBox(bar);
+  th->addWidget(goto_);
+  frame_label_ = new QLabel(timeline_row);
+  th->addWidget(frame_label_);
+  speed_ = new QComboBox(timeline_row);
   speed_->setToolTip("Playback speed");
   for (const char* s : {"0.25x", "0.5x", "1x", "2x", "4x", "max"}) speed_->addItem(s);
   speed_->setCurrentText("1x");
   connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
     if (playing_) SetPlaying(true);
   });
-  h->addWidget(speed_);
-  loop_ = new QCheckBox("Loop", bar);
-  h->addWidget(loop_);
+  th->addWidget(speed_);
+  loop_ = new QCheckBox("Loop", timeline_row);
+  th->addWidget(loop_);
   record_button_ = button("Record", "Record what is shown, with the devices' state, to a .rec file (Ctrl+Shift+R)", [this] {
     QString error;
     if (recording()) {
@@ -270,6 +287,7 @@ void MainWindow::BuildTransport(QWidget* parent) {
   record_button_->setObjectName("record");
   record_button_->setCheckable(true);
   record_button_->setFocusPolicy(Qt::NoFocus);
+  parent->layout()->addWidget(timeline_row);
   parent->layout()->addWidget(bar);
 }
 
@@ -330,7 +348,7 @@ void MainWindow::BuildDocks() {
   auto* metrics_dock = new QDockWidget("Metrics", this);
   metrics_dock->setObjectName("dock-metrics");
   metrics_ = new MetricsPanel(metrics_dock);
-  metrics_dock->setWidget(metrics_);
+  metrics_dock->setWidget(Scrolled(metrics_));
   addDockWidget(Qt::RightDockWidgetArea, metrics_dock);
   connect(metrics_, &MetricsPanel::jumpTo, this, [this](const QString& spec, int index) {
     if (spec == source_) {
@@ -387,7 +405,7 @@ void MainWindow::BuildDocks() {
   auto* cal = new QDockWidget("Calibration", this);
   cal->setObjectName("dock-calibration");
   calibration_page_ = new CalibrationPage(cal);
-  cal->setWidget(calibration_page_);
+  cal->setWidget(Scrolled(calibration_page_));
   addDockWidget(Qt::RightDockWidgetArea, cal);
   tabifyDockWidget(params, cal);
   tabifyDockWidget(params, metrics_dock);
@@ -415,6 +433,9 @@ void MainWindow::BuildDocks() {
   timing_->setHorizontalHeaderLabels({"stage", "ms"});
   timing_->verticalHeader()->hide();
   timing_->horizontalHeader()->setStretchLastSection(true);
+  // Whole stage names on one line each: the name column fits its longest.
+  timing_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  timing_->setWordWrap(false);
   timing_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   timing->setWidget(timing_);
   addDockWidget(Qt::LeftDockWidgetArea, timing);
@@ -427,13 +448,14 @@ void MainWindow::BuildDocks() {
   bookmark_list_ = new QListWidget(box);
   bookmark_list_->setObjectName("bookmarks");
   v->addWidget(bookmark_list_, 1);
-  auto* row = new QHBoxLayout();
+  // Two rows of buttons: the column stays narrow enough for a 1024 px wide screen.
+  auto* row = new QGridLayout();
   auto* add = new QPushButton("Add...", box);
   auto* remove = new QPushButton("Remove", box);
   auto* exp = new QPushButton("Export...", box);
-  row->addWidget(add);
-  row->addWidget(remove);
-  row->addWidget(exp);
+  row->addWidget(add, 0, 0);
+  row->addWidget(remove, 0, 1);
+  row->addWidget(exp, 1, 0, 1, 2);
   v->addLayout(row);
   marks->setWidget(box);
   addDockWidget(Qt::LeftDockWidgetArea, marks);
@@ -599,6 +621,10 @@ void MainWindow::BuildMenus() {
   });
 
   QMenu* view = menuBar()->addMenu("&View");
+  QMenu* layouts = view->addMenu("&Layout");
+  for (const auto& [name, label] : {std::pair{"tune", "&Tune (parameters, timing)"}, std::pair{"metrics", "&Metrics"},
+                                    std::pair{"devices", "&Devices"}, std::pair{"run", "&Run"}})
+    layouts->addAction(label, this, [this, n = QString(name)] { ApplyLayout(n); });
   view->addAction("&Fit", QKeySequence(Qt::Key_F), this, [this] { sync_->Fit(panes_[0]->size()); });
   view->addAction("&1:1", QKeySequence(Qt::Key_1), this, [this] { sync_->OneToOne(); });
   view->addAction("Zoom &in", QKeySequence::ZoomIn, this,
@@ -956,6 +982,8 @@ void MainWindow::UpdateTiming() {
   put("slider to repaint (median)", Median(latencies_));
   const double interval = Median(intervals_);
   put("frames per second", interval > 0 ? 1000.0 / interval : 0, 1);
+  // Paused, the rate of the last playback would count down as nothing new arrives: say so.
+  if (!playing_) timing_->item(row - 1, 1)->setText("paused");
 }
 
 // --- parameters and configuration ---------------------------------------------------------

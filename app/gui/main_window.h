@@ -94,6 +94,9 @@ class MainWindow : public QMainWindow {
   bool StopRecording(QString* error);
   bool recording() const { return recorder_ != nullptr; }
   int recorded_frames() const { return recorded_frames_; }
+  // View > Layout: "tune" (parameters and timing), "metrics" (the metrics panel beside the
+  // parameters), "devices" (the device panels and the range pane), "run" (run mode).
+  void ApplyLayout(const QString& name);
   // Laser pairs (Devices > Laser pairs, Ctrl+Shift+P): with the controller connected and a
   // camera source (v4l2:, or sim: linked to the simulated devices), laser-off/laser-on pairs
   // taken the loop's way and shown live: the stripe on Original, the range dock, verdicts on

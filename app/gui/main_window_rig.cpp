@@ -1,5 +1,6 @@
 // The main window's rig: laser pairs mode and the calibration page's camera.
 #include <QAction>
+#include <QDockWidget>
 #include <QLabel>
 #include <QStatusBar>
 #include <QToolBar>

@@ -130,7 +130,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   chart->legend()->setAlignment(Qt::AlignBottom);
   chart_ = new QChartView(chart, this);
   chart_->setRenderHint(QPainter::Antialiasing);
-  chart_->setMinimumHeight(280);
+  chart_->setMinimumHeight(200);
   layout->addWidget(chart_, 2);
 
   layout->addWidget(new QLabel("Missed doors and false positives (click to show):", this));

@@ -48,6 +48,13 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   state_ = new QLabel;
   state_->setObjectName("run-state");
   state_->setStyleSheet("font-size: 16pt; font-weight: bold");
+  {  // room for the longest state name in the style sheet's font, whatever is shown first
+    QFont f = state_->font();
+    f.setPointSize(16);
+    f.setBold(true);
+    state_->setMinimumWidth(QFontMetrics(f).horizontalAdvance("VERIFY") + 24);
+    state_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  }
   bar->addWidget(state_);
   top->addLayout(bar);
 
@@ -56,9 +63,16 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   auto* lv = new QVBoxLayout(left);
   lv->setContentsMargins(0, 0, 0, 0);
   image_ = new QLabel;
-  image_->setMinimumSize(480, 360);
+  image_->setMinimumSize(320, 240);
   image_->setAlignment(Qt::AlignCenter);
   lv->addWidget(image_, 1);
+  auto* legend = new QLabel(
+      "<span style='color:#28c85a'>&#9632;</span> verified &nbsp; <span style='color:#dc463c'>&#9632;</span> refused "
+      "&nbsp; <span style='color:#fac828'>&#9632;</span> not verified yet &nbsp; dashed: not seen this frame &nbsp; "
+      "dotted: the box just measured &nbsp; #track, frames tracked, confidence");
+  legend->setObjectName("run-legend");
+  legend->setWordWrap(true);
+  lv->addWidget(legend);
   auto* step = new QHBoxLayout;
   slider_ = new QSlider(Qt::Horizontal);
   slider_->setObjectName("run-frame");
@@ -86,6 +100,10 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   rv->addWidget(new QLabel("Decisions (up to this frame)"));
   decisions_ = new QListWidget;
   decisions_->setObjectName("run-decisions");
+  // Whole lines, wrapped: a decision cut at the right edge says nothing.
+  decisions_->setWordWrap(true);
+  decisions_->setTextElideMode(Qt::ElideNone);
+  decisions_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   rv->addWidget(decisions_, 2);
   rv->addWidget(new QLabel("Packets since the previous frame"));
   packets_ = new QListWidget;
@@ -97,6 +115,7 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   split->addWidget(right);
   split->setStretchFactor(0, 3);
   split->setStretchFactor(1, 2);
+  right->setMinimumWidth(280);  // the decisions stay readable beside the image
   top->addWidget(split, 1);
   resize(1280, 800);
 
@@ -268,13 +287,27 @@ QImage RunWindow::Render(const RunStep& s) const {
   f.setPointSize(11);
   f.setBold(true);
   p.setFont(f);
+  std::vector<QRectF> labels;  // placed so far: a label that would cover one moves down
   for (const auto& t : s.tracks) {
     const QColor c = t.verified ? QColor(40, 200, 90) : t.failures ? QColor(220, 70, 60) : QColor(250, 200, 40);
     p.setPen(QPen(c, t.missed ? 1 : 3, t.missed ? Qt::DashLine : Qt::SolidLine));
     p.drawRect(QRectF(t.box.x, t.box.y, t.box.width, t.box.height));
-    // Identity, frames tracked and confidence (smoothed score x persistence).
-    p.drawText(QPointF(t.box.x + 3, t.box.y + 16),
-               QString("#%1 %2f %3").arg(t.id).arg(t.hits).arg(loop::Confidence(t, loop_params_), 0, 'f', 2));
+    // Identity, frames tracked and confidence (smoothed score x persistence), on a dark plate.
+    const QString text = QString("#%1 %2f %3").arg(t.id).arg(t.hits).arg(loop::Confidence(t, loop_params_), 0, 'f', 2);
+    QRectF r = p.fontMetrics().boundingRect(text).toRectF().adjusted(-3, -1, 3, 1);
+    r.moveTopLeft(QPointF(t.box.x, t.box.y));
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const QRectF& o : labels)
+        if (r.intersects(o)) {
+          r.moveTop(o.bottom() + 1);
+          moved = true;
+        }
+    }
+    labels.push_back(r);
+    p.fillRect(r, QColor(0, 0, 0, 170));
+    p.setPen(c);
+    p.drawText(r, Qt::AlignCenter, text);
   }
   if (s.verification) {
     p.setPen(QPen(s.verification->verified ? QColor(40, 200, 90) : QColor(220, 70, 60), 2, Qt::DotLine));

@@ -4,8 +4,15 @@
 #include "app/gui/devices_window.h"
 #include "widgets/image_view.h"
 #include "app/gui/main_window.h"
+#include "app/gui/run_window.h"
 
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QLayout>
 #include <QDir>
+#include <QLineEdit>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -250,6 +257,82 @@ class MainWindowTest : public QObject {
       QVERIFY(std::abs(b[0].toDouble() - gui[size_t(i)].x) < 0.01);
       QVERIFY(std::abs(b[3].toDouble() - (gui[size_t(i)].y + gui[size_t(i)].height)) < 0.01);
     }
+  }
+
+  void everyLayoutFitsA1024By700ScreenWithTheTimelineWhole() {
+    MainWindow w(Options());
+    w.show();
+    w.OpenSource("sim:corridor");
+    QVERIFY(WaitShown(w, 0));
+    auto* timeline = w.findChild<QSlider*>("timeline");
+    QVERIFY(timeline);
+    for (const QString layout : {"tune", "metrics"}) {
+      w.resize(1024, 700);
+      w.ApplyLayout(layout);
+      w.resize(1024, 700);
+      QCoreApplication::processEvents();
+      QVERIFY2(w.minimumSizeHint().width() <= 1024 && w.minimumSizeHint().height() <= 700,
+               qPrintable(QString("%1: %2x%3").arg(layout).arg(w.minimumSizeHint().width()).arg(w.minimumSizeHint().height())));
+      QCOMPARE(w.width(), 1024);
+      QVERIFY2(timeline->width() >= 200, qPrintable(QString::number(timeline->width())));
+    }
+    w.ApplyLayout("devices");
+    QVERIFY(w.devices_window()->isVisible());
+    QVERIFY(w.devices_window()->minimumSizeHint().width() <= 1024 && w.devices_window()->minimumSizeHint().height() <= 700);
+    w.ApplyLayout("run");
+    QVERIFY(w.run_window()->isVisible());
+    QVERIFY(w.run_window()->minimumSizeHint().width() <= 1024 && w.run_window()->minimumSizeHint().height() <= 700);
+  }
+
+  void theParameterPanelFiltersAndShiftDragsInFineSteps() {
+    MainWindow w(Options());
+    ParamPanel* panel = w.param_panel();
+    const int all = panel->visible_rows();
+    auto* search = panel->findChild<QLineEdit*>("param-search");
+    search->setText("max_gap");
+    QCOMPARE(panel->visible_rows(), 2);  // vertical.max_gap and horizontal.max_gap
+    search->setText("");
+    QCOMPARE(panel->visible_rows(), all);
+    w.SetParam("vertical.edge_threshold", 30);
+    panel->findChild<QCheckBox*>("changed-only")->setChecked(true);
+    QCOMPARE(panel->visible_rows(), 1);
+    panel->findChild<QCheckBox*>("changed-only")->setChecked(false);
+    // A changed parameter's name is bold with a dot, in a column of fixed width: no slider moves.
+    auto* slider = panel->findChild<QSlider*>("slider:vertical.edge_threshold");
+    auto* other = panel->findChild<QSlider*>("slider:vertical.hough_min_votes");
+    QVERIFY(slider && other);
+    w.resize(1600, 1000);
+    w.show();
+    QCoreApplication::processEvents();
+    const int x = other->mapTo(panel, QPoint(0, 0)).x();
+    w.SetParam("vertical.hough_min_votes", 60);
+    QCoreApplication::processEvents();
+    QCOMPARE(other->mapTo(panel, QPoint(0, 0)).x(), x);
+    // A 40 px drag with Shift held moves a tenth as far as without.
+    auto drag = [&](Qt::KeyboardModifiers mods) {
+      const int start = slider->value();
+      QStyleOptionSlider opt;
+      opt.initFrom(slider);
+      opt.orientation = slider->orientation();
+      opt.minimum = slider->minimum();
+      opt.maximum = slider->maximum();
+      opt.sliderPosition = opt.sliderValue = start;
+      const QPoint handle =
+          slider->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider).center();
+      QMouseEvent press(QEvent::MouseButtonPress, handle, slider->mapToGlobal(handle), Qt::LeftButton, Qt::LeftButton, mods);
+      QApplication::sendEvent(slider, &press);
+      const QPoint to = handle + QPoint(40, 0);
+      QMouseEvent move(QEvent::MouseMove, to, slider->mapToGlobal(to), Qt::NoButton, Qt::LeftButton, mods);
+      QApplication::sendEvent(slider, &move);
+      QMouseEvent release(QEvent::MouseButtonRelease, to, slider->mapToGlobal(to), Qt::LeftButton, Qt::NoButton, mods);
+      QApplication::sendEvent(slider, &release);
+      return slider->value() - start;
+    };
+    const int coarse = drag(Qt::NoModifier);
+    w.SetParam("vertical.edge_threshold", 30);
+    const int fine = drag(Qt::ShiftModifier);
+    QVERIFY2(coarse >= 20 && fine >= 1 && fine * 5 <= coarse,
+             qPrintable(QString("coarse %1, fine %2").arg(coarse).arg(fine)));
   }
 
   void aClickOnAPaneGivesTheArrowKeysBackToTheTransport() {
