@@ -21,6 +21,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
@@ -71,6 +72,9 @@ QScrollArea* Scrolled(QWidget* page) {
   area->setWidgetResizable(true);
   area->setFrameShape(QFrame::NoFrame);
   area->setWidget(page);
+  // Only vertically: a page cut at the right says nothing; its width is the dock's minimum.
+  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  area->setMinimumWidth(page->minimumSizeHint().width() + area->verticalScrollBar()->sizeHint().width());
   return area;
 }
 
