@@ -239,6 +239,10 @@ Report Calibrate(const std::vector<Sample>& samples, const Options& o) {
   if (inv3(c.covariance, &info)) {
     double best_z = 0, best = 1e9;
     for (double z = 0.6; z <= 4.01; z += 0.1) {
+      // A distance already sampled (within 15 cm) is not a suggestion.
+      bool taken = false;
+      for (const Sample& s : samples) taken = taken || std::abs(s.distance_m - z) < 0.15;
+      if (taken) continue;
       std::array<double, 9> m = info;
       const auto j = grad(z);
       for (int a = 0; a < 3; ++a)
@@ -249,17 +253,18 @@ Report Calibrate(const std::vector<Sample>& samples, const Options& o) {
       for (double q = 1.0; q <= 3.0; q += 0.25) worst = std::max(worst, trial.SigmaZ(q));
       if (worst < best) best = worst, best_z = z;
     }
-    std::snprintf(
-        buf, sizeof(buf),
-        "sample next at about %.1f m (the worst range sigma over 1-3 m would drop from %.1f to "
-        "%.1f mm)",
-        best_z,
-        [&] {
-          double w = 0;
-          for (double q = 1.0; q <= 3.0; q += 0.25) w = std::max(w, c.SigmaZ(q));
-          return w * 1000;
-        }(),
-        best * 1000);
+    double now = 0;
+    for (double q = 1.0; q <= 3.0; q += 0.25) now = std::max(now, c.SigmaZ(q));
+    // Less than a tenth better (or under 0.05 mm) is not worth another sample: say so.
+    if (best_z == 0 || now - best < std::max(0.1 * now, 0.05e-3))
+      std::snprintf(buf, sizeof(buf),
+                    "the samples cover 1-3 m well: another adds little (worst range sigma over 1-3 m %.2f mm)",
+                    now * 1000);
+    else
+      std::snprintf(buf, sizeof(buf),
+                    "sample next at about %.1f m (the worst range sigma over 1-3 m would drop from %.2f to "
+                    "%.2f mm)",
+                    best_z, now * 1000, best * 1000);
     r.hint = buf;
   }
   return r;

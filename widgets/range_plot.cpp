@@ -43,7 +43,9 @@ void RangePlot::paintEvent(QPaintEvent*) {
              "image column; forward range of the laser return");
   if (!message_.isEmpty() || !laser_) {
     p.setPen(palette().color(QPalette::Text));
-    p.drawText(plot, Qt::AlignCenter, message_.isEmpty() ? "no laser data" : message_);
+    // Wrapped inside the plot: a long message is never cut at the right edge.
+    p.drawText(plot.adjusted(8, 8, -8, -8), Qt::AlignCenter | Qt::TextWordWrap,
+               message_.isEmpty() ? "no laser data" : message_);
     return;
   }
   // Candidates: green verified, red refused, with the reason; one text line each, stacked
@@ -64,8 +66,9 @@ void RangePlot::paintEvent(QPaintEvent*) {
                                                   .arg(c.verdict.width_m, 0, 'f', 2)
                                                   .arg(c.verdict.distance_m, 0, 'f', 1)
                                             : QString::fromStdString(c.verdict.reason);
-    const QRectF where(span.left() + 2, plot.top() + 2 + line * row++,
-                       p.fontMetrics().horizontalAdvance(text) + 6, line);
+    // Inside the plot: a reason next to the right edge is moved left, not cut.
+    const qreal w = std::min<qreal>(p.fontMetrics().horizontalAdvance(text) + 6, plot.width());
+    const QRectF where(std::min(span.left() + 2, plot.right() - w), plot.top() + 2 + line * row++, w, line);
     p.fillRect(where, QColor(255, 255, 255, 200));
     p.drawText(where.adjusted(3, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, text);
   }
@@ -82,6 +85,23 @@ void RangePlot::paintEvent(QPaintEvent*) {
     const RangePoint& b = laser_->range.points[size_t(s.last)];
     p.drawLine(QPointF(X(a.column), Y(a.z)), QPointF(X(b.column), Y(b.z)));
   }
+  // Legend, top right.
+  const QString returns = "laser returns", walls = "wall segments";
+  const qreal lw = p.fontMetrics().horizontalAdvance(returns) + p.fontMetrics().horizontalAdvance(walls) + 70;
+  const QRectF legend(plot.right() - lw, plot.bottom() - line - 4, lw, line + 2);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(255, 255, 255, 210));
+  p.drawRect(legend);
+  p.setBrush(QColor(230, 40, 40));
+  p.drawEllipse(QPointF(legend.left() + 8, legend.center().y()), 3, 3);
+  p.setPen(palette().color(QPalette::Text));
+  const qreal rw = p.fontMetrics().horizontalAdvance(returns);
+  p.drawText(QPointF(legend.left() + 16, legend.center().y() + line / 3), returns);
+  p.setPen(seg);
+  const qreal sx = legend.left() + 28 + rw;
+  p.drawLine(QPointF(sx, legend.center().y()), QPointF(sx + 14, legend.center().y()));
+  p.setPen(palette().color(QPalette::Text));
+  p.drawText(QPointF(sx + 20, legend.center().y() + line / 3), walls);
 }
 
 }  // namespace lintel

@@ -86,8 +86,18 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   preview_->setText("The last laser pair and the stripe it measured show here");
   table_ = new QTableWidget(this);
   table_->setColumnCount(5);
-  table_->setHorizontalHeaderLabels(
-      {"distance m", "row px", "residual px", "residual mm", "leave-one-out mm"});
+  // Short headers that fit a narrow column, each explained in its tooltip.
+  const std::pair<const char*, const char*> headers[] = {
+      {"m", "Tape-measured distance to the target (m)"},
+      {"row px", "The stripe's row on the target: the median over its columns and pairs (px)"},
+      {"res px", "Residual: measured row minus the fitted model's (px)"},
+      {"res mm", "The residual as a range error at that distance (mm)"},
+      {"LOO mm", "Leave-one-out: the range error at that distance when the fit is made without this sample (mm)"}};
+  for (int i = 0; i < 5; ++i) {
+    auto* item = new QTableWidgetItem(headers[i].first);
+    item->setToolTip(headers[i].second);
+    table_->setHorizontalHeaderItem(i, item);
+  }
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -195,6 +205,10 @@ bool CalibrationPage::AddSample(const calibration::StoredSample& stored, const Q
   stored_.push_back(stored);
   frames_.push_back(capture_frames_);
   history_.push_back(std::nullopt);
+  // The last verdict was about the samples before this one: it goes (deleting this sample
+  // brings it back), so an old FAIL never stands beside new samples.
+  report_.reset();
+  ShowReport();
   // A new sample makes any earlier verdict stale: the fit must be run again.
   status_->setText(QString("Captured %1 m: row %2 over %3 columns%4. Fit again when the samples are in.")
                        .arg(stored.sample.distance_m)
@@ -443,12 +457,12 @@ void CalibrationPage::Plot() {
   auto* rc = static_cast<QChartView*>(residual_chart_);
   auto* sc = static_cast<QChartView*>(sigma_chart_);
   auto* residuals = new QChart();
-  residuals->setTitle("Residual against distance");
+  residuals->setTitle("Residual (mm) against distance (m)");
   residuals->legend()->hide();
   auto* points = new QScatterSeries();
   points->setMarkerSize(8);
   auto* band = new QChart();
-  band->setTitle("Range uncertainty (1 sigma)");
+  band->setTitle("Range uncertainty, 1 sigma (mm)");
   band->legend()->hide();
   auto* upper = new QLineSeries();
   auto* lower = new QLineSeries();
@@ -469,11 +483,15 @@ void CalibrationPage::Plot() {
   area->setBorderColor(QColor(60, 130, 220));
   band->addSeries(area);
   for (QChart* c : {residuals, band}) {
+    // Short axis titles with units (the chart's title says what is plotted): a narrow chart
+    // clips long ones.
     auto* x = new QValueAxis();
     x->setRange(0, 5);
-    x->setTitleText("distance (m)");
+    x->setTickCount(6);
+    x->setLabelFormat("%.0f");
+    x->setTitleText("m");
     auto* y = new QValueAxis();
-    y->setTitleText(c == residuals ? "residual (mm)" : "+- sigma (mm)");
+    y->setTitleText("mm");
     c->addAxis(x, Qt::AlignBottom);
     c->addAxis(y, Qt::AlignLeft);
     for (QAbstractSeries* s : c->series()) {
@@ -490,6 +508,9 @@ void CalibrationPage::Plot() {
                                                             report_->calibration.rms_px) *
                               1000);
     y->setRange(-lim, lim);
+    // Ticks at the data's precision: 0.25 mm reads 0.25, not 0.3.
+    y->setTickCount(5);
+    y->setLabelFormat(lim < 2 ? "%.2f" : lim < 20 ? "%.1f" : "%.0f");
   }
   rc->setChart(residuals);
   sc->setChart(band);

@@ -109,6 +109,21 @@ TEST(Calibration, BadSamplesAreExplainedAndGatesSayWhatIsMissing) {
   EXPECT_NE(text.find("FAIL  samples: 4 distances (need 6)"), std::string::npos) << text;
   EXPECT_NE(text.find("FAIL  span"), std::string::npos) << text;
   EXPECT_NE(r.hint.find("sample next at about"), std::string::npos) << r.hint;
+  // The hint never names a distance already sampled (4.2 m was, "about 4.0 m" was the old
+  // advice), nor a gain too small to see.
+  std::vector<LaserCalibration::Sample> full;
+  for (double z : kSimCalibrationDistances)
+    full.push_back(*CaptureSimSample(z, 7, MakePreset(Preset::kDefault).stripe, &error));
+  const calibration::Report all = calibration::Calibrate(full, o);
+  ASSERT_TRUE(all.accepted);
+  const auto at = all.hint.find("about ");
+  if (at != std::string::npos) {
+    const double z = std::stod(all.hint.substr(at + 6));
+    for (double d : kSimCalibrationDistances) EXPECT_GE(std::abs(z - d), 0.15) << all.hint;
+  } else {
+    EXPECT_NE(all.hint.find("cover 1-3 m well"), std::string::npos) << all.hint;
+  }
+  EXPECT_EQ(all.hint.find("from 0.1 to 0.1 mm"), std::string::npos) << all.hint;
   EXPECT_FALSE(calibration::Calibrate({}, o).solved);
 }
 
