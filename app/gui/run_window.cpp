@@ -17,6 +17,9 @@
 #include <QVBoxLayout>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
 #include "core/config.h"
 #include "core/devices/glove_patterns.h"
 #include "core/sim/scene_json.h"
@@ -37,12 +40,16 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   run_->setObjectName("run-live");
   run_->setToolTip("Runs `lintel --no-gui loop` on the scene with the simulated devices and follows it");
   auto* open = new QPushButton("Open recording...");
+  save_ = new QPushButton("Save recording as...");
+  save_->setToolTip("Keep the last run's recording (it is temporary, removed when the window closes)");
+  save_->setEnabled(false);
   follow_ = new QCheckBox("Follow");
   follow_->setChecked(true);
   bar->addWidget(new QLabel("Scene"));
   bar->addWidget(scene_);
   bar->addWidget(run_);
   bar->addWidget(open);
+  bar->addWidget(save_);
   bar->addWidget(follow_);
   bar->addStretch();
   state_ = new QLabel;
@@ -57,6 +64,11 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   }
   bar->addWidget(state_);
   top->addLayout(bar);
+  summary_ = new QLabel;
+  summary_->setObjectName("run-summary");
+  summary_->setWordWrap(true);
+  summary_->hide();
+  top->addWidget(summary_);
 
   auto* split = new QSplitter;
   auto* left = new QWidget;
@@ -130,6 +142,11 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
     QString error;
     if (!StartLive(scene_->currentText(), 0, &error)) announce_->setText(error);
   });
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, "Save the recording", "run.rec", "Lintel recordings (*.rec)");
+    QString error;
+    if (!p.isEmpty() && !SaveRecording(p, &error)) announce_->setText(error);
+  });
   connect(open, &QPushButton::clicked, this, [this] {
     const QString p = QFileDialog::getOpenFileName(this, "Open a recording", {}, "Lintel recordings (*.rec);;All files (*)");
     QString error;
@@ -140,18 +157,53 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   });
 }
 
-RunWindow::~RunWindow() { StopLive(); if (child_) child_->waitForFinished(3000); }
+RunWindow::~RunWindow() {
+  StopLive();
+  if (child_) child_->waitForFinished(3000);
+  reader_.reset();
+  if (!temp_dir_.isEmpty()) QDir(temp_dir_).removeRecursively();  // kept only if saved as
+}
+
+QString RunWindow::summary_text() const { return summary_->text(); }
+
+bool RunWindow::SaveRecording(const QString& path, QString* error) {
+  if (recording_path_.isEmpty() || !QFile::exists(recording_path_)) {
+    *error = "no finished recording to save (run first)";
+    return false;
+  }
+  const QString partial = path + ".partial";
+  QFile::remove(partial);
+  if (!QFile::copy(recording_path_, partial)) {
+    *error = "cannot write " + partial;
+    return false;
+  }
+  // rename(2) replaces an existing file in one step: a reader sees the old one or the new one.
+  if (std::rename(partial.toLocal8Bit().constData(), path.toLocal8Bit().constData()) != 0) {
+    QFile::remove(partial);
+    *error = "cannot rename " + partial + " to " + path;
+    return false;
+  }
+  announce_->setText("Recording saved to " + path);
+  return true;
+}
 
 bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) {
   StopLive();
   if (scene_->findText(scene) >= 0) scene_->setCurrentText(scene);  // the scene running is the one shown
-  const QString dir = QDir::temp().filePath(QString("lintel-run-%1").arg(QCoreApplication::applicationPid()));
+  const QString dir = QDir::temp().filePath(
+      QString("lintel-run-%1-%2").arg(QCoreApplication::applicationPid()).arg(quintptr(this), 0, 16));
   QDir().mkpath(dir);
+  temp_dir_ = dir;
   recording_path_ = dir + "/live.rec";
   log_path_ = dir + "/live.jsonl";
+  summary_path_ = dir + "/summary.json";
+  QFile::remove(summary_path_);
+  summary_->hide();
+  save_->setEnabled(false);
   QFile::remove(recording_path_ + ".partial");
   QFile::remove(recording_path_);
-  QStringList args = {"--no-gui", "loop", "--source", "sim:" + scene, "--record", recording_path_, "--log", log_path_, "--quiet"};
+  QStringList args = {"--no-gui", "loop",   "--source", "sim:" + scene, "--record", recording_path_,
+                      "--log",    log_path_, "--summary", summary_path_, "--quiet"};
   if (seconds > 0) args << "--duration" << QString::number(seconds);
   child_ = std::make_unique<QProcess>();
   child_->setProcessChannelMode(QProcess::ForwardedErrorChannel);
@@ -159,6 +211,8 @@ bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) 
     exit_code_ = code;
     run_->setText("Run");
     Poll();
+    ShowSummary();
+    save_->setEnabled(QFile::exists(recording_path_));
     emit liveFinished(code);
   });
   child_->start(runner_.isEmpty() ? QCoreApplication::applicationFilePath() : runner_, args);
@@ -174,6 +228,37 @@ bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) 
   run_->setText("Stop");
   poll_->start();
   return true;
+}
+
+void RunWindow::ShowSummary() {
+  QFile f(summary_path_);
+  if (!f.open(QIODevice::ReadOnly)) {
+    summary_->setText(QString("The run ended (exit %1) without a summary").arg(exit_code_));
+    summary_->show();
+    return;
+  }
+  const auto j = nlohmann::json::parse(f.readAll().toStdString(), nullptr, false);
+  if (j.is_discarded()) return;
+  QString text = QString("<b>Run finished</b>: %1 s, %2 frames, %3 verifications (%4 verified), %5 announcements; "
+                         "laser duty at most %6% (limit %7%)%8")
+                     .arg(j.value("seconds", 0.0), 0, 'f', 1)
+                     .arg(j.value("frames", 0))
+                     .arg(j.value("verifications", 0))
+                     .arg(j.value("verified", 0))
+                     .arg(j.value("announcements", 0))
+                     .arg(100 * j["laser"].value("duty_max", 0.0), 0, 'f', 0)
+                     .arg(100 * j["laser"].value("duty_limit", 0.0), 0, 'f', 0)
+                     .arg(j.value("faults", 0) ? QString(", %1 faults").arg(j.value("faults", 0)) : QString());
+  if (j.contains("score")) {
+    const auto& s = j["score"];
+    text += QString("; doorways passed within 3 m %1, announced %2; announcements of traps %3, of nothing %4")
+                .arg(s.value("doors_passed", 0))
+                .arg(s.value("doors_announced", 0))
+                .arg(s.value("trap_announcements", 0))
+                .arg(s.value("false_announcements", 0));
+  }
+  summary_->setText(text + ". The recording is temporary: Save recording as... keeps it.");
+  summary_->show();
 }
 
 void RunWindow::StopLive() {

@@ -62,6 +62,13 @@ class RunWindow : public QWidget {
   int shown() const { return shown_; }
   int decisions() const;  // verify, announce, state, fault and skip events so far
   QString state_text() const;
+  // The runner's summary of the last live run (duration, verifications, announcements, laser
+  // duty; on sim: the doors found and false announcements); empty until it ends.
+  QString summary_text() const;
+  // The live run's recording, kept: a copy at `path` (written beside it, then renamed). The
+  // temporary one goes when the window does.
+  bool SaveRecording(const QString& path, QString* error);
+  QString temp_dir() const { return temp_dir_; }
 
  signals:
   void stepsAdded(int count);
@@ -69,6 +76,7 @@ class RunWindow : public QWidget {
 
  private:
   void Poll();  // reads what the recording has gained
+  void ShowSummary();
   void Process(const loop::StepInput& in);
   QImage Render(const RunStep& s) const;
 
@@ -76,7 +84,7 @@ class RunWindow : public QWidget {
   QString runner_;
   bool following_ = false;
   int exit_code_ = -1;
-  QString recording_path_, log_path_;
+  QString recording_path_, log_path_, summary_path_, temp_dir_;
   std::unique_ptr<loop::RecordingReader> reader_;
   std::unique_ptr<loop::DoorwayLoop> machine_;
   LoopParams loop_params_;  // the recording's, for track confidence
@@ -95,6 +103,8 @@ class RunWindow : public QWidget {
   QLabel* image_ = nullptr;
   QLabel* state_ = nullptr;
   QLabel* announce_ = nullptr;
+  QLabel* summary_ = nullptr;
+  QPushButton* save_ = nullptr;
   QListWidget* decisions_ = nullptr;
   QListWidget* packets_ = nullptr;
   RangePlot* range_ = nullptr;

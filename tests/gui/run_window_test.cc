@@ -27,6 +27,30 @@ class RunWindowTest : public QObject {
     QVERIFY(w.decisions() > 0);
     w.ShowStep(int(w.steps().size()) - 1);
     QVERIFY(!w.state_text().isEmpty());
+    // The end says what happened, and the temporary recording can be kept.
+    QVERIFY2(w.summary_text().contains("verifications") && w.summary_text().contains("laser duty"),
+             qPrintable(w.summary_text()));
+    QTemporaryDir keep;
+    QString saved_error;
+    QVERIFY2(w.SaveRecording(keep.filePath("kept.rec"), &saved_error), qPrintable(saved_error));
+    RunWindow again;
+    QVERIFY2(again.OpenRecording(keep.filePath("kept.rec"), &saved_error), qPrintable(saved_error));
+    QCOMPARE(again.steps().size(), w.steps().size());
+  }
+
+  void TheTemporaryRecordingGoesWithTheWindow() {
+    QString dir;
+    {
+      RunWindow w;
+      w.SetRunner(LINTEL_BINARY_PATH);
+      QSignalSpy finished(&w, &RunWindow::liveFinished);
+      QString error;
+      QVERIFY2(w.StartLive("cabinet", 1, &error), qPrintable(error));
+      QVERIFY(finished.wait(30000));
+      dir = w.temp_dir();
+      QVERIFY(QFile::exists(dir + "/live.rec"));
+    }
+    QVERIFY(!QDir(dir).exists());
   }
 
   void SteppingThroughARecordingShowsTheRunnersDecisions() {
