@@ -30,8 +30,12 @@ void GloveGrid::SetSelected(int tactor) {
   update();
 }
 
+// Room for the hand's labels (fingers, wrist, thumb) when the grid is large enough to read them.
+static bool Labelled(const QWidget& w) { return std::min(w.width(), w.height()) >= 150; }
+
 QRectF GloveGrid::Cell(int tactor) const {
-  const double side = std::min(width(), height()) - 8.0;
+  const double margin = Labelled(*this) ? 2 * fontMetrics().height() + 4 : 8.0;
+  const double side = std::min(width(), height()) - margin;
   const double cell = side / 3;
   const QPointF origin((width() - side) / 2, (height() - side) / 2);
   return QRectF(origin.x() + (tactor % 3) * cell + 3, origin.y() + (tactor / 3) * cell + 3, cell - 6, cell - 6);
@@ -49,6 +53,19 @@ void GloveGrid::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing);
   p.fillRect(rect(), palette().color(QPalette::Window));
+  if (Labelled(*this)) {
+    // The back of a right hand: fingers up, wrist down, thumb on the left.
+    const QRectF grid = Cell(0).united(Cell(protocol::kTactors - 1)).adjusted(-3, -3, 3, 3);
+    const qreal line = fontMetrics().height();
+    p.setPen(palette().color(QPalette::PlaceholderText));
+    p.drawText(QRectF(grid.left(), grid.top() - line - 2, grid.width(), line), Qt::AlignCenter, "fingers");
+    p.drawText(QRectF(grid.left(), grid.bottom() + 2, grid.width(), line), Qt::AlignCenter, "wrist");
+    p.save();
+    p.translate(grid.left() - 4, grid.center().y());
+    p.rotate(-90);
+    p.drawText(QRectF(-grid.height() / 2, -line, grid.height(), line), Qt::AlignCenter, "thumb");
+    p.restore();
+  }
   for (int t = 0; t < protocol::kTactors; ++t) {
     const QRectF r = Cell(t);
     const int v = v_[size_t(t)];

@@ -176,8 +176,11 @@ void GloveEditor::RebuildList() {
   for (const auto& [name, p] : user_) list_->addItem(QString::fromStdString(name));
   for (const auto& n : builtin_) {
     auto* item = new QListWidgetItem(kBuiltinPrefix + QString::fromStdString(n.name));
-    item->setToolTip(QString::fromStdString(n.description));
-    item->setForeground(palette().color(QPalette::PlaceholderText));
+    // Read-only, not disabled: normal text, italic, and the tooltip says how to edit it.
+    item->setToolTip(QString::fromStdString(n.description) + "\n(built-in, read-only: Duplicate it to edit)");
+    QFont f = item->font();
+    f.setItalic(true);
+    item->setFont(f);
     list_->addItem(item);
   }
 }
