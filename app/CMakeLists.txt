@@ -15,7 +15,7 @@ set_target_properties(lintel_devices_qt PROPERTIES AUTOMOC ON)
 # The tuning bench (Qt 6 Widgets).
 lintel_add_library(lintel_gui_lib
   SOURCES gui/bookmarks_snapshots.cpp gui/calibration_page.cpp gui/camera_panel.cpp
-          gui/controller_panel.cpp gui/devices_window.cpp gui/glove_editor.cpp gui/gui_main.cpp
+          gui/controller_panel.cpp gui/devices_window.cpp gui/export_dialog.cpp gui/glove_editor.cpp gui/gui_main.cpp
           gui/label_mode.cpp gui/main_window.cpp gui/main_window_layout.cpp gui/main_window_rig.cpp gui/metrics_engine.cpp gui/metrics_panel.cpp gui/tune_dialog.cpp
           gui/packet_console.cpp gui/panes.cpp gui/pipeline_worker.cpp
           gui/port_picker.cpp gui/rig_pairs.cpp gui/run_window.cpp

@@ -47,6 +47,7 @@
 
 #include "app/gui/calibration_page.h"
 #include "app/gui/devices_window.h"
+#include "app/gui/export_dialog.h"
 #include "app/gui/label_mode.h"
 #include "app/gui/rig_pairs.h"
 #include "app/gui/metrics_panel.h"
@@ -545,33 +546,15 @@ void MainWindow::BuildMenus() {
       ShowError(error);
       return;
     }
-    QDialog dialog(this);
-    dialog.setWindowTitle("Run the same configuration headless");
-    auto* v = new QVBoxLayout(&dialog);
-    v->addWidget(new QLabel("This command reproduces what the bench shows:", &dialog));
+    QString warning;
     const devices::ControllerState& c = devices_window_->hub()->controller().state();
-    if ((c.pan && *c.pan != 180) || (c.tilt && *c.tilt != 90)) {
+    if ((c.pan && *c.pan != 180) || (c.tilt && *c.tilt != 90))
       // The runner starts with the pan/tilt unit where its config puts it, not where the bench left it.
-      auto* warn = new QLabel(QString("Not reproducible as it stands: the camera is panned to %1 and tilted to %2 "
-                                      "(protocol degrees); the headless run starts with the unit ahead (180, 90).")
-                                  .arg(c.pan.value_or(180))
-                                  .arg(c.tilt.value_or(90)),
-                              &dialog);
-      warn->setObjectName("export-warning");
-      warn->setWordWrap(true);
-      warn->setStyleSheet("color: #b3261e;");
-      v->addWidget(warn);
-    }
-    auto* line = new QLineEdit(command, &dialog);
-    line->setReadOnly(true);
-    line->setMinimumWidth(700);
-    v->addWidget(line);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
-    auto* copy = buttons->addButton("Copy", QDialogButtonBox::ActionRole);
-    connect(copy, &QPushButton::clicked, &dialog,
-            [command] { QApplication::clipboard()->setText(command); });
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    v->addWidget(buttons);
+      warning = QString("Not reproducible as it stands: the camera is panned to %1 and tilted to %2 "
+                        "(protocol degrees); the headless run starts with the unit ahead (180, 90).")
+                    .arg(c.pan.value_or(180))
+                    .arg(c.tilt.value_or(90));
+    ExportDialog dialog(command, QFileInfo(path).absolutePath(), warning, this);
     dialog.exec();
   });
   file->addAction("Snapshot of all panes...", QKeySequence(Qt::Key_F12), this, [this] {

@@ -29,6 +29,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "app/gui/calibration_page.h"
+#include "app/gui/export_dialog.h"
 #include "core/param_table.h"
 #include "core/result_json.h"
 #include "tests/core/test_scenes.h"
@@ -257,6 +258,17 @@ class MainWindowTest : public QObject {
       QVERIFY(std::abs(b[0].toDouble() - gui[size_t(i)].x) < 0.01);
       QVERIFY(std::abs(b[3].toDouble() - (gui[size_t(i)].y + gui[size_t(i)].height)) < 0.01);
     }
+    // Run now does the same from the dialog, in its own folder, and shows what the runner said.
+    QTemporaryDir now_dir;
+    ExportDialog dialog(command, now_dir.path(), "");
+    QSignalSpy done(&dialog, &ExportDialog::finished);
+    dialog.RunNow();
+    QVERIFY(done.wait(300000));
+    QCOMPARE(done.at(0).at(0).toInt(), 0);
+    QVERIFY2(dialog.output().contains("recall"), qPrintable(dialog.output()));
+    QFile again(now_dir.filePath("results.jsonl"));
+    QVERIFY(again.open(QIODevice::ReadOnly));
+    QCOMPARE(QString::fromUtf8(again.readAll()).split('\n', Qt::SkipEmptyParts).size(), lines.size());
   }
 
   void everyLayoutFitsA1024By700ScreenWithTheTimelineWhole() {
