@@ -364,6 +364,14 @@ void MainWindow::BuildDocks() {
     }
   });
   connect(metrics_, &MetricsPanel::tuneRequested, this, [this] { OpenTuneDialog(); });
+  connect(metrics_, &MetricsPanel::baselineRequested, this, [this](const QString& name) {
+    if (name.isEmpty()) {
+      metrics_->Unpin();
+      metrics_->SetBaseline(config_.detector);
+      return;
+    }
+    if (auto p = PresetParams(name)) metrics_->PinBaseline(*p, name);
+  });
   connect(metrics_, &MetricsPanel::attachImagesRequested, this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, "Labelled images (YOLO)");
     if (dir.isEmpty()) return;
@@ -793,7 +801,9 @@ void MainWindow::OnOpened(const OpenResult& r) {
   const QString spec = QString::fromStdString(r.spec);
   if (!r.ok) {
     // The old source (if any) stays open and usable.
-    ShowError("Cannot open " + spec + ": " + QString::fromStdString(r.error));
+    // The error usually names the path itself ("PATH: not a video"): then it is not said twice.
+    const QString why = QString::fromStdString(r.error);
+    ShowError(why.contains(spec) ? "Cannot open: " + why : "Cannot open " + spec + ": " + why);
     statusBar()->clearMessage();
     emit sourceOpened(false);
     Request();  // the worker kept the previous source; show its frame again
@@ -1085,20 +1095,20 @@ bool MainWindow::MaybeSave() {
   return true;
 }
 
-void MainWindow::LoadPreset(const QString& name) {
-  DetectorParams p;
-  if (auto builtin = PresetFromString(name.toStdString())) {
-    p = MakePreset(*builtin);
-  } else {
-    const ConfigLoad load =
-        LoadConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_);
-    if (!load.config) {
-      ShowError(QString::fromStdString(load.errors.empty() ? "cannot load preset"
-                                                           : load.errors.front()));
-      return;
-    }
-    p = load.config->detector;
+std::optional<DetectorParams> MainWindow::PresetParams(const QString& name) {
+  if (auto builtin = PresetFromString(name.toStdString())) return MakePreset(*builtin);
+  const ConfigLoad load = LoadConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_);
+  if (!load.config) {
+    ShowError(QString::fromStdString(load.errors.empty() ? "cannot load preset" : load.errors.front()));
+    return std::nullopt;
   }
+  return load.config->detector;
+}
+
+void MainWindow::LoadPreset(const QString& name) {
+  const std::optional<DetectorParams> preset = PresetParams(name);
+  if (!preset) return;
+  const DetectorParams p = *preset;
   undo_.push(new ParamsCommand<DetectorParams>("preset " + name, config_.detector, p,
                                                [this](const DetectorParams& q) { ApplyParams(q); }));
 }
@@ -1237,6 +1247,7 @@ void MainWindow::RefreshPresets() {
   for (const QFileInfo& f : QDir(PresetDir()).entryInfoList({"*.json"}, QDir::Files, QDir::Name))
     names << f.completeBaseName();
   panel_->SetUserPresets(names);
+  metrics_->SetBaselineChoices(QStringList{"default", "thesis"} + names);
 }
 
 // --- errors, recent, settings, drag and drop ------------------------------------------

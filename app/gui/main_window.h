@@ -116,6 +116,7 @@ class MainWindow : public QMainWindow {
   TuneDialog* OpenTuneDialog();  // nullptr when no set is attached
   // Loads a preset by name (built-in or saved), as one undo step.
   void LoadPreset(const QString& name);
+  std::optional<DetectorParams> PresetParams(const QString& name);  // nullopt (said) if unreadable
   const Config& config() const { return config_; }
 
   // Bookmarks and snapshots.

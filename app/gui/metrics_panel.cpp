@@ -7,6 +7,7 @@
 #include <QChartView>
 #include <QFileInfo>
 #include <QGridLayout>
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegendMarker>
@@ -69,6 +70,18 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   connect(tune_, &QPushButton::clicked, this, &MetricsPanel::tuneRequested);
   top->addWidget(tune_);
   layout->addLayout(top);
+  auto* compare_row = new QHBoxLayout;
+  compare_ = new QComboBox(this);
+  compare_->setObjectName("metrics-compare");
+  compare_->setToolTip("What the changes (+/-) are measured against: the parameters before the current undo "
+                       "step, or a preset pinned as the baseline");
+  compare_->addItem("before this step");
+  connect(compare_, &QComboBox::activated, this, [this](int i) {
+    emit baselineRequested(i == 0 ? QString() : compare_->itemText(i));
+  });
+  compare_row->addWidget(new QLabel("Compare with", this));
+  compare_row->addWidget(compare_, 1);
+  layout->addLayout(compare_row);
 
   progress_ = new QProgressBar(this);
   progress_->setTextVisible(true);
@@ -201,7 +214,33 @@ QString MetricsPanel::MetricText(const QString& name) const {
   return it == values_.end() ? QString() : it->second->text();
 }
 
+void MetricsPanel::SetBaselineChoices(const QStringList& presets) {
+  const QString current = compare_->currentText();
+  while (compare_->count() > 1) compare_->removeItem(1);
+  compare_->addItems(presets);
+  const int i = compare_->findText(current);
+  compare_->setCurrentIndex(i >= 0 ? i : 0);
+}
+
+void MetricsPanel::PinBaseline(const DetectorParams& params, const QString& name) {
+  pinned_ = false;  // so that SetBaseline below takes it
+  SetBaseline(params);
+  pinned_ = true;
+  compare_->setCurrentIndex(std::max(0, compare_->findText(name)));
+  if (!previous_ && params_ && set() && ParamValues(params) != ParamValues(*params_)) {
+    // Never evaluated: the engine runs the baseline first, then the current parameters again.
+    evaluating_baseline_ = true;
+    engine_->SetParams(params);
+  }
+}
+
+void MetricsPanel::Unpin() {
+  pinned_ = false;
+  compare_->setCurrentIndex(0);
+}
+
 void MetricsPanel::SetBaseline(const DetectorParams& params) {
+  if (pinned_) return;  // the user's baseline stays until unpinned
   baseline_ = ParamValues(params);
   const auto it = seen_.find(baseline_);
   previous_ = it == seen_.end() ? nullptr : it->second;
@@ -215,6 +254,16 @@ void MetricsPanel::OnFinished(std::shared_ptr<const MetricsResult> r) {
   const std::vector<double> key = ParamValues(r->params);
   if (seen_.size() > 16) seen_.clear();  // a bound, not a cache policy: the baseline is re-set often
   seen_[key] = r;
+  if (evaluating_baseline_ && key == baseline_) {  // the pinned baseline, known now
+    evaluating_baseline_ = false;
+    if (params_) engine_->SetParams(*params_);
+    if (current_) {
+      previous_ = r;
+      ShowMetrics();
+      ShowCurve();
+    }
+    return;
+  }
   if (baseline_.empty()) baseline_ = key;  // the first result is the first baseline
   const auto base = seen_.find(baseline_);
   previous_ = base != seen_.end() && base->second != r ? base->second : nullptr;

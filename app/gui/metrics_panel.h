@@ -17,6 +17,7 @@ class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QScatterSeries;
+class QComboBox;
 class QValueAxis;
 
 namespace lintel {
@@ -36,6 +37,13 @@ class MetricsPanel : public QWidget {
   // bench sets them when a drag or an edit starts), not whatever was computed last (a value
   // mid-drag). Results are kept per parameter set, so the baseline's is shown once known.
   void SetBaseline(const DetectorParams& params);
+  // A baseline the user pins (Compare with: a preset): changes are measured against it until
+  // Unpin(), whatever the undo steps; it is evaluated first if it never was.
+  void PinBaseline(const DetectorParams& params, const QString& name);
+  void Unpin();
+  bool pinned() const { return pinned_; }
+  // The names offered in "Compare with" after "before this step".
+  void SetBaselineChoices(const QStringList& presets);
 
   MetricsEngine* engine() { return engine_; }
   std::shared_ptr<const MetricsResult> current() const { return current_; }
@@ -52,6 +60,7 @@ class MetricsPanel : public QWidget {
   void attachImagesRequested();
   void attachSimRequested();
   void attachVideoRequested();
+  void baselineRequested(const QString& preset);  // "" = before this step
 
  private:
   void OnFinished(std::shared_ptr<const MetricsResult> r);
@@ -63,6 +72,9 @@ class MetricsPanel : public QWidget {
   std::optional<DetectorParams> params_;
   std::shared_ptr<const MetricsResult> current_, previous_;  // previous_: the baseline's result
   std::vector<double> baseline_;
+  bool pinned_ = false;
+  bool evaluating_baseline_ = false;  // the engine runs the pinned baseline; then params_ again
+  QComboBox* compare_ = nullptr;
   std::map<std::vector<double>, std::shared_ptr<const MetricsResult>> seen_;  // the last few
   QLabel* set_label_;
   QProgressBar* progress_;

@@ -12,6 +12,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <QComboBox>
 #include <QtTest>
 #include <filesystem>
 #include <fstream>
@@ -242,6 +243,37 @@ class MetricsPanelTest : public QObject {
     QVERIFY(WaitFor([&] { return panel->current()->params.vertical.edge_threshold == v0 && !panel->engine()->busy(); }));
     QVERIFY(panel->previous());
     QCOMPARE(panel->previous()->params.vertical.edge_threshold, v0 + 60);
+  }
+
+  void aPinnedPresetIsTheBaselineWhateverTheUndoSteps() {
+    MainWindow w(Options());
+    w.show();
+    w.AttachMetrics("sim:corridor", {}, 30);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr && !panel->engine()->busy(); }));
+    // "Compare with: thesis": never evaluated, so it is computed first, then the current set again.
+    auto* compare = panel->findChild<QComboBox*>("metrics-compare");
+    QVERIFY(compare && compare->findText("thesis") > 0);
+    emit panel->baselineRequested("thesis");
+    const DetectorParams thesis = MakePreset(Preset::kThesis);
+    QVERIFY(WaitFor([&] { return panel->previous() != nullptr && !panel->engine()->busy(); }));
+    QVERIFY(ParamValues(panel->previous()->params) == ParamValues(thesis));
+    QVERIFY(ParamValues(panel->current()->params) == ParamValues(w.params()));
+    QCOMPARE(compare->currentText(), QString("thesis"));
+    // A parameter step does not move a pinned baseline.
+    w.SetParam("vertical.edge_threshold", w.params().vertical.edge_threshold + 10);
+    QVERIFY(WaitFor([&] { return ParamValues(panel->current()->params) == ParamValues(w.params()) && !panel->engine()->busy(); }));
+    QVERIFY(ParamValues(panel->previous()->params) == ParamValues(thesis));
+    const double d = panel->current()->metrics.Recall() - panel->previous()->metrics.Recall();
+    QVERIFY2(panel->MetricText("recall").contains(QString("%1%2").arg(d > 0 ? "+" : "").arg(d, 0, 'f', 3)),
+             qPrintable(panel->MetricText("recall")));
+    // Back to "before this step".
+    emit panel->baselineRequested("");
+    QVERIFY(!panel->pinned());
+    w.SetParam("vertical.edge_threshold", w.params().vertical.edge_threshold + 10);
+    QVERIFY(WaitFor([&] { return ParamValues(panel->current()->params) == ParamValues(w.params()) && !panel->engine()->busy(); }));
+    QVERIFY(panel->previous());
+    QVERIFY(ParamValues(panel->previous()->params) != ParamValues(thesis));
   }
 
   void clickingAFindingShowsItsFrame() {
