@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 namespace lintel {
@@ -15,6 +16,19 @@ struct ChainPoint {
   int u;
   int v;
 };
+
+// The first column >= x in [x, end) whose byte is non-zero, or end: edge maps are mostly zero,
+// so eight bytes are tested at a time.
+inline int NextNonZero(const uint8_t* row, int x, int end) {
+  while (x + 8 <= end) {
+    uint64_t word;
+    std::memcpy(&word, row + x, 8);
+    if (word) break;
+    x += 8;
+  }
+  while (x < end && !row[x]) ++x;
+  return x;
+}
 
 // Least-squares v = c0 + c1 * u over pts[first, last].
 void FitLine(const std::vector<ChainPoint>& pts, size_t first, size_t last, double* c0,
@@ -73,8 +87,8 @@ Segments TraceVerticalSegments(const cv::Mat& edges, const ChainOptions& o) {
   for (int y0 = 0; y0 < rows; ++y0) {
     const uint8_t* e0 = edges.ptr<uint8_t>(y0);
     uint8_t* vis0 = visited.ptr<uint8_t>(y0);
-    for (int x0 = 0; x0 < cols; ++x0) {
-      if (!e0[x0] || vis0[x0]) continue;
+    for (int x0 = NextNonZero(e0, 0, cols); x0 < cols; x0 = NextNonZero(e0, x0 + 1, cols)) {
+      if (vis0[x0]) continue;
       vis0[x0] = 1;
       chain.clear();
       chain.push_back({y0, x0});
@@ -118,33 +132,41 @@ Segments TraceHorizontalSegments(const cv::Mat& edges, const ChainOptions& o) {
   CV_Assert(edges.type() == CV_8UC1);
   const int rows = o.row_limit < 0 ? edges.rows : std::min(o.row_limit, edges.rows);
   const int cols = edges.cols;
-  cv::Mat visited = cv::Mat::zeros(edges.rows, cols, CV_8U);
+  // Column-major work on the transposed map (row x of `et` is column x of `edges`), so the
+  // scan and the chain's steps to the right walk memory in order. Same order, same chains.
+  cv::Mat et;
+  cv::transpose(edges, et);
+  cv::Mat visited = cv::Mat::zeros(cols, edges.rows, CV_8U);  // transposed too
   Segments out;
   std::vector<ChainPoint> chain;
   const int reach = std::max(1, static_cast<int>(std::ceil(o.max_slope)));
   // Scan column by column so each chain starts at its left end.
   for (int x0 = 0; x0 < cols; ++x0) {
-    for (int y0 = 0; y0 < rows; ++y0) {
-      if (!edges.at<uint8_t>(y0, x0) || visited.at<uint8_t>(y0, x0)) continue;
-      visited.at<uint8_t>(y0, x0) = 1;
+    const uint8_t* e0 = et.ptr<uint8_t>(x0);
+    uint8_t* vis0 = visited.ptr<uint8_t>(x0);
+    for (int y0 = NextNonZero(e0, 0, rows); y0 < rows; y0 = NextNonZero(e0, y0 + 1, rows)) {
+      if (vis0[y0]) continue;
+      vis0[y0] = 1;
       chain.clear();
       chain.push_back({x0, y0});
       int cy = y0, gap = 0;
       double slope = 0;  // running estimate, rows per column
       for (int x = x0 + 1; x < cols && gap <= o.max_gap; ++x) {
+        const uint8_t* e = et.ptr<uint8_t>(x);
+        uint8_t* vis = visited.ptr<uint8_t>(x);
         const int predicted = static_cast<int>(std::lround(cy + slope * (gap + 1)));
         int found = -1;
         for (int k = 0; k <= 2 * reach && found < 0; ++k) {
           const int dy = (k & 1) ? -(k + 1) / 2 : k / 2;  // 0, -1, +1, -2, +2, ...
           const int y = predicted + dy;
           if (y < 0 || y >= rows || std::abs(y - cy) > reach * (gap + 1)) continue;
-          if (edges.at<uint8_t>(y, x) && !visited.at<uint8_t>(y, x)) found = y;
+          if (e[y] && !vis[y]) found = y;
         }
         if (found < 0) {
           ++gap;
           continue;
         }
-        visited.at<uint8_t>(found, x) = 1;
+        vis[found] = 1;
         chain.push_back({x, found});
         cy = found;
         gap = 0;
