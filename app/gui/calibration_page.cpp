@@ -75,6 +75,11 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   row2->addWidget(first_column_);
   row2->addWidget(new QLabel("to", this));
   row2->addWidget(last_column_);
+  mark_ = new QPushButton("Mark on Original", this);
+  mark_->setObjectName("calibration-mark");
+  mark_->setCheckable(true);
+  mark_->setToolTip("Then drag across the target on the Original pane: its columns are measured");
+  row2->addWidget(mark_);
   row2->addStretch(1);
   row2->addWidget(open);
   row2->addWidget(save_samples);
@@ -265,6 +270,10 @@ void CalibrationPage::SetTargetColumns(std::optional<ColumnSpan> span) {
   first_column_->setValue(span ? span->first : -1);
   last_column_->setValue(span ? span->last : -1);
 }
+
+bool CalibrationPage::marking() const { return mark_->isChecked(); }
+
+void CalibrationPage::SetMarking(bool on) { mark_->setChecked(on); }
 
 std::optional<ColumnSpan> CalibrationPage::target_columns() const {
   const int a = first_column_->value(), b = last_column_->value();

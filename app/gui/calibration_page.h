@@ -58,6 +58,9 @@ class CalibrationPage : public QWidget {
   bool LoadSamples(const QString& path, QString* error);
   // The target's image columns (nullopt: the widest flat run of the stripe).
   void SetTargetColumns(std::optional<ColumnSpan> span);
+  // "Mark on Original": while on, a drag across the Original pane sets the target's columns.
+  bool marking() const;
+  void SetMarking(bool on);
   std::optional<ColumnSpan> target_columns() const;
   void DeleteSample(int row);
   void Fit();  // starts the fit on a worker thread
@@ -103,6 +106,7 @@ class CalibrationPage : public QWidget {
   unsigned seed_ = 200;
   QDoubleSpinBox* distance_ = nullptr;
   QSpinBox* pairs_ = nullptr;
+  QPushButton* mark_ = nullptr;
   QSpinBox* first_column_ = nullptr;  // the target's columns; "auto": the widest flat stripe
   QSpinBox* last_column_ = nullptr;
   QLabel* sonar_ = nullptr;

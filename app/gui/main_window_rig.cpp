@@ -2,6 +2,8 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
+#include <QMouseEvent>
+#include <cmath>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
@@ -17,8 +19,51 @@
 #include "core/sim/device_server.h"
 #include "core/sim/scene_json.h"
 #include "core/sim_source.h"
+#include "widgets/image_view.h"
 
 namespace lintel {
+
+namespace {
+
+// While the Calibration page is marking, a drag across the Original pane sets the target's
+// columns (frame pixels); the pane does not pan meanwhile.
+class ColumnMarker : public QObject {
+ public:
+  ColumnMarker(ImageView* pane, CalibrationPage* page) : QObject(pane), pane_(pane), page_(page) {
+    pane->installEventFilter(this);
+  }
+
+ protected:
+  bool eventFilter(QObject*, QEvent* event) override {
+    const QEvent::Type t = event->type();
+    if (!page_->marking() ||
+        (t != QEvent::MouseButtonPress && t != QEvent::MouseMove && t != QEvent::MouseButtonRelease))
+      return false;
+    auto* e = static_cast<QMouseEvent*>(event);
+    const double x = std::clamp(pane_->ToFrame(e->position()).x(), 0.0, 639.0);
+    if (t == QEvent::MouseButtonPress) {
+      if (e->button() != Qt::LeftButton) return false;
+      start_ = x;
+      dragging_ = true;
+      return true;
+    }
+    if (!dragging_) return false;
+    page_->SetTargetColumns(ColumnSpan{int(std::lround(std::min(start_, x))), int(std::lround(std::max(start_, x)))});
+    if (t == QEvent::MouseButtonRelease) {
+      dragging_ = false;
+      page_->SetMarking(false);
+    }
+    return true;
+  }
+
+ private:
+  ImageView* pane_;
+  CalibrationPage* page_;
+  double start_ = 0;
+  bool dragging_ = false;
+};
+
+}  // namespace
 
 void MainWindow::BuildRig() {
   DeviceHub* hub = devices_window_->hub();
@@ -58,6 +103,7 @@ void MainWindow::BuildRig() {
   });
 
   calibration_page_->SetLoopParams(config_.detector.loop);
+  new ColumnMarker(panes_[0], calibration_page_);
   calibration_page_->SetRig(hub, rig_pairs_, [this](double distance_m, QString* error) { return RigCamera(distance_m, error); });
   connect(calibration_page_, &CalibrationPage::captureDone, this, [this] {
     // The simulated sonars see the bench's scene again, and a released camera goes back.

@@ -220,6 +220,28 @@ class MainWindowTest : public QObject {
     QVERIFY(w.isWindowModified());
   }
 
+  void aDragOnTheOriginalPaneMarksTheCalibrationTarget() {
+    MainWindow w(Options());
+    w.resize(1400, 900);
+    w.show();
+    w.OpenSource("sim:corridor");
+    QVERIFY(WaitShown(w, 0));
+    CalibrationPage* page = w.calibration_page();
+    QVERIFY(!page->target_columns());
+    page->SetMarking(true);
+    ImageView* original = w.panes()[0];
+    const QPoint a(original->width() / 3, original->height() / 2), b(2 * original->width() / 3, original->height() / 2);
+    QTest::mousePress(original, Qt::LeftButton, {}, a);
+    QTest::mouseMove(original, b);
+    QTest::mouseRelease(original, Qt::LeftButton, {}, b);
+    const auto span = page->target_columns();
+    QVERIFY(span.has_value());
+    QCOMPARE(span->first, int(std::lround(original->ToFrame(a).x())));
+    QCOMPARE(span->last, int(std::lround(original->ToFrame(b).x())));
+    QVERIFY(span->last - span->first > 100);
+    QVERIFY(!page->marking());  // one drag, then the pane pans again
+  }
+
   void exportedConfigGivesTheRunnerTheSameDetections() {
     MainWindow w(Options());
     w.OpenSource("sim:corridor");
