@@ -40,3 +40,36 @@ TEST(Cli, HeadlessAndASecondSourceStillRefuseAStrayArgument) {
 
 }  // namespace
 }  // namespace lintel
+
+namespace lintel {
+namespace {
+
+TEST(Cli, CalibrateCaptureNeedsItsDistanceAndFileAndRefusesBadNumbers) {
+  std::string error;
+  auto o = Parse({"--no-gui", "calibrate", "--capture", "--distance", "1.20", "--append", "s.json", "--pairs", "3",
+                  "--columns", "200-420"},
+                 &error);
+  ASSERT_TRUE(o) << error;
+  EXPECT_TRUE(o->capture);
+  EXPECT_DOUBLE_EQ(o->distance_m, 1.2);
+  EXPECT_EQ(o->append_file, "s.json");
+  EXPECT_EQ(o->capture_pairs, 3);
+  EXPECT_EQ(o->columns_first, 200);
+  EXPECT_EQ(o->columns_last, 420);
+  EXPECT_FALSE(Parse({"--no-gui", "calibrate", "--capture", "--append", "s.json"}, &error));
+  EXPECT_NE(error.find("--distance M"), std::string::npos) << error;
+  EXPECT_FALSE(Parse({"--no-gui", "calibrate", "--capture", "--distance", "120", "--append", "s.json"}, &error));
+  EXPECT_NE(error.find("0.3 to 10"), std::string::npos) << error;  // typed in cm
+  EXPECT_FALSE(Parse({"--no-gui", "calibrate", "--capture", "--distance", "1", "--append", "s", "--columns", "300-310"},
+                     &error));
+  EXPECT_NE(error.find("at least 20 wide"), std::string::npos) << error;
+  EXPECT_FALSE(Parse({"--geometry", "800"}, &error));
+  EXPECT_FALSE(Parse({"--layout", "sideways"}, &error));
+  o = Parse({"--geometry", "1024x700", "--layout", "metrics"}, &error);
+  ASSERT_TRUE(o) << error;
+  EXPECT_EQ(o->window_width, 1024);
+  EXPECT_EQ(o->layout, "metrics");
+}
+
+}  // namespace
+}  // namespace lintel
