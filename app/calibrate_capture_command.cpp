@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/removed_at_exit.h"
 #include "app/interrupt.h"
 #include "calibration/laser_calibration.h"
 #include "calibration/samples_file.h"
@@ -136,13 +137,7 @@ int RunCalibrateCapture(const CliOptions& o, const Config& config) {
   }
 
   // Devices: the simulated ones (started here, removed at the end), or the config's controller.
-  struct RemovedAtExit {
-    std::string dir;
-    ~RemovedAtExit() {
-      std::error_code ec;
-      if (!dir.empty()) fs::remove_all(dir, ec);
-    }
-  } sim_dir;
+  RemovedAtExit sim_dir;
   std::unique_ptr<sim::DeviceServer> server;
   std::string controller_port, link_dir = o.sim.sim_link;
   const sim::Scene target = sim::CalibrationTargetScene(o.distance_m, o.sim.sim_seed ? o.sim.sim_seed : 1);

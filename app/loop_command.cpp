@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/removed_at_exit.h"
 #include "app/interrupt.h"
 #include "core/loop/loop_score.h"
 #include "core/atomic_file.h"
@@ -137,13 +138,7 @@ int RunLoop(const CliOptions& o, const Config& given) {
 
   // Devices: the simulated ones on ptys, or the chair's from the config. Their folder goes
   // when the run ends (declared first, so it is removed after the server has closed).
-  struct RemovedAtExit {
-    std::string dir;
-    ~RemovedAtExit() {
-      std::error_code ec;
-      if (!dir.empty()) fs::remove_all(dir, ec);
-    }
-  } sim_dir;
+  RemovedAtExit sim_dir;
   std::unique_ptr<sim::DeviceServer> server;
   std::string controller_port, glove_port, error;
   SourceOptions options = o.sim;
