@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/sim/calibration_target.h"
 #include "core/sim/scene_json.h"
 #include "core/sim/world.h"
 
@@ -84,7 +85,11 @@ bool SimSource::Seek(int index) {
 std::unique_ptr<SimSource> OpenSimSource(const std::string& spec, const SourceOptions& options,
                                          std::string* error) {
   const std::string name = spec.rfind("sim:", 0) == 0 ? spec.substr(4) : spec;
-  sim::SceneLoad load = sim::ResolveScene(name);
+  // The calibration target (not a corridor, so not among the built-in scenes): at 2 m when
+  // opened as a source; `calibrate --capture` and the Calibration page place it at the typed
+  // distance.
+  sim::SceneLoad load = name == "calibration" ? sim::SceneLoad{sim::CalibrationTargetScene(2.0), {}}
+                                              : sim::ResolveScene(name);
   if (!load.scene) {
     *error = load.errors.empty() ? "sim:" + name + ": cannot load scene" : load.errors.front();
     for (size_t i = 1; i < load.errors.size(); ++i) *error += "\n" + load.errors[i];
