@@ -238,14 +238,18 @@ bool CalibrationPage::Capture(double distance_m) {
       status_->setText("No sample: laser pairs mode is on (Devices > Laser pairs): end it first");
       return false;
     }
+    // From here on captureDone always follows, so whoever placed the synthetic target (or
+    // released the camera) for this capture puts things back.
     std::unique_ptr<FrameSource> camera = camera_(distance_m, &error);
     if (!camera) {
       status_->setText("No sample: " + error);
+      emit captureDone(false);
       return false;
     }
     loop::PairTakerOptions o = loop::PairTakerOptions::FromLoop(loop_);
     if (!rig_pairs_->Start(std::move(camera), pairs_->value(), o, &error)) {
       status_->setText("No sample: " + error);
+      emit captureDone(false);
       return false;
     }
     capturing_ = true;
