@@ -14,6 +14,9 @@ class V4l2Source : public FrameSource {
  public:
   V4l2Source(std::unique_ptr<camera::V4l2Camera> cam, const devices::CameraChoice& choice)
       : cam_(std::move(cam)), choice_(choice) {}
+  // The exposure, white balance and gain the laser pairs needed locked go back to what they
+  // were when the camera was opened.
+  ~V4l2Source() override { cam_->RestoreExposure(); }
   std::string Description() const override {
     return "v4l2:" + cam_->path() + " (" + cam_->info().card + ", " + cam_->format().Text() + ")";
   }

@@ -483,7 +483,12 @@ std::vector<std::string> V4l2Camera::LockExposure() {
     if (!c) return;
     if (c->value == value) {
       lines.push_back(std::string(what) + ": already locked");
-    } else if (SetControl(id, value)) {
+      return;
+    }
+    // The value before our first lock (a later lock after a recovery finds our own value).
+    const bool known = std::any_of(unlock_.begin(), unlock_.end(), [&](const auto& u) { return u.first == id; });
+    if (SetControl(id, value)) {
+      if (!known) unlock_.push_back({id, c->value});
       lines.push_back(std::string(what) + ": locked");
     } else {
       lines.push_back(std::string(what) + ": could not lock: " + error_);
@@ -494,6 +499,19 @@ std::vector<std::string> V4l2Camera::LockExposure() {
   lock(V4L2_CID_AUTO_WHITE_BALANCE, 0, "white balance");
   lock(V4L2_CID_AUTOGAIN, 0, "gain");
   if (lines.empty()) lines.push_back("the camera has no automatic exposure, white balance or gain to lock");
+  return lines;
+}
+
+std::vector<std::string> V4l2Camera::RestoreExposure() {
+  std::vector<std::string> lines;
+  // Gain, white balance, then exposure: the reverse of the lock.
+  for (auto it = unlock_.rbegin(); it != unlock_.rend(); ++it) {
+    if (SetControl(it->first, it->second))
+      lines.push_back("control " + std::to_string(it->first) + " restored to " + std::to_string(it->second));
+    else
+      lines.push_back("control " + std::to_string(it->first) + " not restored: " + error_);
+  }
+  unlock_.clear();
   return lines;
 }
 

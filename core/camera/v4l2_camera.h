@@ -86,6 +86,9 @@ class V4l2Camera {
   // Locks exposure, white balance and gain for laser on/off pairs: auto modes off, so two
   // frames differ only by the laser. Returns one line per control it changed or could not.
   std::vector<std::string> LockExposure();
+  // Puts back what LockExposure changed, as it was before the first lock (auto exposure,
+  // white balance, gain): the camera is left as it was found. One line per control.
+  std::vector<std::string> RestoreExposure();
   ApplyReport ApplySettings(const CameraSettings& saved);
   CameraSettings CurrentSettings();  // every settable control's value, by key
 
@@ -119,6 +122,7 @@ class V4l2Camera {
   bool streaming_ = false;
   std::optional<uint32_t> last_sequence_;
   std::string error_;
+  std::vector<std::pair<uint32_t, int64_t>> unlock_;  // control, value before the first lock
 };
 
 // Video capture devices present now (/dev/video*), with what VIDIOC_QUERYCAP says.

@@ -275,6 +275,20 @@ TEST_F(Vivid, RecoversFromADisconnect) {
 
 // The camera as the pipeline sees it: a frame source that applies the saved settings and
 // keeps going through a disconnect (reads fail with a reason, then frames resume).
+TEST_F(Vivid, FrameSourceRestoresTheExposureItLockedWhenItCloses) {
+  V4l2Camera panel;  // a controls-only handle, as the GUI's panel
+  ASSERT_TRUE(panel.OpenForControls(path_)) << panel.error();
+  ASSERT_TRUE(panel.SetControl(V4L2_CID_AUTOGAIN, 1)) << panel.error();
+  {
+    std::string error;
+    auto source = OpenFrameSource("v4l2:" + path_, &error, SourceOptions{});
+    ASSERT_TRUE(source) << error;
+    EXPECT_EQ(panel.Control(V4L2_CID_AUTOGAIN)->value, 0);  // locked for laser pairs
+    EXPECT_EQ(source->Read().status, FrameRead::Status::kFrame);
+  }
+  EXPECT_EQ(panel.Control(V4L2_CID_AUTOGAIN)->value, 1);  // as it was found
+}
+
 TEST_F(Vivid, FrameSourceAppliesSettingsAndRidesOutADisconnect) {
   std::vector<std::string> messages;
   SourceOptions options;
