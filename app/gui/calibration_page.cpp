@@ -81,12 +81,15 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   mark_->setToolTip("Then drag across the target on the Original pane: its columns are measured");
   row2->addWidget(mark_);
   row2->addStretch(1);
-  row2->addWidget(open);
-  row2->addWidget(save_samples);
   v->addLayout(row2);
+  auto* row3 = new QHBoxLayout();  // a row of its own: the page stays narrow
+  row3->addStretch(1);
+  row3->addWidget(open);
+  row3->addWidget(save_samples);
+  v->addLayout(row3);
   preview_ = new QLabel(this);
   preview_->setMinimumSize(160, 90);
-  preview_->setMaximumHeight(240);
+  preview_->setMaximumHeight(150);
   preview_->setAlignment(Qt::AlignCenter);
   preview_->setText("The last laser pair and the stripe it measured show here");
   table_ = new QTableWidget(this);
@@ -106,10 +109,9 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  auto* table_row = new QHBoxLayout();
-  table_row->addWidget(table_, 1);
-  table_row->addWidget(preview_);
-  v->addLayout(table_row, 1);
+  // The table full width (its five columns need it), the last pair under it.
+  v->addWidget(table_, 1);
+  v->addWidget(preview_);
   auto* buttons = new QHBoxLayout();
   auto* remove = new QPushButton("Delete sample", this);
   fit_ = new QPushButton("Fit", this);
@@ -132,8 +134,8 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   auto* charts = new QHBoxLayout();
   auto* rc = new QChartView(this);
   auto* sc = new QChartView(this);
-  rc->setMinimumHeight(110);
-  sc->setMinimumHeight(110);
+  rc->setMinimumHeight(170);  // the page scrolls in its dock: the charts keep their axes
+  sc->setMinimumHeight(170);
   residual_chart_ = rc;
   sigma_chart_ = sc;
   charts->addWidget(rc);
@@ -144,6 +146,7 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   text_->setFont(QFont("monospace"));
   text_->setMaximumHeight(170);
   text_->setMinimumHeight(50);
+  text_->setLineWrapMode(QPlainTextEdit::NoWrap);  // a report in columns: scroll, never wrap
   v->addWidget(text_);
   connect(capture, &QPushButton::clicked, this, [this] { Capture(distance_->value()); });
   connect(open, &QPushButton::clicked, this, [this] {
@@ -470,12 +473,12 @@ void CalibrationPage::Plot() {
   auto* rc = static_cast<QChartView*>(residual_chart_);
   auto* sc = static_cast<QChartView*>(sigma_chart_);
   auto* residuals = new QChart();
-  residuals->setTitle("Residual (mm) against distance (m)");
+  residuals->setTitle("Residual (mm)");
   residuals->legend()->hide();
   auto* points = new QScatterSeries();
   points->setMarkerSize(8);
   auto* band = new QChart();
-  band->setTitle("Range uncertainty, 1 sigma (mm)");
+  band->setTitle("Range 1 sigma (mm)");
   band->legend()->hide();
   auto* upper = new QLineSeries();
   auto* lower = new QLineSeries();

@@ -150,6 +150,7 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
   if (o.calibration_demo) {
     CalibrationPage* page = window.calibration_page();
     if (auto* dock = window.findChild<QDockWidget*>("dock-calibration")) dock->raise();
+    if (auto* range = window.findChild<QDockWidget*>("dock-range")) range->hide();  // room for the page
     // With --sim-devices each sample is captured from laser pairs through the controller, one
     // after the other once the controller reports; without, from the synthetic target at once.
     auto next = std::make_shared<size_t>(0);
