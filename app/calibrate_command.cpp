@@ -77,12 +77,10 @@ int RunCalibrate(const CliOptions& o, const Config& config) {
     }
     good.push_back(samples[i]);
   }
-  if (!o.out.empty()) {
-    json list = json::array();
-    for (const auto& s : good)
-      list.push_back({{"distance_m", s.distance_m}, {"row", s.row}, {"columns", s.columns}});
-    if (!WriteFileAtomically(o.out, json{{"samples", list}}.dump(2) + "\n", &error))
-      std::cerr << "lintel: " << error << "\n";
+  if (!o.out.empty()) {  // the samples file `calibrate --samples` reads
+    calibration::SamplesFile file;
+    for (const auto& s : good) file.samples.push_back({s, {}, {}, {}, {}, {}});
+    if (!calibration::SaveSamplesFile(o.out, file, &error)) std::cerr << "lintel: " << error << "\n";
   }
   calibration::Options options;
   options.initial = config.calibration ? config.calibration->model : SimTrueModel();

@@ -44,6 +44,21 @@ bool PipelineWorker::busy() const {
   return working_ || pending_ || open_;
 }
 
+void PipelineWorker::Verify(const cv::Mat& on, const cv::Mat& off, int key_frame, const WorkRequest& request,
+                            WorkResult* out) {
+  // The stripe and its walls depend only on the pair, the stripe parameters, the split
+  // tolerance and the model: a detector slider does not redo them.
+  const LaserKey key{key_frame, request.params.stripe, request.params.verify.split_tolerance, *request.laser};
+  if (!laser_cache_ || !(laser_key_ == key)) {
+    laser_cache_ = AnalyseLaser(on, off, *request.laser, request.params);
+    laser_key_ = key;
+  }
+  out->laser = laser_cache_;
+  for (const cv::Rect2f& b : DoorBoxesInSource(out->result, {}))
+    out->verifications.push_back(
+        VerifyOpening(out->laser->range, out->laser->walls, b.x, b.x + b.width, request.params.verify, *request.laser));
+}
+
 void PipelineWorker::Loop() {
   for (;;) {
     std::optional<std::pair<std::string, SourceOptions>> open;
@@ -95,18 +110,8 @@ void PipelineWorker::Loop() {
       out->camera = ToCameraFrame(pair.off.image, request->fit);
       out->result = DetectDoorways(out->camera.image, request->params);
       out->laser_on = pair.on.image;
-      if (request->laser) {
-        const LaserKey key{-pair.serial, request->params.stripe, request->params.verify.split_tolerance,
-                           *request->laser};
-        if (!laser_cache_ || !(laser_key_ == key)) {
-          laser_cache_ = AnalyseLaser(pair.on.image, pair.off.image, *request->laser, request->params);
-          laser_key_ = key;
-        }
-        out->laser = laser_cache_;
-        for (const cv::Rect2f& b : DoorBoxesInSource(out->result, {}))
-          out->verifications.push_back(VerifyOpening(out->laser->range, out->laser->walls, b.x, b.x + b.width,
-                                                     request->params.verify, *request->laser));
-      }
+      // A pair's key is its negative serial: never a frame number of the source.
+      if (request->laser) Verify(pair.on.image, pair.off.image, -pair.serial, *request, out.get());
     } else if (!frames_) {
       out->read.status = FrameRead::Status::kError;
       out->read.error = "no source open";
@@ -132,20 +137,7 @@ void PipelineWorker::Loop() {
             if (sim_laser_on_.empty())
               sim_laser_on_ = sim->RenderFrame(request->frame, true, nullptr);
             out->laser_on = sim_laser_on_;
-            // The stripe and its walls depend only on the frame, the stripe parameters, the
-            // split tolerance and the model: a detector slider does not redo them.
-            const LaserKey key{request->frame, request->params.stripe,
-                               request->params.verify.split_tolerance, *request->laser};
-            if (!laser_cache_ || !(laser_key_ == key)) {
-              laser_cache_ =
-                  AnalyseLaser(out->laser_on, out->read.image, *request->laser, request->params);
-              laser_key_ = key;
-            }
-            out->laser = laser_cache_;
-            for (const cv::Rect2f& b : DoorBoxesInSource(out->result, {}))
-              out->verifications.push_back(VerifyOpening(out->laser->range, out->laser->walls, b.x,
-                                                         b.x + b.width, request->params.verify,
-                                                         *request->laser));
+            Verify(out->laser_on, out->read.image, request->frame, *request, out.get());
           }
         }
       }

@@ -73,6 +73,9 @@ class PipelineWorker {
 
  private:
   void Loop();
+  // Stripe, range and walls of a laser pair (cached by key_frame and the laser parameters),
+  // then every candidate's verification, into *out.
+  void Verify(const cv::Mat& on, const cv::Mat& off, int key_frame, const WorkRequest& request, WorkResult* out);
   std::function<void(std::shared_ptr<WorkResult>)> on_result_;
   std::function<void(OpenResult)> on_open_;
   mutable std::mutex mu_;

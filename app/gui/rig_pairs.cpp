@@ -36,8 +36,7 @@ bool RigPairs::Start(std::unique_ptr<FrameSource> camera, int pairs, const loop:
   else
     taker_->SetOptions(options);
   taker_->Request(pairs);
-  packets_ = hub_->controller().state().packets;
-  last_report_s_ = loop::MonotonicS();
+  devices_.emplace(hub_->controller(), loop::MonotonicS());
   pair_times_.clear();
   active_ = true;
   grabber_->Start();
@@ -75,14 +74,7 @@ void RigPairs::Tick() {
   std::optional<loop::Grabbed> g = grabber_->Take(0);
   const double now = loop::MonotonicS();
   devices::Controller& c = hub_->controller();
-  if (c.state().packets != packets_) {
-    packets_ = c.state().packets;
-    last_report_s_ = now;
-  }
-  loop::DeviceView view;
-  view.controller_ok = c.link_ok();
-  view.laser_on = c.link_ok() ? c.state().laser : std::nullopt;
-  view.last_report_s = last_report_s_;
+  const loop::DeviceView view = devices_->Update(c, now);
   std::optional<loop::CameraFrame> frame;
   if (g) frame = std::move(g->frame);
   loop::PairTick tick;

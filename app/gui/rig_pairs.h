@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <deque>
 #include <memory>
+#include <optional>
 
 #include "core/frame_source.h"
 #include "core/loop/frame_grabber.h"
@@ -47,8 +48,7 @@ class RigPairs : public QObject {
   std::unique_ptr<loop::PairTaker> taker_;
   QTimer timer_;
   bool active_ = false;
-  size_t packets_ = 0;
-  double last_report_s_ = 0;
+  std::optional<loop::ControllerView> devices_;
   std::deque<double> pair_times_;
 };
 

@@ -15,6 +15,18 @@ PairTakerOptions PairTakerOptions::FromLoop(const LoopParams& p) {
   return o;
 }
 
+DeviceView ControllerView::Update(const devices::Controller& c, double now_s) {
+  if (c.state().packets != packets_) {
+    packets_ = c.state().packets;
+    last_report_s_ = now_s;
+  }
+  DeviceView view;
+  view.controller_ok = c.link_ok();
+  view.laser_on = c.link_ok() ? c.state().laser : std::nullopt;
+  view.last_report_s = last_report_s_;
+  return view;
+}
+
 void PairTaker::Request(int pairs) {
   wanted_ = pairs > 0 ? pairs : -1;
   if (phase_ == Phase::kIdle) phase_ = Phase::kWantOff;

@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "core/devices/controller.h"
 #include "core/loop/doorway_loop.h"
 #include "core/params.h"
 
@@ -24,6 +25,18 @@ struct PairTakerOptions {
   double controller_timeout_ms = 500; // loop.controller_timeout_ms: reports must keep coming
   double duty_max = 0.2, duty_window_s = 10;  // loop.laser_duty_max over loop.duty_window_s
   static PairTakerOptions FromLoop(const LoopParams& p);
+};
+
+// The devices as a PairTaker sees them, read from the controller each step: the laser as last
+// reported on a live link, and when a report last arrived (a silent controller shows).
+class ControllerView {
+ public:
+  ControllerView(const devices::Controller& c, double now_s) : packets_(c.state().packets), last_report_s_(now_s) {}
+  DeviceView Update(const devices::Controller& c, double now_s);
+
+ private:
+  size_t packets_;
+  double last_report_s_;
 };
 
 struct LaserPair {

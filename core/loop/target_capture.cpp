@@ -30,16 +30,12 @@ TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controll
   PairTaker taker(options.taker);
   taker.Request(options.pairs);
   const double t0 = MonotonicS();
-  size_t packets = controller.state().packets;
-  double last_report_s = t0;
+  ControllerView devices(controller, t0);
   while (taker.busy()) {
     std::optional<Grabbed> g = grabber.Take(5);
     const double now = MonotonicS();
     controller.Tick(now, 0);
-    if (controller.state().packets != packets) {
-      packets = controller.state().packets;
-      last_report_s = now;
-    }
+    const DeviceView view = devices.Update(controller, now);
     PairTick tick;
     if ((stop && stop()) || now - t0 > options.timeout_s || (!g && grabber.ended())) {
       out.error = stop && stop() ? "interrupted"
@@ -47,10 +43,6 @@ TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controll
                                           : "timed out after " + std::to_string(int(options.timeout_s)) + " s";
       tick = taker.Stop(now);
     } else {
-      DeviceView view;
-      view.controller_ok = controller.link_ok();
-      view.laser_on = controller.link_ok() ? controller.state().laser : std::nullopt;
-      view.last_report_s = last_report_s;
       std::optional<CameraFrame> frame;
       if (g) frame = std::move(g->frame);
       tick = taker.Step(now, frame, view);
