@@ -13,12 +13,15 @@ endif()
 option(LINTEL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(LINTEL_BUILD_TESTS "Build the test suite" ON)
 option(LINTEL_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+# OFF for the chair's laptop: core, calibration and every --no-gui command, without any Qt.
+option(LINTEL_BUILD_GUI "Build the tuning bench (Qt 6 Widgets, Charts, SerialPort)" ON)
 
 # Refuse dependency cycles between our own targets (as COLMAP does).
 set_property(GLOBAL PROPERTY GLOBAL_DEPENDS_NO_CYCLES ON)
 
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+include(cmake/LintelOpenCV.cmake)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(cmake/LintelHelpers.cmake)
@@ -35,11 +38,16 @@ if(LINTEL_FUZZ)
 endif()
 
 find_package(Ceres 2.1 REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts SerialPort Test)
+if(LINTEL_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts SerialPort Test)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(calibration)
-add_subdirectory(widgets)
+if(LINTEL_BUILD_GUI)
+  add_subdirectory(resources)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 
 if(LINTEL_BUILD_TESTS)

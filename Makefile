@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: deps configure build run detect test vm-test bench fuzz clean
+.PHONY: deps configure build run detect test headless headless-test fresh-check lint vm-test bench fuzz clean
 
 deps:
 	./scripts/install-deps.sh
@@ -29,6 +29,26 @@ detect: build
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The chair's build: every --no-gui command, no Qt (scripts/install-deps.sh --headless is
+# enough for it), and its tests.
+HEADLESS ?= build-headless
+headless:
+	./scripts/install-deps.sh --headless
+	cmake -S . -B $(HEADLESS) -G Ninja -DCMAKE_BUILD_TYPE=Release -DLINTEL_BUILD_GUI=OFF \
+	  -DLINTEL_BUILD_BENCHMARKS=OFF
+	cmake --build $(HEADLESS) -j $(JOBS)
+
+headless-test: headless
+	ctest --test-dir $(HEADLESS) --output-on-failure -j $(JOBS)
+
+# clang-format on every file, clang-tidy (.clang-tidy) on the Qt-free code.
+lint: configure
+	./scripts/lint.sh $(BUILD)
+
+# The README on a machine with nothing installed (a debootstrapped Debian 12 root; root only).
+fresh-check:
+	./scripts/fresh-check.sh $(BUILD)/fresh
 
 # The V4L2 camera against the kernel's vivid driver, in a QEMU VM (downloads Debian's
 # kernel package once into $(BUILD)/vm).

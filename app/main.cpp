@@ -2,13 +2,13 @@
 #include <exception>
 #include <iostream>
 
-#include "app/cli.h"
-#include "app/commands.h"
+#include "app/cli/cli.h"
+#include "app/cli/commands.h"
 #include "app/gui/gui_main.h"
-#include "core/config.h"
-#include "core/error.h"
-#include "core/param_table.h"
+#include "core/config/config.h"
+#include "core/params/param_table.h"
 #include "core/sim/scene_json.h"
+#include "core/util/error.h"
 
 #ifndef LINTEL_VERSION
 #define LINTEL_VERSION "0.0.0"
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     return lintel::kExitUsage;
   }
   if (options->help) {
-    std::cout << lintel::UsageText();
+    std::cout << options->help_text;
     return lintel::kExitOk;
   }
   if (options->param_docs) {

@@ -1,4 +1,5 @@
 #include "calibration/laser_calibration.h"
+#include "core/util/angles.h"
 
 #include <ceres/ceres.h>
 
@@ -11,7 +12,6 @@
 namespace lintel::calibration {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180;
 
 // v = cy + fy tan(atan(b / Z) - theta); parameters (fy, cy, theta).
 struct RowResidual {
@@ -61,8 +61,8 @@ Fit Solve(const std::vector<Sample>& samples, const Options& o, bool with_covari
   problem.SetParameterUpperBound(f.p, 0, 1200);
   problem.SetParameterLowerBound(f.p, 1, 0);
   problem.SetParameterUpperBound(f.p, 1, 480);
-  problem.SetParameterLowerBound(f.p, 2, -10 * kDeg);
-  problem.SetParameterUpperBound(f.p, 2, 10 * kDeg);
+  problem.SetParameterLowerBound(f.p, 2, DegToRad(-10));
+  problem.SetParameterUpperBound(f.p, 2, DegToRad(10));
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = 200;
@@ -207,9 +207,9 @@ Report Calibrate(const std::vector<Sample>& samples, const Options& o) {
   gate("focal length", sf / c.model.fy < o.max_rel_sigma_fy, buf);
   std::snprintf(buf, sizeof(buf), "sigma cy %.2f px (need < %.1f px)", scy, o.max_sigma_cy_px);
   gate("principal row", scy < o.max_sigma_cy_px, buf);
-  std::snprintf(buf, sizeof(buf), "sigma theta %.3f deg (need < %.2f deg)", sth / kDeg,
+  std::snprintf(buf, sizeof(buf), "sigma theta %.3f deg (need < %.2f deg)", RadToDeg(sth),
                 o.max_sigma_theta_deg);
-  gate("laser pitch", sth / kDeg < o.max_sigma_theta_deg, buf);
+  gate("laser pitch", RadToDeg(sth) < o.max_sigma_theta_deg, buf);
   r.accepted = std::all_of(r.gates.begin(), r.gates.end(), [](const Gate& g) { return g.passed; });
   // Hint: the distance whose sample would shrink the worst range uncertainty over 1-3 m most.
   // Information adds: J^T J + j j^T / s^2, with j the row's gradient at that distance.
@@ -258,13 +258,15 @@ Report Calibrate(const std::vector<Sample>& samples, const Options& o) {
     // Less than a tenth better (or under 0.05 mm) is not worth another sample: say so.
     if (best_z == 0 || now - best < std::max(0.1 * now, 0.05e-3))
       std::snprintf(buf, sizeof(buf),
-                    "the samples cover 1-3 m well: another adds little (worst range sigma over 1-3 m %.2f mm)",
+                    "the samples cover 1-3 m well: another adds little (worst range sigma over 1-3 "
+                    "m %.2f mm)",
                     now * 1000);
     else
-      std::snprintf(buf, sizeof(buf),
-                    "sample next at about %.1f m (the worst range sigma over 1-3 m would drop from %.2f to "
-                    "%.2f mm)",
-                    best_z, now * 1000, best * 1000);
+      std::snprintf(
+          buf, sizeof(buf),
+          "sample next at about %.1f m (the worst range sigma over 1-3 m would drop from %.2f to "
+          "%.2f mm)",
+          best_z, now * 1000, best * 1000);
     r.hint = buf;
   }
   return r;
@@ -279,7 +281,7 @@ std::string Report::Text() const {
                   "fy %.2f +- %.2f px   cy %.2f +- %.2f px   theta %.3f +- %.3f deg   (baseline "
                   "%.3f m, fixed)\n",
                   c.model.fy, std::sqrt(c.covariance[0]), c.model.cy, std::sqrt(c.covariance[4]),
-                  c.model.theta / kDeg, std::sqrt(c.covariance[8]) / kDeg, c.model.baseline);
+                  RadToDeg(c.model.theta), RadToDeg(std::sqrt(c.covariance[8])), c.model.baseline);
     o << buf;
     std::snprintf(buf, sizeof(buf), "RMS %.3f px, leave-one-out RMS %.1f mm, %d iterations\n",
                   c.rms_px, c.loo_rms_mm, iterations);

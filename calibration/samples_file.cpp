@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/util/json_read.h"
 
 namespace lintel::calibration {
@@ -19,7 +19,8 @@ std::vector<LaserCalibration::Sample> SamplesFile::Plain() const {
   return out;
 }
 
-std::optional<SamplesFile> LoadSamplesFile(const std::string& path, bool missing_ok, std::string* error) {
+std::optional<SamplesFile> LoadSamplesFile(const std::string& path, bool missing_ok,
+                                           std::string* error) {
   std::error_code ec;
   if (missing_ok && !fs::exists(path, ec)) return SamplesFile{};
   std::string text;
@@ -49,8 +50,8 @@ std::optional<SamplesFile> LoadSamplesFile(const std::string& path, bool missing
       if (j.contains("sonar_m") && j["sonar_m"].is_number()) s.sonar_m = j["sonar_m"].get<double>();
       s.source = j.value("source", "");
       for (const json& p : j.value("pairs", json::array()))
-        s.pairs.push_back({p.at("row").is_null() ? std::nan("") : p["row"].get<double>(), p.value("off", ""),
-                           p.value("on", "")});
+        s.pairs.push_back({p.at("row").is_null() ? std::nan("") : p["row"].get<double>(),
+                           p.value("off", ""), p.value("on", "")});
       out.samples.push_back(std::move(s));
     }
   } catch (const std::exception& e) {
@@ -72,7 +73,9 @@ bool SaveSamplesFile(const std::string& path, const SamplesFile& file, std::stri
     if (!s.pairs.empty()) {
       j["pairs"] = json::array();
       for (const StoredPair& p : s.pairs)  // a pair that found no row: null
-        j["pairs"].push_back({{"row", std::isfinite(p.row) ? json(p.row) : json(nullptr)}, {"off", p.off}, {"on", p.on}});
+        j["pairs"].push_back({{"row", std::isfinite(p.row) ? json(p.row) : json(nullptr)},
+                              {"off", p.off},
+                              {"on", p.on}});
     }
     list.push_back(j);
   }
@@ -106,7 +109,8 @@ bool SavePairFrames(const std::string& path, int index, const std::vector<PairIm
         *error = "cannot encode " + std::string(stem);
         return false;
       }
-      if (!WriteFileAtomically((dir / stem).string(), {reinterpret_cast<const char*>(png.data()), png.size()}, error))
+      if (!WriteFileAtomically((dir / stem).string(),
+                               {reinterpret_cast<const char*>(png.data()), png.size()}, error))
         return false;
       (on ? sample->pairs[k].on : sample->pairs[k].off) = dir_name + "/" + stem;
     }

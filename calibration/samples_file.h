@@ -22,8 +22,8 @@
 namespace lintel::calibration {
 
 struct StoredPair {
-  double row = 0;             // this pair's median row (px)
-  std::string off, on;        // frame files, relative to the samples file's folder ("" none)
+  double row = 0;       // this pair's median row (px)
+  std::string off, on;  // frame files, relative to the samples file's folder ("" none)
 };
 
 struct StoredSample {
@@ -40,7 +40,8 @@ struct SamplesFile {
 };
 
 // A file that is not there is an empty set only when `missing_ok` (for --append).
-std::optional<SamplesFile> LoadSamplesFile(const std::string& path, bool missing_ok, std::string* error);
+std::optional<SamplesFile> LoadSamplesFile(const std::string& path, bool missing_ok,
+                                           std::string* error);
 bool SaveSamplesFile(const std::string& path, const SamplesFile& file, std::string* error);
 
 // Writes the pairs' frames as PNG into PATH.frames/ (atomically, one file each) and records

@@ -1,25 +1,24 @@
-add_subdirectory(util)
-add_subdirectory(protocol)
-add_subdirectory(sim)
-add_subdirectory(camera)
+# core: the Qt-free part of Lintel, one library per folder, lowest layer first. A folder may
+# use only the folders above it in this list (CMake refuses a cycle: GLOBAL_DEPENDS_NO_CYCLES).
+add_subdirectory(util)      # JSON reading, atomic files, errors
+add_subdirectory(protocol)  # controller and glove bytes
+add_subdirectory(camera)    # V4L2 capture
+add_subdirectory(sim)       # the synthetic world and its simulated devices
+add_subdirectory(params)    # the one parameter table
+add_subdirectory(detect)    # the candidate search stages
+add_subdirectory(devices)   # controller and glove clients
+add_subdirectory(laser)     # stripe, range, walls, verification
+add_subdirectory(record)    # the recording file format
+add_subdirectory(sources)   # frame sources: images, video, camera, sim, recordings
+add_subdirectory(config)    # the config file
+add_subdirectory(eval)      # labels and scoring
+add_subdirectory(loop)      # the closed loop that runs on the chair
+add_subdirectory(metrics)   # set-wide metrics
+add_subdirectory(tune)      # the parameter search
 
-# core: the Qt-free detector, configuration, frame sources and evaluation.
-lintel_add_library(lintel_core
-  SOURCES
-    atomic_file.cpp image_file.cpp label_edit.cpp leaf_match.cpp recording_source.cpp video_labels.cpp camera_frame.cpp candidate_score.cpp chain_segments.cpp collinear_merge.cpp config.cpp
-    bookmarks.cpp coverage_match.cpp draw.cpp edges.cpp eval.cpp frame_cache.cpp frame_source.cpp
-    param_table.cpp pipeline.cpp preprocess.cpp result_json.cpp sim_eval.cpp sim_source.cpp
-    thesis_stages.cpp devices/controller.cpp devices/devices_config.cpp devices/glove.cpp
-    devices/glove_patterns.cpp v4l2_source.cpp laser/align.cpp laser/laser_frame.cpp laser/laser_model.cpp laser/stripe.cpp
-    laser/verify.cpp loop/doorway_loop.cpp loop/doorway_memory.cpp loop/frame_grabber.cpp
-    loop/laser_account.cpp loop/loop_score.cpp loop/recording.cpp loop/tracker.cpp loop/pan_geometry.cpp loop/pair_measure.cpp loop/pair_taker.cpp loop/target_capture.cpp loop/recorded_pairs.cpp laser/target_row.cpp devices/serial_lookup.cpp
-  PUBLIC_DEPS lintel_util lintel_sim lintel_protocol lintel_camera Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
-  PRIVATE_DEPS opencv_imgcodecs opencv_video opencv_videoio)
-
-# tune: labelled sets held in memory, set-wide metrics and the parameter search (Qt-free).
-lintel_add_library(lintel_tune
-  SOURCES
-    metrics/labelled_set.cpp metrics/set_metrics.cpp tune/cmaes.cpp tune/tuner.cpp
-    tune/tune_report.cpp
-  PUBLIC_DEPS lintel_core Eigen3::Eigen opencv_core
-  PRIVATE_DEPS opencv_imgcodecs opencv_imgproc)
+# Everything in core, for the application and the tests that use most of it.
+add_library(lintel_core INTERFACE)
+target_link_libraries(lintel_core INTERFACE
+  lintel_util lintel_protocol lintel_camera lintel_sim lintel_params lintel_detect
+  lintel_devices lintel_laser lintel_record lintel_sources lintel_config lintel_eval
+  lintel_loop lintel_metrics lintel_tune)

@@ -38,7 +38,8 @@ QRectF GloveGrid::Cell(int tactor) const {
   const double side = std::min(width(), height()) - margin;
   const double cell = side / 3;
   const QPointF origin((width() - side) / 2, (height() - side) / 2);
-  return QRectF(origin.x() + (tactor % 3) * cell + 3, origin.y() + (tactor / 3) * cell + 3, cell - 6, cell - 6);
+  return QRectF(origin.x() + (tactor % 3) * cell + 3, origin.y() + (tactor / 3) * cell + 3,
+                cell - 6, cell - 6);
 }
 
 void GloveGrid::Set(int tactor, int value) {
@@ -58,8 +59,10 @@ void GloveGrid::paintEvent(QPaintEvent*) {
     const QRectF grid = Cell(0).united(Cell(protocol::kTactors - 1)).adjusted(-3, -3, 3, 3);
     const qreal line = fontMetrics().height();
     p.setPen(palette().color(QPalette::PlaceholderText));
-    p.drawText(QRectF(grid.left(), grid.top() - line - 2, grid.width(), line), Qt::AlignCenter, "fingers");
-    p.drawText(QRectF(grid.left(), grid.bottom() + 2, grid.width(), line), Qt::AlignCenter, "wrist");
+    p.drawText(QRectF(grid.left(), grid.top() - line - 2, grid.width(), line), Qt::AlignCenter,
+               "fingers");
+    p.drawText(QRectF(grid.left(), grid.bottom() + 2, grid.width(), line), Qt::AlignCenter,
+               "wrist");
     p.save();
     p.translate(grid.left() - 4, grid.center().y());
     p.rotate(-90);
@@ -79,7 +82,8 @@ void GloveGrid::paintEvent(QPaintEvent*) {
     }
     p.setBrush(fill);
     const bool sel = editable_ && t == selected_;
-    p.setPen(QPen(sel ? palette().color(QPalette::Highlight) : palette().color(QPalette::Mid), sel ? 3 : 1));
+    p.setPen(QPen(sel ? palette().color(QPalette::Highlight) : palette().color(QPalette::Mid),
+                  sel ? 3 : 1));
     p.drawEllipse(r.adjusted(2, 2, -2, -2));
     p.setPen(palette().color(QPalette::Text));
     if (v > 0 || editable_) p.drawText(r, Qt::AlignCenter, QString::number(v));

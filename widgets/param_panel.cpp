@@ -7,18 +7,18 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QToolButton>
-#include <QLineEdit>
-#include <QMouseEvent>
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "core/param_table.h"
+#include "core/params/param_table.h"
 
 namespace lintel {
 
@@ -42,7 +42,8 @@ class FineSlider : public QSlider {
       return;
     }
     const double per_px = double(maximum() - minimum()) / width();
-    setSliderPosition(press_value_ + int(std::lround((e->position().x() - press_x_) * per_px / 10)));
+    setSliderPosition(press_value_ +
+                      int(std::lround((e->position().x() - press_x_) * per_px / 10)));
   }
 
  private:
@@ -50,7 +51,9 @@ class FineSlider : public QSlider {
   int press_value_ = 0;
 };
 
-QString Unit(const ParamSpec& spec) { return QString::fromUtf8(spec.unit.data(), qsizetype(spec.unit.size())); }
+QString Unit(const ParamSpec& spec) {
+  return QString::fromUtf8(spec.unit.data(), qsizetype(spec.unit.size()));
+}
 
 }  // namespace
 
@@ -122,7 +125,9 @@ void ParamPanel::Build() {
   int label_width = 0;
   for (const ParamSpec& spec : ParamTable()) {
     const QString key = QString::fromUtf8(spec.key.data(), qsizetype(spec.key.size()));
-    label_width = std::max(label_width, QFontMetrics(bold).horizontalAdvance("\u25CF " + key.mid(key.indexOf('.') + 1)));
+    label_width =
+        std::max(label_width,
+                 QFontMetrics(bold).horizontalAdvance("\u25CF " + key.mid(key.indexOf('.') + 1)));
   }
   for (const ParamSpec& spec : ParamTable()) {
     const QString g = QString::fromUtf8(spec.Group().data(), qsizetype(spec.Group().size()));
@@ -145,17 +150,17 @@ void ParamPanel::Build() {
                   "\ndefault " + QString::fromStdString(spec.Format(spec.default_value)) +
                   ", thesis " + QString::fromStdString(spec.Format(spec.thesis_value));
     if (spec.type == ParamType::kInt || spec.type == ParamType::kDouble)
-      tip += QString("\nrange %1 to %2 %3")
-                 .arg(spec.min)
-                 .arg(spec.max)
-                 .arg(Unit(spec));
+      tip += QString("\nrange %1 to %2 %3").arg(spec.min).arg(spec.max).arg(Unit(spec));
     if (Unit(spec) == "px240")
-      tip += "\npx240: pixels of the 320x240 image the detector works on (half the camera's 640x480;"
-             " 1 px240 = 2 camera pixels)";
+      tip +=
+          "\npx240: pixels of the 320x240 image the detector works on (half the camera's 640x480;"
+          " 1 px240 = 2 camera pixels)";
     if (row->slider || spec.type == ParamType::kInt || spec.type == ParamType::kDouble)
       tip += "\nDrag with Shift held for fine steps";
     row->name->setToolTip(tip);
-    row->haystack = (key + " " + name + " " + QString::fromUtf8(spec.help.data(), qsizetype(spec.help.size()))).toLower();
+    row->haystack =
+        (key + " " + name + " " + QString::fromUtf8(spec.help.data(), qsizetype(spec.help.size())))
+            .toLower();
     auto* field = new QWidget(inner);
     row->field = field;
     auto* h = new QHBoxLayout(field);

@@ -8,7 +8,7 @@
 #include <QHash>
 #include <QWidget>
 
-#include "core/params.h"
+#include "core/params/params.h"
 
 class QCheckBox;
 class QComboBox;

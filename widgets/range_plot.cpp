@@ -68,7 +68,8 @@ void RangePlot::paintEvent(QPaintEvent*) {
                                             : QString::fromStdString(c.verdict.reason);
     // Inside the plot: a reason next to the right edge is moved left, not cut.
     const qreal w = std::min<qreal>(p.fontMetrics().horizontalAdvance(text) + 6, plot.width());
-    const QRectF where(std::min(span.left() + 2, plot.right() - w), plot.top() + 2 + line * row++, w, line);
+    const QRectF where(std::min(span.left() + 2, plot.right() - w), plot.top() + 2 + line * row++,
+                       w, line);
     p.fillRect(where, QColor(255, 255, 255, 200));
     p.drawText(where.adjusted(3, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, text);
   }
@@ -87,7 +88,8 @@ void RangePlot::paintEvent(QPaintEvent*) {
   }
   // Legend, top right.
   const QString returns = "laser returns", walls = "wall segments";
-  const qreal lw = p.fontMetrics().horizontalAdvance(returns) + p.fontMetrics().horizontalAdvance(walls) + 70;
+  const qreal lw =
+      p.fontMetrics().horizontalAdvance(returns) + p.fontMetrics().horizontalAdvance(walls) + 70;
   const QRectF legend(plot.right() - lw, plot.bottom() - line - 4, lw, line + 2);
   p.setPen(Qt::NoPen);
   p.setBrush(QColor(255, 255, 255, 210));

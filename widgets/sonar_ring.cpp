@@ -1,4 +1,5 @@
 #include "widgets/sonar_ring.h"
+#include "core/util/angles.h"
 
 #include <QPainter>
 #include <QPainterPath>
@@ -14,8 +15,9 @@ constexpr double kHalfWedgeDeg = 15;               // a sonar's beam, roughly
 
 SonarRing::SonarRing(QWidget* parent) : QWidget(parent) {
   setAccessibleName("Sonar ring");
-  setToolTip("The nine sonars around the chair, seen from above (ahead is up). "
-             "Each wedge reaches the range measured at its bearing; grey: no echo.");
+  setToolTip(
+      "The nine sonars around the chair, seen from above (ahead is up). "
+      "Each wedge reaches the range measured at its bearing; grey: no echo.");
 }
 
 void SonarRing::SetRanges(const std::array<std::optional<int>, protocol::kSonarCount>& cm) {
@@ -39,7 +41,8 @@ void SonarRing::paintEvent(QPaintEvent*) {
   }
   int nearest = -1;
   for (int i = 0; i < protocol::kSonarCount; ++i)
-    if (cm_[size_t(i)] && *cm_[size_t(i)] < kMaxCm && (nearest < 0 || *cm_[size_t(i)] < *cm_[size_t(nearest)]))
+    if (cm_[size_t(i)] && *cm_[size_t(i)] < kMaxCm &&
+        (nearest < 0 || *cm_[size_t(i)] < *cm_[size_t(nearest)]))
       nearest = i;
   for (int i = 0; i < protocol::kSonarCount; ++i) {
     const auto& v = cm_[size_t(i)];
@@ -51,19 +54,21 @@ void SonarRing::paintEvent(QPaintEvent*) {
     wedge.arcTo(QRectF(c.x() - rr, c.y() - rr, 2 * rr, 2 * rr), start, 2 * kHalfWedgeDeg);
     wedge.closeSubpath();
     // No echo: a faint wedge, so the echoes (what the chair could hit) stand out.
-    QColor fill = !v ? palette().color(QPalette::Mid)
-                     : !echo ? QColor(150, 150, 150, 40)
-                             : i == nearest ? QColor(220, 60, 50, 200) : QColor(60, 140, 220, 170);
+    QColor fill = !v             ? palette().color(QPalette::Mid)
+                  : !echo        ? QColor(150, 150, 150, 40)
+                  : i == nearest ? QColor(220, 60, 50, 200)
+                                 : QColor(60, 140, 220, 170);
     p.fillPath(wedge, fill);
     // The reading at the wedge's tip.
-    const double a = (90 + protocol::kSonarBearingDeg[i]) * M_PI / 180;
+    const double a = DegToRad(90 + protocol::kSonarBearingDeg[i]);
     const QPointF tip(c.x() + (r + 12) * std::cos(a), c.y() - (r + 12) * std::sin(a));
     const QString text = !v ? "?" : !echo ? "-" : QString::number(*v);
     p.setPen(palette().color(QPalette::Text));
     p.drawText(QRectF(tip.x() - 20, tip.y() - 8, 40, 16), Qt::AlignCenter, text);
   }
   p.setPen(palette().color(QPalette::PlaceholderText));
-  p.drawText(rect().adjusted(4, 0, -4, -2), Qt::AlignBottom | Qt::AlignLeft, "cm, ahead is up; - no echo");
+  p.drawText(rect().adjusted(4, 0, -4, -2), Qt::AlignBottom | Qt::AlignLeft,
+             "cm, ahead is up; - no echo");
   // The chair: a small rounded box with its heading.
   p.setPen(QPen(palette().color(QPalette::Text), 1.5));
   p.setBrush(palette().color(QPalette::Button));

@@ -11,10 +11,14 @@ constexpr int kRetryMs = 500;  // how often a missing device is looked for
 
 const char* LinkStatusName(LinkStatus s) {
   switch (s) {
-    case LinkStatus::kOff: return "not connected";
-    case LinkStatus::kSearching: return "waiting for the device";
-    case LinkStatus::kConnected: return "connected";
-    case LinkStatus::kLost: return "lost, reconnecting";
+    case LinkStatus::kOff:
+      return "not connected";
+    case LinkStatus::kSearching:
+      return "waiting for the device";
+    case LinkStatus::kConnected:
+      return "connected";
+    case LinkStatus::kLost:
+      return "lost, reconnecting";
   }
   return "?";
 }
@@ -48,9 +52,11 @@ void DeviceHub::SetStatus(Link* link, LinkStatus s, const QString& message) {
 void DeviceHub::SetLimits(const devices::SafetyLimits& limits) { limits_ = limits; }
 
 bool DeviceHub::TryOpen(Link* link, bool is_controller) {
-  const PortResolution where = ResolvePort(QString::fromStdString(link->choice->port), ListPorts(extra_ports_));
+  const PortResolution where =
+      ResolvePort(QString::fromStdString(link->choice->port), ListPorts(extra_ports_));
   if (where.path.isEmpty()) {
-    SetStatus(link, link->status == LinkStatus::kLost ? LinkStatus::kLost : LinkStatus::kSearching, where.message);
+    SetStatus(link, link->status == LinkStatus::kLost ? LinkStatus::kLost : LinkStatus::kSearching,
+              where.message);
     return false;
   }
   std::string error;

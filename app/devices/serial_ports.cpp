@@ -35,7 +35,8 @@ std::vector<PortEntry> ListPorts(const std::vector<QString>& extra) {
   }
   for (const QString& p : extra) {
     if (!QFileInfo::exists(p)) continue;
-    if (std::any_of(out.begin(), out.end(), [&](const PortEntry& e) { return e.path == p; })) continue;
+    if (std::any_of(out.begin(), out.end(), [&](const PortEntry& e) { return e.path == p; }))
+      continue;
     PortEntry e;
     e.path = p;
     e.description = "pseudo-terminal";
@@ -65,7 +66,8 @@ PortResolution ResolvePort(const QString& identity, const std::vector<PortEntry>
   }
   std::vector<const PortEntry*> matches;
   for (const auto& e : ports) {
-    if (e.vid == vid && e.pid == pid && (serial.isEmpty() || e.serial == serial)) matches.push_back(&e);
+    if (e.vid == vid && e.pid == pid && (serial.isEmpty() || e.serial == serial))
+      matches.push_back(&e);
   }
   if (matches.empty()) {
     r.message = "no device " + identity + " is plugged in";
@@ -73,9 +75,10 @@ PortResolution ResolvePort(const QString& identity, const std::vector<PortEntry>
   }
   r.path = matches.front()->path;
   if (matches.size() > 1)
-    r.message = QString("%1 devices match %2; using %3 (remember the serial number to tell them apart)")
-                    .arg(matches.size())
-                    .arg(identity, r.path);
+    r.message =
+        QString("%1 devices match %2; using %3 (remember the serial number to tell them apart)")
+            .arg(matches.size())
+            .arg(identity, r.path);
   return r;
 }
 

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/gui/main_window.h"
-#include "core/atomic_file.h"
-#include "core/result_json.h"
+#include "core/detect/result_json.h"
+#include "core/util/atomic_file.h"
 
 #ifndef LINTEL_VERSION
 #define LINTEL_VERSION "0.0.0"

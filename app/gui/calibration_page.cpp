@@ -4,29 +4,30 @@
 #include <QChart>
 #include <QChartView>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QImage>
 #include <QLabel>
 #include <QLineSeries>
+#include <QPainter>
+#include <QPixmap>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScatterSeries>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <cmath>
 
-#include <QFileDialog>
-#include <QImage>
-#include <QPainter>
-#include <QPixmap>
-#include <QSpinBox>
-
 #include "app/devices/device_hub.h"
 #include "app/gui/rig_pairs.h"
 #include "core/laser/laser_frame.h"
+#include "core/loop/sim_capture.h"
 #include "core/loop/target_capture.h"
+#include "core/util/guarded.h"
 
 namespace lintel {
 
@@ -100,7 +101,9 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
       {"row px", "The stripe's row on the target: the median over its columns and pairs (px)"},
       {"res px", "Residual: measured row minus the fitted model's (px)"},
       {"res mm", "The residual as a range error at that distance (mm)"},
-      {"LOO mm", "Leave-one-out: the range error at that distance when the fit is made without this sample (mm)"}};
+      {"LOO mm",
+       "Leave-one-out: the range error at that distance when the fit is made without this sample "
+       "(mm)"}};
   for (int i = 0; i < 5; ++i) {
     auto* item = new QTableWidgetItem(headers[i].first);
     item->setToolTip(headers[i].second);
@@ -155,7 +158,8 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
     if (!path.isEmpty() && !LoadSamples(path, &error)) status_->setText(error);
   });
   connect(save_samples, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save samples", "samples.json", "Samples (*.json)");
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Save samples", "samples.json", "Samples (*.json)");
     QString error;
     if (!path.isEmpty() && !SaveSamples(path, &error)) status_->setText(error);
   });
@@ -195,12 +199,15 @@ void CalibrationPage::SetRig(DeviceHub* hub, RigPairs* pairs, CameraFactory came
   });
   connect(hub_, &DeviceHub::ticked, this, [this] {
     const auto sonar = loop::FrontSonarM(hub_->controller().state());
-    sonar_->setText(hub_->controller().link_ok() && sonar ? QString("front sonar %1 m").arg(*sonar, 0, 'f', 2)
-                                                          : QString());
+    sonar_->setText(hub_->controller().link_ok() && sonar
+                        ? QString("front sonar %1 m").arg(*sonar, 0, 'f', 2)
+                        : QString());
   });
 }
 
-bool CalibrationPage::rig_connected() const { return hub_ && camera_ && hub_->controller().link_ok(); }
+bool CalibrationPage::rig_connected() const {
+  return hub_ && camera_ && hub_->controller().link_ok();
+}
 
 bool CalibrationPage::capturing() const { return capturing_; }
 
@@ -218,11 +225,12 @@ bool CalibrationPage::AddSample(const calibration::StoredSample& stored, const Q
   report_.reset();
   ShowReport();
   // A new sample makes any earlier verdict stale: the fit must be run again.
-  status_->setText(QString("Captured %1 m: row %2 over %3 columns%4. Fit again when the samples are in.")
-                       .arg(stored.sample.distance_m)
-                       .arg(stored.sample.row, 0, 'f', 2)
-                       .arg(stored.sample.columns)
-                       .arg(how));
+  status_->setText(
+      QString("Captured %1 m: row %2 over %3 columns%4. Fit again when the samples are in.")
+          .arg(stored.sample.distance_m)
+          .arg(stored.sample.row, 0, 'f', 2)
+          .arg(stored.sample.columns)
+          .arg(how));
   RefreshTable();
   return true;
 }
@@ -230,8 +238,10 @@ bool CalibrationPage::AddSample(const calibration::StoredSample& stored, const Q
 bool CalibrationPage::Capture(double distance_m) {
   if (capturing() || fitting_) return false;
   if (!(distance_m >= 0.3 && distance_m <= 10)) {
-    status_->setText(QString("Sample refused: distance %1 m is outside 0.3 to 10 m (tape-measured, laser to target)")
-                         .arg(distance_m));
+    status_->setText(
+        QString(
+            "Sample refused: distance %1 m is outside 0.3 to 10 m (tape-measured, laser to target)")
+            .arg(distance_m));
     return false;
   }
   capture_frames_.clear();
@@ -259,7 +269,9 @@ bool CalibrationPage::Capture(double distance_m) {
     capture_distance_m_ = distance_m;
     capture_rows_.clear();
     capture_button_->setEnabled(false);
-    status_->setText(QString("Capturing %1 laser pairs of the target at %2 m...").arg(pairs_->value()).arg(distance_m));
+    status_->setText(QString("Capturing %1 laser pairs of the target at %2 m...")
+                         .arg(pairs_->value())
+                         .arg(distance_m));
     return true;
   }
   std::string error;
@@ -289,7 +301,8 @@ std::optional<ColumnSpan> CalibrationPage::target_columns() const {
 }
 
 void CalibrationPage::OnPair(const loop::LaserPair& pair) {
-  const TargetRow row = MeasureTargetRow(ExtractStripe(pair.on.image, pair.off.image, stripe_), target_columns());
+  const TargetRow row =
+      MeasureTargetRow(ExtractStripe(pair.on.image, pair.off.image, stripe_), target_columns());
   capture_rows_.push_back(row);
   capture_frames_.push_back({pair.off.image, pair.on.image});
   ShowPair(pair, row);
@@ -309,13 +322,17 @@ void CalibrationPage::ShowPair(const loop::LaserPair& pair, const TargetRow& row
   }
   p.setPen(Qt::white);
   p.setFont(QFont("sans", 14));
-  p.drawText(QRectF(8, 8, m.cols - 16, 30), row.error.empty()
-                                                ? QString("pair %1: row %2 px, columns %3-%4")
-                                                      .arg(pair.serial).arg(row.row, 0, 'f', 2)
-                                                      .arg(row.span.first).arg(row.span.last)
-                                                : QString("pair %1: %2").arg(pair.serial).arg(QString::fromStdString(row.error)));
+  p.drawText(QRectF(8, 8, m.cols - 16, 30),
+             row.error.empty()
+                 ? QString("pair %1: row %2 px, columns %3-%4")
+                       .arg(pair.serial)
+                       .arg(row.row, 0, 'f', 2)
+                       .arg(row.span.first)
+                       .arg(row.span.last)
+                 : QString("pair %1: %2").arg(pair.serial).arg(QString::fromStdString(row.error)));
   p.end();
-  preview_->setPixmap(QPixmap::fromImage(shown).scaled(320, 240, Qt::KeepAspectRatio, Qt::SmoothTransformation));
+  preview_->setPixmap(
+      QPixmap::fromImage(shown).scaled(320, 240, Qt::KeepAspectRatio, Qt::SmoothTransformation));
 }
 
 void CalibrationPage::FinishCapture() {
@@ -339,10 +356,13 @@ void CalibrationPage::FinishCapture() {
   s.source = "rig";
   for (const TargetRow& r : capture_rows_) s.pairs.push_back({r.row, "", ""});
   const std::string sonar = loop::SonarDisagreement(capture_distance_m_, s.sonar_m);
-  const QString how = QString(" (median of %1 laser pairs%2)").arg(c.valid).arg(
-      s.sonar_m ? QString(", front sonar %1 m").arg(*s.sonar_m, 0, 'f', 2) : QString());
+  const QString how =
+      QString(" (median of %1 laser pairs%2)")
+          .arg(c.valid)
+          .arg(s.sonar_m ? QString(", front sonar %1 m").arg(*s.sonar_m, 0, 'f', 2) : QString());
   const bool ok = AddSample(s, how);
-  if (ok && !sonar.empty()) status_->setText(status_->text() + "\nWarning: " + QString::fromStdString(sonar));
+  if (ok && !sonar.empty())
+    status_->setText(status_->text() + "\nWarning: " + QString::fromStdString(sonar));
   emit captureDone(ok);
 }
 
@@ -385,10 +405,12 @@ bool CalibrationPage::LoadSamples(const QString& path, QString* error) {
       frames_[i].push_back({calibration::LoadStoredFrame(path.toStdString(), p.off),
                             calibration::LoadStoredFrame(path.toStdString(), p.on)});
   for (auto& f : frames_)
-    if (!f.empty() && (f.front().off.empty() || f.front().on.empty())) f.clear();  // frames missing: rows only
+    if (!f.empty() && (f.front().off.empty() || f.front().on.empty()))
+      f.clear();  // frames missing: rows only
   history_.assign(samples_.size() + 1, std::nullopt);
   report_.reset();
-  status_->setText(QString("Opened %1 samples from %2; Fit to calibrate").arg(samples_.size()).arg(path));
+  status_->setText(
+      QString("Opened %1 samples from %2; Fit to calibrate").arg(samples_.size()).arg(path));
   ShowReport();
   return true;
 }
@@ -418,33 +440,49 @@ void CalibrationPage::Fit() {
   cancel_button_->setEnabled(true);
   progress_->show();
   const std::vector<LaserCalibration::Sample> samples = samples_;
-  fit_thread_ = std::thread([this, samples] {
-    calibration::Options o;
-    o.initial = SimTrueModel();
-    o.initial.theta = 0;
-    o.progress = [this](int) { return !cancel_.load(); };
-    auto r = std::make_shared<calibration::Report>(calibration::Calibrate(samples, o));
-    QMetaObject::invokeMethod(
-        this,
-        [this, r] {
-          fitting_ = false;
-          fit_->setEnabled(true);
-          cancel_button_->setEnabled(false);
-          progress_->hide();
-          if (r->cancelled) {
-            status_->setText("Fit cancelled; the previous fit is kept");
-          } else {
-            report_ = *r;
-            history_.back() = report_;
-            status_->setText(r->accepted ? "Accepted. " + QString::fromStdString(r->hint)
-                                         : "Not accepted: see the failed gates. " +
-                                               QString::fromStdString(r->hint));
-          }
-          ShowReport();
-          emit fitted();
-        },
-        Qt::QueuedConnection);
-  });
+  fit_thread_ = GuardedThread(
+      "calibration fit",
+      [this, samples] {
+        FaultPoint("calibration fit");
+        calibration::Options o;
+        o.initial = SimTrueModel();
+        o.initial.theta = 0;
+        o.progress = [this](int) { return !cancel_.load(); };
+        auto r = std::make_shared<calibration::Report>(calibration::Calibrate(samples, o));
+        QMetaObject::invokeMethod(
+            this,
+            [this, r] {
+              fitting_ = false;
+              fit_->setEnabled(true);
+              cancel_button_->setEnabled(false);
+              progress_->hide();
+              if (r->cancelled) {
+                status_->setText("Fit cancelled; the previous fit is kept");
+              } else {
+                report_ = *r;
+                history_.back() = report_;
+                status_->setText(r->accepted ? "Accepted. " + QString::fromStdString(r->hint)
+                                             : "Not accepted: see the failed gates. " +
+                                                   QString::fromStdString(r->hint));
+              }
+              ShowReport();
+              emit fitted();
+            },
+            Qt::QueuedConnection);
+      },
+      [this](const std::string& message) {
+        const QString why = QString::fromStdString(message);
+        QMetaObject::invokeMethod(
+            this,
+            [this, why] {
+              fitting_ = false;
+              fit_->setEnabled(true);
+              cancel_button_->setEnabled(false);
+              progress_->hide();
+              status_->setText("Fit failed: " + why + "; the previous fit is kept");
+            },
+            Qt::QueuedConnection);
+      });
 }
 
 void CalibrationPage::ShowReport() {

@@ -18,10 +18,10 @@
 
 #include "calibration/laser_calibration.h"
 #include "calibration/samples_file.h"
-#include "core/frame_source.h"
 #include "core/laser/target_row.h"
 #include "core/loop/pair_taker.h"
-#include "core/params.h"
+#include "core/params/params.h"
+#include "core/sources/frame_source.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -45,7 +45,8 @@ class CalibrationPage : public QWidget {
   void SetLoopParams(const LoopParams& p) { loop_ = p; }
   // The rig: the controller, and the camera for a target at a distance (a sim: camera places
   // the synthetic target there). Without a connected controller captures are synthetic.
-  using CameraFactory = std::function<std::unique_ptr<FrameSource>(double distance_m, QString* error)>;
+  using CameraFactory =
+      std::function<std::unique_ptr<FrameSource>(double distance_m, QString* error)>;
   void SetRig(DeviceHub* hub, RigPairs* pairs, CameraFactory camera);
   bool rig_connected() const;
   // Captures a sample at `distance_m`: from the rig (asynchronous: captureDone follows) or

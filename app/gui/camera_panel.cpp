@@ -14,6 +14,8 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "widgets/colours.h"
+
 namespace lintel {
 
 using camera::ControlInfo;
@@ -37,8 +39,9 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   top->addLayout(bar);
   auto* actions = new QHBoxLayout;
   auto* lock = new QPushButton("Lock exposure for laser pairs");
-  lock->setToolTip("Automatic exposure, white balance and gain off, so a laser-on and a laser-off "
-                   "frame differ only by the laser");
+  lock->setToolTip(
+      "Automatic exposure, white balance and gain off, so a laser-on and a laser-off "
+      "frame differ only by the laser");
   auto* defaults = new QPushButton("Reset to defaults");
   auto* save = new QPushButton("Save into config");
   actions->addWidget(lock);
@@ -58,12 +61,15 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   top->addWidget(scroll, 1);
 
   connect(refresh, &QPushButton::clicked, this, &CameraPanel::RefreshDevices);
-  connect(open, &QPushButton::clicked, this, [this] { OpenDevice(devices_->currentData().toString()); });
+  connect(open, &QPushButton::clicked, this,
+          [this] { OpenDevice(devices_->currentData().toString()); });
   connect(use, &QPushButton::clicked, this, [this] {
     if (devices_->currentData().toString().isEmpty())
-      return SetStatus("No camera to use: none was found (plug one in and press Refresh, or open a video or sim: "
-                       "scene from File)",
-                       true);
+      return SetStatus(
+          "No camera to use: none was found (plug one in and press Refresh, or open a video or "
+          "sim: "
+          "scene from File)",
+          true);
     emit useAsSource("v4l2:" + devices_->currentData().toString());
   });
   connect(lock, &QPushButton::clicked, this, [this] {
@@ -101,7 +107,7 @@ CameraPanel::~CameraPanel() = default;
 
 void CameraPanel::SetStatus(const QString& text, bool problem) {
   status_->setText(text);
-  status_->setStyleSheet(problem ? "color: #c0392b" : "");
+  status_->setStyleSheet(problem ? ToneStyle(Tone::kError) : QString());
 }
 
 QString CameraPanel::status() const { return status_->text(); }
@@ -111,14 +117,16 @@ void CameraPanel::RefreshDevices() {
   const QSignalBlocker b(devices_);
   devices_->clear();
   for (const auto& d : camera::ListCameras()) {
-    devices_->addItem(QString("%1  %2 (%3, %4)")
-                          .arg(QString::fromStdString(d.path), QString::fromStdString(d.card),
-                               QString::fromStdString(d.driver), QString::fromStdString(d.bus_info)),
-                      QString::fromStdString(d.path));
+    devices_->addItem(
+        QString("%1  %2 (%3, %4)")
+            .arg(QString::fromStdString(d.path), QString::fromStdString(d.card),
+                 QString::fromStdString(d.driver), QString::fromStdString(d.bus_info)),
+        QString::fromStdString(d.path));
   }
   if (devices_->count() == 0) {
     devices_->addItem("no camera found (/dev/video*)", QString());
-    if (!device_) SetStatus("No V4L2 capture device is plugged in; one that appears is listed here at once.");
+    if (!device_)
+      SetStatus("No V4L2 capture device is plugged in; one that appears is listed here at once.");
   } else if (!device_ && status_->text().startsWith("No V4L2")) {
     SetStatus(QString("%1 camera(s) found; Open shows the controls").arg(devices_->count()));
   }
@@ -147,7 +155,8 @@ bool CameraPanel::OpenDevice(const QString& path) {
   BuildControls(device_->QueryControls());
   SetStatus(QString("%1: %2 (%3, %4), %5 controls")
                 .arg(path, QString::fromStdString(device_->info().card),
-                     QString::fromStdString(device_->info().driver), QString::fromStdString(device_->info().bus_info))
+                     QString::fromStdString(device_->info().driver),
+                     QString::fromStdString(device_->info().bus_info))
                 .arg(order_.size()));
   return true;
 }
@@ -188,7 +197,8 @@ void CameraPanel::BuildControls(const std::vector<ControlInfo>& controls) {
         // A slider needs an int range; 64-bit and huge ranges get the field alone.
         const bool fits = info.minimum >= INT32_MIN / 2 && info.maximum <= INT32_MAX / 2;
         auto* spin = new QSpinBox;
-        spin->setRange(int(std::max<int64_t>(info.minimum, INT32_MIN)), int(std::min<int64_t>(info.maximum, INT32_MAX)));
+        spin->setRange(int(std::max<int64_t>(info.minimum, INT32_MIN)),
+                       int(std::min<int64_t>(info.maximum, INT32_MAX)));
         spin->setSingleStep(int(info.step));
         connect(spin, &QSpinBox::valueChanged, this, [this, id](int v) { Edit(id, v); });
         row.field = spin;
@@ -196,7 +206,8 @@ void CameraPanel::BuildControls(const std::vector<ControlInfo>& controls) {
           auto* slider = new QSlider(Qt::Horizontal);
           slider->setRange(int(info.minimum), int(info.maximum));
           slider->setSingleStep(int(info.step));
-          slider->setPageStep(int(std::max<int64_t>(info.step, (info.maximum - info.minimum) / 10)));
+          slider->setPageStep(
+              int(std::max<int64_t>(info.step, (info.maximum - info.minimum) / 10)));
           connect(slider, &QSlider::valueChanged, this, [this, id](int v) { Edit(id, v); });
           row.editor = slider;
           line = new QWidget;
@@ -219,8 +230,10 @@ void CameraPanel::BuildControls(const std::vector<ControlInfo>& controls) {
       case T::kMenu:
       case T::kIntegerMenu: {
         auto* combo = new QComboBox;
-        for (const auto& [index, label] : info.menu) combo->addItem(QString::fromStdString(label), qlonglong(index));
-        connect(combo, &QComboBox::activated, this, [this, id, combo](int i) { Edit(id, combo->itemData(i).toLongLong()); });
+        for (const auto& [index, label] : info.menu)
+          combo->addItem(QString::fromStdString(label), qlonglong(index));
+        connect(combo, &QComboBox::activated, this,
+                [this, id, combo](int i) { Edit(id, combo->itemData(i).toLongLong()); });
         row.editor = line = combo;
         break;
       }
@@ -326,7 +339,9 @@ void CameraPanel::OnHotplug() {
       if (p != device_->path()) continue;
       CloseDevice();
       for (uint32_t id : order_) rows_[id].editor->setEnabled(false);
-      SetStatus(QString::fromStdString(p) + ": the camera was disconnected; it is reopened when it returns", true);
+      SetStatus(QString::fromStdString(p) +
+                    ": the camera was disconnected; it is reopened when it returns",
+                true);
     }
   } else if (!remembered_bus_.empty()) {
     for (const auto& d : camera::ListCameras()) {

@@ -13,6 +13,8 @@
 #include <QVBoxLayout>
 
 #include "app/gui/port_picker.h"
+#include "widgets/colours.h"
+#include "widgets/icons.h"
 #include "widgets/sonar_ring.h"
 
 namespace lintel {
@@ -40,7 +42,7 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
   sv->addWidget(MakeAxis("Tilt", false, &tilt_));
 
   auto* laser_row = new QGridLayout;
-  laser_ = new QPushButton("Laser on");
+  laser_ = new QPushButton(ThemeIcon("lintel-laser"), "Laser on");
   laser_->setObjectName("laser");
   laser_->setCheckable(true);
   // Never keyboard focus: Space (play/pause elsewhere) or Enter must not command the laser;
@@ -66,10 +68,11 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
     Refresh();
   });
 
-  auto* stop = new QPushButton("EMERGENCY STOP  (Esc)");
+  auto* stop = new QPushButton(ThemeIcon("process-stop"), "EMERGENCY STOP  (Esc)");
   stop->setObjectName("emergency-stop");
   stop->setMinimumHeight(44);
-  stop->setStyleSheet("QPushButton { background: #c0392b; color: white; font-weight: bold; }");
+  stop->setStyleSheet("QPushButton { background: " + ToneColour(Tone::kError).name() +
+                      "; color: white; font-weight: bold; }");
   stop->setToolTip("Laser off, servos hold where they are, glove stops");
   connect(stop, &QPushButton::clicked, hub_, &DeviceHub::EmergencyStop);
   sv->addWidget(stop);
@@ -165,13 +168,16 @@ void ControllerPanel::Refresh() {
   devices::Controller& c = hub_->controller();
   const auto& s = c.state();
   const bool up = c.link_ok();
-  auto axis_text = [&](Axis& a, std::optional<int> reported, PacketType type, const char* unit_note) {
-    a.reported->setText(QString("commanded %1 deg, controller reports %2%3")
-                            .arg(a.spin->value())
-                            .arg(reported ? QString::number(*reported) + " deg" : QString("nothing yet"))
-                            .arg(unit_note));
+  auto axis_text = [&](Axis& a, std::optional<int> reported, PacketType type,
+                       const char* unit_note) {
+    a.reported->setText(
+        QString("commanded %1 deg, controller reports %2%3")
+            .arg(a.spin->value())
+            .arg(reported ? QString::number(*reported) + " deg" : QString("nothing yet"))
+            .arg(unit_note));
     const auto sent = c.last_sent(type);
-    a.bytes->setText(sent ? "last sent  " + HexBytes(*sent) + "   " + QString::fromStdString(protocol::Describe(*sent))
+    a.bytes->setText(sent ? "last sent  " + HexBytes(*sent) + "   " +
+                                QString::fromStdString(protocol::Describe(*sent))
                           : QString("nothing sent yet"));
   };
   axis_text(pan_, s.pan, PacketType::kPanFixed, "  (180 ahead, larger is left)");
@@ -187,21 +193,28 @@ void ControllerPanel::Refresh() {
   laser_->setEnabled(up);
   laser_time_->setRange(0, int(max_on * 1000));
   laser_time_->setValue(int(left * 1000));
-  laser_time_->setFormat(c.laser_commanded() ? QString("%1 s left of %2 s").arg(left, 0, 'f', 1).arg(max_on, 0, 'f', 1)
-                                             : QString("off (at most %1 s on)").arg(max_on, 0, 'f', 1));
+  laser_time_->setFormat(
+      c.laser_commanded() ? QString("%1 s left of %2 s").arg(left, 0, 'f', 1).arg(max_on, 0, 'f', 1)
+                          : QString("off (at most %1 s on)").arg(max_on, 0, 'f', 1));
   laser_state_->setText(QString("controller reports: %1")
-                            .arg(!s.laser ? "nothing yet" : *s.laser ? "ON" : "off"));
+                            .arg(!s.laser   ? "nothing yet"
+                                 : *s.laser ? "ON"
+                                            : "off"));
   const auto sent = c.last_sent(PacketType::kLaser);
-  laser_bytes_->setText(sent ? "last sent  " + HexBytes(*sent) + "   " + QString::fromStdString(protocol::Describe(*sent))
+  laser_bytes_->setText(sent ? "last sent  " + HexBytes(*sent) + "   " +
+                                   QString::fromStdString(protocol::Describe(*sent))
                              : QString("nothing sent yet"));
   pan_.slider->setEnabled(up);
   tilt_.slider->setEnabled(up);
 
   ring_->SetRanges(s.sonar_cm);
-  gyro_->setText(s.gyro_deg_s ? QString("Gyroscope (yaw rate): %1 deg/s").arg(*s.gyro_deg_s, 0, 'f', 2)
-                              : QString("Gyroscope: no reading"));
-  accel_->setText(s.accel_mm_s2 ? QString("Accelerometer (forward): %1 m/s²").arg(*s.accel_mm_s2 / 1000.0, 0, 'f', 3)
-                                : QString("Accelerometer: no reading"));
+  gyro_->setText(s.gyro_deg_s
+                     ? QString("Gyroscope (yaw rate): %1 deg/s").arg(*s.gyro_deg_s, 0, 'f', 2)
+                     : QString("Gyroscope: no reading"));
+  accel_->setText(
+      s.accel_mm_s2
+          ? QString("Accelerometer (forward): %1 m/s²").arg(*s.accel_mm_s2 / 1000.0, 0, 'f', 3)
+          : QString("Accelerometer: no reading"));
   counts_->setText(QString("%1 packets received, %2 bytes of line noise skipped, %3 bad packets")
                        .arg(s.packets)
                        .arg(s.garbage_bytes)

@@ -28,7 +28,8 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   auto* bar = new QHBoxLayout;
   auto* sim = new QPushButton("Start simulated devices");
   sim->setObjectName("start-sim-devices");
-  sim->setToolTip("The simulated controller and glove on pseudo-terminals, seeing the synthetic corridor");
+  sim->setToolTip(
+      "The simulated controller and glove on pseudo-terminals, seeing the synthetic corridor");
   sim_label_ = new QLabel;
   bar->addWidget(sim);
   bar->addWidget(sim_label_, 1);
@@ -58,20 +59,26 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
     QString error;
     if (!StartSimulatedDevices("corridor", &error)) sim_label_->setText(error);
   });
-  connect(this, &DevicesWindow::simulatedDevicesStarted, sim, [sim] { sim->setText("Stop simulated devices"); });
-  connect(this, &DevicesWindow::simulatedDevicesStopped, sim, [sim] { sim->setText("Start simulated devices"); });
-  connect(controller_->port_picker(), &PortPicker::connectRequested, this, [this](const devices::PortChoice& c) {
-    hub_->ConnectController(c);
-    devices_.controller = c;
-    emit devicesChanged(devices_);
-  });
-  connect(controller_->port_picker(), &PortPicker::disconnectRequested, hub_.get(), &DeviceHub::DisconnectController);
-  connect(glove_->port_picker(), &PortPicker::connectRequested, this, [this](const devices::PortChoice& c) {
-    hub_->ConnectGlove(c);
-    devices_.glove = c;
-    emit devicesChanged(devices_);
-  });
-  connect(glove_->port_picker(), &PortPicker::disconnectRequested, hub_.get(), &DeviceHub::DisconnectGlove);
+  connect(this, &DevicesWindow::simulatedDevicesStarted, sim,
+          [sim] { sim->setText("Stop simulated devices"); });
+  connect(this, &DevicesWindow::simulatedDevicesStopped, sim,
+          [sim] { sim->setText("Start simulated devices"); });
+  connect(controller_->port_picker(), &PortPicker::connectRequested, this,
+          [this](const devices::PortChoice& c) {
+            hub_->ConnectController(c);
+            devices_.controller = c;
+            emit devicesChanged(devices_);
+          });
+  connect(controller_->port_picker(), &PortPicker::disconnectRequested, hub_.get(),
+          &DeviceHub::DisconnectController);
+  connect(glove_->port_picker(), &PortPicker::connectRequested, this,
+          [this](const devices::PortChoice& c) {
+            hub_->ConnectGlove(c);
+            devices_.glove = c;
+            emit devicesChanged(devices_);
+          });
+  connect(glove_->port_picker(), &PortPicker::disconnectRequested, hub_.get(),
+          &DeviceHub::DisconnectGlove);
   connect(glove_, &GloveEditor::patternsChanged, this, &DevicesWindow::glovePatternsChanged);
   connect(camera_, &CameraPanel::useAsSource, this, &DevicesWindow::useAsSource);
   connect(camera_, &CameraPanel::saveRequested, this, [this](const devices::CameraChoice& c) {
@@ -138,7 +145,8 @@ bool DevicesWindow::StartSimulatedDevices(const QString& scene, QString* error) 
     *error = QString::fromStdString(world.errors.empty() ? "no such scene" : world.errors.front());
     return false;
   }
-  const QString dir = QDir::temp().filePath(QString("lintel-sim-devices-%1").arg(QCoreApplication::applicationPid()));
+  const QString dir = QDir::temp().filePath(
+      QString("lintel-sim-devices-%1").arg(QCoreApplication::applicationPid()));
   QDir(dir).removeRecursively();
   sim::DeviceServerOptions options;
   options.dir = dir.toStdString();

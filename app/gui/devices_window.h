@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "app/devices/device_hub.h"
-#include "core/config.h"
+#include "core/config/config.h"
 
 class QLabel;
 class QTabWidget;

@@ -9,9 +9,12 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "widgets/colours.h"
+
 namespace lintel {
 
-ExportDialog::ExportDialog(const QString& command, const QString& folder, const QString& warning, QWidget* parent)
+ExportDialog::ExportDialog(const QString& command, const QString& folder, const QString& warning,
+                           QWidget* parent)
     : QDialog(parent), command_(command), folder_(folder) {
   setWindowTitle("Run the same configuration headless");
   auto* v = new QVBoxLayout(this);
@@ -20,7 +23,7 @@ ExportDialog::ExportDialog(const QString& command, const QString& folder, const 
     auto* warn = new QLabel(warning, this);
     warn->setObjectName("export-warning");
     warn->setWordWrap(true);
-    warn->setStyleSheet("color: #b3261e;");
+    warn->setStyleSheet(ToneStyle(Tone::kError));
     v->addWidget(warn);
   }
   auto* line = new QLineEdit(command, this);
@@ -40,7 +43,8 @@ ExportDialog::ExportDialog(const QString& command, const QString& folder, const 
   auto* copy = buttons->addButton("Copy", QDialogButtonBox::ActionRole);
   run_button_ = buttons->addButton("Run now", QDialogButtonBox::ActionRole);
   run_button_->setObjectName("export-run");
-  connect(copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(command_); });
+  connect(copy, &QPushButton::clicked, this,
+          [this] { QApplication::clipboard()->setText(command_); });
   connect(run_button_, &QPushButton::clicked, this, [this] {
     if (running())
       run_.terminate();  // the runner finishes the frame in hand and keeps what it wrote
@@ -56,8 +60,10 @@ ExportDialog::ExportDialog(const QString& command, const QString& folder, const 
   });
   connect(&run_, &QProcess::finished, this, [this](int code) {
     run_button_->setText("Run now");
-    status_->setText(QString("Exit %1%2").arg(code).arg(code == 0 ? "; results in " + folder_ + "/results.jsonl"
-                                                                   : QString(" (see above)")));
+    status_->setText(QString("Exit %1%2")
+                         .arg(code)
+                         .arg(code == 0 ? "; results in " + folder_ + "/results.jsonl"
+                                        : QString(" (see above)")));
     emit finished(code);
   });
 }

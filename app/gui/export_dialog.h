@@ -15,7 +15,8 @@ class ExportDialog : public QDialog {
   Q_OBJECT
  public:
   // `warning`: why the bench is not reproducible as it stands ("" none).
-  ExportDialog(const QString& command, const QString& folder, const QString& warning, QWidget* parent = nullptr);
+  ExportDialog(const QString& command, const QString& folder, const QString& warning,
+               QWidget* parent = nullptr);
   ~ExportDialog() override;
   void RunNow();
   bool running() const { return run_.state() != QProcess::NotRunning; }

@@ -85,8 +85,9 @@ GloveEditor::GloveEditor(DeviceHub* hub, QWidget* parent)
   auto* remove = new QPushButton("Remove frame");
   eg->addWidget(add, 2, 0, 1, 2);
   eg->addWidget(remove, 2, 2, 1, 2);
-  auto* hint = new QLabel("Click a tactor to select it, click again for full/off; "
-                          "wheel, +/- or 0-9 set its intensity.");
+  auto* hint = new QLabel(
+      "Click a tactor to select it, click again for full/off; "
+      "wheel, +/- or 0-9 set its intensity.");
   hint->setWordWrap(true);
   eg->addWidget(hint, 3, 0, 1, 4);
   body->addWidget(edit, 3);
@@ -127,7 +128,8 @@ GloveEditor::GloveEditor(DeviceHub* hub, QWidget* parent)
   preview_timer_->setSingleShot(true);
   connect(preview_timer_, &QTimer::timeout, this, &GloveEditor::PreviewStep);
   connect(list_, &QListWidget::currentTextChanged, this, [this](const QString& name) {
-    if (!name.isEmpty()) Select(name.startsWith(kBuiltinPrefix) ? name.mid(int(sizeof(kBuiltinPrefix)) - 1) : name);
+    if (!name.isEmpty())
+      Select(name.startsWith(kBuiltinPrefix) ? name.mid(int(sizeof(kBuiltinPrefix)) - 1) : name);
   });
   connect(timeline_, &QListWidget::currentRowChanged, this, [this](int row) {
     if (row >= 0 && row != frame_) SetFrame(row);
@@ -145,7 +147,8 @@ GloveEditor::GloveEditor(DeviceHub* hub, QWidget* parent)
     RebuildList();
     Select(QString::fromStdString(builtin_.front().name));
   });
-  connect(play_, &QPushButton::toggled, this, [this](bool on) { on ? StartPreview() : StopPreview(); });
+  connect(play_, &QPushButton::toggled, this,
+          [this](bool on) { on ? StartPreview() : StopPreview(); });
   connect(send, &QPushButton::clicked, this, [this] {
     QString error;
     if (!Send(&error)) send_status_->setText(error);
@@ -177,7 +180,8 @@ void GloveEditor::RebuildList() {
   for (const auto& n : builtin_) {
     auto* item = new QListWidgetItem(kBuiltinPrefix + QString::fromStdString(n.name));
     // Read-only, not disabled: normal text, italic, and the tooltip says how to edit it.
-    item->setToolTip(QString::fromStdString(n.description) + "\n(built-in, read-only: Duplicate it to edit)");
+    item->setToolTip(QString::fromStdString(n.description) +
+                     "\n(built-in, read-only: Duplicate it to edit)");
     QFont f = item->font();
     f.setItalic(true);
     item->setFont(f);
@@ -201,7 +205,8 @@ bool GloveEditor::Select(const QString& name) {
     pattern_ = it->second;
     label = name;
   } else {
-    auto b = std::find_if(builtin_.begin(), builtin_.end(), [&](const auto& x) { return x.name == n; });
+    auto b =
+        std::find_if(builtin_.begin(), builtin_.end(), [&](const auto& x) { return x.name == n; });
     if (b == builtin_.end()) return false;
     pattern_ = b->pattern;
     label = kBuiltinPrefix + name;
@@ -225,7 +230,8 @@ void GloveEditor::ShowPattern() {
     const QSignalBlocker b(timeline_);
     timeline_->clear();
     for (size_t i = 0; i < pattern_.frames.size(); ++i) {
-      auto* item = new QListWidgetItem(FrameIcon(pattern_.frames[i]), QString("%1 ms").arg(pattern_.frames[i].duration_ms));
+      auto* item = new QListWidgetItem(FrameIcon(pattern_.frames[i]),
+                                       QString("%1 ms").arg(pattern_.frames[i].duration_ms));
       timeline_->addItem(item);
     }
     timeline_->setCurrentRow(frame_);
@@ -237,14 +243,17 @@ void GloveEditor::ShowPattern() {
     duration_->setValue(f.duration_ms);
     repeats_->setValue(pattern_.repeats);
   }
-  if (!previewing()) preview_->SetIntensities(pattern_.frames.empty() ? std::array<uint8_t, 9>{} : pattern_.frames[0].intensity);
+  if (!previewing())
+    preview_->SetIntensities(pattern_.frames.empty() ? std::array<uint8_t, 9>{}
+                                                     : pattern_.frames[0].intensity);
   const auto problem = protocol::PatternProblem(pattern_);
-  info_->setText(QString("%1 frames, %2 repeats, %3 ms in all%4%5")
-                     .arg(pattern_.frames.size())
-                     .arg(pattern_.repeats)
-                     .arg(pattern_.TotalMs())
-                     .arg(can_edit ? "" : "   (built-in: Duplicate it to edit)")
-                     .arg(problem ? "   cannot be sent: " + QString::fromStdString(*problem) : QString()));
+  info_->setText(
+      QString("%1 frames, %2 repeats, %3 ms in all%4%5")
+          .arg(pattern_.frames.size())
+          .arg(pattern_.repeats)
+          .arg(pattern_.TotalMs())
+          .arg(can_edit ? "" : "   (built-in: Duplicate it to edit)")
+          .arg(problem ? "   cannot be sent: " + QString::fromStdString(*problem) : QString()));
 }
 
 void GloveEditor::Store() {
@@ -258,7 +267,8 @@ QString GloveEditor::Duplicate() {
   QString base = selected_name();
   if (base.isEmpty()) base = "pattern";
   QString name = base + " (mine)";
-  for (int i = 2; user_.count(name.toStdString()); ++i) name = QString("%1 (mine %2)").arg(base).arg(i);
+  for (int i = 2; user_.count(name.toStdString()); ++i)
+    name = QString("%1 (mine %2)").arg(base).arg(i);
   user_[name.toStdString()] = pattern_;
   emit patternsChanged(user_);
   RebuildList();
@@ -274,14 +284,16 @@ void GloveEditor::SetFrame(int index) {
 
 void GloveEditor::SetTactor(int tactor, int intensity) {
   if (!editable() || pattern_.frames.empty()) return;
-  pattern_.frames[size_t(frame_)].intensity[size_t(tactor)] = uint8_t(std::clamp(intensity, 0, 255));
+  pattern_.frames[size_t(frame_)].intensity[size_t(tactor)] =
+      uint8_t(std::clamp(intensity, 0, 255));
   Store();
   ShowPattern();
 }
 
 void GloveEditor::AddFrame() {
   if (!editable() || int(pattern_.frames.size()) >= protocol::kMaxGloveFrames) return;
-  protocol::GloveFrame f = pattern_.frames.empty() ? protocol::GloveFrame{} : pattern_.frames[size_t(frame_)];
+  protocol::GloveFrame f =
+      pattern_.frames.empty() ? protocol::GloveFrame{} : pattern_.frames[size_t(frame_)];
   pattern_.frames.insert(pattern_.frames.begin() + frame_ + (pattern_.frames.empty() ? 0 : 1), f);
   frame_ = std::min(frame_ + 1, int(pattern_.frames.size()) - 1);
   Store();

@@ -1,7 +1,7 @@
 // The GUI entry point of `lintel` (without --no-gui).
 #pragma once
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 
 namespace lintel {
 

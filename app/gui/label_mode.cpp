@@ -16,8 +16,8 @@
 #include <QVBoxLayout>
 #include <filesystem>
 
-#include "core/atomic_file.h"
 #include "core/metrics/labelled_set.h"
+#include "core/util/atomic_file.h"
 #include "widgets/image_view.h"
 
 namespace lintel {
@@ -25,8 +25,9 @@ namespace {
 
 // Distractor types of the corridor labels (video_labels.h); the first entry of the box-kind
 // menu is "door".
-const char* const kDistractorTypes[] = {"corridor_end", "display_case", "bulletin_board", "doorway_reveal",
-                                        "painted_stripe", "cabinet_door", "fridge_door", "handle", "other"};
+const char* const kDistractorTypes[] = {"corridor_end",   "display_case",   "bulletin_board",
+                                        "doorway_reveal", "painted_stripe", "cabinet_door",
+                                        "fridge_door",    "handle",         "other"};
 
 constexpr double kGrabPx = 6;  // screen px: how near an edge counts as grabbing it
 
@@ -34,8 +35,12 @@ class LabelCommand : public QUndoCommand {
  public:
   LabelCommand(LabelMode* mode, int frame, std::optional<VideoFrameLabels> before,
                std::optional<VideoFrameLabels> after, const QString& what)
-      : QUndoCommand("label: " + what), mode_(mode), frame_(frame), before_(std::move(before)),
-        after_(std::move(after)), generation_(mode->generation()) {}
+      : QUndoCommand("label: " + what),
+        mode_(mode),
+        frame_(frame),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        generation_(mode->generation()) {}
   void redo() override { mode_->ApplyFrame(frame_, after_, generation_); }
   void undo() override { mode_->ApplyFrame(frame_, before_, generation_); }
 
@@ -64,8 +69,10 @@ void LabelMode::SetActive(bool on) {
   active_ = on;
   drag_ = Drag::kNone;
   for (ImageView* p : panes_) {
-    if (on) p->setCursor(Qt::CrossCursor);
-    else p->unsetCursor();
+    if (on)
+      p->setCursor(Qt::CrossCursor);
+    else
+      p->unsetCursor();
   }
   UpdatePanel();
   emit changed();
@@ -140,8 +147,10 @@ bool LabelMode::Save(QString* error) {
       const auto it = folder_frames_.find(f.frame);
       if (it == folder_frames_.end()) continue;  // never shown, so never edited
       const auto text = ToYoloText(f, it->second.second, &why);
-      const std::string file =
-          (std::filesystem::path(path_.toStdString()) / std::filesystem::path(it->second.first).stem()).string() + ".txt";
+      const std::string file = (std::filesystem::path(path_.toStdString()) /
+                                std::filesystem::path(it->second.first).stem())
+                                   .string() +
+                               ".txt";
       if (!text || !WriteFileAtomically(file, *text, &why)) {
         *error = QString::fromStdString(why);
         return false;
@@ -162,7 +171,9 @@ void LabelMode::LoadFolderFrame() {
   if (folder_frames_.count(frame_.frame)) return;
   folder_frames_[frame_.frame] = {frame_.name, frame_.source_size};
   const std::string file =
-      (std::filesystem::path(path_.toStdString()) / std::filesystem::path(frame_.name).stem()).string() + ".txt";
+      (std::filesystem::path(path_.toStdString()) / std::filesystem::path(frame_.name).stem())
+          .string() +
+      ".txt";
   if (!std::filesystem::exists(file)) return;
   std::string why;
   const auto boxes = LoadYoloLabels(file, frame_.source_size, &why);
@@ -206,17 +217,21 @@ void LabelMode::ReplaceCurrent(const VideoFrameLabels& after, const QString& wha
   undo_->push(new LabelCommand(this, frame_.frame, before, a, what));
 }
 
-void LabelMode::ApplyFrame(int frame, const std::optional<VideoFrameLabels>& labels, uint64_t generation) {
+void LabelMode::ApplyFrame(int frame, const std::optional<VideoFrameLabels>& labels,
+                           uint64_t generation) {
   if (generation != generation_) {
     emit message("That label edit belonged to another source or labels file; nothing changed");
     return;
   }
-  if (labels) set_.Set(*labels);
-  else set_.Erase(frame);
+  if (labels)
+    set_.Set(*labels);
+  else
+    set_.Erase(frame);
   dirty_ = true;
   if (frame == frame_.frame) {
     current_ = set_.Get(frame);
-    const int count = sel_kind_ == LabelHit::Kind::kDoor ? int(current_.doors.size()) : int(current_.distractors.size());
+    const int count = sel_kind_ == LabelHit::Kind::kDoor ? int(current_.doors.size())
+                                                         : int(current_.distractors.size());
     if (sel_index_ >= count) sel_kind_ = LabelHit::Kind::kNone;
   } else {
     emit jumpTo(frame);  // show the frame the undo changed
@@ -334,10 +349,12 @@ bool LabelMode::HandleMouse(ImageView* pane, QEvent* event) {
     if (drag_ == Drag::kNone) {
       const LabelHit hit = HitLabel(current_, p, tolerance);
       const int ed = hit.edges;
-      Qt::CursorShape shape = hit.kind == LabelHit::Kind::kNone ? Qt::CrossCursor : Qt::SizeAllCursor;
+      Qt::CursorShape shape =
+          hit.kind == LabelHit::Kind::kNone ? Qt::CrossCursor : Qt::SizeAllCursor;
       if (ed == (LabelHit::kLeft | LabelHit::kTop) || ed == (LabelHit::kRight | LabelHit::kBottom))
         shape = Qt::SizeFDiagCursor;
-      else if (ed == (LabelHit::kRight | LabelHit::kTop) || ed == (LabelHit::kLeft | LabelHit::kBottom))
+      else if (ed == (LabelHit::kRight | LabelHit::kTop) ||
+               ed == (LabelHit::kLeft | LabelHit::kBottom))
         shape = Qt::SizeBDiagCursor;
       else if (ed == LabelHit::kLeft || ed == LabelHit::kRight)
         shape = Qt::SizeHorCursor;
@@ -403,7 +420,8 @@ void LabelMode::Draw(QPainter& p, bool score) const {
   font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.85));
   p.setFont(font);
   p.setBrush(Qt::NoBrush);
-  auto box = [&](const QRectF& r, const QColor& c, Qt::PenStyle style, bool selected, const QString& text) {
+  auto box = [&](const QRectF& r, const QColor& c, Qt::PenStyle style, bool selected,
+                 const QString& text) {
     QPen pen(c, selected ? 3.0 : 1.5, style);
     pen.setCosmetic(true);
     p.setPen(pen);
@@ -439,8 +457,9 @@ void LabelMode::Draw(QPainter& p, bool score) const {
       p.drawText(at, Qt::AlignCenter, tag);
     }
     // The legend, bottom left of the frame.
-    const QStringList lines = {"dashed blue: door label (grey-blue: need not be found)", "dashed magenta: MISSED door",
-                               "dash-dot orange: distractor", "TP / FP: candidate matches a door or not"};
+    const QStringList lines = {"dashed blue: door label (grey-blue: need not be found)",
+                               "dashed magenta: MISSED door", "dash-dot orange: distractor",
+                               "TP / FP: candidate matches a door or not"};
     const double lh = p.fontMetrics().height();
     double w = 0;
     for (const QString& l : lines) w = std::max(w, double(p.fontMetrics().horizontalAdvance(l)));
@@ -455,7 +474,8 @@ void LabelMode::Draw(QPainter& p, bool score) const {
   for (size_t i = 0; i < current_.distractors.size(); ++i) {
     const VideoDistractor& d = current_.distractors[i];
     box(ToFrame(d.box), QColor(255, 160, 40), Qt::DashDotLine,
-        sel_kind_ == LabelHit::Kind::kDistractor && int(i) == sel_index_, QString::fromStdString(d.type));
+        sel_kind_ == LabelHit::Kind::kDistractor && int(i) == sel_index_,
+        QString::fromStdString(d.type));
   }
   if (drag_ == Drag::kDraw) box(ToFrame(drag_box_), Qt::white, Qt::DashLine, true, "new");
 }
@@ -472,12 +492,11 @@ void LabelMode::UpdatePanel() {
   }
   int doors = 0;
   for (const VideoFrameLabels& f : set_.Frames()) doors += int(f.doors.size());
-  const QString here = set_.Has(frame_.frame)
-                           ? QString("frame %1: %2 door(s), %3 distractor(s)")
-                                 .arg(frame_.frame)
-                                 .arg(current_.doors.size())
-                                 .arg(current_.distractors.size())
-                           : QString("frame %1: not labelled").arg(frame_.frame);
+  const QString here = set_.Has(frame_.frame) ? QString("frame %1: %2 door(s), %3 distractor(s)")
+                                                    .arg(frame_.frame)
+                                                    .arg(current_.doors.size())
+                                                    .arg(current_.distractors.size())
+                                              : QString("frame %1: not labelled").arg(frame_.frame);
   status_->setText(here + QString("\n%1 frame(s) labelled, %2 door(s)%3")
                               .arg(set_.size())
                               .arg(doors)
@@ -491,8 +510,10 @@ QWidget* LabelMode::MakePanel(QWidget* parent) {
   panel_->setObjectName("label-panel");
   auto* v = new QVBoxLayout(panel_);
   auto* help = new QLabel(
-      "Label mode (L): drag on empty space for a new box; drag a box to move it, its edge or corner "
-      "to resize; Ctrl+click a candidate to make it a label; right-drag pans. Del deletes, V toggles "
+      "Label mode (L): drag on empty space for a new box; drag a box to move it, its edge or "
+      "corner "
+      "to resize; Ctrl+click a candidate to make it a label; right-drag pans. Del deletes, V "
+      "toggles "
       "fully visible, N near, C copies the previous labelled frame, E marks \"no door here\"; "
       "[ and ] go to the previous / next labelled frame, . to the next sampled one.",
       panel_);
@@ -513,21 +534,25 @@ QWidget* LabelMode::MakePanel(QWidget* parent) {
     return b;
   };
   button(files, "Open...", "label-open", [this] {
-    const QString path = image_folder_ ? QFileDialog::getExistingDirectory(panel_, "YOLO label folder", path_)
-                                       : QFileDialog::getOpenFileName(panel_, "Video labels", path_,
-                                                                      "Video labels (*.jsonl);;All files (*)");
+    const QString path =
+        image_folder_ ? QFileDialog::getExistingDirectory(panel_, "YOLO label folder", path_)
+                      : QFileDialog::getOpenFileName(panel_, "Video labels", path_,
+                                                     "Video labels (*.jsonl);;All files (*)");
     QString error;
     if (!path.isEmpty() && !Open(path, &error)) emit message(error);
   });
   button(files, "Save", "label-save", [this] {
     QString error;
-    if (!Save(&error)) emit message(error);
-    else emit message("Labels saved to " + path_);
+    if (!Save(&error))
+      emit message(error);
+    else
+      emit message("Labels saved to " + path_);
   });
   button(files, "Save as...", "label-save-as", [this] {
-    const QString path = image_folder_ ? QFileDialog::getExistingDirectory(panel_, "Save YOLO labels into", path_)
-                                       : QFileDialog::getSaveFileName(panel_, "Save video labels", path_,
-                                                                      "Video labels (*.jsonl)");
+    const QString path =
+        image_folder_ ? QFileDialog::getExistingDirectory(panel_, "Save YOLO labels into", path_)
+                      : QFileDialog::getSaveFileName(panel_, "Save video labels", path_,
+                                                     "Video labels (*.jsonl)");
     if (path.isEmpty()) return;
     path_ = path;
     QString error;
@@ -541,7 +566,8 @@ QWidget* LabelMode::MakePanel(QWidget* parent) {
   for (const char* t : kDistractorTypes) new_kind_->addItem(QString("distractor: ") + t);
   form->addRow("New boxes are", new_kind_);
   visible_ = new QCheckBox("fully visible (V)", panel_);
-  near_ = new QCheckBox(QString("near (N): at least %1 px tall is proposed").arg(int(kNearMinHeightPx)), panel_);
+  near_ = new QCheckBox(
+      QString("near (N): at least %1 px tall is proposed").arg(int(kNearMinHeightPx)), panel_);
   connect(visible_, &QCheckBox::clicked, this, [this] { ToggleSelectedVisible(); });
   connect(near_, &QCheckBox::clicked, this, [this] { ToggleSelectedNear(); });
   form->addRow("Selected door", visible_);

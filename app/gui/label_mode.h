@@ -3,7 +3,7 @@
 // copy the previous labelled frame; jump to the next labelled or sampled frame; every edit is
 // one step on the bench's undo stack. Saved atomically as a video labels file (JSON lines,
 // video_labels.h) or, for an image folder, as YOLO files beside the images. The boxes live in
-// a Qt-free LabelSet (core/label_edit.h) in source pixels.
+// a Qt-free LabelSet (core/eval/label_edit.h) in source pixels.
 #pragma once
 
 #include <QObject>
@@ -12,7 +12,7 @@
 #include <map>
 #include <optional>
 
-#include "core/label_edit.h"
+#include "core/eval/label_edit.h"
 
 class QCheckBox;
 class QComboBox;

@@ -1,5 +1,6 @@
-// The main window: construction, sources, transport, parameters and configuration.
-// Pane drawing is in panes.cpp, bookmarks and snapshots in bookmarks_snapshots.cpp.
+// The main window: construction, sources, parameters and configuration. Its menus, transport
+// and presets are in main_window_{menus,transport,presets}.cpp, layouts in main_window_layout.cpp,
+// the rig in main_window_rig.cpp, pane drawing in panes.cpp, bookmarks in bookmarks_snapshots.cpp.
 #include "app/gui/main_window.h"
 
 #include <QAbstractSpinBox>
@@ -20,8 +21,6 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
@@ -32,6 +31,8 @@
 #include <QMimeData>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -49,15 +50,18 @@
 #include "app/gui/devices_window.h"
 #include "app/gui/export_dialog.h"
 #include "app/gui/label_mode.h"
-#include "app/gui/rig_pairs.h"
 #include "app/gui/metrics_panel.h"
+#include "app/gui/param_command.h"
+#include "app/gui/rig_pairs.h"
 #include "app/gui/run_window.h"
 #include "app/gui/tune_dialog.h"
-#include "app/gui/param_command.h"
-#include "core/loop/recording.h"
-#include "core/param_table.h"
-#include "core/result_json.h"
+#include "core/detect/result_json.h"
+#include "core/loop/sim_capture.h"
+#include "core/params/param_table.h"
+#include "core/record/recording.h"
 #include "core/sim/scene_json.h"
+#include "widgets/colours.h"
+#include "widgets/icons.h"
 #include "widgets/image_view.h"
 #include "widgets/param_panel.h"
 #include "widgets/range_plot.h"
@@ -75,7 +79,8 @@ QScrollArea* Scrolled(QWidget* page) {
   area->setWidget(page);
   // Only vertically: a page cut at the right says nothing; its width is the dock's minimum.
   area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  area->setMinimumWidth(page->minimumSizeHint().width() + area->verticalScrollBar()->sizeHint().width());
+  area->setMinimumWidth(page->minimumSizeHint().width() +
+                        area->verticalScrollBar()->sizeHint().width());
   return area;
 }
 
@@ -178,15 +183,16 @@ void MainWindow::BuildPanes() {
   banner_ = new QLabel(central);
   banner_->setObjectName("error-banner");
   banner_->setWordWrap(true);
-  banner_->setStyleSheet(
-      "QLabel { background: #b3261e; color: white; padding: 6px; border-radius: 3px; }");
+  banner_->setStyleSheet("QLabel { background: " + ToneColour(Tone::kError).name() +
+                         "; color: white; padding: 6px; border-radius: 3px; }");
   banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   banner_->hide();
   v->addWidget(banner_);
   // After an emergency stop, until Reset: the rig is latched (laser off, servos held).
   stop_banner_ = new QWidget(central);
   stop_banner_->setObjectName("stop-banner");
-  stop_banner_->setStyleSheet("#stop-banner { background: #7f0000; border-radius: 3px; } QLabel { color: white; }");
+  stop_banner_->setStyleSheet("#stop-banner { background: " + ToneColour(Tone::kStop).name() +
+                              "; border-radius: 3px; } QLabel { color: white; }");
   auto* sh = new QHBoxLayout(stop_banner_);
   sh->setContentsMargins(8, 4, 8, 4);
   auto* stop_text = new QLabel(
@@ -220,80 +226,6 @@ void MainWindow::BuildPanes() {
   inspector_->setObjectName("inspector");
   inspector_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   statusBar()->addPermanentWidget(inspector_, 1);
-}
-
-void MainWindow::BuildTransport(QWidget* parent) {
-  // The timeline has a row of its own, full width, so the buttons never squeeze it.
-  auto* timeline_row = new QWidget(parent);
-  auto* th = new QHBoxLayout(timeline_row);
-  th->setContentsMargins(0, 0, 0, 0);
-  auto* bar = new QWidget(parent);
-  auto* h = new QHBoxLayout(bar);
-  h->setContentsMargins(0, 0, 0, 0);
-  auto button = [&](const QString& text, const QString& tip, auto slot) {
-    auto* b = new QToolButton(bar);
-    b->setText(text);
-    b->setToolTip(tip);
-    b->setAutoRaise(true);
-    connect(b, &QToolButton::clicked, this, slot);
-    h->addWidget(b);
-    return b;
-  };
-  button("|<", "First frame (Home)", [this] { GoToFrame(0); });
-  button("-100", "Back 100 frames (Page Up)", [this] { Step(-100); });
-  button("-10", "Back 10 frames (Shift+Left)", [this] { Step(-10); });
-  button("<", "Previous frame (Left)", [this] { Step(-1); });
-  play_button_ = button("Play", "Play / pause (Space)", [this] { SetPlaying(!playing_); });
-  play_button_->setObjectName("play");
-  button(">", "Next frame (Right)", [this] { Step(1); });
-  button("+10", "Forward 10 frames (Shift+Right)", [this] { Step(10); });
-  button("+100", "Forward 100 frames (Page Down)", [this] { Step(100); });
-  button(">|", "Last frame (End)", [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
-  timeline_ = new QSlider(Qt::Horizontal, timeline_row);
-  timeline_->setObjectName("timeline");
-  timeline_->setFocusPolicy(Qt::NoFocus);
-  timeline_->setMinimumWidth(200);
-  th->addWidget(timeline_, 1);
-  h->addStretch(1);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
-    if (v != frame_) GoToFrame(v);
-  });
-  goto_ = new QSpinBox(timeline_row);
-  goto_->setObjectName("goto");
-  goto_->setToolTip("Go to frame N");
-  goto_->setKeyboardTracking(false);
-  connect(goto_, &QSpinBox::valueChanged, this, [this](int v) {
-    if (v != frame_) GoToFrame(v);
-  });
-  th->addWidget(goto_);
-  frame_label_ = new QLabel(timeline_row);
-  th->addWidget(frame_label_);
-  speed_ = new QComboBox(timeline_row);
-  speed_->setToolTip("Playback speed");
-  for (const char* s : {"0.25x", "0.5x", "1x", "2x", "4x", "max"}) speed_->addItem(s);
-  speed_->setCurrentText("1x");
-  connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
-    if (playing_) SetPlaying(true);
-  });
-  th->addWidget(speed_);
-  loop_ = new QCheckBox("Loop", timeline_row);
-  th->addWidget(loop_);
-  record_button_ = button("Record", "Record what is shown, with the devices' state, to a .rec file (Ctrl+Shift+R)", [this] {
-    QString error;
-    if (recording()) {
-      if (!StopRecording(&error)) ShowError(error);
-      return;
-    }
-    const QString path = QFileDialog::getSaveFileName(this, "Record to", "lintel-" +
-                                                          QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss") + ".rec",
-                                                      "Recordings (*.rec)");
-    if (!path.isEmpty() && !StartRecording(path, &error)) ShowError(error);
-  });
-  record_button_->setObjectName("record");
-  record_button_->setCheckable(true);
-  record_button_->setFocusPolicy(Qt::NoFocus);
-  parent->layout()->addWidget(timeline_row);
-  parent->layout()->addWidget(bar);
 }
 
 void MainWindow::BuildDocks() {
@@ -383,15 +315,18 @@ void MainWindow::BuildDocks() {
     AttachMetrics(dir, labels);
   });
   connect(metrics_, &MetricsPanel::attachVideoRequested, this, [this] {
-    const QString labels = QFileDialog::getOpenFileName(this, "Video labels for " + source_, QFileInfo(source_).path(),
-                                                        "Video labels (*.jsonl);;All files (*)");
+    const QString labels =
+        QFileDialog::getOpenFileName(this, "Video labels for " + source_, QFileInfo(source_).path(),
+                                     "Video labels (*.jsonl);;All files (*)");
     if (!labels.isEmpty()) AttachMetrics(source_, labels);
   });
   connect(metrics_, &MetricsPanel::attachSimRequested, this, [this] {
     QStringList names;
-    for (const std::string& scene : sim::BuiltinSceneNames()) names << QString::fromStdString(scene);
+    for (const std::string& scene : sim::BuiltinSceneNames())
+      names << QString::fromStdString(scene);
     bool ok = false;
-    const QString name = QInputDialog::getItem(this, "Attach synthetic scene", "Scene:", names, 0, false, &ok);
+    const QString name =
+        QInputDialog::getItem(this, "Attach synthetic scene", "Scene:", names, 0, false, &ok);
     if (ok) AttachMetrics("sim:" + name);
   });
 
@@ -408,7 +343,8 @@ void MainWindow::BuildDocks() {
     panes_[3]->update();
   });
   connect(label_mode_, &LabelMode::jumpTo, this, &MainWindow::GoToFrame);
-  connect(label_mode_, &LabelMode::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  connect(label_mode_, &LabelMode::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   connect(label_mode_, &LabelMode::saved, this, [this](const QString& path) {
     // The metrics follow the labels at once: the set is re-read from what was just saved.
     AttachMetrics(source_, path);
@@ -497,294 +433,6 @@ void MainWindow::BuildDocks() {
   });
 }
 
-void MainWindow::BuildMenus() {
-  QMenu* file = menuBar()->addMenu("&File");
-  file->addAction("Open &video...", QKeySequence::Open, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(
-        this, "Open video", {}, "Video (*.mp4 *.avi *.mkv *.mov *.webm);;All files (*)");
-    if (!p.isEmpty()) OpenSource(p);
-  });
-  file->addAction("Open &image...", this, [this] {
-    const QString p = QFileDialog::getOpenFileName(
-        this, "Open image", {}, "Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)");
-    if (!p.isEmpty()) OpenSource(p);
-  });
-  file->addAction("Open &folder of images...", this, [this] {
-    const QString p = QFileDialog::getExistingDirectory(this, "Open folder of images");
-    if (!p.isEmpty()) OpenSource(p);
-  });
-  QMenu* scenes = file->addMenu("Open &synthetic scene");
-  for (const std::string& name : sim::BuiltinSceneNames()) {
-    const QString spec = "sim:" + QString::fromStdString(name);
-    scenes->addAction(QString::fromStdString(name), this, [this, spec] { OpenSource(spec); });
-  }
-  scenes->addSeparator();
-  scenes->addAction("Scene file...", this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, "Open scene", {}, "Scene (*.json)");
-    if (!p.isEmpty()) OpenSource("sim:" + p);
-  });
-  recent_menu_ = file->addMenu("&Recent sources");
-  RebuildRecentMenu();
-  file->addSeparator();
-  file->addAction("Open &config...", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
-    if (!MaybeSave()) return;
-    const QString p = QFileDialog::getOpenFileName(this, "Open config", {}, "Config (*.json)");
-    QString error;
-    if (!p.isEmpty() && !LoadConfig(p, &error)) ShowError(error);
-  });
-  file->addAction("&Save config", QKeySequence::Save, this, [this] {
-    QString path = config_path_;
-    if (path.isEmpty())
-      path = QFileDialog::getSaveFileName(this, "Save config", "lintel.json", "Config (*.json)");
-    QString error;
-    if (!path.isEmpty() && !SaveConfig(path, &error)) ShowError(error);
-  });
-  file->addAction("Save config &as...", QKeySequence::SaveAs, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, "Save config", "lintel.json", "Config (*.json)");
-    QString error;
-    if (!path.isEmpty() && !SaveConfig(path, &error)) ShowError(error);
-  });
-  file->addAction("&Export for headless...", QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Export config for lintel --no-gui",
-                                                      "lintel.json", "Config (*.json)");
-    if (path.isEmpty()) return;
-    QString command, error;
-    if (!ExportForHeadless(path, &command, &error)) {
-      ShowError(error);
-      return;
-    }
-    QString warning;
-    const devices::ControllerState& c = devices_window_->hub()->controller().state();
-    if ((c.pan && *c.pan != 180) || (c.tilt && *c.tilt != 90))
-      // The runner starts with the pan/tilt unit where its config puts it, not where the bench left it.
-      warning = QString("Not reproducible as it stands: the camera is panned to %1 and tilted to %2 "
-                        "(protocol degrees); the headless run starts with the unit ahead (180, 90).")
-                    .arg(c.pan.value_or(180))
-                    .arg(c.tilt.value_or(90));
-    ExportDialog dialog(command, QFileInfo(path).absolutePath(), warning, this);
-    dialog.exec();
-  });
-  file->addAction("Snapshot of all panes...", QKeySequence(Qt::Key_F12), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(
-        this, "Snapshot", QString("lintel_frame_%1.png").arg(frame_), "PNG (*.png)");
-    QString error;
-    if (!path.isEmpty() && !SaveSnapshot(path, &error)) ShowError(error);
-  });
-  file->addSeparator();
-  file->addAction("&Record what is shown", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), record_button_, &QToolButton::click);
-  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
-
-  QMenu* edit = menuBar()->addMenu("&Edit");
-  QAction* undo = undo_group_.createUndoAction(this, "&Undo");
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_group_.createRedoAction(this, "&Redo");
-  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
-  edit->addAction(undo);
-  edit->addAction(redo);
-  edit->addAction("Add &bookmark...", QKeySequence(Qt::CTRL | Qt::Key_B), this,
-                  &MainWindow::AddBookmarkDialog);
-  edit->addSeparator();
-  label_action_ = edit->addAction("&Label mode", QKeySequence(Qt::Key_L), this, [this](bool on) { SetLabelMode(on); });
-  label_action_->setCheckable(true);
-  label_action_->setObjectName("action-label-mode");
-  // Keys of the labelling mode, live only while it is on.
-  QMenu* labels = edit->addMenu("La&bels");
-  auto add = [&](QKeySequence seq, const QString& text, auto fn) {
-    QAction* a = labels->addAction(text);
-    a->setShortcut(seq);
-    a->setShortcutContext(Qt::WindowShortcut);
-    a->setEnabled(false);
-    connect(a, &QAction::triggered, this, fn);
-    connect(label_action_, &QAction::toggled, a, &QAction::setEnabled);
-  };
-  add(QKeySequence(Qt::Key_Delete), "Delete the selected box", [this] { label_mode_->DeleteSelected(); });
-  add(QKeySequence(Qt::Key_V), "Toggle fully visible", [this] { label_mode_->ToggleSelectedVisible(); });
-  add(QKeySequence(Qt::Key_N), "Toggle near", [this] { label_mode_->ToggleSelectedNear(); });
-  add(QKeySequence(Qt::Key_C), "Copy the previous labelled frame", [this] { label_mode_->CopyPrevious(); });
-  add(QKeySequence(Qt::Key_E), "No door here (label the frame empty)", [this] { label_mode_->MarkEmpty(); });
-  add(QKeySequence(Qt::Key_BracketLeft), "Previous labelled frame", [this] {
-    if (auto f = label_mode_->PreviousLabelled()) GoToFrame(*f);
-  });
-  add(QKeySequence(Qt::Key_BracketRight), "Next labelled frame", [this] {
-    if (auto f = label_mode_->NextLabelled()) GoToFrame(*f);
-  });
-  add(QKeySequence(Qt::Key_Period), "Next sampled frame", [this] { GoToFrame(label_mode_->NextSampled()); });
-  add(QKeySequence(Qt::CTRL | Qt::Key_L), "Save labels", [this] {
-    QString error;
-    if (!label_mode_->Save(&error)) ShowError(error);
-  });
-
-  QMenu* view = menuBar()->addMenu("&View");
-  QMenu* layouts = view->addMenu("&Layout");
-  for (const auto& [name, label] : {std::pair{"tune", "&Tune (parameters, timing)"}, std::pair{"metrics", "&Metrics"},
-                                    std::pair{"devices", "&Devices"}, std::pair{"run", "&Run"}})
-    layouts->addAction(label, this, [this, n = QString(name)] { ApplyLayout(n); });
-  view->addAction("&Fit", QKeySequence(Qt::Key_F), this, [this] { sync_->Fit(panes_[0]->size()); });
-  view->addAction("&1:1", QKeySequence(Qt::Key_1), this, [this] { sync_->OneToOne(); });
-  view->addAction("Zoom &in", QKeySequence::ZoomIn, this,
-                  [this] { sync_->ZoomAt(1.25, sync_->centre()); });
-  view->addAction("Zoom &out", QKeySequence::ZoomOut, this,
-                  [this] { sync_->ZoomAt(0.8, sync_->centre()); });
-  view->addSeparator();
-  auto toggle = [&](const QString& text, bool on) {
-    QAction* a = view->addAction(text);
-    a->setCheckable(true);
-    a->setChecked(on);
-    connect(a, &QAction::toggled, this, [this] { UpdatePanes(); });
-    return a;
-  };
-  show_raw_ = toggle("Raw segments", true);
-  show_merged_ = toggle("Merged segments", true);
-  show_region_ = toggle("Lintel search region", true);
-  show_doors_ = toggle("Candidates", true);
-  show_truth_ = toggle("Ground truth (sim)", true);
-  use_laser_ = toggle("Laser verification (sim)", true);
-  connect(use_laser_, &QAction::toggled, this, [this] { Request(); });
-  QMenu* edges = view->addMenu("Edges pane");
-  edges_mode_ = new QComboBox(this);  // the state; the menu drives it
-  edges_mode_->addItems({"Vertical and horizontal", "Vertical", "Horizontal"});
-  edges_mode_->hide();
-  for (int i = 0; i < 3; ++i) {
-    edges->addAction(edges_mode_->itemText(i), this, [this, i] {
-      edges_mode_->setCurrentIndex(i);
-      UpdatePanes();
-    });
-  }
-  view->addSeparator();
-  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
-  view->addSeparator();
-  QMenu* theme = view->addMenu("&Theme");
-  auto* themes = new QActionGroup(this);
-  const QString current = QSettings().value("theme", "system").toString();
-  for (const QString& t : {QString("system"), QString("light"), QString("dark")}) {
-    QAction* a = theme->addAction(t == "system"  ? "Follow the system"
-                                  : t == "light" ? "Light"
-                                                 : "Dark");
-    a->setCheckable(true);
-    a->setChecked(t == current);
-    themes->addAction(a);
-    connect(a, &QAction::triggered, this, [t] {
-      QSettings().setValue("theme", t);
-      ApplyTheme(t);
-    });
-  }
-
-  QMenu* devices = menuBar()->addMenu("&Devices");
-  devices->addAction("Device &panels...", QKeySequence(Qt::CTRL | Qt::Key_D), this, [this] {
-    devices_window_->show();
-    devices_window_->raise();
-    devices_window_->activateWindow();
-  });
-  devices->addAction("Start &simulated devices", this, [this] {
-    QString error;
-    if (!devices_window_->StartSimulatedDevices("corridor", &error)) ShowError(error);
-  });
-  devices->addAction(pairs_action_);
-  QAction* estop = devices->addAction("&Emergency stop", QKeySequence(Qt::Key_Escape), devices_window_->hub(),
-                                      &DeviceHub::EmergencyStop);
-  estop->setObjectName("action-emergency-stop");
-  estop->setShortcutContext(Qt::WindowShortcut);
-  devices->addSeparator();
-  devices->addAction("&Run mode (the closed loop)...", QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
-    run_window()->show();
-    run_window()->raise();
-    // On a synthetic scene the run starts at once, on that scene; elsewhere the window says how.
-    if (source_.startsWith("sim:") && !run_window()->live()) {
-      QString error;
-      if (!run_window()->StartLive(source_.mid(4), 0, &error)) ShowError("Run mode: " + error);
-    }
-  });
-
-  QMenu* metrics = menuBar()->addMenu("&Metrics");
-  metrics->addAction("Attach labelled &images...", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M),
-                     metrics_, &MetricsPanel::attachImagesRequested);
-  metrics->addAction("Attach &synthetic scene...", metrics_, &MetricsPanel::attachSimRequested);
-  metrics->addAction("&Tune parameters...", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T), this,
-                     [this] { OpenTuneDialog(); });
-
-  QMenu* help = menuBar()->addMenu("&Help");
-  help->addAction("&Keyboard shortcuts", QKeySequence::HelpContents, this,
-                  &MainWindow::ShowShortcuts);
-
-  // Transport keys work wherever the focus is, except in text fields.
-  auto key = [&](QKeySequence seq, const QString& text, auto fn) {
-    auto* a = new QAction(text, this);
-    a->setShortcut(seq);
-    a->setShortcutContext(Qt::WindowShortcut);
-    connect(a, &QAction::triggered, this, fn);
-    addAction(a);
-  };
-  key(Qt::Key_Space, "play / pause", [this] { SetPlaying(!playing_); });
-  key(Qt::Key_Right, "next frame", [this] { Step(1); });
-  key(Qt::Key_Left, "previous frame", [this] { Step(-1); });
-  key(QKeySequence(Qt::SHIFT | Qt::Key_Right), "forward 10 frames", [this] { Step(10); });
-  key(QKeySequence(Qt::SHIFT | Qt::Key_Left), "back 10 frames", [this] { Step(-10); });
-  key(Qt::Key_PageDown, "forward 100 frames", [this] { Step(100); });
-  key(Qt::Key_PageUp, "back 100 frames", [this] { Step(-100); });
-  key(Qt::Key_Home, "first frame", [this] { GoToFrame(0); });
-  key(Qt::Key_End, "last frame", [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
-}
-
-void MainWindow::AddBookmarkDialog() {
-  QDialog dialog(this);
-  dialog.setWindowTitle("Bookmark frame " + QString::number(frame_));
-  auto* form = new QVBoxLayout(&dialog);
-  auto* note = new QLineEdit(&dialog);
-  note->setPlaceholderText("missed door, false positive on the cabinet, ...");
-  auto* kind = new QComboBox(&dialog);
-  kind->addItems({"detections are correct", "a door is missed", "a detection is false"});
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  form->addWidget(new QLabel("Note:", &dialog));
-  form->addWidget(note);
-  form->addWidget(kind);
-  form->addWidget(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  if (dialog.exec() != QDialog::Accepted) return;
-  const BookmarkKind kinds[] = {BookmarkKind::kCorrect, BookmarkKind::kMissedDoor,
-                                BookmarkKind::kFalsePositive};
-  AddBookmark(note->text(), kinds[kind->currentIndex()]);
-}
-
-void MainWindow::ShowShortcuts() {
-  // Every shortcut the window has, read from its actions, so the list cannot drift from the keys.
-  QDialog dialog(this);
-  dialog.setWindowTitle("Keyboard shortcuts");
-  auto* v = new QVBoxLayout(&dialog);
-  auto* table = new QTableWidget(0, 2, &dialog);
-  table->setObjectName("shortcuts");
-  table->setHorizontalHeaderLabels({"Keys", "Does"});
-  table->verticalHeader()->hide();
-  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  std::vector<std::pair<QString, QString>> rows;
-  for (QAction* a : findChildren<QAction*>()) {
-    if (a->shortcuts().isEmpty() || a->text().isEmpty()) continue;
-    QStringList keys;
-    for (const QKeySequence& k : a->shortcuts()) keys << k.toString(QKeySequence::NativeText);
-    QString text = a->text();
-    text.remove('&');
-    rows.emplace_back(keys.join(", "), text);
-  }
-  rows.emplace_back("Wheel / drag / double-click", "zoom / pan / fit the panes");
-  std::sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
-  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
-  for (const auto& [keys, text] : rows) {
-    const int r = table->rowCount();
-    table->insertRow(r);
-    table->setItem(r, 0, new QTableWidgetItem(keys));
-    table->setItem(r, 1, new QTableWidgetItem(text));
-  }
-  table->resizeColumnsToContents();
-  table->horizontalHeader()->setStretchLastSection(true);
-  table->setMinimumSize(560, 480);
-  v->addWidget(table);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  v->addWidget(buttons);
-  dialog.exec();
-}
-
 // --- sources and transport ----------------------------------------------------------------
 
 void MainWindow::OpenSource(const QString& spec) {
@@ -811,7 +459,8 @@ void MainWindow::OnOpened(const OpenResult& r) {
   }
   if (spec != source_) {
     frame_ = std::exchange(restore_frame_, 0);  // the saved frame, once
-    label_mode_->SetSource(spec, QFileInfo(spec).isDir(), video_labels_.first == spec ? video_labels_.second : "");
+    label_mode_->SetSource(spec, QFileInfo(spec).isDir(),
+                           video_labels_.first == spec ? video_labels_.second : "");
     label_undo_.clear();
   }
   source_ = spec;
@@ -837,45 +486,6 @@ void MainWindow::GoToFrame(int frame) {
   frame_ = frame;
   UpdateTransport();
   Request();
-}
-
-void MainWindow::SetPlaying(bool playing) {
-  playing_ = playing;
-  play_button_->setText(playing ? "Pause" : "Play");
-  if (!playing) {
-    play_timer_->stop();
-    return;
-  }
-  const QString s = speed_->currentText();
-  const double speed = s == "max" ? 0 : s.chopped(1).toDouble();
-  play_timer_->start(speed > 0 ? int(1000.0 / (fps_ * speed)) : 0);
-}
-
-void MainWindow::PlayTick() {
-  if (!idle()) return;  // pace to the pipeline: never skip a frame while playing
-  if (frame_count_ > 0 && frame_ >= frame_count_ - 1) {
-    if (loop_->isChecked()) {
-      GoToFrame(0);
-    } else {
-      SetPlaying(false);
-    }
-    return;
-  }
-  GoToFrame(frame_ + 1);
-}
-
-void MainWindow::UpdateTransport() {
-  const int last = std::max(0, frame_count_ - 1);
-  {
-    const QSignalBlocker a(timeline_), b(goto_);
-    timeline_->setRange(0, last);
-    timeline_->setValue(frame_);
-    goto_->setRange(0, frame_count_ > 0 ? last : 1 << 30);
-    goto_->setValue(frame_);
-  }
-  // Frames count from 0: "of 432" for frames 0-431 (not "/ 431", read as 431 frames).
-  frame_label_->setText(frame_count_ > 0 ? QString("of %1").arg(frame_count_) : "of ?");
-  frame_label_->setToolTip(frame_count_ > 0 ? QString("frames 0 to %1").arg(last) : QString("length not known yet"));
 }
 
 void MainWindow::Request() {
@@ -1051,8 +661,10 @@ bool MainWindow::ExportForHeadless(const QString& config_path, QString* command,
     static const QRegularExpression plain("^[A-Za-z0-9_./:=+-]+$");
     return plain.match(s).hasMatch() ? s : "'" + QString(s).replace("'", "'\\''") + "'";
   };
-  const QString binary = options_.binary.isEmpty() ? QCoreApplication::applicationFilePath() : options_.binary;
-  QString c = quote(binary) + " --no-gui --config " + quote(QFileInfo(config_path).absoluteFilePath());
+  const QString binary =
+      options_.binary.isEmpty() ? QCoreApplication::applicationFilePath() : options_.binary;
+  QString c =
+      quote(binary) + " --no-gui --config " + quote(QFileInfo(config_path).absoluteFilePath());
   if (!source_.isEmpty()) {
     const QString src =
         source_.startsWith("sim:") ? source_ : QFileInfo(source_).absoluteFilePath();
@@ -1071,7 +683,9 @@ void MainWindow::UpdateTitle() {
       config_path_.isEmpty() ? "untitled config" : QFileInfo(config_path_).fileName();
   setWindowModified(!undo_.isClean() || config_dirty_);
   // A folder's current image by name, so a missed door in the metrics list can be found again.
-  const QString shown = source_.isEmpty() ? "no source" : shown_name_.isEmpty() ? source_ : source_ + " : " + shown_name_;
+  const QString shown = source_.isEmpty()       ? "no source"
+                        : shown_name_.isEmpty() ? source_
+                                                : source_ + " : " + shown_name_;
   setWindowTitle(QString("%1[*] - %2 - lintel").arg(name, shown));
 }
 
@@ -1095,24 +709,6 @@ bool MainWindow::MaybeSave() {
   return true;
 }
 
-std::optional<DetectorParams> MainWindow::PresetParams(const QString& name) {
-  if (auto builtin = PresetFromString(name.toStdString())) return MakePreset(*builtin);
-  const ConfigLoad load = LoadConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_);
-  if (!load.config) {
-    ShowError(QString::fromStdString(load.errors.empty() ? "cannot load preset" : load.errors.front()));
-    return std::nullopt;
-  }
-  return load.config->detector;
-}
-
-void MainWindow::LoadPreset(const QString& name) {
-  const std::optional<DetectorParams> preset = PresetParams(name);
-  if (!preset) return;
-  const DetectorParams p = *preset;
-  undo_.push(new ParamsCommand<DetectorParams>("preset " + name, config_.detector, p,
-                                               [this](const DetectorParams& q) { ApplyParams(q); }));
-}
-
 bool MainWindow::StartRecording(const QString& path, QString* error) {
   if (recorder_) {
     *error = "Already recording to " + record_path_;
@@ -1125,7 +721,8 @@ bool MainWindow::StartRecording(const QString& path, QString* error) {
     record_button_->setChecked(false);
     return false;
   }
-  recorder_->Header({ConfigToJson(config_), devices_window_->hub()->now_s(), source_.toStdString()});
+  recorder_->Header(
+      {ConfigToJson(config_), devices_window_->hub()->now_s(), source_.toStdString()});
   record_path_ = path;
   recorded_frames_ = 0;
   last_recorded_frame_ = -1;
@@ -1156,7 +753,7 @@ bool MainWindow::StopRecording(QString* error) {
 
 void MainWindow::RecordShown() {
   if (!recorder_ || !shown_ || shown_->read.status != FrameRead::Status::kFrame) return;
-  if (shown_->pair_serial > 0) return;  // laser pairs are recorded whole (RecordPair)
+  if (shown_->pair_serial > 0) return;                // laser pairs are recorded whole (RecordPair)
   if (shown_->frame == last_recorded_frame_) return;  // a parameter change, not a new frame
   last_recorded_frame_ = shown_->frame;
   DeviceHub* hub = devices_window_->hub();
@@ -1187,13 +784,14 @@ void MainWindow::SetLabelMode(bool on) {
       dock->raise();
     }
   }
-  statusBar()->showMessage(on ? "Label mode: drag a box on the Original or Doors pane (Edit > Labels for the keys)"
-                              : "Label mode off",
-                           6000);
+  statusBar()->showMessage(
+      on ? "Label mode: drag a box on the Original or Doors pane (Edit > Labels for the keys)"
+         : "Label mode off",
+      6000);
 }
 
-void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, int max_frames, int first,
-                               int last) {
+void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, int max_frames,
+                               int first, int last) {
   if (spec.startsWith("sim:")) {
     metrics_->AttachSim(spec, max_frames);
   } else if (QFileInfo(labels_dir).isFile()) {  // a video labels file: the spec is the video
@@ -1205,8 +803,9 @@ void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, i
       if (!label_mode_->Open(labels_dir, &error)) ShowError(error);
     }
   } else {
-    const QString labels =
-        labels_dir.isEmpty() ? QString::fromStdString(GuessLabelsDir(spec.toStdString())) : labels_dir;
+    const QString labels = labels_dir.isEmpty()
+                               ? QString::fromStdString(GuessLabelsDir(spec.toStdString()))
+                               : labels_dir;
     metrics_->AttachImages(spec, labels, options_.frame_fit);
   }
   metrics_params_.clear();
@@ -1236,18 +835,6 @@ TuneDialog* MainWindow::OpenTuneDialog() {
   });
   tune_dialog_->show();
   return tune_dialog_;
-}
-
-QString MainWindow::PresetDir() const {
-  return QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + "/presets";
-}
-
-void MainWindow::RefreshPresets() {
-  QStringList names;
-  for (const QFileInfo& f : QDir(PresetDir()).entryInfoList({"*.json"}, QDir::Files, QDir::Name))
-    names << f.completeBaseName();
-  panel_->SetUserPresets(names);
-  metrics_->SetBaselineChoices(QStringList{"default", "thesis"} + names);
 }
 
 // --- errors, recent, settings, drag and drop ------------------------------------------
@@ -1321,23 +908,27 @@ void MainWindow::BuildDevices() {
   devices_window_ = new DevicesWindow(this);
   DeviceHub* hub = devices_window_->hub();
   connect(hub, &DeviceHub::stoppedChanged, stop_banner_, &QWidget::setVisible);
-  connect(stop_banner_->findChild<QPushButton*>("stop-reset"), &QPushButton::clicked, hub, &DeviceHub::ResetStop);
-  connect(devices_window_, &DevicesWindow::devicesChanged, this, [this](const devices::DevicesConfig& d) {
-    config_.devices = d;
-    config_dirty_ = true;
-    UpdateTitle();
-  });
-  connect(devices_window_, &DevicesWindow::glovePatternsChanged, this, [this](const devices::GlovePatterns& p) {
-    config_.glove_patterns = p;
-    config_dirty_ = true;
-    UpdateTitle();
-  });
+  connect(stop_banner_->findChild<QPushButton*>("stop-reset"), &QPushButton::clicked, hub,
+          &DeviceHub::ResetStop);
+  connect(devices_window_, &DevicesWindow::devicesChanged, this,
+          [this](const devices::DevicesConfig& d) {
+            config_.devices = d;
+            config_dirty_ = true;
+            UpdateTitle();
+          });
+  connect(devices_window_, &DevicesWindow::glovePatternsChanged, this,
+          [this](const devices::GlovePatterns& p) {
+            config_.glove_patterns = p;
+            config_dirty_ = true;
+            UpdateTitle();
+          });
   connect(devices_window_, &DevicesWindow::useAsSource, this, &MainWindow::OpenSource);
-  connect(devices_window_, &DevicesWindow::simulatedDevicesStarted, this, [this](const QString& dir) {
-    // The synthetic camera now follows the simulated pan/tilt and laser.
-    options_.sim.sim_link = dir.toStdString();
-    if (source_.startsWith("sim:")) OpenSource(source_);
-  });
+  connect(devices_window_, &DevicesWindow::simulatedDevicesStarted, this,
+          [this](const QString& dir) {
+            // The synthetic camera now follows the simulated pan/tilt and laser.
+            options_.sim.sim_link = dir.toStdString();
+            if (source_.startsWith("sim:")) OpenSource(source_);
+          });
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
@@ -1347,7 +938,8 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     const int key = static_cast<QKeyEvent*>(event)->key();
     QWidget* focus = QApplication::focusWidget();
     if ((key == Qt::Key_Return || key == Qt::Key_Enter) && focus && focus->window() == this &&
-        (qobject_cast<QAbstractSpinBox*>(focus) || qobject_cast<QAbstractSpinBox*>(focus->parentWidget()))) {
+        (qobject_cast<QAbstractSpinBox*>(focus) ||
+         qobject_cast<QAbstractSpinBox*>(focus->parentWidget()))) {
       QTimer::singleShot(0, this, [this] { panes_[0]->setFocus(Qt::OtherFocusReason); });
     }
   }

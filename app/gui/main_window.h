@@ -10,8 +10,8 @@
 #include <optional>
 
 #include "app/gui/pipeline_worker.h"
-#include "core/bookmarks.h"
-#include "core/config.h"
+#include "core/config/config.h"
+#include "core/eval/bookmarks.h"
 
 class QAction;
 class QCheckBox;
@@ -111,8 +111,8 @@ class MainWindow : public QMainWindow {
   // "labels", or `labels_dir`) or sim:SCENE. Shows the panel.
   // spec: an images folder, sim:SCENE, or a video with labels_dir naming its labels file
   // (frames first..last of it).
-  void AttachMetrics(const QString& spec, const QString& labels_dir = {}, int max_frames = -1, int first = 0,
-                     int last = -1);
+  void AttachMetrics(const QString& spec, const QString& labels_dir = {}, int max_frames = -1,
+                     int first = 0, int last = -1);
   TuneDialog* OpenTuneDialog();  // nullptr when no set is attached
   // Loads a preset by name (built-in or saved), as one undo step.
   void LoadPreset(const QString& name);
@@ -145,7 +145,14 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* e) override;
 
  private:
-  void BuildMenus();
+  void BuildMenus();  // main_window_menus.cpp
+  void BuildFileMenu();
+  void BuildEditMenu();
+  void BuildViewMenu();
+  void BuildDevicesMenu();
+  void BuildMetricsMenu();
+  void BuildHelpMenu();
+  void AddTransportKeys();  // main_window_transport.cpp
   void BuildPanes();
   void BuildTransport(QWidget* parent);
   void BuildDocks();
@@ -239,7 +246,7 @@ class MainWindow : public QMainWindow {
   QToolButton* record_button_ = nullptr;
   void RecordShown();
   void RecordPair(const loop::LaserPair& pair);  // both frames, with the laser as reported
-  std::pair<QString, QString> video_labels_;  // the video the metrics score, and its labels file
+  std::pair<QString, QString> video_labels_;     // the video the metrics score, and its labels file
   TuneDialog* tune_dialog_ = nullptr;
   RigPairs* rig_pairs_ = nullptr;
   QAction* pairs_action_ = nullptr;
@@ -247,7 +254,8 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const loop::LaserPair> last_pair_;
   bool camera_released_ = false;
   std::vector<double> metrics_params_;
-  bool dragging_ = false;  // live slider changes since the last committed step  // the parameter values the panel was last given
+  bool dragging_ = false;  // live slider changes since the last committed step  // the parameter
+                           // values the panel was last given
 };
 
 }  // namespace lintel

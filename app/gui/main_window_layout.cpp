@@ -26,7 +26,8 @@ void MainWindow::ApplyLayout(const QString& name) {
   if (width() < 1280) {
     QDockWidget* params = dock("dock-parameters");
     for (const char* object : {"dock-timing", "dock-bookmarks"})
-      if (QDockWidget* d = dock(object); d && params && dockWidgetArea(d) != Qt::RightDockWidgetArea) {
+      if (QDockWidget* d = dock(object);
+          d && params && dockWidgetArea(d) != Qt::RightDockWidgetArea) {
         addDockWidget(Qt::RightDockWidgetArea, d);
         tabifyDockWidget(params, d);
       }

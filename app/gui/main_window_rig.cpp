@@ -3,22 +3,21 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QMouseEvent>
-#include <cmath>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
-
-#include "core/loop/recording.h"
+#include <cmath>
 
 #include "app/devices/device_hub.h"
 #include "app/gui/calibration_page.h"
 #include "app/gui/devices_window.h"
 #include "app/gui/main_window.h"
 #include "app/gui/rig_pairs.h"
+#include "core/record/recording.h"
 #include "core/sim/calibration_target.h"
 #include "core/sim/device_server.h"
 #include "core/sim/scene_json.h"
-#include "core/sim_source.h"
+#include "core/sources/sim_source.h"
 #include "widgets/image_view.h"
 
 namespace lintel {
@@ -36,8 +35,8 @@ class ColumnMarker : public QObject {
  protected:
   bool eventFilter(QObject*, QEvent* event) override {
     const QEvent::Type t = event->type();
-    if (!page_->marking() ||
-        (t != QEvent::MouseButtonPress && t != QEvent::MouseMove && t != QEvent::MouseButtonRelease))
+    if (!page_->marking() || (t != QEvent::MouseButtonPress && t != QEvent::MouseMove &&
+                              t != QEvent::MouseButtonRelease))
       return false;
     auto* e = static_cast<QMouseEvent*>(event);
     const double x = std::clamp(pane_->ToFrame(e->position()).x(), 0.0, 639.0);
@@ -48,7 +47,8 @@ class ColumnMarker : public QObject {
       return true;
     }
     if (!dragging_) return false;
-    page_->SetTargetColumns(ColumnSpan{int(std::lround(std::min(start_, x))), int(std::lround(std::max(start_, x)))});
+    page_->SetTargetColumns(
+        ColumnSpan{int(std::lround(std::min(start_, x))), int(std::lround(std::max(start_, x)))});
     if (t == QEvent::MouseButtonRelease) {
       dragging_ = false;
       page_->SetMarking(false);
@@ -74,7 +74,8 @@ void MainWindow::BuildRig() {
   pairs_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
   pairs_action_->setShortcutContext(Qt::WindowShortcut);
   pairs_action_->setToolTip(
-      "Laser-off / laser-on pairs from the camera and controller, analysed live (Ctrl+Shift+P; Esc stops)");
+      "Laser-off / laser-on pairs from the camera and controller, analysed live (Ctrl+Shift+P; Esc "
+      "stops)");
   connect(pairs_action_, &QAction::triggered, this, [this](bool on) {
     QString error;
     if (!SetLaserPairs(on, &error) && on) ShowError("Laser pairs: " + error);
@@ -87,13 +88,14 @@ void MainWindow::BuildRig() {
   pairs_status_ = new QLabel(this);
   pairs_status_->setObjectName("pairs-status");
   statusBar()->addPermanentWidget(pairs_status_);
-  connect(rig_pairs_, &RigPairs::pairTaken, this, [this](std::shared_ptr<const loop::LaserPair> pair) {
-    if (!pairs_action_->isChecked()) return;  // a calibration capture's
-    RecordPair(*pair);
-    last_pair_ = std::move(pair);
-    pairs_status_->setText(pairs_status());
-    Request();
-  });
+  connect(rig_pairs_, &RigPairs::pairTaken, this,
+          [this](std::shared_ptr<const loop::LaserPair> pair) {
+            if (!pairs_action_->isChecked()) return;  // a calibration capture's
+            RecordPair(*pair);
+            last_pair_ = std::move(pair);
+            pairs_status_->setText(pairs_status());
+            Request();
+          });
   connect(rig_pairs_, &RigPairs::failed, this, [this](const QString& why) {
     if (!pairs_action_->isChecked()) return;
     pairs_action_->setChecked(false);
@@ -104,12 +106,15 @@ void MainWindow::BuildRig() {
 
   calibration_page_->SetLoopParams(config_.detector.loop);
   new ColumnMarker(panes_[0], calibration_page_);
-  calibration_page_->SetRig(hub, rig_pairs_, [this](double distance_m, QString* error) { return RigCamera(distance_m, error); });
+  calibration_page_->SetRig(hub, rig_pairs_, [this](double distance_m, QString* error) {
+    return RigCamera(distance_m, error);
+  });
   connect(calibration_page_, &CalibrationPage::captureDone, this, [this] {
     // The simulated sonars see the bench's scene again, and a released camera goes back.
     if (sim::DeviceServer* server = devices_window_->simulated_server())
       if (source_.startsWith("sim:"))
-        if (auto scene = sim::ResolveScene(source_.mid(4).toStdString()).scene) server->SetScene(*scene);
+        if (auto scene = sim::ResolveScene(source_.mid(4).toStdString()).scene)
+          server->SetScene(*scene);
     ReturnCamera();
   });
 }
@@ -140,10 +145,13 @@ void MainWindow::RecordPair(const loop::LaserPair& pair) {
   record_button_->setText(QString("Stop (%1)").arg(recorded_frames_));
 }
 
-bool MainWindow::laser_pairs() const { return rig_pairs_ && rig_pairs_->active() && pairs_action_->isChecked(); }
+bool MainWindow::laser_pairs() const {
+  return rig_pairs_ && rig_pairs_->active() && pairs_action_->isChecked();
+}
 
 QString MainWindow::pairs_status() const {
-  if (!rig_pairs_ || rig_pairs_->pairs_taken() == 0) return laser_pairs() ? "Laser pairs: waiting for the first" : "";
+  if (!rig_pairs_ || rig_pairs_->pairs_taken() == 0)
+    return laser_pairs() ? "Laser pairs: waiting for the first" : "";
   return QString("Laser pairs%1: %2 taken, %3 pairs/s, duty %4% (limit %5%)")
       .arg(laser_pairs() ? "" : " (off; the last is held)")
       .arg(rig_pairs_->pairs_taken())
@@ -176,8 +184,10 @@ std::unique_ptr<FrameSource> MainWindow::RigCamera(std::optional<double> target_
     return camera;
   }
   if (!source_.startsWith("v4l2:")) {
-    *error = "the source is a file; laser pairs need a camera: open v4l2:/dev/videoN, or a sim: scene with the "
-             "simulated devices";
+    *error =
+        "the source is a file; laser pairs need a camera: open v4l2:/dev/videoN, or a sim: scene "
+        "with the "
+        "simulated devices";
     return nullptr;
   }
   // The camera is the worker's: it lets it go, and gets it back when the rig is done.
@@ -218,7 +228,8 @@ bool MainWindow::SetLaserPairs(bool on, QString* error) {
   if (label_mode_ && label_action_->isChecked()) SetLabelMode(false);
   SetPlaying(false);
   std::unique_ptr<FrameSource> camera = RigCamera(std::nullopt, &e);
-  if (camera && !rig_pairs_->Start(std::move(camera), 0, loop::PairTakerOptions::FromLoop(config_.detector.loop), &e))
+  if (camera && !rig_pairs_->Start(std::move(camera), 0,
+                                   loop::PairTakerOptions::FromLoop(config_.detector.loop), &e))
     ReturnCamera();
   const bool ok = rig_pairs_->active();
   pairs_action_->setChecked(ok);

@@ -3,6 +3,8 @@
 
 #include <QMetaObject>
 
+#include "core/util/guarded.h"
+
 namespace lintel {
 
 MetricsEngine::MetricsEngine(QObject* parent) : QObject(parent) {
@@ -71,52 +73,73 @@ void MetricsEngine::Loop() {
       loading_ = load.has_value();
       cancel_ = false;
     }
-    if (load) {
-      WorkControl control;
-      control.cancel = &cancel_;
-      control.progress = [this](int done, int total) {
-        QMetaObject::invokeMethod(this, [this, done, total] { emit progress(done, total, true); },
-                                  Qt::QueuedConnection);
-      };
-      std::string error;
-      std::optional<LabelledSet> loaded_set = (*load)(control, &error);
-      std::lock_guard lock(mu_);
-      working_ = loading_ = false;
-      if (loaded_set) {
-        set_ = std::make_shared<const LabelledSet>(std::move(*loaded_set));
-        QStringList problems;
-        for (const std::string& p : set_->problems) problems << QString::fromStdString(p);
-        const QString description = QString::fromStdString(set_->Description());
-        QMetaObject::invokeMethod(
-            this, [this, description, problems] { emit loaded(description, problems); },
-            Qt::QueuedConnection);
-      } else if (!pending_load_) {
-        const QString why = QString::fromStdString(error);
-        QMetaObject::invokeMethod(this, [this, why] { emit loadFailed(why); },
-                                  Qt::QueuedConnection);
-      }
-      continue;
-    }
-    ++started_;
+    // An exception while loading or evaluating (a damaged image, a stage that throws) is shown
+    // in the panel; the engine waits for the next request.
+    RunGuarded(
+        "metrics", [&] { Process(load, run, set); },
+        [&](const std::string& message) {
+          std::lock_guard lock(mu_);
+          working_ = loading_ = false;
+          const QString why = QString::fromStdString(message);
+          if (load)
+            QMetaObject::invokeMethod(
+                this, [this, why] { emit loadFailed(why); }, Qt::QueuedConnection);
+          else
+            QMetaObject::invokeMethod(
+                this, [this, why] { emit failed(why); }, Qt::QueuedConnection);
+        });
+  }
+}
+
+void MetricsEngine::Process(std::optional<Loader>& load,
+                            const std::optional<std::pair<DetectorParams, EvalRules>>& run,
+                            const std::shared_ptr<const LabelledSet>& set) {
+  FaultPoint("metrics");
+  if (load) {
     WorkControl control;
     control.cancel = &cancel_;
     control.progress = [this](int done, int total) {
-      if (item_hook_) item_hook_(done, total);
-      QMetaObject::invokeMethod(this, [this, done, total] { emit progress(done, total, false); },
-                                Qt::QueuedConnection);
+      QMetaObject::invokeMethod(
+          this, [this, done, total] { emit progress(done, total, true); }, Qt::QueuedConnection);
     };
-    auto metrics = std::make_shared<const MetricsResult>(MetricsResult{
-        EvaluateSet(*set, run->first, run->second, nullptr, control), run->first, run->second});
+    std::string error;
+    std::optional<LabelledSet> loaded_set = (*load)(control, &error);
     std::lock_guard lock(mu_);
-    working_ = false;
-    if (!metrics->metrics.complete) {
-      ++cancelled_;
-      continue;
+    working_ = loading_ = false;
+    if (loaded_set) {
+      set_ = std::make_shared<const LabelledSet>(std::move(*loaded_set));
+      QStringList problems;
+      for (const std::string& p : set_->problems) problems << QString::fromStdString(p);
+      const QString description = QString::fromStdString(set_->Description());
+      QMetaObject::invokeMethod(
+          this, [this, description, problems] { emit loaded(description, problems); },
+          Qt::QueuedConnection);
+    } else if (!pending_load_) {
+      const QString why = QString::fromStdString(error);
+      QMetaObject::invokeMethod(
+          this, [this, why] { emit loadFailed(why); }, Qt::QueuedConnection);
     }
-    ++finished_;
-    QMetaObject::invokeMethod(this, [this, metrics] { emit finished(metrics); },
-                              Qt::QueuedConnection);
+    return;
   }
+  ++started_;
+  WorkControl control;
+  control.cancel = &cancel_;
+  control.progress = [this](int done, int total) {
+    if (item_hook_) item_hook_(done, total);
+    QMetaObject::invokeMethod(
+        this, [this, done, total] { emit progress(done, total, false); }, Qt::QueuedConnection);
+  };
+  auto metrics = std::make_shared<const MetricsResult>(MetricsResult{
+      EvaluateSet(*set, run->first, run->second, nullptr, control), run->first, run->second});
+  std::lock_guard lock(mu_);
+  working_ = false;
+  if (!metrics->metrics.complete) {
+    ++cancelled_;
+    return;
+  }
+  ++finished_;
+  QMetaObject::invokeMethod(
+      this, [this, metrics] { emit finished(metrics); }, Qt::QueuedConnection);
 }
 
 }  // namespace lintel

@@ -44,16 +44,22 @@ class MetricsEngine : public QObject {
   int runs_finished() const { return finished_; }
   // Called on the worker thread after each item of an evaluation (tests use it to change the
   // parameters while a run is certainly in progress).
-  void SetItemHookForTest(std::function<void(int done, int total)> hook) { item_hook_ = std::move(hook); }
+  void SetItemHookForTest(std::function<void(int done, int total)> hook) {
+    item_hook_ = std::move(hook);
+  }
 
  signals:
   void loaded(QString description, QStringList problems);
   void loadFailed(QString error);
   void progress(int done, int total, bool loading);
   void finished(std::shared_ptr<const lintel::MetricsResult> result);
+  void failed(QString error);  // an evaluation threw; the previous result stays
 
  private:
   void Loop();
+  void Process(std::optional<Loader>& load,
+               const std::optional<std::pair<DetectorParams, EvalRules>>& run,
+               const std::shared_ptr<const LabelledSet>& set);
 
   mutable std::mutex mu_;
   std::condition_variable cv_;

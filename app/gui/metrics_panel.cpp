@@ -1,26 +1,27 @@
 // Metrics panel layout and updates.
 #include "app/gui/metrics_panel.h"
 
-#include "core/param_table.h"
-
 #include <QChart>
 #include <QChartView>
+#include <QComboBox>
 #include <QFileInfo>
 #include <QGridLayout>
-#include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QListWidget>
+#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QToolButton>
-#include <QMenu>
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <cmath>
+
+#include "core/params/param_table.h"
+#include "widgets/colours.h"
 
 namespace lintel {
 namespace {
@@ -58,7 +59,8 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   auto* menu = new QMenu(attach);
   menu->addAction("Labelled images (YOLO)...", this, [this] { emit attachImagesRequested(); });
   menu->addAction("Synthetic scene (ground truth)...", this, [this] { emit attachSimRequested(); });
-  menu->addAction("Video labels for this video (JSON lines)...", this, [this] { emit attachVideoRequested(); });
+  menu->addAction("Video labels for this video (JSON lines)...", this,
+                  [this] { emit attachVideoRequested(); });
   attach->setMenu(menu);
   top->addWidget(attach);
   set_label_ = new QLabel("No labelled set attached", this);
@@ -73,12 +75,12 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   auto* compare_row = new QHBoxLayout;
   compare_ = new QComboBox(this);
   compare_->setObjectName("metrics-compare");
-  compare_->setToolTip("What the changes (+/-) are measured against: the parameters before the current undo "
-                       "step, or a preset pinned as the baseline");
+  compare_->setToolTip(
+      "What the changes (+/-) are measured against: the parameters before the current undo "
+      "step, or a preset pinned as the baseline");
   compare_->addItem("before this step");
-  connect(compare_, &QComboBox::activated, this, [this](int i) {
-    emit baselineRequested(i == 0 ? QString() : compare_->itemText(i));
-  });
+  connect(compare_, &QComboBox::activated, this,
+          [this](int i) { emit baselineRequested(i == 0 ? QString() : compare_->itemText(i)); });
   compare_row->addWidget(new QLabel("Compare with", this));
   compare_row->addWidget(compare_, 1);
   layout->addLayout(compare_row);
@@ -124,7 +126,8 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   best_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
   best_->setMarkerSize(9);
   best_->setColor(QColor(44, 160, 44));
-  for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{previous_curve_, curve_, best_, at_threshold_})
+  for (QAbstractSeries* s :
+       std::initializer_list<QAbstractSeries*>{previous_curve_, curve_, best_, at_threshold_})
     chart->addSeries(s);
   auto* x = new QValueAxis;
   x->setRange(0, 1);
@@ -151,7 +154,8 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   findings_->setObjectName("findings");
   layout->addWidget(findings_, 1);
   auto jump = [this](QListWidgetItem* item) {
-    if (auto s = set()) emit jumpTo(QString::fromStdString(s->source), item->data(Qt::UserRole).toInt());
+    if (auto s = set())
+      emit jumpTo(QString::fromStdString(s->source), item->data(Qt::UserRole).toInt());
   };
   connect(findings_, &QListWidget::itemActivated, this, jump);  // Enter
   connect(findings_, &QListWidget::itemClicked, this, jump);
@@ -161,25 +165,35 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
     progress_->setValue(done);
     progress_->setFormat(loading ? "loading %v / %m" : "evaluating %v / %m");
   });
-  connect(engine_, &MetricsEngine::loaded, this, [this](const QString& d, const QStringList& problems) {
-    set_label_->setText(d);
-    tune_->setEnabled(true);
-    previous_.reset();
-    current_.reset();
-    seen_.clear();  // results of another set
-    baseline_.clear();
-    status_->setText(problems.isEmpty() ? QString()
-                                        : QString("%1 skipped: %2").arg(problems.size()).arg(problems.front()));
-  });
+  connect(engine_, &MetricsEngine::loaded, this,
+          [this](const QString& d, const QStringList& problems) {
+            set_label_->setText(d);
+            tune_->setEnabled(true);
+            previous_.reset();
+            current_.reset();
+            seen_.clear();  // results of another set
+            baseline_.clear();
+            status_->setText(
+                problems.isEmpty()
+                    ? QString()
+                    : QString("%1 skipped: %2").arg(problems.size()).arg(problems.front()));
+          });
   connect(engine_, &MetricsEngine::loadFailed, this, [this](const QString& why) {
-    status_->setText("<span style='color:#c0392b'>Cannot attach: " + why.toHtmlEscaped() + "</span>");
+    status_->setText(ToneHtml(Tone::kError, "Cannot attach: " + why.toHtmlEscaped()));
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+  });
+  connect(engine_, &MetricsEngine::failed, this, [this](const QString& why) {
+    status_->setText(ToneHtml(
+        Tone::kError, "Evaluation failed: " + why.toHtmlEscaped() + "; the last result is kept"));
     progress_->setRange(0, 1);
     progress_->setValue(0);
   });
   connect(engine_, &MetricsEngine::finished, this, &MetricsPanel::OnFinished);
 }
 
-void MetricsPanel::AttachImages(const QString& images_dir, const QString& labels_dir, FrameFit fit) {
+void MetricsPanel::AttachImages(const QString& images_dir, const QString& labels_dir,
+                                FrameFit fit) {
   set_label_->setText("Loading " + images_dir + " ...");
   const std::string images = images_dir.toStdString(), labels = labels_dir.toStdString();
   engine_->Attach([images, labels, fit](const WorkControl& c, std::string* error) {
@@ -195,8 +209,8 @@ void MetricsPanel::AttachSim(const QString& spec, int max_frames) {
   });
 }
 
-void MetricsPanel::AttachVideo(const QString& source, const QString& labels_file, FrameFit fit, int first,
-                               int last) {
+void MetricsPanel::AttachVideo(const QString& source, const QString& labels_file, FrameFit fit,
+                               int first, int last) {
   set_label_->setText("Decoding " + source + " ...");
   const std::string s = source.toStdString(), labels = labels_file.toStdString();
   engine_->Attach([s, labels, fit, first, last](const WorkControl& c, std::string* error) {
@@ -252,7 +266,8 @@ void MetricsPanel::SetBaseline(const DetectorParams& params) {
 
 void MetricsPanel::OnFinished(std::shared_ptr<const MetricsResult> r) {
   const std::vector<double> key = ParamValues(r->params);
-  if (seen_.size() > 16) seen_.clear();  // a bound, not a cache policy: the baseline is re-set often
+  if (seen_.size() > 16)
+    seen_.clear();  // a bound, not a cache policy: the baseline is re-set often
   seen_[key] = r;
   if (evaluating_baseline_ && key == baseline_) {  // the pinned baseline, known now
     evaluating_baseline_ = false;
@@ -278,20 +293,26 @@ void MetricsPanel::ShowMetrics() {
   const bool sim = set() && set()->kind != LabelledSet::Kind::kImages;  // frames, not images
   titles_["fp_per_item"]->setText(sim ? "False positives / frame:" : "False positives / image:");
   const bool video = set() && set()->kind == LabelledSet::Kind::kVideo;
-  titles_["hard_negatives"]->setText(video ? "Distractor hits:" : sim ? "Trap hits:" : "Hard-negative hits:");
+  titles_["hard_negatives"]->setText(video ? "Distractor hits:"
+                                     : sim ? "Trap hits:"
+                                           : "Hard-negative hits:");
   for (const Metric& metric : kMetrics) {
     const double v = Value(m, metric.key);
-    QString text = metric.integer ? QString::number(static_cast<int>(v)) : QString::number(v, 'f', 3);
-    if (QString(metric.key) == "best_f1") text += QString(" (score >= %1)").arg(m.best.threshold, 0, 'f', 2);
+    QString text =
+        metric.integer ? QString::number(static_cast<int>(v)) : QString::number(v, 'f', 3);
+    if (QString(metric.key) == "best_f1")
+      text += QString(" (score >= %1)").arg(m.best.threshold, 0, 'f', 2);
     if (previous_) {
       const double d = v - Value(previous_->metrics, metric.key);
       if (std::abs(d) > 1e-9) {
         const bool good = (d > 0) == metric.higher_is_better;
-        text += QString(" <span style='color:%1'>(%2%3)</span>")
-                    .arg(good ? "#2e8b57" : "#c0392b", d > 0 ? "+" : "",
-                         metric.integer ? QString::number(static_cast<int>(d)) : QString::number(d, 'f', 3));
+        text += " " +
+                ToneHtml(good ? Tone::kOk : Tone::kError,
+                         QString("(%1%2)").arg(d > 0 ? "+" : "",
+                                               metric.integer ? QString::number(static_cast<int>(d))
+                                                              : QString::number(d, 'f', 3)));
       } else {
-        text += " <span style='color:#888'>(no change)</span>";
+        text += " " + ToneHtml(Tone::kMuted, "(no change)");
       }
     }
     values_[metric.key]->setText(text);
@@ -299,16 +320,20 @@ void MetricsPanel::ShowMetrics() {
   // Video sets: false positives per frame by what they overlap, as `eval` prints them.
   QString kinds;
   for (const auto& [kind, n] : m.false_positives_by_kind)
-    kinds += QString("%1%2 %3").arg(kinds.isEmpty() ? "; false positives/frame: " : ", ", QString::fromStdString(kind),
+    kinds += QString("%1%2 %3").arg(kinds.isEmpty() ? "; false positives/frame: " : ", ",
+                                    QString::fromStdString(kind),
                                     QString::number(m.items ? double(n) / m.items : 0.0, 'f', 3));
   status_->setText(QString("%1 %2, %3 %4, %5 detections%6%7")
                        .arg(m.items)
                        .arg(sim ? "frames" : "images")
                        .arg(m.doors)
-                       .arg(video ? "near, fully visible doors" : sim ? "doorways to find" : "doors")
+                       .arg(video ? "near, fully visible doors"
+                            : sim ? "doorways to find"
+                                  : "doors")
                        .arg(m.detections)
                        .arg(video ? " (hard negatives: labelled distractors)"
-                                  : sim ? " (hard negatives: traps)" : " (hard negatives: cabinet and fridge doors)")
+                            : sim ? " (hard negatives: traps)"
+                                  : " (hard negatives: cabinet and fridge doors)")
                        .arg(kinds));
   progress_->setFormat("done");
 }
@@ -337,8 +362,10 @@ void MetricsPanel::ShowFindings() {
     const ItemOutcome& o = m.outcomes[k];
     for (int missed : o.missed) {
       QString what = "door";
-      if (item.truth) what = QString::fromStdString(item.truth->objects[static_cast<size_t>(missed)].label);
-      auto* row = new QListWidgetItem(QString("missed   %1: %2").arg(QString::fromStdString(item.name), what));
+      if (item.truth)
+        what = QString::fromStdString(item.truth->objects[static_cast<size_t>(missed)].label);
+      auto* row = new QListWidgetItem(
+          QString("missed   %1: %2").arg(QString::fromStdString(item.name), what));
       row->setData(Qt::UserRole, item.source_index);
       row->setForeground(QColor(192, 57, 43));
       findings_->addItem(row);
@@ -355,5 +382,7 @@ void MetricsPanel::ShowFindings() {
     }
   }
 }
+
+QString MetricsPanel::status_text() const { return status_->text(); }
 
 }  // namespace lintel

@@ -31,7 +31,8 @@ class MetricsPanel : public QWidget {
   void AttachImages(const QString& images_dir, const QString& labels_dir, FrameFit fit);
   void AttachSim(const QString& spec, int max_frames = -1);
   // A video (or recording) with a video labels file (JSON lines), frames first..last.
-  void AttachVideo(const QString& source, const QString& labels_file, FrameFit fit, int first = 0, int last = -1);
+  void AttachVideo(const QString& source, const QString& labels_file, FrameFit fit, int first = 0,
+                   int last = -1);
   void SetParams(const DetectorParams& params);
   // What the changes are measured against: the parameters before the current undo step (the
   // bench sets them when a drag or an edit starts), not whatever was computed last (a value
@@ -47,6 +48,7 @@ class MetricsPanel : public QWidget {
 
   MetricsEngine* engine() { return engine_; }
   std::shared_ptr<const MetricsResult> current() const { return current_; }
+  QString status_text() const;
   std::shared_ptr<const MetricsResult> previous() const { return previous_; }
   std::shared_ptr<const LabelledSet> set() const { return engine_->set(); }
   QString MetricText(const QString& name) const;  // "recall", "precision", ... as shown

@@ -12,7 +12,7 @@
 #include <QVBoxLayout>
 
 #include "app/gui/controller_panel.h"
-#include "core/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 namespace lintel {
 
@@ -21,11 +21,16 @@ QVariant PacketLogModel::data(const QModelIndex& index, int role) const {
   const ConsoleRow& r = rows_[size_t(index.row())];
   if (role == Qt::DisplayRole) {
     switch (index.column()) {
-      case 0: return QString::number(r.time_s, 'f', 3);
-      case 1: return r.link;
-      case 2: return r.sent ? QString("sent →") : QString("← received");
-      case 3: return r.hex;
-      case 4: return r.meaning;
+      case 0:
+        return QString::number(r.time_s, 'f', 3);
+      case 1:
+        return r.link;
+      case 2:
+        return r.sent ? QString("sent →") : QString("← received");
+      case 3:
+        return r.hex;
+      case 4:
+        return r.meaning;
     }
   }
   if (role == Qt::ForegroundRole && r.problem) return QColor(200, 50, 40);
@@ -66,7 +71,10 @@ void PacketLogModel::Clear() {
 }
 
 PacketConsole::PacketConsole(DeviceHub* hub, QWidget* parent)
-    : QWidget(parent), hub_(hub), model_(new PacketLogModel(this)), proxy_(new QSortFilterProxyModel(this)) {
+    : QWidget(parent),
+      hub_(hub),
+      model_(new PacketLogModel(this)),
+      proxy_(new QSortFilterProxyModel(this)) {
   proxy_->setSourceModel(model_);
   proxy_->setFilterKeyColumn(-1);  // any column
   proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
@@ -134,15 +142,17 @@ void PacketConsole::Collect() {
       r.sent = e.sent;
       r.problem = e.problem;
       r.hex = e.problem && e.garbage_bytes ? QString("(%1 bytes)").arg(e.garbage_bytes)
-              : e.problem && e.packet.type && !e.packet.payload ? QString("81 %1 ..").arg(e.packet.type, 2, 16, QChar('0')).toUpper()
-                                                                  : HexBytes(e.packet);
+              : e.problem && e.packet.type && !e.packet.payload
+                  ? QString("81 %1 ..").arg(e.packet.type, 2, 16, QChar('0')).toUpper()
+                  : HexBytes(e.packet);
       r.meaning = QString::fromStdString(e.text);
       rows.push_back(std::move(r));
     }
   };
   take(hub_->controller().log(), hub_->controller().log_serial(), &seen_ctl_, "controller");
   take(hub_->glove().log(), hub_->glove().log_serial(), &seen_glv_, "glove");
-  std::stable_sort(rows.begin(), rows.end(), [](const ConsoleRow& a, const ConsoleRow& b) { return a.time_s < b.time_s; });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const ConsoleRow& a, const ConsoleRow& b) { return a.time_s < b.time_s; });
   if (pause_->isChecked()) {
     missed_while_paused_ += rows.size();
   } else {
@@ -152,7 +162,9 @@ void PacketConsole::Collect() {
   status_->setText(QString("%1 rows, %2 shown%3")
                        .arg(model_->rowCount())
                        .arg(proxy_->rowCount())
-                       .arg(pause_->isChecked() ? QString(", paused: %1 not shown").arg(missed_while_paused_) : QString()));
+                       .arg(pause_->isChecked()
+                                ? QString(", paused: %1 not shown").arg(missed_while_paused_)
+                                : QString()));
 }
 
 bool PacketConsole::Save(const QString& path, QString* error) const {

@@ -8,7 +8,7 @@
 
 #include "app/gui/label_mode.h"
 #include "app/gui/main_window.h"
-#include "core/result_json.h"
+#include "core/detect/result_json.h"
 #include "widgets/image_view.h"
 #include "widgets/qt_image.h"
 #include "widgets/range_plot.h"
@@ -65,9 +65,10 @@ void DrawCandidates(QPainter& p, const FrameResult& r, const std::vector<Verific
 void DrawTruth(QPainter& p, const sim::FrameTruth& t) {
   for (const sim::ObjectTruth& o : t.objects) {
     if (!o.Seen()) continue;
-    const QColor c = o.kind == sim::ObjectKind::kTrap       ? QColor(200, 200, 200)
-                     : o.kind == sim::ObjectKind::kJunction ? QColor(0, 200, 200)
-                                                            : QColor(90, 200, 255);  // as door labels; green is "verified"
+    const QColor c = o.kind == sim::ObjectKind::kTrap ? QColor(200, 200, 200)
+                     : o.kind == sim::ObjectKind::kJunction
+                         ? QColor(0, 200, 200)
+                         : QColor(90, 200, 255);  // as door labels; green is "verified"
     QPen pen(c, 1.0, Qt::DashLine);
     pen.setCosmetic(true);
     p.setPen(pen);
@@ -170,10 +171,10 @@ void MainWindow::UpdatePanes() {
       spans.push_back({boxes[i].x, boxes[i].x + boxes[i].width, w.verifications[i]});
     range_->SetData(w.laser, spans, w.camera.image.cols);
   } else {
-    range_->SetMessage(
-        source_.startsWith("sim:")
-            ? "laser verification is off (View)"
-            : "no laser on this frame: Devices > Laser pairs (Ctrl+Shift+P) takes laser pairs from the camera and controller");
+    range_->SetMessage(source_.startsWith("sim:")
+                           ? "laser verification is off (View)"
+                           : "no laser on this frame: Devices > Laser pairs (Ctrl+Shift+P) takes "
+                             "laser pairs from the camera and controller");
   }
 }
 

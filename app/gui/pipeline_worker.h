@@ -13,13 +13,13 @@
 #include <string>
 #include <thread>
 
-#include "core/camera_frame.h"
-#include "core/frame_cache.h"
+#include "core/detect/pipeline.h"
 #include "core/laser/laser_frame.h"
 #include "core/loop/pair_taker.h"
-#include "core/params.h"
-#include "core/pipeline.h"
+#include "core/params/params.h"
 #include "core/sim/truth.h"
+#include "core/sources/camera_frame.h"
+#include "core/sources/frame_cache.h"
 
 namespace lintel {
 
@@ -73,9 +73,12 @@ class PipelineWorker {
 
  private:
   void Loop();
+  void Process(const std::optional<std::pair<std::string, SourceOptions>>& open,
+               const std::optional<WorkRequest>& request);
   // Stripe, range and walls of a laser pair (cached by key_frame and the laser parameters),
   // then every candidate's verification, into *out.
-  void Verify(const cv::Mat& on, const cv::Mat& off, int key_frame, const WorkRequest& request, WorkResult* out);
+  void Verify(const cv::Mat& on, const cv::Mat& off, int key_frame, const WorkRequest& request,
+              WorkResult* out);
   std::function<void(std::shared_ptr<WorkResult>)> on_result_;
   std::function<void(OpenResult)> on_open_;
   mutable std::mutex mu_;

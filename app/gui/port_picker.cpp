@@ -7,6 +7,8 @@
 #include <QPushButton>
 #include <QToolButton>
 
+#include "widgets/colours.h"
+
 namespace lintel {
 
 PortPicker::PortPicker(DeviceHub* hub, bool controller, QWidget* parent)
@@ -18,8 +20,9 @@ PortPicker::PortPicker(DeviceHub* hub, bool controller, QWidget* parent)
   port_->setEditable(true);  // a path typed by hand: /dev/ttyS0, a simulator's pty
   port_->setObjectName("port:" + what);
   port_->setMinimumContentsLength(28);
-  port_->setToolTip("Ports by USB VID:PID and serial number; the choice is remembered by them, "
-                    "so the device is found again under any /dev name. Type a path for other ports.");
+  port_->setToolTip(
+      "Ports by USB VID:PID and serial number; the choice is remembered by them, "
+      "so the device is found again under any /dev name. Type a path for other ports.");
   auto* refresh = new QToolButton;
   refresh->setText("Refresh");
   baud_ = new QComboBox;
@@ -54,7 +57,7 @@ PortPicker::PortPicker(DeviceHub* hub, bool controller, QWidget* parent)
 
 void PortPicker::Refresh() {
   const QString keep = port_->currentData().toString().isEmpty() ? port_->currentText()
-                                                                   : port_->currentData().toString();
+                                                                 : port_->currentData().toString();
   port_->clear();
   for (const PortEntry& e : ListPorts(hub_->extra_ports())) port_->addItem(e.Label(), e.Identity());
   if (!keep.isEmpty()) SetChoice({keep.toStdString(), baud_->currentData().toInt()});
@@ -75,7 +78,8 @@ void PortPicker::SetChoice(const devices::PortChoice& c) {
 devices::PortChoice PortPicker::choice() const {
   // The item's identity when one is selected, the typed text otherwise.
   QString id = port_->currentData().toString();
-  if (id.isEmpty() || port_->currentText() != port_->itemText(port_->currentIndex())) id = port_->currentText().trimmed();
+  if (id.isEmpty() || port_->currentText() != port_->itemText(port_->currentIndex()))
+    id = port_->currentText().trimmed();
   return {id.toStdString(), baud_->currentData().toInt()};
 }
 
@@ -85,11 +89,10 @@ void PortPicker::UpdateStatus() {
   if (link.status == LinkStatus::kConnected) text += " on " + link.path;
   if (link.reconnects) text += QString(" (reconnected %1x)").arg(link.reconnects);
   if (!link.message.isEmpty()) text += ": " + link.message;
-  const char* colour = link.status == LinkStatus::kConnected ? "#2e8b57"
-                       : link.status == LinkStatus::kOff     ? "palette(text)"
-                                                             : "#c0392b";
   status_->setText(text);
-  status_->setStyleSheet(QString("color: %1").arg(colour));
+  status_->setStyleSheet(link.status == LinkStatus::kConnected ? ToneStyle(Tone::kOk)
+                         : link.status == LinkStatus::kOff     ? QString()
+                                                               : ToneStyle(Tone::kError));
   connect_->setText(link.status == LinkStatus::kOff ? "Connect" : "Disconnect");
   port_->setEnabled(link.status == LinkStatus::kOff);
   baud_->setEnabled(link.status == LinkStatus::kOff);

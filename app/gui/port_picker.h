@@ -16,7 +16,7 @@ class PortPicker : public QWidget {
   Q_OBJECT
  public:
   PortPicker(DeviceHub* hub, bool controller, QWidget* parent = nullptr);
-  void Refresh();  // re-lists the ports, keeping the selection
+  void Refresh();                                     // re-lists the ports, keeping the selection
   void SetChoice(const devices::PortChoice& choice);  // selects (adding it if absent)
   devices::PortChoice choice() const;
   void UpdateStatus();

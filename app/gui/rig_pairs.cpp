@@ -17,8 +17,8 @@ RigPairs::RigPairs(DeviceHub* hub, QObject* parent) : QObject(parent), hub_(hub)
 
 RigPairs::~RigPairs() { Stop(); }
 
-bool RigPairs::Start(std::unique_ptr<FrameSource> camera, int pairs, const loop::PairTakerOptions& options,
-                     QString* error) {
+bool RigPairs::Start(std::unique_ptr<FrameSource> camera, int pairs,
+                     const loop::PairTakerOptions& options, QString* error) {
   Stop();
   if (!hub_->controller().link_ok()) {
     *error = "the controller is not connected (Devices > Device panels)";
@@ -80,7 +80,8 @@ void RigPairs::Tick() {
   loop::PairTick tick;
   if (!g && grabber_->ended()) {
     tick = taker_->Stop(now);
-    tick.failure = "the camera stopped" + (grabber_->error().empty() ? std::string() : ": " + grabber_->error());
+    tick.failure = "the camera stopped" +
+                   (grabber_->error().empty() ? std::string() : ": " + grabber_->error());
   } else {
     tick = taker_->Step(now, frame, view);
   }

@@ -11,9 +11,9 @@
 #include <memory>
 #include <optional>
 
-#include "core/frame_source.h"
 #include "core/loop/frame_grabber.h"
 #include "core/loop/pair_taker.h"
+#include "core/sources/frame_source.h"
 
 namespace lintel {
 

@@ -15,14 +15,14 @@
 #include <QSplitter>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <opencv2/imgcodecs.hpp>
-
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
-#include "core/config.h"
+#include "core/config/config.h"
 #include "core/devices/glove_patterns.h"
 #include "core/sim/scene_json.h"
+#include "widgets/colours.h"
 #include "widgets/glove_grid.h"
 #include "widgets/qt_image.h"
 #include "widgets/range_plot.h"
@@ -38,10 +38,12 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   for (const auto& n : sim::BuiltinSceneNames()) scene_->addItem(QString::fromStdString(n));
   run_ = new QPushButton("Run");
   run_->setObjectName("run-live");
-  run_->setToolTip("Runs `lintel --no-gui loop` on the scene with the simulated devices and follows it");
+  run_->setToolTip(
+      "Runs `lintel --no-gui loop` on the scene with the simulated devices and follows it");
   auto* open = new QPushButton("Open recording...");
   save_ = new QPushButton("Save recording as...");
-  save_->setToolTip("Keep the last run's recording (it is temporary, removed when the window closes)");
+  save_->setToolTip(
+      "Keep the last run's recording (it is temporary, removed when the window closes)");
   save_->setEnabled(false);
   follow_ = new QCheckBox("Follow");
   follow_->setChecked(true);
@@ -79,8 +81,10 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   image_->setAlignment(Qt::AlignCenter);
   lv->addWidget(image_, 1);
   auto* legend = new QLabel(
-      "<span style='color:#28c85a'>&#9632;</span> verified &nbsp; <span style='color:#dc463c'>&#9632;</span> refused "
-      "&nbsp; <span style='color:#fac828'>&#9632;</span> not verified yet &nbsp; dashed: not seen this frame &nbsp; "
+      "<span style='color:#28c85a'>&#9632;</span> verified &nbsp; <span "
+      "style='color:#dc463c'>&#9632;</span> refused "
+      "&nbsp; <span style='color:#fac828'>&#9632;</span> not verified yet &nbsp; dashed: not seen "
+      "this frame &nbsp; "
       "dotted: the box just measured &nbsp; #track, frames tracked, confidence");
   legend->setObjectName("run-legend");
   legend->setWordWrap(true);
@@ -89,7 +93,8 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   slider_ = new QSlider(Qt::Horizontal);
   slider_->setObjectName("run-frame");
   frame_label_ = new QLabel;
-  frame_label_->setMinimumWidth(frame_label_->fontMetrics().horizontalAdvance("frame 00000, 0000.00 s, pan +000 deg") + 8);
+  frame_label_->setMinimumWidth(
+      frame_label_->fontMetrics().horizontalAdvance("frame 00000, 0000.00 s, pan +000 deg") + 8);
   step->addWidget(slider_, 1);
   step->addWidget(frame_label_);
   lv->addLayout(step);
@@ -143,12 +148,14 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
     if (!StartLive(scene_->currentText(), 0, &error)) announce_->setText(error);
   });
   connect(save_, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, "Save the recording", "run.rec", "Lintel recordings (*.rec)");
+    const QString p = QFileDialog::getSaveFileName(this, "Save the recording", "run.rec",
+                                                   "Lintel recordings (*.rec)");
     QString error;
     if (!p.isEmpty() && !SaveRecording(p, &error)) announce_->setText(error);
   });
   connect(open, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, "Open a recording", {}, "Lintel recordings (*.rec);;All files (*)");
+    const QString p = QFileDialog::getOpenFileName(this, "Open a recording", {},
+                                                   "Lintel recordings (*.rec);;All files (*)");
     QString error;
     if (!p.isEmpty() && !OpenRecording(p, &error)) announce_->setText(error);
   });
@@ -189,9 +196,11 @@ bool RunWindow::SaveRecording(const QString& path, QString* error) {
 
 bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) {
   StopLive();
-  if (scene_->findText(scene) >= 0) scene_->setCurrentText(scene);  // the scene running is the one shown
-  const QString dir = QDir::temp().filePath(
-      QString("lintel-run-%1-%2").arg(QCoreApplication::applicationPid()).arg(quintptr(this), 0, 16));
+  if (scene_->findText(scene) >= 0)
+    scene_->setCurrentText(scene);  // the scene running is the one shown
+  const QString dir = QDir::temp().filePath(QString("lintel-run-%1-%2")
+                                                .arg(QCoreApplication::applicationPid())
+                                                .arg(quintptr(this), 0, 16));
   QDir().mkpath(dir);
   temp_dir_ = dir;
   recording_path_ = dir + "/live.rec";
@@ -202,8 +211,9 @@ bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) 
   save_->setEnabled(false);
   QFile::remove(recording_path_ + ".partial");
   QFile::remove(recording_path_);
-  QStringList args = {"--no-gui", "loop",   "--source", "sim:" + scene, "--record", recording_path_,
-                      "--log",    log_path_, "--summary", summary_path_, "--quiet"};
+  QStringList args = {"--no-gui",  "loop",          "--source", "sim:" + scene,
+                      "--record",  recording_path_, "--log",    log_path_,
+                      "--summary", summary_path_,   "--quiet"};
   if (seconds > 0) args << "--duration" << QString::number(seconds);
   child_ = std::make_unique<QProcess>();
   child_->setProcessChannelMode(QProcess::ForwardedErrorChannel);
@@ -239,19 +249,23 @@ void RunWindow::ShowSummary() {
   }
   const auto j = nlohmann::json::parse(f.readAll().toStdString(), nullptr, false);
   if (j.is_discarded()) return;
-  QString text = QString("<b>Run finished</b>: %1 s, %2 frames, %3 verifications (%4 verified), %5 announcements; "
-                         "laser duty at most %6% (limit %7%)%8")
-                     .arg(j.value("seconds", 0.0), 0, 'f', 1)
-                     .arg(j.value("frames", 0))
-                     .arg(j.value("verifications", 0))
-                     .arg(j.value("verified", 0))
-                     .arg(j.value("announcements", 0))
-                     .arg(100 * j["laser"].value("duty_max", 0.0), 0, 'f', 0)
-                     .arg(100 * j["laser"].value("duty_limit", 0.0), 0, 'f', 0)
-                     .arg(j.value("faults", 0) ? QString(", %1 faults").arg(j.value("faults", 0)) : QString());
+  QString text =
+      QString(
+          "<b>Run finished</b>: %1 s, %2 frames, %3 verifications (%4 verified), %5 announcements; "
+          "laser duty at most %6% (limit %7%)%8")
+          .arg(j.value("seconds", 0.0), 0, 'f', 1)
+          .arg(j.value("frames", 0))
+          .arg(j.value("verifications", 0))
+          .arg(j.value("verified", 0))
+          .arg(j.value("announcements", 0))
+          .arg(100 * j["laser"].value("duty_max", 0.0), 0, 'f', 0)
+          .arg(100 * j["laser"].value("duty_limit", 0.0), 0, 'f', 0)
+          .arg(j.value("faults", 0) ? QString(", %1 faults").arg(j.value("faults", 0)) : QString());
   if (j.contains("score")) {
     const auto& s = j["score"];
-    text += QString("; doorways passed within 3 m %1, announced %2; announcements of traps %3, of nothing %4")
+    text += QString(
+                "; doorways passed within 3 m %1, announced %2; announcements of traps %3, of "
+                "nothing %4")
                 .arg(s.value("doors_passed", 0))
                 .arg(s.value("doors_announced", 0))
                 .arg(s.value("trap_announcements", 0))
@@ -280,7 +294,8 @@ bool RunWindow::OpenRecording(const QString& path, QString* error, bool follow) 
   reader_ = std::move(reader);
   reader_->SetFollow(follow);
   following_ = follow;
-  machine_ = std::make_unique<loop::DoorwayLoop>(load.config->detector, load.config->calibration->model);
+  machine_ =
+      std::make_unique<loop::DoorwayLoop>(load.config->detector, load.config->calibration->model);
   loop_params_ = load.config->detector.loop;
   t0_ = reader_->header().t0;
   steps_.clear();
@@ -300,7 +315,8 @@ QString RunWindow::state_text() const { return state_->text(); }
 void RunWindow::Poll() {
   if (!reader_) {
     // The live recording appears once the runner has written its header.
-    const QString p = QFile::exists(recording_path_) ? recording_path_ : recording_path_ + ".partial";
+    const QString p =
+        QFile::exists(recording_path_) ? recording_path_ : recording_path_ + ".partial";
     if (recording_path_.isEmpty() || !QFile::exists(p)) return;
     QString error;
     if (!OpenRecording(p, &error, true)) return;  // header not written yet: next poll
@@ -333,10 +349,10 @@ void RunWindow::Process(const loop::StepInput& in) {
   bool verified_here = false;
   cv::Rect2f box;
   for (const auto& e : out.events)
-    if (e.kind == "verify" && e.data.contains("box") && !e.data.contains("with_track")) {  // the one the laser was for
+    if (const auto* v = e.As<loop::VerifyEvent>();
+        v && v->end == loop::VerifyEnd::kMeasured && !v->with_track) {  // the one aimed at
       verified_here = true;
-      const auto& b = e.data["box"];
-      box = cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>());
+      box = v->box;
     }
   if (!in.frame) {
     if (!steps_.empty() && out.announcement) steps_.back().announcement = out.announcement;
@@ -374,11 +390,16 @@ QImage RunWindow::Render(const RunStep& s) const {
   p.setFont(f);
   std::vector<QRectF> labels;  // placed so far: a label that would cover one moves down
   for (const auto& t : s.tracks) {
-    const QColor c = t.verified ? QColor(40, 200, 90) : t.failures ? QColor(220, 70, 60) : QColor(250, 200, 40);
+    const QColor c = t.verified   ? QColor(40, 200, 90)
+                     : t.failures ? QColor(220, 70, 60)
+                                  : QColor(250, 200, 40);
     p.setPen(QPen(c, t.missed ? 1 : 3, t.missed ? Qt::DashLine : Qt::SolidLine));
     p.drawRect(QRectF(t.box.x, t.box.y, t.box.width, t.box.height));
     // Identity, frames tracked and confidence (smoothed score x persistence), on a dark plate.
-    const QString text = QString("#%1 %2f %3").arg(t.id).arg(t.hits).arg(loop::Confidence(t, loop_params_), 0, 'f', 2);
+    const QString text = QString("#%1 %2f %3")
+                             .arg(t.id)
+                             .arg(t.hits)
+                             .arg(loop::Confidence(t, loop_params_), 0, 'f', 2);
     QRectF r = p.fontMetrics().boundingRect(text).toRectF().adjusted(-3, -1, 3, 1);
     r.moveTopLeft(QPointF(t.box.x, t.box.y));
     for (bool moved = true; moved;) {
@@ -395,8 +416,10 @@ QImage RunWindow::Render(const RunStep& s) const {
     p.drawText(r, Qt::AlignCenter, text);
   }
   if (s.verification) {
-    p.setPen(QPen(s.verification->verified ? QColor(40, 200, 90) : QColor(220, 70, 60), 2, Qt::DotLine));
-    p.drawRect(QRectF(s.verified_box.x - 4, s.verified_box.y - 4, s.verified_box.width + 8, s.verified_box.height + 8));
+    p.setPen(
+        QPen(s.verification->verified ? QColor(40, 200, 90) : QColor(220, 70, 60), 2, Qt::DotLine));
+    p.drawRect(QRectF(s.verified_box.x - 4, s.verified_box.y - 4, s.verified_box.width + 8,
+                      s.verified_box.height + 8));
   }
   return img;
 }
@@ -405,35 +428,47 @@ void RunWindow::ShowStep(int index) {
   if (index < 0 || index >= int(steps_.size())) return;
   shown_ = index;
   const RunStep& s = steps_[size_t(index)];
-  image_->setPixmap(QPixmap::fromImage(Render(s)).scaled(image_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+  image_->setPixmap(QPixmap::fromImage(Render(s)).scaled(image_->size(), Qt::KeepAspectRatio,
+                                                         Qt::SmoothTransformation));
   // The pan unit's bearing (+ left): centring turns the camera to a doorway at the side.
-  frame_label_->setText(QString("frame %1, %2 s, pan %3%4 deg").arg(s.frame).arg(s.t, 0, 'f', 2).arg(s.pan > 180 ? "+" : "").arg(s.pan - 180));
-  const char* colours[] = {"#2e86c1", "#d68910", "#c0392b"};
+  frame_label_->setText(QString("frame %1, %2 s, pan %3%4 deg")
+                            .arg(s.frame)
+                            .arg(s.t, 0, 'f', 2)
+                            .arg(s.pan > 180 ? "+" : "")
+                            .arg(s.pan - 180));
+  const Tone tones[] = {Tone::kInfo, Tone::kWarning, Tone::kError};  // search, verify, safe
   state_->setText(QString(loop::StateName(s.state)).toUpper());
-  state_->setStyleSheet(QString("font-size: 16pt; font-weight: bold; color: %1").arg(colours[int(s.state)]));
+  state_->setStyleSheet("font-size: 16pt; font-weight: bold; " + ToneStyle(tones[int(s.state)]));
   // The decisions up to this frame, newest last.
   decisions_->clear();
   int shown = 0;
   for (int i = index; i >= 0 && shown < 60; --i)
-    for (auto it = steps_[size_t(i)].events.rbegin(); it != steps_[size_t(i)].events.rend() && shown < 60; ++it, ++shown) {
+    for (auto it = steps_[size_t(i)].events.rbegin();
+         it != steps_[size_t(i)].events.rend() && shown < 60; ++it, ++shown) {
       const auto& e = *it;
-      QString text = QString("%1 s  %2  ").arg(e.time_s - t0_, 0, 'f', 2).arg(QString::fromStdString(e.kind));
-      if (e.kind == "verify")
-        text += QString(e.data.value("verified", false) ? "VERIFIED " : "refused ") + QString::fromStdString(e.data.value("reason", ""));
-      else if (e.kind == "announce")
-        text += QString::fromStdString(e.data.value("text", ""));
-      else if (e.kind == "state")
-        text += QString::fromStdString(e.data.value("from", "") + " -> " + e.data.value("to", "") + ": " + e.data.value("why", "")) +
-                (e.data.contains("centre_pan") ? QString(", centring: pan to %1 deg").arg(e.data["centre_pan"].get<int>() - 180) : QString());
-      else if (e.kind == "aimed")
+      QString text = QString("%1 s  %2  ").arg(e.time_s - t0_, 0, 'f', 2).arg(e.Kind());
+      if (const auto* v = e.As<loop::VerifyEvent>())
+        text += QString(v->verified ? "VERIFIED " : "refused ") + QString::fromStdString(v->reason);
+      else if (const auto* a = e.As<loop::AnnounceEvent>())
+        text += QString::fromStdString(a->text);
+      else if (const auto* st = e.As<loop::StateEvent>())
+        text += QString("%1 -> %2: %3")
+                    .arg(loop::StateName(st->from), loop::StateName(st->to),
+                         QString::fromStdString(st->text)) +
+                (st->centre_pan ? QString(", centring: pan to %1 deg").arg(*st->centre_pan - 180)
+                                : QString());
+      else if (const auto* m = e.As<loop::AimedEvent>())
         text += QString("camera turned %1 deg in %2 ms: this frame is the laser-off frame")
-                    .arg(e.data.value("pan", 180) - 180).arg(e.data.value("ms", 0.0), 0, 'f', 0);
-      else
-        text += QString::fromStdString(e.data.value("what", e.data.value("why", "")));
+                    .arg(m->pan - 180)
+                    .arg(m->ms, 0, 'f', 0);
+      else if (const auto* f = e.As<loop::FaultEvent>())
+        text += QString::fromStdString(f->what);
+      else if (const auto* k = e.As<loop::SkipEvent>())
+        text += loop::SkipWhyText(k->why);
       auto* item = new QListWidgetItem(text);
       item->setToolTip(text);
-      if (e.kind == "announce") item->setForeground(QColor(30, 150, 70));
-      if (e.kind == "fault") item->setForeground(QColor(200, 50, 40));
+      if (e.As<loop::AnnounceEvent>()) item->setForeground(ToneColour(Tone::kOk));
+      if (e.As<loop::FaultEvent>()) item->setForeground(ToneColour(Tone::kError));
       decisions_->insertItem(0, item);
     }
   decisions_->scrollToBottom();
@@ -453,7 +488,9 @@ void RunWindow::ShowStep(int index) {
   for (int i = index; i >= 0; --i) {
     const RunStep& v = steps_[size_t(i)];
     if (!v.laser) continue;
-    range_->SetData(v.laser, {{v.verified_box.x, v.verified_box.x + v.verified_box.width, *v.verification}}, 640);
+    range_->SetData(v.laser,
+                    {{v.verified_box.x, v.verified_box.x + v.verified_box.width, *v.verification}},
+                    640);
     break;
   }
   for (int i = index; i >= 0; --i) {
@@ -461,8 +498,10 @@ void RunWindow::ShowStep(int index) {
     if (!a) continue;
     const auto pattern = devices::DoorwayAnnouncement(a->direction, a->distance_m);
     glove_->SetIntensities(pattern.frames.front().intensity);
-    announce_->setText(QString("Glove at %1 s: %2 (%3)").arg(a->time_s - t0_, 0, 'f', 2)
-                           .arg(QString::fromStdString(a->Text()), QString::fromStdString(a->distance_class)));
+    announce_->setText(
+        QString("Glove at %1 s: %2 (%3)")
+            .arg(a->time_s - t0_, 0, 'f', 2)
+            .arg(QString::fromStdString(a->Text()), QString::fromStdString(a->distance_class)));
     break;
   }
 }

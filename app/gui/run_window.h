@@ -13,7 +13,7 @@
 #include <optional>
 
 #include "core/loop/doorway_loop.h"
-#include "core/loop/recording.h"
+#include "core/record/recording.h"
 
 class QCheckBox;
 class QComboBox;
@@ -30,11 +30,11 @@ class RangePlot;
 
 struct RunStep {
   int frame = 0;
-  double t = 0;  // s since the session began
+  double t = 0;     // s since the session began
   QByteArray jpeg;  // the frame, compressed for display
   std::vector<loop::Track> tracks;
   loop::LoopState state = loop::LoopState::kSearch;
-  int pan = 180;  // protocol degrees, as reported
+  int pan = 180;                        // protocol degrees, as reported
   std::vector<loop::LoopEvent> events;  // decided since the previous frame
   std::vector<loop::RecordedPacket> packets;
   std::optional<loop::Announcement> announcement;

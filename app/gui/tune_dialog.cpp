@@ -7,14 +7,15 @@
 #include <QDir>
 #include <QFormLayout>
 #include <QLabel>
-#include <QTextBrowser>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTextBrowser>
 #include <QVBoxLayout>
 
-#include "core/config.h"
+#include "core/config/config.h"
 #include "core/tune/tune_report.h"
+#include "core/util/guarded.h"
 
 namespace lintel {
 
@@ -87,28 +88,49 @@ void TuneDialog::Start() {
   progress_->setValue(0);
   status_->setText("Evaluating the base parameters...");
   report_->clear();
-  thread_ = std::thread([this, o] {
-    auto r = std::make_shared<tune::TuneResult>(tune::Tune(
-        *set_, base_, o,
-        [this, o](const tune::TuneProgress& p) {
-          QMetaObject::invokeMethod(
-              this,
-              [this, p, o] {
-                progress_->setValue(p.search * o.evaluations + p.evaluations);
-                status_->setText(QString("%1 %2 of %3: evaluation %4 of %5, best F1 %6")
-                                     .arg(p.search + 1 < p.searches ? "Fold" : "Final search")
-                                     .arg(p.search + 1)
-                                     .arg(p.searches)
-                                     .arg(p.evaluations)
-                                     .arg(p.budget)
-                                     .arg(p.best, 0, 'f', 3));
-              },
-              Qt::QueuedConnection);
-        },
-        &cancel_flag_));
-    QMetaObject::invokeMethod(this, [this, r] { OnFinished(r); }, Qt::QueuedConnection);
-  });
+  thread_ = GuardedThread(
+      "tune",
+      [this, o] {
+        FaultPoint("tune");
+        auto r = std::make_shared<tune::TuneResult>(tune::Tune(
+            *set_, base_, o,
+            [this, o](const tune::TuneProgress& p) {
+              QMetaObject::invokeMethod(
+                  this,
+                  [this, p, o] {
+                    progress_->setValue(p.search * o.evaluations + p.evaluations);
+                    status_->setText(QString("%1 %2 of %3: evaluation %4 of %5, best F1 %6")
+                                         .arg(p.search + 1 < p.searches ? "Fold" : "Final search")
+                                         .arg(p.search + 1)
+                                         .arg(p.searches)
+                                         .arg(p.evaluations)
+                                         .arg(p.budget)
+                                         .arg(p.best, 0, 'f', 3));
+                  },
+                  Qt::QueuedConnection);
+            },
+            &cancel_flag_));
+        QMetaObject::invokeMethod(
+            this, [this, r] { OnFinished(r); }, Qt::QueuedConnection);
+      },
+      [this](const std::string& message) {
+        const QString why = QString::fromStdString(message);
+        QMetaObject::invokeMethod(
+            this,
+            [this, why] {
+              running_ = false;
+              start_->setEnabled(true);
+              cancel_->setEnabled(false);
+              if (thread_.joinable()) thread_.join();
+              progress_->setValue(0);
+              status_->setText("Tuning failed: " + why + "; nothing was changed");
+              emit done(false);
+            },
+            Qt::QueuedConnection);
+      });
 }
+
+QString TuneDialog::status_text() const { return status_->text(); }
 
 void TuneDialog::Cancel() {
   if (!running_) return;
@@ -126,8 +148,8 @@ void TuneDialog::OnFinished(std::shared_ptr<tune::TuneResult> r) {
     emit done(true);
     return;
   }
-  report_->setMarkdown(QString::fromStdString(
-      tune::ReportMarkdown(*r, base_, set_->Description(), options_)));
+  report_->setMarkdown(
+      QString::fromStdString(tune::ReportMarkdown(*r, base_, set_->Description(), options_)));
   result_ = *r;
   const QString name = "tuned-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
   QDir().mkpath(preset_dir_);

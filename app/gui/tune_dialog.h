@@ -21,13 +21,14 @@ namespace lintel {
 class TuneDialog : public QDialog {
   Q_OBJECT
  public:
-  TuneDialog(std::shared_ptr<const LabelledSet> set, const DetectorParams& base,
-             QString preset_dir, QWidget* parent = nullptr);
+  TuneDialog(std::shared_ptr<const LabelledSet> set, const DetectorParams& base, QString preset_dir,
+             QWidget* parent = nullptr);
   ~TuneDialog() override;
 
   void Start();
   void Cancel();
   bool running() const { return running_; }
+  QString status_text() const;
   QSpinBox* folds() const { return folds_; }
   QSpinBox* budget() const { return budget_; }
   const std::optional<tune::TuneResult>& result() const { return result_; }

@@ -7,14 +7,22 @@ namespace lintel::camera {
 
 const char* TypeName(ControlInfo::Type type) {
   switch (type) {
-    case ControlInfo::Type::kInteger: return "integer";
-    case ControlInfo::Type::kBoolean: return "boolean";
-    case ControlInfo::Type::kMenu: return "menu";
-    case ControlInfo::Type::kIntegerMenu: return "integer menu";
-    case ControlInfo::Type::kButton: return "button";
-    case ControlInfo::Type::kInteger64: return "integer64";
-    case ControlInfo::Type::kString: return "string";
-    case ControlInfo::Type::kOther: return "other";
+    case ControlInfo::Type::kInteger:
+      return "integer";
+    case ControlInfo::Type::kBoolean:
+      return "boolean";
+    case ControlInfo::Type::kMenu:
+      return "menu";
+    case ControlInfo::Type::kIntegerMenu:
+      return "integer menu";
+    case ControlInfo::Type::kButton:
+      return "button";
+    case ControlInfo::Type::kInteger64:
+      return "integer64";
+    case ControlInfo::Type::kString:
+      return "string";
+    case ControlInfo::Type::kOther:
+      return "other";
   }
   return "other";
 }
@@ -47,7 +55,8 @@ ApplyPlan PlanApply(const std::vector<ControlInfo>& controls, const CameraSettin
     const auto it = std::find_if(controls.begin(), controls.end(),
                                  [&key = key](const ControlInfo& c) { return c.key == key; });
     if (it == controls.end()) {
-      plan.messages.push_back("camera setting '" + key + "': this camera has no such control; ignored");
+      plan.messages.push_back("camera setting '" + key +
+                              "': this camera has no such control; ignored");
       continue;
     }
     if (!Settable(*it)) {
@@ -77,7 +86,8 @@ ApplyPlan PlanApply(const std::vector<ControlInfo>& controls, const CameraSettin
   std::stable_sort(plan.sets.begin(), plan.sets.end(), [&](const auto& a, const auto& b) {
     auto pos = [&](uint32_t id) {
       return std::find_if(controls.begin(), controls.end(),
-                          [&](const ControlInfo& c) { return c.id == id; }) - controls.begin();
+                          [&](const ControlInfo& c) { return c.id == id; }) -
+             controls.begin();
     };
     return pos(a.first) < pos(b.first);
   });

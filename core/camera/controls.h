@@ -17,8 +17,8 @@ struct ControlInfo {
   std::string key;   // name in lower case with underscores, e.g. "gain": the config key
   Type type = Type::kOther;
   int64_t minimum = 0, maximum = 0, step = 1, default_value = 0;
-  int64_t value = 0;  // current value (not for buttons, strings or write-only controls)
-  bool inactive = false;   // e.g. gain while auto gain is on
+  int64_t value = 0;      // current value (not for buttons, strings or write-only controls)
+  bool inactive = false;  // e.g. gain while auto gain is on
   bool read_only = false;
   bool write_only = false;  // buttons
   bool disabled = false;

@@ -11,10 +11,20 @@ std::string ControlsToJson(const std::vector<ControlInfo>& controls) {
   for (const auto& c : controls) {
     json menu = json::object();
     for (const auto& [i, label] : c.menu) menu[std::to_string(i)] = label;
-    a.push_back({{"id", c.id}, {"name", c.name}, {"type", TypeName(c.type)}, {"min", c.minimum},
-                 {"max", c.maximum}, {"step", c.step}, {"default", c.default_value}, {"value", c.value},
-                 {"inactive", c.inactive}, {"read_only", c.read_only}, {"write_only", c.write_only},
-                 {"disabled", c.disabled}, {"volatile", c.volatile_value}, {"menu", menu},
+    a.push_back({{"id", c.id},
+                 {"name", c.name},
+                 {"type", TypeName(c.type)},
+                 {"min", c.minimum},
+                 {"max", c.maximum},
+                 {"step", c.step},
+                 {"default", c.default_value},
+                 {"value", c.value},
+                 {"inactive", c.inactive},
+                 {"read_only", c.read_only},
+                 {"write_only", c.write_only},
+                 {"disabled", c.disabled},
+                 {"volatile", c.volatile_value},
+                 {"menu", menu},
                  {"class", c.control_class}});
   }
   return a.dump();
@@ -29,9 +39,10 @@ std::vector<ControlInfo> ControlsFromJson(const std::string& text, std::string* 
       c.name = j.at("name").get<std::string>();
       c.key = ControlKey(c.name);
       const std::string type = j.at("type").get<std::string>();
-      for (auto t : {ControlInfo::Type::kInteger, ControlInfo::Type::kBoolean, ControlInfo::Type::kMenu,
-                     ControlInfo::Type::kIntegerMenu, ControlInfo::Type::kButton, ControlInfo::Type::kInteger64,
-                     ControlInfo::Type::kString, ControlInfo::Type::kOther})
+      for (auto t :
+           {ControlInfo::Type::kInteger, ControlInfo::Type::kBoolean, ControlInfo::Type::kMenu,
+            ControlInfo::Type::kIntegerMenu, ControlInfo::Type::kButton,
+            ControlInfo::Type::kInteger64, ControlInfo::Type::kString, ControlInfo::Type::kOther})
         if (type == TypeName(t)) c.type = t;
       c.minimum = j.at("min").get<int64_t>();
       c.maximum = j.at("max").get<int64_t>();

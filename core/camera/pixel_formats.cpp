@@ -45,7 +45,8 @@ cv::Mat DecodeMjpeg(std::span<const uint8_t> bytes, std::string* error) {
   }
   const cv::Mat raw(1, int(bytes.size()), CV_8UC1, const_cast<uint8_t*>(bytes.data()));
   cv::Mat bgr = cv::imdecode(raw, cv::IMREAD_COLOR);
-  if (bgr.empty()) *error = "MJPEG: frame of " + std::to_string(bytes.size()) + " bytes does not decode";
+  if (bgr.empty())
+    *error = "MJPEG: frame of " + std::to_string(bytes.size()) + " bytes does not decode";
   return bgr;
 }
 

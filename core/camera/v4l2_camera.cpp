@@ -37,14 +37,22 @@ double NowMs() {
 
 ControlInfo::Type MapType(uint32_t t) {
   switch (t) {
-    case V4L2_CTRL_TYPE_INTEGER: return ControlInfo::Type::kInteger;
-    case V4L2_CTRL_TYPE_BOOLEAN: return ControlInfo::Type::kBoolean;
-    case V4L2_CTRL_TYPE_MENU: return ControlInfo::Type::kMenu;
-    case V4L2_CTRL_TYPE_INTEGER_MENU: return ControlInfo::Type::kIntegerMenu;
-    case V4L2_CTRL_TYPE_BUTTON: return ControlInfo::Type::kButton;
-    case V4L2_CTRL_TYPE_INTEGER64: return ControlInfo::Type::kInteger64;
-    case V4L2_CTRL_TYPE_STRING: return ControlInfo::Type::kString;
-    default: return ControlInfo::Type::kOther;
+    case V4L2_CTRL_TYPE_INTEGER:
+      return ControlInfo::Type::kInteger;
+    case V4L2_CTRL_TYPE_BOOLEAN:
+      return ControlInfo::Type::kBoolean;
+    case V4L2_CTRL_TYPE_MENU:
+      return ControlInfo::Type::kMenu;
+    case V4L2_CTRL_TYPE_INTEGER_MENU:
+      return ControlInfo::Type::kIntegerMenu;
+    case V4L2_CTRL_TYPE_BUTTON:
+      return ControlInfo::Type::kButton;
+    case V4L2_CTRL_TYPE_INTEGER64:
+      return ControlInfo::Type::kInteger64;
+    case V4L2_CTRL_TYPE_STRING:
+      return ControlInfo::Type::kString;
+    default:
+      return ControlInfo::Type::kOther;
   }
 }
 
@@ -60,7 +68,8 @@ bool DeviceCaps(int fd, DeviceInfo* info) {
   info->driver = reinterpret_cast<const char*>(cap.driver);
   info->card = reinterpret_cast<const char*>(cap.card);
   info->bus_info = reinterpret_cast<const char*>(cap.bus_info);
-  const uint32_t caps = (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
+  const uint32_t caps =
+      (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
   info->capture = (caps & V4L2_CAP_VIDEO_CAPTURE) && (caps & V4L2_CAP_STREAMING);
   return true;
 }
@@ -75,12 +84,18 @@ std::string NegotiatedFormat::Text() const {
 
 const char* StatusName(GrabStatus status) {
   switch (status) {
-    case GrabStatus::kFrame: return "frame";
-    case GrabStatus::kTimeout: return "timeout";
-    case GrabStatus::kCorrupt: return "corrupt frame";
-    case GrabStatus::kStreamError: return "streaming error";
-    case GrabStatus::kDisconnected: return "disconnected";
-    case GrabStatus::kNotStreaming: return "not streaming";
+    case GrabStatus::kFrame:
+      return "frame";
+    case GrabStatus::kTimeout:
+      return "timeout";
+    case GrabStatus::kCorrupt:
+      return "corrupt frame";
+    case GrabStatus::kStreamError:
+      return "streaming error";
+    case GrabStatus::kDisconnected:
+      return "disconnected";
+    case GrabStatus::kNotStreaming:
+      return "not streaming";
   }
   return "?";
 }
@@ -158,7 +173,8 @@ bool V4l2Camera::Negotiate() {
     f.fmt.pix.height = uint32_t(request_.height);
     f.fmt.pix.pixelformat = want;
     f.fmt.pix.field = V4L2_FIELD_NONE;
-    if (Xioctl(fd_, VIDIOC_S_FMT, &f) != 0) return Fail("VIDIOC_S_FMT " + FourCCText(want) + ": " + Errno());
+    if (Xioctl(fd_, VIDIOC_S_FMT, &f) != 0)
+      return Fail("VIDIOC_S_FMT " + FourCCText(want) + ": " + Errno());
     if (f.fmt.pix.pixelformat != want) continue;
     format_ = {};
     format_.fourcc = want;
@@ -187,7 +203,8 @@ bool V4l2Camera::Negotiate() {
   for (uint32_t f : offered) list += (list.empty() ? "" : ", ") + FourCCText(f);
   std::string wanted;
   for (uint32_t f : request_.formats) wanted += (wanted.empty() ? "" : " or ") + FourCCText(f);
-  return Fail("offers none of " + wanted + " (it offers " + (list.empty() ? "nothing" : list) + ")");
+  return Fail("offers none of " + wanted + " (it offers " + (list.empty() ? "nothing" : list) +
+              ")");
 }
 
 bool V4l2Camera::StartStreaming() {
@@ -301,7 +318,8 @@ Grab V4l2Camera::Read(int timeout_ms) {
       return g;
     }
     g.sequence = b.sequence;
-    if (last_sequence_ && b.sequence > *last_sequence_ + 1) g.dropped = b.sequence - *last_sequence_ - 1;
+    if (last_sequence_ && b.sequence > *last_sequence_ + 1)
+      g.dropped = b.sequence - *last_sequence_ - 1;
     last_sequence_ = b.sequence;
     g.timestamp_ms = double(b.timestamp.tv_sec) * 1e3 + double(b.timestamp.tv_usec) / 1e3;
     // The loop needs when the exposure started (is the laser in it?). uvcvideo stamps the
@@ -313,13 +331,15 @@ Grab V4l2Camera::Read(int timeout_ms) {
     std::string decode_error;
     if (b.flags & V4L2_BUF_FLAG_ERROR) {
       g.status = GrabStatus::kCorrupt;
-      g.message = path_ + ": the driver flagged frame " + std::to_string(b.sequence) + " as corrupt";
+      g.message =
+          path_ + ": the driver flagged frame " + std::to_string(b.sequence) + " as corrupt";
     } else {
-      g.image = format_.fourcc == kMjpeg
-                    ? DecodeMjpeg(bytes, &decode_error)
-                    : DecodeYuyv(bytes, format_.width, format_.height, format_.stride, &decode_error);
+      g.image = format_.fourcc == kMjpeg ? DecodeMjpeg(bytes, &decode_error)
+                                         : DecodeYuyv(bytes, format_.width, format_.height,
+                                                      format_.stride, &decode_error);
       g.status = g.image.empty() ? GrabStatus::kCorrupt : GrabStatus::kFrame;
-      if (g.image.empty()) g.message = path_ + ": frame " + std::to_string(b.sequence) + ": " + decode_error;
+      if (g.image.empty())
+        g.message = path_ + ": frame " + std::to_string(b.sequence) + ": " + decode_error;
     }
     if (!QueueBuffer(b.index)) {
       // The buffer is lost to the queue; a restart gets every buffer back.
@@ -472,7 +492,8 @@ bool V4l2Camera::SetControl(uint32_t id, int64_t value) {
   vs.count = 1;
   vs.controls = &v;
   if (Xioctl(fd_, VIDIOC_S_EXT_CTRLS, &vs) != 0)
-    return Fail(std::string("setting '") + q.name + "' to " + std::to_string(value) + ": " + Errno());
+    return Fail(std::string("setting '") + q.name + "' to " + std::to_string(value) + ": " +
+                Errno());
   return true;
 }
 
@@ -486,7 +507,8 @@ std::vector<std::string> V4l2Camera::LockExposure() {
       return;
     }
     // The value before our first lock (a later lock after a recovery finds our own value).
-    const bool known = std::any_of(unlock_.begin(), unlock_.end(), [&](const auto& u) { return u.first == id; });
+    const bool known =
+        std::any_of(unlock_.begin(), unlock_.end(), [&](const auto& u) { return u.first == id; });
     if (SetControl(id, value)) {
       if (!known) unlock_.push_back({id, c->value});
       lines.push_back(std::string(what) + ": locked");
@@ -498,7 +520,8 @@ std::vector<std::string> V4l2Camera::LockExposure() {
   lock(V4L2_CID_EXPOSURE_AUTO_PRIORITY, 0, "exposure priority (fixed frame rate)");
   lock(V4L2_CID_AUTO_WHITE_BALANCE, 0, "white balance");
   lock(V4L2_CID_AUTOGAIN, 0, "gain");
-  if (lines.empty()) lines.push_back("the camera has no automatic exposure, white balance or gain to lock");
+  if (lines.empty())
+    lines.push_back("the camera has no automatic exposure, white balance or gain to lock");
   return lines;
 }
 
@@ -507,7 +530,8 @@ std::vector<std::string> V4l2Camera::RestoreExposure() {
   // Gain, white balance, then exposure: the reverse of the lock.
   for (auto it = unlock_.rbegin(); it != unlock_.rend(); ++it) {
     if (SetControl(it->first, it->second))
-      lines.push_back("control " + std::to_string(it->first) + " restored to " + std::to_string(it->second));
+      lines.push_back("control " + std::to_string(it->first) + " restored to " +
+                      std::to_string(it->second));
     else
       lines.push_back("control " + std::to_string(it->first) + " not restored: " + error_);
   }
@@ -554,14 +578,16 @@ std::vector<DeviceInfo> ListCameras(const std::string& dev_dir) {
     const auto digits = p.find_first_of("0123456789");
     return digits == std::string::npos ? -1 : std::atoi(p.c_str() + digits);
   };
-  std::sort(out.begin(), out.end(),
-            [&](const DeviceInfo& a, const DeviceInfo& b) { return number(a.path) < number(b.path); });
+  std::sort(out.begin(), out.end(), [&](const DeviceInfo& a, const DeviceInfo& b) {
+    return number(a.path) < number(b.path);
+  });
   return out;
 }
 
 CameraWatcher::CameraWatcher(std::string dev_dir) : dir_(std::move(dev_dir)) {
   inotify_fd_ = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
-  if (inotify_fd_ >= 0) inotify_add_watch(inotify_fd_, dir_.c_str(), IN_CREATE | IN_DELETE | IN_ATTRIB);
+  if (inotify_fd_ >= 0)
+    inotify_add_watch(inotify_fd_, dir_.c_str(), IN_CREATE | IN_DELETE | IN_ATTRIB);
   for (const auto& d : ListCameras(dir_)) known_.push_back(d.path);
 }
 

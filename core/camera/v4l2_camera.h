@@ -25,8 +25,8 @@ struct CaptureRequest {
 struct NegotiatedFormat {
   uint32_t fourcc = 0;
   int width = 0, height = 0, stride = 0;
-  double fps = 0;  // as the driver accepted it (0: driver does not say)
-  std::string adjusted;  // "" or what the driver changed from the request, for the user
+  double fps = 0;            // as the driver accepted it (0: driver does not say)
+  std::string adjusted;      // "" or what the driver changed from the request, for the user
   std::string Text() const;  // "YUYV 640x480 @ 30 fps"
 };
 
@@ -47,11 +47,11 @@ const char* StatusName(GrabStatus status);
 
 struct Grab {
   GrabStatus status = GrabStatus::kNotStreaming;
-  cv::Mat image;              // BGR
-  double timestamp_ms = -1;   // driver timestamp (CLOCK_MONOTONIC), ms: start of exposure
-  uint32_t sequence = 0;      // driver frame counter
-  uint32_t dropped = 0;       // frames the driver skipped before this one (sequence gap)
-  std::string message;        // what went wrong, naming the device
+  cv::Mat image;                     // BGR
+  double timestamp_ms = -1;          // driver timestamp (CLOCK_MONOTONIC), ms: start of exposure
+  uint32_t sequence = 0;             // driver frame counter
+  uint32_t dropped = 0;              // frames the driver skipped before this one (sequence gap)
+  std::string message;               // what went wrong, naming the device
   std::vector<ControlEvent> events;  // control changes announced while waiting
 };
 

@@ -82,7 +82,8 @@ std::unique_ptr<Transport> OpenSerial(const std::string& path, std::string* erro
 
 Controller::Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits)
     : link_(std::move(link)), limits_(limits) {
-  if (link_ && link_->IsOpen()) Send(protocol::LaserLease(int(std::lround(limits_.laser_lease_s * 1000))), 0);
+  if (link_ && link_->IsOpen())
+    Send(protocol::LaserLease(int(std::lround(limits_.laser_lease_s * 1000))), 0);
 }
 
 Controller::~Controller() {
@@ -141,7 +142,8 @@ void Controller::Send(const protocol::Packet& p, double now_s) {
   }
   Log(now_s, true, p);
   last_sent_[p.type] = p;
-  if (p.type == uint8_t(protocol::PacketType::kLaser)) (p.payload ? laser_renewed_s_ : laser_off_sent_s_) = now_s;
+  if (p.type == uint8_t(protocol::PacketType::kLaser))
+    (p.payload ? laser_renewed_s_ : laser_off_sent_s_) = now_s;
 }
 
 void Controller::SetPan(int degrees) {
@@ -189,7 +191,8 @@ void Controller::Tick(double now_s, int read_timeout_ms) {
   // The on-time interlock: whatever the caller does or forgets, the laser goes off.
   if (laser_on_ && now_s - laser_since_s_ >= limits_.laser_max_on_s) SetLaser(false, now_s);
   // The lease: renewed three times per lease, so one lost packet does not switch it off.
-  if (laser_on_ && now_s - laser_renewed_s_ >= limits_.laser_lease_s / 3) Send(protocol::Laser(true), now_s);
+  if (laser_on_ && now_s - laser_renewed_s_ >= limits_.laser_lease_s / 3)
+    Send(protocol::Laser(true), now_s);
   if (now_s - last_servo_s_ >= limits_.servo_interval_s && (pending_pan_ || pending_tilt_)) {
     if (pending_pan_) Send(protocol::PanFixed(*pending_pan_), now_s);
     if (pending_tilt_) Send(protocol::TiltFixed(*pending_tilt_), now_s);
@@ -236,7 +239,8 @@ void Controller::Tick(double now_s, int read_timeout_ms) {
       if (p.payload == 1 && !laser_on_ && now_s - laser_off_sent_s_ > kReportGraceS) {
         if (!stray_on_) {  // one fault per episode, however many reports it spans
           ++state_.uncommanded_laser;
-          log_.push_back({now_s, false, p, "fault: laser reported on without a command; switched off", true, 0});
+          log_.push_back({now_s, false, p,
+                          "fault: laser reported on without a command; switched off", true, 0});
           ++log_serial_;
         }
         stray_on_ = true;

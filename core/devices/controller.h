@@ -2,8 +2,8 @@
 // bypass: the laser switches itself off after a maximum on-time and whenever the link is
 // closed or fails; it is held on only by a lease the host renews (the controller switches it
 // off by itself when the renewals stop); a laser reported on that the host did not command is
-// switched off and counted as a fault; pan and tilt commands are clamped to configured limits and sent at a
-// limited rate with the latest value winning; an emergency stop turns the laser off and
+// switched off and counted as a fault; pan and tilt commands are clamped to configured limits and
+// sent at a limited rate with the latest value winning; an emergency stop turns the laser off and
 // holds the servos where they are. Time is passed in (Tick), so the logic is deterministic;
 // the byte link is a small interface (a POSIX tty here, Qt SerialPort in the app).
 #pragma once
@@ -57,8 +57,8 @@ struct PacketLogEntry {
   double time_s = 0;
   bool sent = false;
   protocol::Packet packet;
-  std::string text;  // decoded
-  bool problem = false;   // garbage, an unknown type or an out-of-range value
+  std::string text;          // decoded
+  bool problem = false;      // garbage, an unknown type or an out-of-range value
   size_t garbage_bytes = 0;  // problem entries for skipped bytes: how many
 };
 
@@ -108,9 +108,9 @@ class Controller {
   double last_servo_s_ = -1e9;
   bool laser_on_ = false;
   double laser_since_s_ = 0;
-  double laser_renewed_s_ = -1e9;     // the last "Laser 1" written (renews the lease)
-  double laser_off_sent_s_ = -1e9;    // the last time the host commanded off
-  bool stray_on_ = false;             // an uncommanded laser-on is being switched off
+  double laser_renewed_s_ = -1e9;   // the last "Laser 1" written (renews the lease)
+  double laser_off_sent_s_ = -1e9;  // the last time the host commanded off
+  bool stray_on_ = false;           // an uncommanded laser-on is being switched off
   bool failed_ = false;
   bool stopped_ = false;  // emergency stop latched
   std::string error_;

@@ -49,7 +49,8 @@ class Reader {
   std::vector<std::string>* errors_;
 };
 
-std::optional<PortChoice> ReadPort(const json& j, const std::string& path, std::vector<std::string>* errors) {
+std::optional<PortChoice> ReadPort(const json& j, const std::string& path,
+                                   std::vector<std::string>* errors) {
   Reader r(j, path, errors);
   r.Known({"port", "baud"});
   PortChoice p;
@@ -57,14 +58,17 @@ std::optional<PortChoice> ReadPort(const json& j, const std::string& path, std::
   r.Get("baud", &p.baud);
   if (p.port.empty()) r.Problem("port", "missing (a device path or usb:VID:PID[:SERIAL])");
   if (std::find(std::begin(kBaudRates), std::end(kBaudRates), p.baud) == std::end(kBaudRates))
-    r.Problem("baud", std::to_string(p.baud) + " is not one of 9600, 19200, 38400, 57600, 115200, 230400");
+    r.Problem("baud",
+              std::to_string(p.baud) + " is not one of 9600, 19200, 38400, 57600, 115200, 230400");
   if (p.port.rfind("usb:", 0) == 0) {
     const std::string ids = p.port.substr(4);
     const bool ok = ids.size() >= 9 && ids[4] == ':' &&
                     std::all_of(ids.begin(), ids.begin() + 4, ::isxdigit) &&
                     std::all_of(ids.begin() + 5, ids.begin() + 9, ::isxdigit) &&
                     (ids.size() == 9 || ids[9] == ':');
-    if (!ok) r.Problem("port", "'" + p.port + "' is not usb:VID:PID or usb:VID:PID:SERIAL (4 hex digits each)");
+    if (!ok)
+      r.Problem("port",
+                "'" + p.port + "' is not usb:VID:PID or usb:VID:PID:SERIAL (4 hex digits each)");
   }
   return p;
 }
@@ -87,8 +91,10 @@ json DevicesToJson(const DevicesConfig& d) {
   j["safety"] = {{"laser_max_on_s", d.safety.laser_max_on_s},
                  {"laser_lease_ms", std::lround(d.safety.laser_lease_s * 1000)},
                  {"pan_min", d.safety.pan_min},
-                 {"pan_max", d.safety.pan_max},   {"tilt_min", d.safety.tilt_min},
-                 {"tilt_max", d.safety.tilt_max}, {"servo_interval_s", d.safety.servo_interval_s}};
+                 {"pan_max", d.safety.pan_max},
+                 {"tilt_min", d.safety.tilt_min},
+                 {"tilt_max", d.safety.tilt_max},
+                 {"servo_interval_s", d.safety.servo_interval_s}};
   return j;
 }
 
@@ -98,7 +104,8 @@ std::vector<std::string> DevicesFromJson(const json& j, DevicesConfig* out) {
   r.Known({"controller", "glove", "camera", "safety"});
   if (!j.is_object()) return errors;
   DevicesConfig d = *out;
-  if (j.contains("controller")) d.controller = ReadPort(j["controller"], "devices.controller", &errors);
+  if (j.contains("controller"))
+    d.controller = ReadPort(j["controller"], "devices.controller", &errors);
   if (j.contains("glove")) d.glove = ReadPort(j["glove"], "devices.glove", &errors);
   if (j.contains("camera")) {
     Reader c(j["camera"], "devices.camera", &errors);
@@ -108,8 +115,10 @@ std::vector<std::string> DevicesFromJson(const json& j, DevicesConfig* out) {
     c.Get("format", &cam.format);
     c.Get("fps", &cam.fps);
     c.Get("lock_exposure", &cam.lock_exposure);
-    if (cam.format != "YUYV" && cam.format != "MJPG") c.Problem("format", "'" + cam.format + "' is not YUYV or MJPG");
-    if (cam.fps != 15 && cam.fps != 30) c.Problem("fps", std::to_string(cam.fps) + " is not 15 or 30");
+    if (cam.format != "YUYV" && cam.format != "MJPG")
+      c.Problem("format", "'" + cam.format + "' is not YUYV or MJPG");
+    if (cam.fps != 15 && cam.fps != 30)
+      c.Problem("fps", std::to_string(cam.fps) + " is not 15 or 30");
     if (c.j().is_object() && c.j().contains("controls")) {
       const json& ctl = c.j()["controls"];
       if (!ctl.is_object()) {
@@ -127,7 +136,8 @@ std::vector<std::string> DevicesFromJson(const json& j, DevicesConfig* out) {
   }
   if (j.contains("safety")) {
     Reader s(j["safety"], "devices.safety", &errors);
-    s.Known({"laser_max_on_s", "laser_lease_ms", "pan_min", "pan_max", "tilt_min", "tilt_max", "servo_interval_s"});
+    s.Known({"laser_max_on_s", "laser_lease_ms", "pan_min", "pan_max", "tilt_min", "tilt_max",
+             "servo_interval_s"});
     SafetyLimits& l = d.safety;
     s.Get("laser_max_on_s", &l.laser_max_on_s);
     double lease_ms = l.laser_lease_s * 1000;
@@ -145,11 +155,11 @@ std::vector<std::string> DevicesFromJson(const json& j, DevicesConfig* out) {
     if (!(l.laser_max_on_s > 0 && l.laser_max_on_s <= 10))
       s.Problem("laser_max_on_s", std::to_string(l.laser_max_on_s) + " s is outside (0, 10]");
     if (!(0 <= l.pan_min && l.pan_min < l.pan_max && l.pan_max <= 360))
-      s.Problem("pan_min", "pan limits " + std::to_string(l.pan_min) + ".." + std::to_string(l.pan_max) +
-                               " must satisfy 0 <= min < max <= 360");
+      s.Problem("pan_min", "pan limits " + std::to_string(l.pan_min) + ".." +
+                               std::to_string(l.pan_max) + " must satisfy 0 <= min < max <= 360");
     if (!(0 <= l.tilt_min && l.tilt_min < l.tilt_max && l.tilt_max <= 180))
-      s.Problem("tilt_min", "tilt limits " + std::to_string(l.tilt_min) + ".." + std::to_string(l.tilt_max) +
-                                " must satisfy 0 <= min < max <= 180");
+      s.Problem("tilt_min", "tilt limits " + std::to_string(l.tilt_min) + ".." +
+                                std::to_string(l.tilt_max) + " must satisfy 0 <= min < max <= 180");
     if (!(l.servo_interval_s >= 0.01 && l.servo_interval_s <= 1))
       s.Problem("servo_interval_s", std::to_string(l.servo_interval_s) + " s is outside [0.01, 1]");
   }
@@ -161,7 +171,8 @@ json GlovePatternsToJson(const GlovePatterns& patterns) {
   json j = json::object();
   for (const auto& [name, p] : patterns) {
     json frames = json::array();
-    for (const auto& f : p.frames) frames.push_back({{"ms", f.duration_ms}, {"tactors", f.intensity}});
+    for (const auto& f : p.frames)
+      frames.push_back({{"ms", f.duration_ms}, {"tactors", f.intensity}});
     j[name] = {{"repeats", p.repeats}, {"frames", frames}};
   }
   return j;
@@ -178,7 +189,8 @@ std::vector<std::string> GlovePatternsFromJson(const json& j, GlovePatterns* out
     protocol::GlovePattern p;
     r.Get("repeats", &p.repeats);
     if (!pj.is_object() || !pj.contains("frames") || !pj["frames"].is_array()) {
-      r.Problem("frames", "missing (a list of {\"ms\": duration, \"tactors\": [9 intensities 0-255]})");
+      r.Problem("frames",
+                "missing (a list of {\"ms\": duration, \"tactors\": [9 intensities 0-255]})");
       continue;
     }
     for (size_t i = 0; i < pj["frames"].size(); ++i) {

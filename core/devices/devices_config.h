@@ -24,7 +24,7 @@ struct PortChoice {
 };
 
 struct CameraChoice {
-  std::string device;  // a /dev/video path, or "bus:" + the driver's bus_info
+  std::string device;           // a /dev/video path, or "bus:" + the driver's bus_info
   std::string format = "YUYV";  // YUYV or MJPG, preferred (the other is the fallback)
   int fps = 30;                 // 15 or 30
   bool lock_exposure = true;    // for laser on/off pairs

@@ -27,7 +27,8 @@ void Glove::Detach() {
   error_ = "disconnected";
 }
 
-void Glove::Log(double now_s, bool sent, const protocol::Packet& p, std::string text, bool problem) {
+void Glove::Log(double now_s, bool sent, const protocol::Packet& p, std::string text,
+                bool problem) {
   log_.push_back({now_s, sent, p, std::move(text), problem, 0});
   ++log_serial_;
   if (log_.size() > 2000) log_.pop_front();
@@ -55,7 +56,8 @@ bool Glove::Play(const protocol::GlovePattern& pattern, double now_s, std::strin
     return false;
   }
   if (!link_ok()) {
-    *error = "pattern not sent: the glove is not connected" + (error_.empty() ? "" : " (" + error_ + ")");
+    *error = "pattern not sent: the glove is not connected" +
+             (error_.empty() ? "" : " (" + error_ + ")");
     return false;
   }
   ack_frames_.reset();
@@ -93,7 +95,8 @@ void Glove::Tick(double now_s, int read_timeout_ms) {
     const bool ack = e.kind == protocol::StreamParser::Event::Kind::kPacket &&
                      e.packet.type == uint8_t(protocol::GloveType::kAck);
     if (!ack) {
-      Log(now_s, false, e.packet, e.message.empty() ? protocol::DescribeGlove(e.packet) : e.message, true);
+      Log(now_s, false, e.packet, e.message.empty() ? protocol::DescribeGlove(e.packet) : e.message,
+          true);
       continue;
     }
     Log(now_s, false, e.packet, protocol::DescribeGlove(e.packet));

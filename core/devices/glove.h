@@ -35,7 +35,8 @@ class Glove {
   uint64_t log_serial() const { return log_serial_; }
 
  private:
-  void Log(double now_s, bool sent, const protocol::Packet& p, std::string text, bool problem = false);
+  void Log(double now_s, bool sent, const protocol::Packet& p, std::string text,
+           bool problem = false);
   bool Write(const std::vector<protocol::Packet>& packets, double now_s);
   std::unique_ptr<Transport> link_;
   protocol::StreamParser parser_{protocol::IsGloveType};

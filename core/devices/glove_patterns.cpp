@@ -23,13 +23,20 @@ double Wrap180(double deg) {
 
 const char* DirectionName(Direction d) {
   switch (d) {
-    case Direction::kAhead: return "ahead";
-    case Direction::kLeft: return "left";
-    case Direction::kRight: return "right";
-    case Direction::kAheadLeft: return "ahead-left";
-    case Direction::kAheadRight: return "ahead-right";
-    case Direction::kBehindLeft: return "behind-left";
-    case Direction::kBehindRight: return "behind-right";
+    case Direction::kAhead:
+      return "ahead";
+    case Direction::kLeft:
+      return "left";
+    case Direction::kRight:
+      return "right";
+    case Direction::kAheadLeft:
+      return "ahead-left";
+    case Direction::kAheadRight:
+      return "ahead-right";
+    case Direction::kBehindLeft:
+      return "behind-left";
+    case Direction::kBehindRight:
+      return "behind-right";
   }
   return "?";
 }
@@ -48,13 +55,27 @@ protocol::GlovePattern DirectionSweep(Direction d, int step_ms) {
   // Three steps, each a line of tactors, moving towards the direction.
   std::vector<std::vector<int>> steps;
   switch (d) {
-    case Direction::kAhead: steps = {{6, 7, 8}, {3, 4, 5}, {0, 1, 2}}; break;
-    case Direction::kLeft: steps = {{2, 5, 8}, {1, 4, 7}, {0, 3, 6}}; break;
-    case Direction::kRight: steps = {{0, 3, 6}, {1, 4, 7}, {2, 5, 8}}; break;
-    case Direction::kAheadLeft: steps = {{8}, {4, 5, 7}, {0, 1, 3}}; break;
-    case Direction::kAheadRight: steps = {{6}, {3, 4, 7}, {1, 2, 5}}; break;
-    case Direction::kBehindLeft: steps = {{2}, {1, 4, 5}, {3, 6, 7}}; break;
-    case Direction::kBehindRight: steps = {{0}, {1, 3, 4}, {5, 7, 8}}; break;
+    case Direction::kAhead:
+      steps = {{6, 7, 8}, {3, 4, 5}, {0, 1, 2}};
+      break;
+    case Direction::kLeft:
+      steps = {{2, 5, 8}, {1, 4, 7}, {0, 3, 6}};
+      break;
+    case Direction::kRight:
+      steps = {{0, 3, 6}, {1, 4, 7}, {2, 5, 8}};
+      break;
+    case Direction::kAheadLeft:
+      steps = {{8}, {4, 5, 7}, {0, 1, 3}};
+      break;
+    case Direction::kAheadRight:
+      steps = {{6}, {3, 4, 7}, {1, 2, 5}};
+      break;
+    case Direction::kBehindLeft:
+      steps = {{2}, {1, 4, 5}, {3, 6, 7}};
+      break;
+    case Direction::kBehindRight:
+      steps = {{0}, {1, 3, 4}, {5, 7, 8}};
+      break;
   }
   protocol::GlovePattern p;
   for (const auto& s : steps) p.frames.push_back(Frame(s, step_ms));
@@ -115,14 +136,17 @@ std::vector<NamedPattern> BuiltinPatterns() {
   for (Direction d : {Direction::kAhead, Direction::kLeft, Direction::kRight, Direction::kAheadLeft,
                       Direction::kAheadRight, Direction::kBehindLeft, Direction::kBehindRight}) {
     out.push_back({std::string("direction ") + DirectionName(d),
-                   std::string("a sweep across the hand towards ") + DirectionName(d), DirectionSweep(d)});
+                   std::string("a sweep across the hand towards ") + DirectionName(d),
+                   DirectionSweep(d)});
   }
   for (double m : {4.0, 2.0, 1.0}) {
     out.push_back({"distance " + std::to_string(int(m)) + " m",
-                   "centre pulses every " + std::to_string(PulsePeriodMs(m)) + " ms", DistancePulse(m)});
+                   "centre pulses every " + std::to_string(PulsePeriodMs(m)) + " ms",
+                   DistancePulse(m)});
   }
   out.push_back({"doorway verified", "all nine tactors, twice", DoorwayVerified()});
-  const char* names[8] = {"ahead", "ahead-left", "left", "behind-left", "behind", "behind-right", "right", "ahead-right"};
+  const char* names[8] = {"ahead",  "ahead-left",   "left",  "behind-left",
+                          "behind", "behind-right", "right", "ahead-right"};
   for (int i = 0; i < 8; ++i) {
     out.push_back({std::string("obstacle ") + names[i], "the outer tactor towards the obstacle",
                    Obstacle(45.0 * i)});

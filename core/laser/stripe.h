@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "core/params.h"
+#include "core/params/params.h"
 
 namespace lintel {
 

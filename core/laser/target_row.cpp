@@ -22,8 +22,9 @@ std::optional<ColumnSpan> WidestFlatRun(const StripeProfile& stripe, double max_
   bool in_run = false;
   for (int x = 0; x <= n; ++x) {
     const bool found = x < n && stripe.status[size_t(x)] == StripeStatus::kFound;
-    const bool continues = found && in_run &&
-                           std::abs(stripe.row[size_t(x)] - stripe.row[size_t(x - 1)]) <= max_step_px;
+    const bool continues =
+        found && in_run &&
+        std::abs(stripe.row[size_t(x)] - stripe.row[size_t(x - 1)]) <= max_step_px;
     if (continues) {
       run.last = x;
       continue;
@@ -53,8 +54,8 @@ TargetRow MeasureTargetRow(const StripeProfile& stripe, std::optional<ColumnSpan
   out.columns = int(rows.size());
   if (out.columns < kMinTargetColumns) {
     out.error = "the laser stripe was found in " + std::to_string(out.columns) + " of columns " +
-                std::to_string(out.span.first) + "-" + std::to_string(out.span.last) + " (at least " +
-                std::to_string(kMinTargetColumns) + " needed)";
+                std::to_string(out.span.first) + "-" + std::to_string(out.span.last) +
+                " (at least " + std::to_string(kMinTargetColumns) + " needed)";
     return out;
   }
   out.row = Median(rows);
@@ -83,8 +84,8 @@ CombinedRow CombinePairRows(const std::vector<TargetRow>& rows) {
   }
   out.valid = int(valid.size());
   if (rows.empty() || 2 * out.valid <= int(rows.size())) {
-    out.error = std::to_string(out.valid) + " of " + std::to_string(rows.size()) + " laser pairs gave a row" +
-                (first_error.empty() ? "" : ": " + first_error);
+    out.error = std::to_string(out.valid) + " of " + std::to_string(rows.size()) +
+                " laser pairs gave a row" + (first_error.empty() ? "" : ": " + first_error);
     return out;
   }
   out.row = MedianRow(valid);

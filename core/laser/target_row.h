@@ -19,10 +19,10 @@ struct ColumnSpan {
 };
 
 struct TargetRow {
-  double row = 0;      // median stripe row over the span (px); valid when error is empty
-  int columns = 0;     // columns of the span where the stripe was found
-  ColumnSpan span;     // the columns measured
-  std::string error;   // why there is no row
+  double row = 0;     // median stripe row over the span (px); valid when error is empty
+  int columns = 0;    // columns of the span where the stripe was found
+  ColumnSpan span;    // the columns measured
+  std::string error;  // why there is no row
 };
 
 // Fewer columns with a stripe than this and the row is refused (a target too small or dark).

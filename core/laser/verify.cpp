@@ -1,4 +1,5 @@
 #include "core/laser/verify.h"
+#include "core/util/angles.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -9,7 +10,6 @@
 namespace lintel {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string Fmt(const char* f, double a, double b = 0) {
   char buf[160];
@@ -133,6 +133,21 @@ std::vector<WallSegment> SplitAndMerge(const RangeProfile& r, double tol, double
   return out;
 }
 
+const char* OutcomeName(VerifyOutcome outcome) {
+  switch (outcome) {
+    case VerifyOutcome::kVerified: return "verified";
+    case VerifyOutcome::kFlushThrough: return "the wall runs through it";
+    case VerifyOutcome::kNoWall: return "no wall beside it";
+    case VerifyOutcome::kNotOneWall: return "the sides are not one wall";
+    case VerifyOutcome::kTooFar: return "too far to verify";
+    case VerifyOutcome::kWidth: return "width outside the limits";
+    case VerifyOutcome::kFewReturns: return "too few laser returns inside";
+    case VerifyOutcome::kInFront: return "a surface in front of the wall";
+    case VerifyOutcome::kFlush: return "flush with the wall";
+  }
+  return "?";
+}
+
 Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>& walls, double u0,
                            double u1, const VerifyParams& p, const LaserModel& model) {
   Verification v;
@@ -143,6 +158,7 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
   for (const WallSegment& s : walls) {
     if (col(s.first) < u0 - 0.1 * w && col(s.last) > u1 + 0.1 * w &&
         s.Length() >= p.wall_min_length) {
+      v.outcome = VerifyOutcome::kFlushThrough;
       v.reason = "flush: the wall runs straight through it (a painted door, a stripe or a board)";
       return v;
     }
@@ -156,6 +172,7 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
     if (col(s.last) > u1 && col(s.first) >= u1 - 0.3 * w) rights.push_back(&s);
   }
   if (lefts.empty() || rights.empty()) {
+    v.outcome = VerifyOutcome::kNoWall;
     v.reason = std::string("no wall on the ") +
                (lefts.empty() && rights.empty() ? "either side"
                 : lefts.empty()                 ? "left"
@@ -169,7 +186,7 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
   for (const WallSegment* l : lefts) {
     for (const WallSegment* r2 : rights) {
       const double a_deg =
-          std::acos(std::clamp(l->a * r2->a + l->b * r2->b, -1.0, 1.0)) * 180 / kPi;
+          RadToDeg(std::acos(std::clamp(l->a * r2->a + l->b * r2->b, -1.0, 1.0)));
       // Offset where it matters, at the opening: each side's inner end against the other's line.
       const double off = std::max(std::abs(Distance(*l, r2->p0.x, r2->p0.y)),
                                   std::abs(Distance(*r2, l->p1.x, l->p1.y)));
@@ -179,6 +196,7 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
     }
   }
   if (angle > p.max_angle_deg || offset > p.max_offset) {
+    v.outcome = VerifyOutcome::kNotOneWall;
     v.reason = Fmt("the walls left and right are not one wall (%.1f deg apart, %.2f m offset)",
                    angle, offset);
     return v;
@@ -232,13 +250,15 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
   const double sm = (s0 + s1) / 2;
   const cv::Point2d mid(-wall.b * sm - wall.a * wall.c, wall.a * sm - wall.b * wall.c);
   v.distance_m = std::hypot(mid.x, mid.y);
-  v.bearing_deg = std::atan2(-mid.x, mid.y) * 180 / kPi;
+  v.bearing_deg = RadToDeg(std::atan2(-mid.x, mid.y));
   if (v.distance_m > p.max_range) {
+    v.outcome = VerifyOutcome::kTooFar;
     v.reason =
         Fmt("too far to verify (%.1f m; verify.max_range %.1f m)", v.distance_m, p.max_range);
     return v;
   }
   if (v.width_m < p.min_width || v.width_m > p.max_width) {
+    v.outcome = VerifyOutcome::kWidth;
     v.reason = Fmt("the opening is %.2f m wide, outside ", v.width_m) +
                Fmt("%.2f to %.2f m", p.min_width, p.max_width);
     return v;
@@ -253,6 +273,7 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
     ambiguous += r.column_status[size_t(c)] == int(StripeStatus::kAmbiguous);
   const double coverage = c1 - c0 > 1 ? double(depth.size()) / (c1 - c0 - 1) : 0;
   if (coverage < p.min_coverage) {
+    v.outcome = VerifyOutcome::kFewReturns;
     v.reason =
         Fmt("too few laser returns inside the opening (%.0f%% of its columns", 100 * coverage) +
         (ambiguous ? Fmt("; %.0f with two peaks: glass or a reflection)", ambiguous)
@@ -266,15 +287,18 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
       double(depth.size());
   v.behind_m = -median;
   if (in_front > 0.3) {
+    v.outcome = VerifyOutcome::kInFront;
     v.reason = Fmt("a surface stands %.2f m in front of the wall (furniture such as a cabinet)",
                    depth.back());
     return v;
   }
   if (-median < p.min_setback) {
+    v.outcome = VerifyOutcome::kFlush;
     v.reason = Fmt("flush with the wall (%.3f m): no opening, a painted door or a board", -median);
     return v;
   }
   v.verified = true;
+  v.outcome = VerifyOutcome::kVerified;
   v.reason = Fmt("opening %.2f m wide, ", v.width_m) +
              (v.behind_m > 0.5 ? Fmt("open: returns %.2f m behind the wall", v.behind_m)
                                : Fmt("closed: leaf %.2f m behind the wall", v.behind_m));

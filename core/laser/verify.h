@@ -12,7 +12,7 @@
 
 #include "core/laser/laser_model.h"
 #include "core/laser/stripe.h"
-#include "core/params.h"
+#include "core/params/params.h"
 
 namespace lintel {
 
@@ -42,9 +42,24 @@ struct WallSegment {
 std::vector<WallSegment> SplitAndMerge(const RangeProfile& range, double tolerance_m,
                                        double jump_m = 0.15);
 
+// Why a candidate was or was not verified, as a value (the reason's text says it to a person).
+enum class VerifyOutcome {
+  kVerified,       // an opening in the plane of a wall
+  kFlushThrough,   // the wall runs straight through it (painted door, stripe, board)
+  kNoWall,         // no wall on one side or both (a door on display, open space, glass)
+  kNotOneWall,     // the two sides are not one wall (angle or offset)
+  kTooFar,         // beyond verify.max_range
+  kWidth,          // the opening's width is outside verify.min_width..max_width
+  kFewReturns,     // too few laser returns inside the opening (glass, reflection)
+  kInFront,        // a surface stands in front of the wall (furniture such as a cabinet)
+  kFlush,          // the leaf is flush with the wall (no opening)
+};
+const char* OutcomeName(VerifyOutcome outcome);  // "verified", "no wall", "not one wall", ...
+
 struct Verification {
   bool verified = false;
-  std::string reason;  // why (also when verified: "opening 0.91 m, leaf set back 0.10 m")
+  VerifyOutcome outcome = VerifyOutcome::kNoWall;
+  std::string reason;  // why, for a person (also when verified: "opening 0.91 m, leaf ...")
   double width_m = 0, distance_m = 0, bearing_deg = 0;
   double behind_m = 0;  // median depth of the opening's returns behind the wall line
 };

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/util/angles.h"
+#include "core/detect/pipeline.h"
+#include "core/detect/result_json.h"
 #include "core/loop/pair_measure.h"
 #include "core/loop/pan_geometry.h"
-#include "core/pipeline.h"
-#include "core/result_json.h"
 
 namespace lintel::loop {
 
@@ -18,25 +19,10 @@ std::string Fixed(double v, int digits) {
 }
 }  // namespace
 
-const char* StateName(LoopState s) {
-  switch (s) {
-    case LoopState::kSearch: return "search";
-    case LoopState::kVerify: return "verify";
-    case LoopState::kSafe: return "safe";
-  }
-  return "?";
-}
-
 std::string Announcement::Text() const {
   const char* side = bearing_deg > 5 ? "on the left" : bearing_deg < -5 ? "on the right" : "ahead";
   return std::string("doorway ") + side + " (" + devices::DirectionName(direction) + "), " +
          Fixed(distance_m, 1) + " m, " + Fixed(width_m, 2) + " m wide";
-}
-
-nlohmann::json LoopEvent::ToJson() const {
-  nlohmann::json j = {{"t", time_s}, {"event", kind}};
-  for (const auto& [k, v] : data.items()) j[k] = v;
-  return j;
 }
 
 DoorwayLoop::DoorwayLoop(const DetectorParams& params, const LaserModel& model)
@@ -45,21 +31,32 @@ DoorwayLoop::DoorwayLoop(const DetectorParams& params, const LaserModel& model)
 double DoorwayLoop::Duty(double now_s) const {
   const double from = now_s - params_.loop.duty_window_s;
   double on = 0;
-  for (const auto& [a, b] : laser_spans_) on += std::max(0.0, std::min(b, now_s) - std::max(a, from));
-  for (const auto& [a, b] : stray_spans_) on += std::max(0.0, std::min(b, now_s) - std::max(a, from));
-  if (laser_commanded_) on += now_s - std::max(laser_spans_.empty() ? now_s : laser_spans_.back().first, from);
+  for (const auto& [a, b] : laser_spans_)
+    on += std::max(0.0, std::min(b, now_s) - std::max(a, from));
+  for (const auto& [a, b] : stray_spans_)
+    on += std::max(0.0, std::min(b, now_s) - std::max(a, from));
+  if (laser_commanded_)
+    on += now_s - std::max(laser_spans_.empty() ? now_s : laser_spans_.back().first, from);
   return on / params_.loop.duty_window_s;
 }
 
-void DoorwayLoop::Enter(LoopState s, double now_s, const std::string& why, StepOutput* out) {
-  if (s == state_) return;
-  out->events.push_back({now_s, "state", {{"from", StateName(state_)}, {"to", StateName(s)}, {"why", why}}});
+StateEvent* DoorwayLoop::Enter(LoopState s, double now_s, StateWhy why, const std::string& text,
+                               StepOutput* out) {
+  if (s == state_) return nullptr;
+  StateEvent e;
+  e.from = state_;
+  e.to = s;
+  e.why = why;
+  e.text = text;
+  out->events.push_back({now_s, e});
   state_ = s;
+  return &std::get<StateEvent>(out->events.back().data);
 }
 
 void DoorwayLoop::SetLaser(bool on, double now_s, StepOutput* out) {
   if (on == laser_commanded_) {
-    if (!on) out->commands.push_back({Command::Kind::kLaser, false, {}});  // off again: harmless, safe
+    if (!on)
+      out->commands.push_back({Command::Kind::kLaser, false, {}});  // off again: harmless, safe
     return;
   }
   laser_commanded_ = on;
@@ -69,27 +66,39 @@ void DoorwayLoop::SetLaser(bool on, double now_s, StepOutput* out) {
     if (!laser_spans_.empty()) laser_spans_.back().second = now_s;
     laser_off_s_ = now_s;
   }
-  while (!laser_spans_.empty() && laser_spans_.front().second < now_s - params_.loop.duty_window_s && !(laser_commanded_ && laser_spans_.size() == 1))
+  while (!laser_spans_.empty() &&
+         laser_spans_.front().second < now_s - params_.loop.duty_window_s &&
+         !(laser_commanded_ && laser_spans_.size() == 1))
     laser_spans_.pop_front();
   out->commands.push_back({Command::Kind::kLaser, on, {}});
 }
 
-void DoorwayLoop::Fault(const std::string& what, double now_s, StepOutput* out) {
-  if (state_ == LoopState::kVerify)
-    out->events.push_back({now_s, "verify", {{"track", verify_track_}, {"verified", false}, {"reason", "abandoned: " + what}}});
-  if (state_ != LoopState::kSafe) out->events.push_back({now_s, "fault", {{"what", what}}});
+void DoorwayLoop::Fault(const FaultEvent& fault, double now_s, StepOutput* out) {
+  if (state_ == LoopState::kVerify) {
+    VerifyEvent v;
+    v.track = verify_track_;
+    v.end = VerifyEnd::kAbandoned;
+    v.reason = "abandoned: " + fault.what;
+    out->events.push_back({now_s, v});
+  }
+  if (state_ != LoopState::kSafe) out->events.push_back({now_s, fault});
   SetLaser(false, now_s, out);
   aiming_ = false;
-  Enter(LoopState::kSafe, now_s, what, out);
+  Enter(LoopState::kSafe, now_s, StateWhy::kFault, fault.what, out);
 }
 
-std::optional<std::string> DoorwayLoop::DeviceProblem(const StepInput& in) const {
+std::optional<FaultEvent> DoorwayLoop::DeviceProblem(const StepInput& in) const {
   const LoopParams& p = params_.loop;
   if ((in.now_s - last_frame_s_) * 1000 > p.camera_timeout_ms)
-    return "camera stalled: no frame for " + Fixed((in.now_s - last_frame_s_) * 1000, 0) + " ms";
-  if (!in.devices.controller_ok) return "controller link lost";
+    return FaultEvent{
+        FaultKind::kCameraStalled,
+        "camera stalled: no frame for " + Fixed((in.now_s - last_frame_s_) * 1000, 0) + " ms"};
+  if (!in.devices.controller_ok)
+    return FaultEvent{FaultKind::kControllerLost, "controller link lost"};
   if ((in.now_s - in.devices.last_report_s) * 1000 > p.controller_timeout_ms)
-    return "controller stalled: no report for " + Fixed((in.now_s - in.devices.last_report_s) * 1000, 0) + " ms";
+    return FaultEvent{FaultKind::kControllerStalled,
+                      "controller stalled: no report for " +
+                          Fixed((in.now_s - in.devices.last_report_s) * 1000, 0) + " ms"};
   return std::nullopt;
 }
 
@@ -105,7 +114,9 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
     else
       stray_spans_.push_back({last_step_s_, in.now_s});
   }
-  while (!stray_spans_.empty() && stray_spans_.front().second < in.now_s - params_.loop.duty_window_s) stray_spans_.pop_front();
+  while (!stray_spans_.empty() &&
+         stray_spans_.front().second < in.now_s - params_.loop.duty_window_s)
+    stray_spans_.pop_front();
   last_step_s_ = in.now_s;
 
   // The watchdogs first: whatever state the loop is in, a device problem makes it safe.
@@ -114,7 +125,7 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
     return out;
   }
   if (state_ == LoopState::kSafe) {
-    Enter(LoopState::kSearch, in.now_s, "devices back", &out);
+    Enter(LoopState::kSearch, in.now_s, StateWhy::kDevicesBack, "devices back", &out);
     PanHome(&out);
   }
   if (in.devices.pan != seen_pan_) {
@@ -125,15 +136,18 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
   if (state_ == LoopState::kVerify && aiming_) {
     if ((in.now_s - aim_start_s_) * 1000 > params_.loop.aim_timeout_ms) {
       aiming_ = false;
-      TimedOut("the pan unit did not reach " + std::to_string(pan_target_) + " deg", "centring timed out", in.now_s, &out);
+      TimedOut("the pan unit did not reach " + std::to_string(pan_target_) + " deg",
+               StateWhy::kCentringTimedOut, "centring timed out", in.now_s, &out);
       return out;
     }
   } else if (state_ == LoopState::kVerify) {
-    if (in.devices.laser_on == std::optional<bool>(true) && !laser_seen_on_s_) laser_seen_on_s_ = in.now_s;
+    if (in.devices.laser_on == std::optional<bool>(true) && !laser_seen_on_s_)
+      laser_seen_on_s_ = in.now_s;
     if ((in.now_s - verify_start_s_) * 1000 > params_.loop.verify_timeout_ms) {
-      const std::string why = laser_seen_on_s_ ? "no laser-on frame in time" : "the controller did not report the laser on";
+      const std::string why = laser_seen_on_s_ ? "no laser-on frame in time"
+                                               : "the controller did not report the laser on";
       SetLaser(false, in.now_s, &out);
-      TimedOut(why, "verification timed out", in.now_s, &out);
+      TimedOut(why, StateWhy::kVerificationTimedOut, "verification timed out", in.now_s, &out);
       return out;
     }
   }
@@ -154,11 +168,16 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
   return out;
 }
 
-void DoorwayLoop::TimedOut(const std::string& why, const std::string& state_why, double now_s, StepOutput* out) {
-  out->events.push_back({now_s, "verify", {{"track", verify_track_}, {"verified", false}, {"reason", "timed out: " + why}}});
+void DoorwayLoop::TimedOut(const std::string& why, StateWhy state_why,
+                           const std::string& state_text, double now_s, StepOutput* out) {
+  VerifyEvent v;
+  v.track = verify_track_;
+  v.end = VerifyEnd::kTimedOut;
+  v.reason = "timed out: " + why;
+  out->events.push_back({now_s, v});
   // A device that did not answer says nothing about the candidate: no failure counted.
   if (Track* t = tracker_.Find(verify_track_)) t->last_try_s = now_s;
-  Enter(LoopState::kSearch, now_s, state_why, out);
+  Enter(LoopState::kSearch, now_s, state_why, state_text, out);
   PanHome(out);
 }
 
@@ -207,7 +226,8 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   for (const DoorCandidate& d : result.doors) scores.push_back(d.score);
   off_boxes_ = DoorBoxesInSource(result, {});
   tracker_.Update(off_boxes_, f.time_s, params_.loop, scores);
-  while (!failed_.empty() && f.time_s - failed_.front().time_s > 4 * params_.loop.reverify_s) failed_.pop_front();
+  while (!failed_.empty() && f.time_s - failed_.front().time_s > 4 * params_.loop.reverify_s)
+    failed_.pop_front();
   for (Track& t : tracker_.mutable_tracks()) {
     if (t.hits != 1) continue;  // a new track
     for (const Failed& x : failed_)
@@ -219,8 +239,8 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   memory_.Forget(f.time_s, params_.loop);
   if (state_ == LoopState::kVerify && aiming_) {  // centred: this frame is the laser-off frame
     aiming_ = false;
-    out->events.push_back({f.time_s, "aimed", {{"track", verify_track_}, {"pan", in.devices.pan}, {"frame", f.index},
-                                               {"ms", std::round((f.time_s - aim_start_s_) * 1000)}}});
+    out->events.push_back({f.time_s, AimedEvent{verify_track_, in.devices.pan, f.index,
+                                                std::round((f.time_s - aim_start_s_) * 1000)}});
     StartLaser(f, out);
     return;
   }
@@ -237,13 +257,15 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
     const double wait = p.reverify_s * double(1 << std::clamp(t.failures - 1, 0, 5));
     if (t.hits < p.persist_frames || t.missed > 0 || f.time_s - t.last_try_s < wait) continue;
     if (!pick || rank(t) < rank(*pick) ||
-        (rank(t) == rank(*pick) && (t.last_try_s < pick->last_try_s || (t.last_try_s == pick->last_try_s && t.hits > pick->hits))))
+        (rank(t) == rank(*pick) && (t.last_try_s < pick->last_try_s ||
+                                    (t.last_try_s == pick->last_try_s && t.hits > pick->hits))))
       pick = &t;
   }
   if (!pick) return;
   const double budget = p.laser_duty_max - p.verify_timeout_ms / 1000 / p.duty_window_s;
   if (Duty(f.time_s) > budget) {
-    if (!duty_blocked_) out->events.push_back({f.time_s, "skip", {{"why", "laser duty cycle at its limit"}, {"duty", Duty(f.time_s)}}});
+    if (!duty_blocked_)
+      out->events.push_back({f.time_s, SkipEvent{SkipWhy::kDutyLimit, {}, Duty(f.time_s)}});
     duty_blocked_ = true;
     return;
   }
@@ -255,19 +277,23 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   // A candidate near the edge of the view is measured centred: the laser must see the wall on
   // both sides of it, and the outer side may be out of view.
   const double bearing = ColumnBearing(model_, pick->box.x + pick->box.width / 2);  // camera frame
-  const int aim = kPanAhead + int(std::lround(std::clamp(bearing + (in.devices.pan - kPanAhead), -p.pan_limit_deg, p.pan_limit_deg)));
+  const int aim = kPanAhead + int(std::lround(std::clamp(bearing + (in.devices.pan - kPanAhead),
+                                                         -p.pan_limit_deg, p.pan_limit_deg)));
   // One that failed before is measured centred whatever its place: its wall may have been out of
   // view, and the centred view is the best measurement there is.
   const bool retry = pick->failures > 0 && p.centre_pan && std::abs(bearing) > p.centre_retry_deg;
   centred_ = (NeedsCentring(pick->box) || retry) && std::abs(aim - in.devices.pan) > 2;
-  Enter(LoopState::kVerify, f.time_s, "track " + std::to_string(pick->id) + " persisted " + std::to_string(pick->hits) + " frames", out);
-  out->events.back().data["trigger_frame"] = f.index;
+  StateEvent* e = Enter(
+      LoopState::kVerify, f.time_s, StateWhy::kPersisted,
+      "track " + std::to_string(pick->id) + " persisted " + std::to_string(pick->hits) + " frames",
+      out);
+  e->trigger_frame = f.index;
   // The candidate's confidence: its smoothed score and how long it has been tracked.
-  out->events.back().data["score"] = std::round(pick->score * 100) / 100;
-  out->events.back().data["persistence"] = std::round(Persistence(*pick, p) * 100) / 100;
-  out->events.back().data["confidence"] = std::round(Confidence(*pick, p) * 100) / 100;
+  e->score = std::round(pick->score * 100) / 100;
+  e->persistence = std::round(Persistence(*pick, p) * 100) / 100;
+  e->confidence = std::round(Confidence(*pick, p) * 100) / 100;
   if (centred_) {
-    out->events.back().data["centre_pan"] = aim;
+    e->centre_pan = aim;
     aiming_ = true;
     aim_start_s_ = f.time_s;
     SetPan(aim, out);
@@ -282,7 +308,7 @@ void DoorwayLoop::OnLaserFrame(const StepInput& in, StepOutput* out) {
   if ((in.frame->time_s - *laser_seen_on_s_) * 1000 < params_.loop.settle_ms) return;
   SetLaser(false, in.now_s, out);  // as soon as the pair is in hand: the laser's on-time is short
   Verify(*in.frame, in, out);
-  Enter(LoopState::kSearch, in.now_s, "verification done", out);
+  Enter(LoopState::kSearch, in.now_s, StateWhy::kVerificationDone, "verification done", out);
   PanHome(out);
 }
 
@@ -307,7 +333,8 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
   }
   // (One near the edge of the view is left for its own, centred, measurement.)
   for (const Track& t : tracker_.tracks())
-    if (t.id != verify_track_ && t.missed == 0 && t.hits >= p.persist_frames && !NeedsCentring(t.seen))
+    if (t.id != verify_track_ && t.missed == 0 && t.hits >= p.persist_frames &&
+        !NeedsCentring(t.seen))
       targets.push_back({t.id, t.seen});
 
   PairMeasurement pair(on.image, off.image, model_, params_);
@@ -325,12 +352,21 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
     if (track) track->last_try_s = in.now_s;
     // Bearing from the camera's axis, turned by the pan unit to the chair's frame.
     const double bearing = v.bearing_deg + (in.devices.pan - kPanAhead);
-    out->events.push_back({in.now_s, "verify",
-                           {{"track", target.track}, {"verified", v.verified}, {"reason", v.reason},
-                            {"box", {box.x, box.y, box.width, box.height}}, {"on_frame", on.index},
-                            {"off_frame", off.index}, {"aligned", m.aligned}, {"distance_m", v.distance_m},
-                            {"bearing_deg", bearing}, {"width_m", v.width_m}}});
-    if (!primary) out->events.back().data["with_track"] = verify_track_;
+    VerifyEvent ve;
+    ve.track = target.track;
+    ve.verified = v.verified;
+    ve.outcome = v.outcome;
+    ve.reason = v.reason;
+    ve.box = box;
+    ve.on_frame = on.index;
+    ve.off_frame = off.index;
+    ve.aligned = m.aligned;
+    ve.distance_m = v.distance_m;
+    ve.bearing_deg = bearing;
+    ve.width_m = v.width_m;
+    if (!primary) ve.with_track = verify_track_;
+    out->events.push_back({in.now_s, ve});
+    VerifyEvent& logged = std::get<VerifyEvent>(out->events.back().data);
     if (!v.verified) {  // never announced
       if (track) {
         ++track->failures;
@@ -346,15 +382,15 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
     }
     Doorway& d = memory_.Observe(v.distance_m, bearing, in.now_s, p);
     if (track) track->doorway = d.id;
-    out->events.back().data["doorway"] = d.id;
+    logged.doorway = d.id;
     if (v.distance_m > p.announce_max_m) {
-      out->events.push_back({in.now_s, "skip", {{"why", "verified but beyond loop.announce_max_m"}, {"doorway", d.id}}});
+      out->events.push_back({in.now_s, SkipEvent{SkipWhy::kBeyondAnnounce, d.id, {}}});
       continue;
     }
     const devices::Direction dir = devices::DirectionOfBearing(bearing);
     if (d.Said(dir, DistanceClass(v.distance_m, p))) continue;
     if (!in.devices.glove_ok) {
-      out->events.push_back({in.now_s, "skip", {{"why", "glove not connected: doorway not announced"}, {"doorway", d.id}}});
+      out->events.push_back({in.now_s, SkipEvent{SkipWhy::kGloveNotConnected, d.id, {}}});
       continue;
     }
     // Due: announced now, or from the memory as soon as the glove has finished its pattern.
@@ -390,11 +426,12 @@ void DoorwayLoop::AnnouncePending(const StepInput& in, StepOutput* out) {
     Doorway* d = memory_.Find(pending_[i].news.doorway);
     const double z = d ? d->z - p.chair_speed * (in.now_s - d->seen_s) : 0;
     if (z <= 0) {
-      out->events.push_back({in.now_s, "skip", {{"why", "doorway passed before the glove was free"}, {"doorway", pending_[i].news.doorway}}});
+      out->events.push_back(
+          {in.now_s, SkipEvent{SkipWhy::kPassedBeforeGlove, pending_[i].news.doorway, {}}});
       pending_.erase(pending_.begin() + std::ptrdiff_t(i));
       continue;
     }
-    const Now n{i, d, std::hypot(d->x, z), std::atan2(d->x, z) * 180 / M_PI};
+    const Now n{i, d, std::hypot(d->x, z), RadToDeg(std::atan2(d->x, z))};
     if (!pick || n.distance_m < pick->distance_m) pick = n;
     ++i;
   }
@@ -416,12 +453,19 @@ void DoorwayLoop::AnnouncePending(const StepInput& in, StepOutput* out) {
   const protocol::GlovePattern pattern = devices::DoorwayAnnouncement(a.direction, a.distance_m);
   glove_busy_until_s_ = in.now_s + pattern.TotalMs() / 1000.0;
   out->commands.push_back({Command::Kind::kGlove, false, pattern});
-  out->events.push_back({in.now_s, "announce",
-                         {{"doorway", a.doorway}, {"text", a.Text()}, {"direction", devices::DirectionName(a.direction)},
-                          {"distance_class", a.distance_class}, {"distance_m", a.distance_m}, {"bearing_deg", a.bearing_deg},
-                          {"width_m", a.width_m}, {"repeat", d.announcements > 1},
-                          {"trigger_frame", a.trigger_frame}, {"centred", a.centred},
-                          {"waited_ms", std::round(a.waited_s * 1000)}}});
+  AnnounceEvent ae;
+  ae.doorway = a.doorway;
+  ae.text = a.Text();
+  ae.direction = devices::DirectionName(a.direction);
+  ae.distance_class = a.distance_class;
+  ae.distance_m = a.distance_m;
+  ae.bearing_deg = a.bearing_deg;
+  ae.width_m = a.width_m;
+  ae.repeat = d.announcements > 1;
+  ae.trigger_frame = a.trigger_frame;
+  ae.centred = a.centred;
+  ae.waited_ms = std::round(a.waited_s * 1000);
+  out->events.push_back({in.now_s, ae});
   out->announcement = a;
 }
 

@@ -26,35 +26,13 @@
 
 #include "core/laser/laser_frame.h"
 #include "core/loop/doorway_memory.h"
+#include "core/loop/loop_events.h"
 #include "core/loop/tracker.h"
-#include "core/params.h"
+#include "core/params/params.h"
 #include "core/protocol/glove_protocol.h"
+#include "core/record/step.h"
 
 namespace lintel::loop {
-
-enum class LoopState { kSearch, kVerify, kSafe };
-const char* StateName(LoopState s);
-
-struct DeviceView {
-  bool controller_ok = false;
-  bool glove_ok = false;
-  std::optional<bool> laser_on;  // as the controller last reported it
-  double last_report_s = -1e9;   // when the controller last reported anything
-  int pan = 180;                 // protocol degrees, as reported (180 ahead)
-  bool operator==(const DeviceView&) const = default;
-};
-
-struct CameraFrame {
-  double time_s = 0;  // capture time
-  int index = 0;
-  cv::Mat image;      // BGR, 640x480
-};
-
-struct StepInput {
-  double now_s = 0;
-  std::optional<CameraFrame> frame;
-  DeviceView devices;
-};
 
 struct Command {
   enum class Kind { kLaser, kGlove, kPan } kind = Kind::kLaser;
@@ -77,15 +55,7 @@ struct Announcement {
   int measured_frame = 0;
   double measured_distance_m = 0, measured_bearing_deg = 0;
   double waited_s = 0;
-  std::string Text() const;   // "doorway on the left (ahead-left), 2.4 m, 0.91 m wide"
-};
-
-// Everything the loop decided: state changes, verifications, announcements, faults.
-struct LoopEvent {
-  double time_s = 0;
-  std::string kind;  // state, verify, announce, fault, skip
-  nlohmann::json data;
-  nlohmann::json ToJson() const;
+  std::string Text() const;  // "doorway on the left (ahead-left), 2.4 m, 0.91 m wide"
 };
 
 struct StepOutput {
@@ -108,22 +78,25 @@ class DoorwayLoop {
   const std::optional<Verification>& last_verification() const { return last_verification_; }
 
  private:
-  void Enter(LoopState s, double now_s, const std::string& why, StepOutput* out);
+  // Changes state with a StateEvent (returned, for the caller to fill in); nullptr if unchanged.
+  StateEvent* Enter(LoopState s, double now_s, StateWhy why, const std::string& text,
+                    StepOutput* out);
   void SetLaser(bool on, double now_s, StepOutput* out);
-  void Fault(const std::string& what, double now_s, StepOutput* out);
+  void Fault(const FaultEvent& fault, double now_s, StepOutput* out);
   void OnCleanFrame(const StepInput& in, StepOutput* out);
   void OnLaserFrame(const StepInput& in, StepOutput* out);
   void Verify(const CameraFrame& on, const StepInput& in, StepOutput* out);
-  std::optional<std::string> DeviceProblem(const StepInput& in) const;
+  std::optional<FaultEvent> DeviceProblem(const StepInput& in) const;
   bool PanSteady(const StepInput& in) const;
   void SetPan(int pan, StepOutput* out);
   void PanHome(StepOutput* out);
-  void Turned(int from_pan, int to_pan);  // the tracks' boxes follow a turn of the camera
+  void Turned(int from_pan, int to_pan);            // the tracks' boxes follow a turn of the camera
   bool NeedsCentring(const cv::Rect2f& box) const;  // its outer jamb near the edge of the view
   void StartLaser(const CameraFrame& f, StepOutput* out);
   void AnnouncePending(const StepInput& in, StepOutput* out);
   // A verification the devices did not let finish: said why, back to Search, no failure counted.
-  void TimedOut(const std::string& why, const std::string& state_why, double now_s, StepOutput* out);
+  void TimedOut(const std::string& why, StateWhy state_why, const std::string& state_text,
+                double now_s, StepOutput* out);
 
   DetectorParams params_;
   LaserModel model_;
@@ -135,7 +108,7 @@ class DoorwayLoop {
   double started_s_ = -1;
   double last_frame_s_ = -1;
   bool laser_commanded_ = false;
-  double laser_off_s_ = -1e9;  // when the laser was last commanded off
+  double laser_off_s_ = -1e9;          // when the laser was last commanded off
   double laser_reported_on_s_ = -1e9;  // the last step the controller reported it on
   std::deque<std::pair<double, double>> laser_spans_;  // commanded on..off, for the duty cycle
   std::deque<std::pair<double, double>> stray_spans_;  // reported on while not commanded

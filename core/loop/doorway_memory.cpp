@@ -1,4 +1,5 @@
 #include "core/loop/doorway_memory.h"
+#include "core/util/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,16 +11,16 @@ constexpr double kMatchX = 0.5;    // m: the same wall position, across the corr
 constexpr double kMatchZ = 0.8;    // m: along it, after following it by the chair's speed
 constexpr double kForgetS = 20;    // s unseen
 constexpr double kPassedZ = -1.0;  // m: behind the chair
-double Rad(double deg) { return deg * M_PI / 180; }
 }  // namespace
 
 const char* DistanceClass(double d, const LoopParams& p) {
   return d < p.near_m ? "near" : d < p.far_m ? "mid" : "far";
 }
 
-Doorway& DoorwayMemory::Observe(double distance_m, double bearing_deg, double now_s, const LoopParams& p) {
-  const double x = distance_m * std::sin(Rad(bearing_deg));
-  const double z = distance_m * std::cos(Rad(bearing_deg));
+Doorway& DoorwayMemory::Observe(double distance_m, double bearing_deg, double now_s,
+                                const LoopParams& p) {
+  const double x = distance_m * std::sin(DegToRad(bearing_deg));
+  const double z = distance_m * std::cos(DegToRad(bearing_deg));
   Doorway* best = nullptr;
   double best_err = 1e9;
   for (Doorway& d : doorways_) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/devices/glove_patterns.h"
-#include "core/params.h"
+#include "core/params/params.h"
 
 namespace lintel::loop {
 
@@ -20,7 +20,9 @@ struct Doorway {
   std::optional<devices::Direction> announced_direction;
   std::string announced_class;  // "" until announced
   int announcements = 0;
-  bool Said(devices::Direction d, const std::string& cls) const { return announced_direction == d && announced_class == cls; }
+  bool Said(devices::Direction d, const std::string& cls) const {
+    return announced_direction == d && announced_class == cls;
+  }
 };
 
 const char* DistanceClass(double distance_m, const LoopParams& p);  // near, mid, far

@@ -3,7 +3,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/sim_source.h"
+#include "core/sources/sim_source.h"
+#include "core/util/guarded.h"
 
 namespace lintel::loop {
 
@@ -25,11 +26,23 @@ FrameGrabber::~FrameGrabber() {
   if (thread_.joinable()) thread_.join();
 }
 
-void FrameGrabber::Start() { thread_ = std::thread([this] { Run(); }); }
+void FrameGrabber::Start() {
+  // A throw while reading or decoding ends the camera as a read error would: the loop sees
+  // the camera end with the message, turns the laser off and says why.
+  thread_ = GuardedThread(
+      "frame grabber", [this] { Run(); },
+      [this](const std::string& message) {
+        std::lock_guard<std::mutex> lock(mu_);
+        error_ = message;
+        ended_ = true;
+        cv_.notify_all();
+      });
+}
 
 std::optional<Grabbed> FrameGrabber::Take(int timeout_ms) {
   std::unique_lock<std::mutex> lock(mu_);
-  cv_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] { return slot_.has_value() || ended_; });
+  cv_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
+               [&] { return slot_.has_value() || ended_; });
   std::optional<Grabbed> g = std::move(slot_);
   slot_.reset();
   return g;
@@ -59,6 +72,7 @@ void FrameGrabber::Run() {
   double t0 = MonotonicS();
   int last_index = -1;
   for (;;) {
+    FaultPoint("frame grabber");
     Grabbed g;
     if (sim_) {
       // Real time: the frame due now; wait (on the condition, so a stop wakes it) for the next.
@@ -67,7 +81,8 @@ void FrameGrabber::Run() {
       if (index <= last_index) {
         std::unique_lock<std::mutex> lock(mu_);
         const double due = t0 + (last_index + 1) / fps;
-        cv_.wait_for(lock, std::chrono::duration<double>(std::max(0.0, due - MonotonicS())), [&] { return stop_; });
+        cv_.wait_for(lock, std::chrono::duration<double>(std::max(0.0, due - MonotonicS())),
+                     [&] { return stop_; });
         if (stop_) return;
         continue;
       }
@@ -109,8 +124,9 @@ void FrameGrabber::Run() {
       }
       g.frame.index = r.index;
       // A camera's driver timestamp is CLOCK_MONOTONIC, like ours; a file has none.
-      g.frame.time_s = r.timestamp_ms >= 0 && source_->Description().rfind("v4l2:", 0) == 0 ? r.timestamp_ms / 1000
-                                                                                            : MonotonicS();
+      g.frame.time_s = r.timestamp_ms >= 0 && source_->Description().rfind("v4l2:", 0) == 0
+                           ? r.timestamp_ms / 1000
+                           : MonotonicS();
       g.frame.image = std::move(r.image);
     }
     {

@@ -10,9 +10,9 @@
 #include <optional>
 #include <thread>
 
-#include "core/frame_source.h"
 #include "core/loop/doorway_loop.h"
 #include "core/sim/truth.h"
+#include "core/sources/frame_source.h"
 
 namespace lintel {
 class SimSource;

@@ -25,7 +25,8 @@ void LaserAccount::Observe(double now_s, bool link_ok, std::optional<bool> repor
   if (on_now && on_since_s_ < 0) on_since_s_ = now_s;
   if (!on_now && on_since_s_ >= 0) {
     // A lease that ran out while unknown ends exactly at its expiry, not at this tick.
-    const double until = unknown_since_s_ >= 0 ? std::min(now_s, unknown_since_s_ + lease_s_) : now_s;
+    const double until =
+        unknown_since_s_ >= 0 ? std::min(now_s, unknown_since_s_ + lease_s_) : now_s;
     spans_.push_back({on_since_s_, std::max(on_since_s_, until)});
     on_since_s_ = -1;
   }
@@ -66,7 +67,8 @@ double LaserAccount::duty_max() const {
   double best = 0;
   for (const double w0 : starts) {
     double on = 0;
-    for (const auto& [a, b] : all) on += std::max(0.0, std::min(b, w0 + window_s_) - std::max(a, w0));
+    for (const auto& [a, b] : all)
+      on += std::max(0.0, std::min(b, w0 + window_s_) - std::max(a, w0));
     best = std::max(best, on / window_s_);
   }
   return best;

@@ -37,9 +37,9 @@ class LaserAccount {
  private:
   double lease_s_, window_s_;
   double end_s_;
-  double on_since_s_ = -1;          // < 0: off
-  bool last_known_on_ = false;      // the last state the controller reported
-  double unknown_since_s_ = -1;     // when the state stopped being known (link down)
+  double on_since_s_ = -1;       // < 0: off
+  bool last_known_on_ = false;   // the last state the controller reported
+  double unknown_since_s_ = -1;  // when the state stopped being known (link down)
   bool known_off_ = false;
   std::vector<std::pair<double, double>> spans_;
 };

@@ -1,4 +1,5 @@
 #include "core/loop/loop_score.h"
+#include "core/util/angles.h"
 
 #include <cmath>
 
@@ -7,7 +8,6 @@ namespace lintel {
 namespace {
 constexpr double kPassM = 3.0;   // "the doorways the chair passes within 3 m"
 constexpr double kMatchM = 0.7;  // an announcement this close to an opening is about it
-double Rad(double d) { return d * M_PI / 180; }
 }  // namespace
 
 void LoopScorer::OnFrame(const sim::FrameTruth& t) {
@@ -30,13 +30,13 @@ LoopScorer::Match LoopScorer::Find(const loop::Announcement& a) const {
   auto it = truth_by_frame_.find(a.measured_frame);
   if (it == truth_by_frame_.end()) return m;
   const sim::FrameTruth& t = it->second;
-  const double ax = a.measured_distance_m * std::sin(Rad(a.measured_bearing_deg));
-  const double az = a.measured_distance_m * std::cos(Rad(a.measured_bearing_deg));
+  const double ax = a.measured_distance_m * std::sin(DegToRad(a.measured_bearing_deg));
+  const double az = a.measured_distance_m * std::cos(DegToRad(a.measured_bearing_deg));
   double best = kMatchM;
   for (const auto& o : t.objects) {
     if (o.kind != sim::ObjectKind::kDoor && o.kind != sim::ObjectKind::kTrap) continue;
     const double b = o.bearing_deg + t.rig.pan_deg;  // camera frame to the chair's
-    const double ox = o.distance_m * std::sin(Rad(b)), oz = o.distance_m * std::cos(Rad(b));
+    const double ox = o.distance_m * std::sin(DegToRad(b)), oz = o.distance_m * std::cos(DegToRad(b));
     const double d = std::hypot(ax - ox, az - oz);
     if (d < best) {
       best = d;
@@ -87,7 +87,8 @@ LoopScore LoopScorer::Finish() const {
     if (announced_.count(key))
       ++s.doors_announced;
     else
-      s.missed.push_back(label + (key.first ? " (pass " + std::to_string(key.first + 1) + ")" : ""));
+      s.missed.push_back(label +
+                         (key.first ? " (pass " + std::to_string(key.first + 1) + ")" : ""));
   }
   return s;
 }

@@ -8,10 +8,16 @@ namespace lintel::loop {
 
 PairMeasurement::PairMeasurement(const cv::Mat& on, const cv::Mat& off, const LaserModel& model,
                                  const DetectorParams& params)
-    : on_(on), off_(off), model_(model), params_(params), as_taken_(AnalyseLaser(on, off, model, params)) {}
+    : on_(on),
+      off_(off),
+      model_(model),
+      params_(params),
+      as_taken_(AnalyseLaser(on, off, model, params)) {}
 
 BoxMeasurement PairMeasurement::MeasureOne(const cv::Rect2f& box) {
-  BoxMeasurement m{VerifyOpening(as_taken_.range, as_taken_.walls, box.x, box.x + box.width, params_.verify, model_), box, false};
+  BoxMeasurement m{VerifyOpening(as_taken_.range, as_taken_.walls, box.x, box.x + box.width,
+                                 params_.verify, model_),
+                   box, false};
   if (m.verification.verified || !params_.loop.align_pair) return m;
   // Each pair is a measurement of the same scene; the candidate is a doorway if either shows
   // one. (A trap fails on geometry, flush or proud or without a wall, which neither
@@ -23,16 +29,19 @@ BoxMeasurement PairMeasurement::MeasureOne(const cv::Rect2f& box) {
     if (ok) warped_ = AnalyseLaser(on_, warped, model_, params_);
   }
   if (!warped_) return m;
-  Verification w = VerifyOpening(warped_->range, warped_->walls, box.x, box.x + box.width, params_.verify, model_);
+  Verification w = VerifyOpening(warped_->range, warped_->walls, box.x, box.x + box.width,
+                                 params_.verify, model_);
   if (w.verified) m = {w, box, true};
   return m;
 }
 
-BoxMeasurement PairMeasurement::Measure(const cv::Rect2f& box, const std::vector<cv::Rect2f>& others) {
+BoxMeasurement PairMeasurement::Measure(const cv::Rect2f& box,
+                                        const std::vector<cv::Rect2f>& others) {
   BoxMeasurement m = MeasureOne(box);
   for (const cv::Rect2f& other : others) {
     if (m.verification.verified) break;
-    const float overlap = (other & box).area() / std::max(1e-3f, std::min(other.area(), box.area()));
+    const float overlap =
+        (other & box).area() / std::max(1e-3f, std::min(other.area(), box.area()));
     if (other == box || overlap < 0.5f) continue;
     BoxMeasurement n = MeasureOne(other);
     if (n.verification.verified) m = n;

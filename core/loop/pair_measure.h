@@ -9,7 +9,7 @@
 
 #include "core/laser/laser_frame.h"
 #include "core/laser/verify.h"
-#include "core/params.h"
+#include "core/params/params.h"
 
 namespace lintel::loop {
 
@@ -21,7 +21,8 @@ struct BoxMeasurement {
 
 class PairMeasurement {
  public:
-  PairMeasurement(const cv::Mat& on, const cv::Mat& off, const LaserModel& model, const DetectorParams& params);
+  PairMeasurement(const cv::Mat& on, const cv::Mat& off, const LaserModel& model,
+                  const DetectorParams& params);
 
   // The box, then any other candidate of the off frame covering at least half of it, or half
   // of which it covers: the detector may follow half a doorway (an elevator's two leaves meet

@@ -50,7 +50,8 @@ void PairTaker::Laser(bool on, double now_s, PairTick* out) {
     spans_.push_back({on_command_s_, now_s});
     off_command_s_ = now_s;
   }
-  while (!spans_.empty() && spans_.front().second < now_s - options_.duty_window_s) spans_.pop_front();
+  while (!spans_.empty() && spans_.front().second < now_s - options_.duty_window_s)
+    spans_.pop_front();
 }
 
 void PairTaker::Fail(const std::string& why, double now_s, PairTick* out) {
@@ -71,7 +72,8 @@ PairTick PairTaker::Stop(double now_s) {
   return out;
 }
 
-PairTick PairTaker::Step(double now_s, const std::optional<CameraFrame>& frame, const DeviceView& devices) {
+PairTick PairTaker::Step(double now_s, const std::optional<CameraFrame>& frame,
+                         const DeviceView& devices) {
   PairTick out;
   if (devices.laser_on == std::optional<bool>(true)) reported_on_s_ = now_s;
   if (phase_ == Phase::kIdle) {
@@ -84,7 +86,9 @@ PairTick PairTaker::Step(double now_s, const std::optional<CameraFrame>& frame, 
     return out;
   }
   if ((now_s - devices.last_report_s) * 1000 > options_.controller_timeout_ms) {
-    Fail("the controller stopped reporting (" + ms(now_s - devices.last_report_s) + " ms): laser off, no pair", now_s, &out);
+    Fail("the controller stopped reporting (" + ms(now_s - devices.last_report_s) +
+             " ms): laser off, no pair",
+         now_s, &out);
     return out;
   }
   const double settle_s = options_.settle_ms / 1000;
@@ -93,10 +97,12 @@ PairTick PairTaker::Step(double now_s, const std::optional<CameraFrame>& frame, 
     // A clean laser-off exposure: reported off, and started settle_ms after the laser was last
     // known on or commanded off (its light may reach an exposure that started before).
     const bool clean = devices.laser_on == std::optional<bool>(false) &&
-                       frame->time_s - off_command_s_ >= settle_s && frame->time_s - reported_on_s_ >= settle_s;
+                       frame->time_s - off_command_s_ >= settle_s &&
+                       frame->time_s - reported_on_s_ >= settle_s;
     if (!clean) return out;
     // Room in the duty cycle for a whole pair at its longest.
-    duty_waiting_ = Duty(now_s) + options_.frame_timeout_ms / 1000 / options_.duty_window_s > options_.duty_max;
+    duty_waiting_ =
+        Duty(now_s) + options_.frame_timeout_ms / 1000 / options_.duty_window_s > options_.duty_max;
     if (duty_waiting_) return out;
     off_ = frame;
     confirmed_s_.reset();
@@ -107,7 +113,8 @@ PairTick PairTaker::Step(double now_s, const std::optional<CameraFrame>& frame, 
   // kWantOn
   if (devices.laser_on == std::optional<bool>(true) && !confirmed_s_) confirmed_s_ = now_s;
   if (!confirmed_s_ && (now_s - on_command_s_) * 1000 > options_.confirm_timeout_ms) {
-    Fail("the controller did not confirm the laser on within " + ms(options_.confirm_timeout_ms / 1000) +
+    Fail("the controller did not confirm the laser on within " +
+             ms(options_.confirm_timeout_ms / 1000) +
              " ms: laser off, no pair (is the laser driver powered?)",
          now_s, &out);
     return out;
@@ -126,7 +133,8 @@ PairTick PairTaker::Step(double now_s, const std::optional<CameraFrame>& frame, 
     return out;
   }
   if ((now_s - on_command_s_) * 1000 > options_.frame_timeout_ms)
-    Fail("no laser-on frame within " + ms(options_.frame_timeout_ms / 1000) + " ms of the laser on: is the camera running?",
+    Fail("no laser-on frame within " + ms(options_.frame_timeout_ms / 1000) +
+             " ms of the laser on: is the camera running?",
          now_s, &out);
   return out;
 }

@@ -14,15 +14,15 @@
 
 #include "core/devices/controller.h"
 #include "core/loop/doorway_loop.h"
-#include "core/params.h"
+#include "core/params/params.h"
 
 namespace lintel::loop {
 
 struct PairTakerOptions {
-  double settle_ms = 10;              // loop.settle_ms
-  double confirm_timeout_ms = 400;    // the controller must report the laser on within this
-  double frame_timeout_ms = 600;      // loop.verify_timeout_ms: laser on to the laser-on frame
-  double controller_timeout_ms = 500; // loop.controller_timeout_ms: reports must keep coming
+  double settle_ms = 10;               // loop.settle_ms
+  double confirm_timeout_ms = 400;     // the controller must report the laser on within this
+  double frame_timeout_ms = 600;       // loop.verify_timeout_ms: laser on to the laser-on frame
+  double controller_timeout_ms = 500;  // loop.controller_timeout_ms: reports must keep coming
   double duty_max = 0.2, duty_window_s = 10;  // loop.laser_duty_max over loop.duty_window_s
   static PairTakerOptions FromLoop(const LoopParams& p);
 };
@@ -31,7 +31,8 @@ struct PairTakerOptions {
 // reported on a live link, and when a report last arrived (a silent controller shows).
 class ControllerView {
  public:
-  ControllerView(const devices::Controller& c, double now_s) : packets_(c.state().packets), last_report_s_(now_s) {}
+  ControllerView(const devices::Controller& c, double now_s)
+      : packets_(c.state().packets), last_report_s_(now_s) {}
   DeviceView Update(const devices::Controller& c, double now_s);
 
  private:

@@ -31,7 +31,8 @@ std::vector<LaserPair> RecordedPairs(RecordingReader& reader, double settle_ms, 
     const CameraFrame& f = *step->frame;
     if (!on && f.time_s - last_on >= settle_s) {
       off = f;
-    } else if (on && !used && off && f.time_s - on_since >= settle_s && f.time_s - off->time_s <= max_gap_s) {
+    } else if (on && !used && off && f.time_s - on_since >= settle_s &&
+               f.time_s - off->time_s <= max_gap_s) {
       LaserPair p;
       p.off = *off;
       p.on = f;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/loop/pair_taker.h"
-#include "core/loop/recording.h"
+#include "core/record/recording.h"
 
 namespace lintel::loop {
 

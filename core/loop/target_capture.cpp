@@ -17,15 +17,17 @@ std::string SonarDisagreement(double typed_m, std::optional<double> sonar_m) {
   if (!sonar_m) return "";
   if (std::abs(*sonar_m - typed_m) <= 0.10 * typed_m) return "";
   char buf[200];
-  std::snprintf(buf, sizeof buf,
-                "the front sonar reads %.2f m, the typed distance is %.2f m (%.0f%% apart): check the tape "
-                "and that the target faces the chair",
-                *sonar_m, typed_m, 100 * std::abs(*sonar_m - typed_m) / typed_m);
+  std::snprintf(
+      buf, sizeof buf,
+      "the front sonar reads %.2f m, the typed distance is %.2f m (%.0f%% apart): check the tape "
+      "and that the target faces the chair",
+      *sonar_m, typed_m, 100 * std::abs(*sonar_m - typed_m) / typed_m);
   return buf;
 }
 
 TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controller,
-                            const TargetCaptureOptions& options, const std::function<bool()>& stop) {
+                            const TargetCaptureOptions& options,
+                            const std::function<bool()>& stop) {
   TargetCapture out;
   PairTaker taker(options.taker);
   taker.Request(options.pairs);
@@ -39,8 +41,9 @@ TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controll
     PairTick tick;
     if ((stop && stop()) || now - t0 > options.timeout_s || (!g && grabber.ended())) {
       out.error = stop && stop() ? "interrupted"
-                  : !g && grabber.ended() ? "the camera stopped: " + grabber.error()
-                                          : "timed out after " + std::to_string(int(options.timeout_s)) + " s";
+                  : !g && grabber.ended()
+                      ? "the camera stopped: " + grabber.error()
+                      : "timed out after " + std::to_string(int(options.timeout_s)) + " s";
       tick = taker.Stop(now);
     } else {
       std::optional<CameraFrame> frame;
@@ -50,8 +53,8 @@ TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controll
     if (tick.laser) controller.SetLaser(*tick.laser, now);
     if (!tick.failure.empty()) out.error = tick.failure;
     if (tick.pair) {
-      out.rows.push_back(MeasureTargetRow(ExtractStripe(tick.pair->on.image, tick.pair->off.image, options.stripe),
-                                          options.span));
+      out.rows.push_back(MeasureTargetRow(
+          ExtractStripe(tick.pair->on.image, tick.pair->off.image, options.stripe), options.span));
       out.pairs.push_back(std::move(*tick.pair));
     }
   }
@@ -62,7 +65,8 @@ TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controll
     controller.Tick(MonotonicS(), 10);
     if (controller.link_ok() && controller.state().laser == std::optional<bool>(false)) break;
   }
-  out.laser_off_at_end = controller.link_ok() && controller.state().laser == std::optional<bool>(false);
+  out.laser_off_at_end =
+      controller.link_ok() && controller.state().laser == std::optional<bool>(false);
   out.seconds = MonotonicS() - t0;
   if (out.error.empty()) {
     out.combined = CombinePairRows(out.rows);

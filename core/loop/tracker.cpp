@@ -17,7 +17,8 @@ Track* Tracker::Find(int id) {
 }
 
 float Persistence(const Track& t, const LoopParams& p) {
-  return std::min(1.f, static_cast<float>(t.hits) / static_cast<float>(std::max(1, p.persist_frames)));
+  return std::min(1.f,
+                  static_cast<float>(t.hits) / static_cast<float>(std::max(1, p.persist_frames)));
 }
 
 float Confidence(const Track& t, const LoopParams& p) { return t.score * Persistence(t, p); }

@@ -7,23 +7,23 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "core/params.h"
+#include "core/params/params.h"
 
 namespace lintel::loop {
 
 struct Track {
   int id = 0;
-  cv::Rect2f box;       // smoothed, frame pixels
-  cv::Rect2f seen;      // as last detected (the box in the frame it was last seen in)
-  int hits = 0;         // frames it was detected in
-  float score = 0;      // the detections' candidate scores, smoothed like the box
-  int missed = 0;       // frames since it was last detected
+  cv::Rect2f box;   // smoothed, frame pixels
+  cv::Rect2f seen;  // as last detected (the box in the frame it was last seen in)
+  int hits = 0;     // frames it was detected in
+  float score = 0;  // the detections' candidate scores, smoothed like the box
+  int missed = 0;   // frames since it was last detected
   double first_s = 0, last_s = 0;
   // The loop's bookkeeping: when it was last verified or failed, and how.
   double last_try_s = -1e9;
   bool verified = false;
-  int failures = 0;     // verifications that failed in a row (each doubles the wait)
-  int doorway = -1;     // the remembered doorway it was matched to (-1 none)
+  int failures = 0;  // verifications that failed in a row (each doubles the wait)
+  int doorway = -1;  // the remembered doorway it was matched to (-1 none)
 };
 
 class Tracker {

@@ -1,14 +1,13 @@
 // Loading labelled images and sim frames into memory.
 #include "core/metrics/labelled_set.h"
 
-#include "core/image_file.h"
-
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/preprocess.h"
-#include "core/sim_eval.h"
-#include "core/sim_source.h"
+#include "core/detect/preprocess.h"
+#include "core/eval/sim_eval.h"
+#include "core/sources/image_file.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel {
 namespace fs = std::filesystem;
@@ -27,8 +26,11 @@ std::string LabelledSet::Description() const {
   std::string name = kind == Kind::kSim ? source : fs::path(source).filename().string();
   if (name.empty()) name = source;
   const bool frames = kind != Kind::kImages;
-  return name + ": " + std::to_string(items.size()) + (frames ? " frames, " : " images, ") + std::to_string(doors) +
-         (kind == Kind::kSim ? " doorways to find" : kind == Kind::kVideo ? " near, fully visible doors" : " doors");
+  return name + ": " + std::to_string(items.size()) + (frames ? " frames, " : " images, ") +
+         std::to_string(doors) +
+         (kind == Kind::kSim     ? " doorways to find"
+          : kind == Kind::kVideo ? " near, fully visible doors"
+                                 : " doors");
 }
 
 std::optional<LabelledItem> LoadImageItem(const std::string& image_path,
@@ -77,7 +79,8 @@ std::optional<LabelledSet> LoadImageSet(const std::string& images_dir,
     } else {
       set.problems.push_back(why + " (skipped)");
     }
-    if (control.progress) control.progress(static_cast<int>(i + 1), static_cast<int>(images.size()));
+    if (control.progress)
+      control.progress(static_cast<int>(i + 1), static_cast<int>(images.size()));
   }
   if (set.items.empty()) {
     *error = images_dir + ": no image could be used" +
@@ -123,16 +126,17 @@ std::optional<LabelledSet> LoadSimSet(const std::string& spec, const SourceOptio
   return set;
 }
 
-std::optional<LabelledSet> LoadVideoSet(const std::string& source_spec, const std::string& labels_file,
-                                        FrameFit fit, int first, int last, const WorkControl& control,
-                                        std::string* error) {
+std::optional<LabelledSet> LoadVideoSet(const std::string& source_spec,
+                                        const std::string& labels_file, FrameFit fit, int first,
+                                        int last, const WorkControl& control, std::string* error) {
   auto labels = LoadVideoLabels(labels_file, error);
   if (!labels) return std::nullopt;
   std::vector<VideoFrameLabels> wanted;
   for (VideoFrameLabels& f : *labels)
     if (f.frame >= first && (last < 0 || f.frame <= last)) wanted.push_back(std::move(f));
   if (wanted.empty()) {
-    *error = labels_file + ": no labelled frame in " + std::to_string(first) + "-" + (last < 0 ? "end" : std::to_string(last));
+    *error = labels_file + ": no labelled frame in " + std::to_string(first) + "-" +
+             (last < 0 ? "end" : std::to_string(last));
     return std::nullopt;
   }
   std::unique_ptr<FrameSource> source = OpenFrameSource(source_spec, error);
@@ -172,8 +176,8 @@ std::optional<LabelledSet> LoadVideoSet(const std::string& source_spec, const st
     if (control.progress) control.progress(static_cast<int>(next), static_cast<int>(wanted.size()));
   }
   for (; next < wanted.size(); ++next)
-    set.problems.push_back(labels_file + ": frame " + std::to_string(wanted[next].frame) + " is past the end of " +
-                           source_spec + " (skipped)");
+    set.problems.push_back(labels_file + ": frame " + std::to_string(wanted[next].frame) +
+                           " is past the end of " + source_spec + " (skipped)");
   if (set.items.empty()) {
     *error = source_spec + ": none of the labelled frames could be read";
     return std::nullopt;

@@ -10,36 +10,36 @@
 #include <string>
 #include <vector>
 
-#include "core/camera_frame.h"
-#include "core/eval.h"
-#include "core/frame_source.h"
-#include "core/result_json.h"
+#include "core/detect/result_json.h"
+#include "core/eval/eval.h"
+#include "core/eval/video_labels.h"
 #include "core/sim/truth.h"
-#include "core/video_labels.h"
+#include "core/sources/camera_frame.h"
+#include "core/sources/frame_source.h"
 
 namespace lintel {
 
 struct LabelledItem {
-  std::string name;      // image file name, or "frame 12"
-  std::string path;      // image file ("" for sim frames)
-  int source_index = 0;  // where the item is in its source as the GUI opens it
-  cv::Mat working;       // Preprocess() of the camera frame
-  cv::Size frame_size;   // the camera frame's
-  SourceScale scale;     // camera frame px -> source px (labels are in source px)
-  std::vector<LabelBox> labels;          // image sets
-  std::optional<sim::FrameTruth> truth;  // sim sets
+  std::string name;                       // image file name, or "frame 12"
+  std::string path;                       // image file ("" for sim frames)
+  int source_index = 0;                   // where the item is in its source as the GUI opens it
+  cv::Mat working;                        // Preprocess() of the camera frame
+  cv::Size frame_size;                    // the camera frame's
+  SourceScale scale;                      // camera frame px -> source px (labels are in source px)
+  std::vector<LabelBox> labels;           // image sets
+  std::optional<sim::FrameTruth> truth;   // sim sets
   std::optional<VideoFrameLabels> video;  // video sets (labels in source px)
 };
 
 struct LabelledSet {
   enum class Kind { kImages, kSim, kVideo };
   Kind kind = Kind::kImages;
-  std::string source;  // what the GUI opens to show the items: the image folder or sim:SCENE
+  std::string source;      // what the GUI opens to show the items: the image folder or sim:SCENE
   std::string labels_dir;  // images: the YOLO folder; video: the labels file
   FrameFit fit = FrameFit::kFit;
   std::vector<LabelledItem> items;
   std::vector<std::string> problems;  // items skipped, each "file: why"
-  std::string Description() const;   // "doors/images: 133 images, 105 doors"
+  std::string Description() const;    // "doors/images: 133 images, 105 doors"
 };
 
 // Progress (items done, total) and cancellation for the slow operations. The callback may
@@ -66,8 +66,9 @@ std::optional<LabelledSet> LoadSimSet(const std::string& spec, const SourceOptio
 // first <= frame <= last (last < 0: to the end). Frames are decoded in order. nullopt with
 // *error for a bad labels file (nothing loaded), a source that cannot be opened, or no
 // labelled frame in range; a labelled frame past the video's end is named in problems.
-std::optional<LabelledSet> LoadVideoSet(const std::string& source, const std::string& labels_file, FrameFit fit,
-                                        int first, int last, const WorkControl& control, std::string* error);
+std::optional<LabelledSet> LoadVideoSet(const std::string& source, const std::string& labels_file,
+                                        FrameFit fit, int first, int last,
+                                        const WorkControl& control, std::string* error);
 
 // One labelled image as the set holds it (shared by eval, which streams them one by one).
 std::optional<LabelledItem> LoadImageItem(const std::string& image_path,

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <opencv2/core/utility.hpp>
 
-#include "core/sim_eval.h"
+#include "core/eval/sim_eval.h"
 
 namespace lintel {
 namespace {
@@ -28,7 +28,8 @@ ItemOutcome ScoreItem(const LabelledItem& item, const std::vector<cv::Rect2f>& b
     out.detections[i].score = i < scores.size() ? scores[i] : 0.f;
   }
   if (item.video) {
-    const VideoFrameScore s = ScoreVideoFrame(boxes, *item.video, rules.min_iou, rules.hard_negative_iou);
+    const VideoFrameScore s =
+        ScoreVideoFrame(boxes, *item.video, rules.min_iou, rules.hard_negative_iou);
     out.doors = s.required;
     out.missed = s.missed;
     for (size_t i = 0; i < boxes.size(); ++i) {
@@ -137,9 +138,8 @@ SetMetrics Summarise(std::vector<ItemOutcome> outcomes, std::vector<int> item_in
   return m;
 }
 
-SetMetrics EvaluateSet(const LabelledSet& set, const DetectorParams& params,
-                       const EvalRules& rules, const std::vector<int>* subset,
-                       const WorkControl& control) {
+SetMetrics EvaluateSet(const LabelledSet& set, const DetectorParams& params, const EvalRules& rules,
+                       const std::vector<int>* subset, const WorkControl& control) {
   std::vector<int> index;
   if (subset) {
     index = *subset;
@@ -154,8 +154,8 @@ SetMetrics EvaluateSet(const LabelledSet& set, const DetectorParams& params,
   cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& range) {
     for (int i = range.start; i < range.end; ++i) {
       if (control.Cancelled()) return;
-      outcomes[static_cast<size_t>(i)] =
-          EvaluateItem(set.items[static_cast<size_t>(index[static_cast<size_t>(i)])], params, rules);
+      outcomes[static_cast<size_t>(i)] = EvaluateItem(
+          set.items[static_cast<size_t>(index[static_cast<size_t>(i)])], params, rules);
       done[static_cast<size_t>(i)] = 1;
       const int k = ++finished;
       if (control.progress) control.progress(k, n);

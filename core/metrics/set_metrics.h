@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/detect/pipeline.h"
 #include "core/metrics/labelled_set.h"
-#include "core/pipeline.h"
 
 namespace lintel {
 
@@ -20,15 +20,15 @@ struct EvalRules {
 struct DetectionOutcome {
   cv::Rect2f box;  // source px
   float score = 0;
-  int match = -1;      // label (images) or truth object (sim) it matched; -1 none
+  int match = -1;       // label (images) or truth object (sim) it matched; -1 none
   bool counted = true;  // false: matched a doorway that need not be found (sim), not scored
   bool true_positive = false;
   bool hard_negative = false;  // a false positive on a cabinet / fridge box or a sim trap
-  std::string false_kind;      // video sets, a false positive: its distractor's type, or "background"
+  std::string false_kind;  // video sets, a false positive: its distractor's type, or "background"
 };
 
 struct ItemOutcome {
-  int doors = 0;  // that must be found
+  int doors = 0;                             // that must be found
   std::vector<DetectionOutcome> detections;  // best first
   std::vector<int> missed;                   // labels / truth objects not found
 };
@@ -54,8 +54,8 @@ struct SetMetrics {
   double Precision() const { return detections ? double(true_positives) / detections : 0.0; }
   double F1() const;
   double FalsePositivesPerItem() const { return items ? double(false_positives) / items : 0.0; }
-  std::vector<PrPoint> curve;  // thresholds descending; the last point keeps everything
-  PrPoint best;                // highest F1 on the curve (the highest threshold on ties)
+  std::vector<PrPoint> curve;         // thresholds descending; the last point keeps everything
+  PrPoint best;                       // highest F1 on the curve (the highest threshold on ties)
   std::vector<ItemOutcome> outcomes;  // per item evaluated, in item order
   std::vector<int> item_index;        // the set's item index of each outcome
   bool complete = true;               // false when cancelled part way
@@ -67,9 +67,8 @@ SetMetrics Summarise(std::vector<ItemOutcome> outcomes, std::vector<int> item_in
 
 // Evaluates `params` on the set (or on the items in `subset`), items in parallel. When
 // cancelled, returns what was done with complete = false.
-SetMetrics EvaluateSet(const LabelledSet& set, const DetectorParams& params,
-                       const EvalRules& rules, const std::vector<int>* subset = nullptr,
-                       const WorkControl& control = {});
+SetMetrics EvaluateSet(const LabelledSet& set, const DetectorParams& params, const EvalRules& rules,
+                       const std::vector<int>* subset = nullptr, const WorkControl& control = {});
 
 // {"items", "doors", "detections", "true_positives", "false_positives", "hard_negative_hits",
 //  "optional_matches", "recall", "precision", "f1", "false_positives_per_item",

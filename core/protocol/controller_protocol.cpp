@@ -33,7 +33,8 @@ Packet Sonar(int index, int cm) {
 }
 
 Packet LaserLease(int ms) {
-  return {uint8_t(PacketType::kLaserLease), uint16_t(std::clamp(ms, int(kLeaseMinMs), int(kLeaseMaxMs)))};
+  return {uint8_t(PacketType::kLaserLease),
+          uint16_t(std::clamp(ms, int(kLeaseMinMs), int(kLeaseMaxMs)))};
 }
 
 int16_t Signed(uint16_t payload) { return static_cast<int16_t>(payload); }
@@ -41,11 +42,10 @@ int16_t Signed(uint16_t payload) { return static_cast<int16_t>(payload); }
 bool IsKnownType(uint8_t t) { return t >= 1 && t <= 17; }
 
 const char* TypeName(uint8_t t) {
-  static const char* names[] = {"Pan [Fixed]", "Pan [Relative]", "Tilt [Fixed]", "Tilt [Relative]",
-                                "Laser",       "Sonar 0",        "Sonar 1",      "Sonar 2",
-                                "Sonar 3",     "Sonar 4",        "Sonar 5",      "Sonar 6",
-                                "Sonar 7",     "Sonar 8",        "Gyroscope",    "Accelerometer",
-                                "Laser Lease"};
+  static const char* names[] = {
+      "Pan [Fixed]", "Pan [Relative]", "Tilt [Fixed]", "Tilt [Relative]", "Laser",      "Sonar 0",
+      "Sonar 1",     "Sonar 2",        "Sonar 3",      "Sonar 4",         "Sonar 5",    "Sonar 6",
+      "Sonar 7",     "Sonar 8",        "Gyroscope",    "Accelerometer",   "Laser Lease"};
   return IsKnownType(t) ? names[t - 1] : "unknown";
 }
 

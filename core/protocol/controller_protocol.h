@@ -53,7 +53,7 @@ Packet PanRelative(int degrees);   // clamped to +-360
 Packet TiltFixed(int degrees);     // clamped to 0-180
 Packet TiltRelative(int degrees);  // clamped to +-180
 Packet Laser(bool on);
-Packet LaserLease(int ms);  // clamped to kLeaseMinMs-kLeaseMaxMs
+Packet LaserLease(int ms);        // clamped to kLeaseMinMs-kLeaseMaxMs
 Packet Sonar(int index, int cm);  // index 0-8, cm clamped to 0-645
 
 int16_t Signed(uint16_t payload);  // two's complement view of a payload

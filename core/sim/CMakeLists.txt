@@ -1,5 +1,5 @@
 # sim: the synthetic corridor world (scenes, renderer, ground truth, device link). Below
-# lintel_core: it knows nothing of the detector. The device server is POSIX (pty, poll).
+# the detector and the sources: it knows nothing of either. The device server is POSIX (pty, poll).
 lintel_add_library(lintel_sim
   SOURCES
     builtin_scenes.cpp calibration_target.cpp camera.cpp controller_sim.cpp device_server.cpp link.cpp renderer.cpp

@@ -273,11 +273,12 @@ Scene Dark() {
 // walls, dark doors in dark frames, a polished floor that mirrors every frame below the floor
 // line, a bright window at the far end, and a hand-held camera that looks left and right.
 Scene GlossyCorridor() {
-  Scene s = Base("glossy_corridor",
-                 "Like the real corridor walked with a hand-held web camera: white walls, dark doors "
-                 "in dark frames on both sides, a polished floor that mirrors them, a bright window "
-                 "at the far end; the camera looks left and right as it goes.",
-                 41);
+  Scene s =
+      Base("glossy_corridor",
+           "Like the real corridor walked with a hand-held web camera: white walls, dark doors "
+           "in dark frames on both sides, a polished floor that mirrors them, a bright window "
+           "at the far end; the camera looks left and right as it goes.",
+           41);
   s.corridor.width = 2.0;
   s.corridor.height = 2.8;
   s.corridor.length = 28;
@@ -303,7 +304,8 @@ Scene GlossyCorridor() {
   s.path.wobble_roll_deg = 0.8;
   const double at[] = {3.0, 4.2, 7.0, 8.4, 11.0, 12.6, 15.0, 16.4, 19.0, 20.6};
   for (int i = 0; i < 10; ++i) {
-    Doorway d = Door(i % 2 ? Wall::kRight : Wall::kLeft, at[i], i == 5 ? LeafState::kOpen : LeafState::kClosed);
+    Doorway d = Door(i % 2 ? Wall::kRight : Wall::kLeft, at[i],
+                     i == 5 ? LeafState::kOpen : LeafState::kClosed);
     // Dark brown, half the wall's grey. Near-black leaves (45 grey) return so little of
     // the red laser that no candidate verifies (measured); real dark doors are for the rig.
     d.leaf_colour = i % 3 == 0 ? Rgb{96, 66, 52} : Rgb{100, 64, 46};
@@ -317,11 +319,16 @@ Scene GlossyCorridor() {
 
 const std::vector<std::pair<std::string, std::function<Scene()>>>& Registry() {
   static const std::vector<std::pair<std::string, std::function<Scene()>>> r = {
-      {"corridor", Corridor},    {"double_doors", DoubleDoors},
-      {"elevator", Elevator},    {"junction", Junction},
-      {"cabinet", Cabinet},      {"stripe", Stripe},
-      {"store_door", StoreDoor}, {"bulletin_board", BulletinBoard},
-      {"glass_wall", GlassWall}, {"dark", Dark},
+      {"corridor", Corridor},
+      {"double_doors", DoubleDoors},
+      {"elevator", Elevator},
+      {"junction", Junction},
+      {"cabinet", Cabinet},
+      {"stripe", Stripe},
+      {"store_door", StoreDoor},
+      {"bulletin_board", BulletinBoard},
+      {"glass_wall", GlassWall},
+      {"dark", Dark},
       {"glossy_corridor", GlossyCorridor}};
   return r;
 }

@@ -16,7 +16,7 @@ Scene CalibrationTargetScene(double distance_m, unsigned seed) {
   s.corridor.length = s.path.end + distance_m;
   s.path.wobble_pitch_deg = s.path.wobble_roll_deg = 0;  // the chair stands still,
   s.path.sway_deg = 0;
-  s.camera.motion_blur = false;                          // so nothing smears
+  s.camera.motion_blur = false;  // so nothing smears
   return s;
 }
 

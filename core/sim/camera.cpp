@@ -1,11 +1,11 @@
 #include "core/sim/camera.h"
+#include "core/util/angles.h"
 
 #include <cmath>
 
 namespace lintel::sim {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // Rotation by `angle` (rad) about unit `axis` (Rodrigues).
 cv::Matx33d Rotation(const cv::Vec3d& a, double angle) {
@@ -19,7 +19,7 @@ cv::Matx33d Rotation(const cv::Vec3d& a, double angle) {
 
 Intrinsics MakeIntrinsics(const CameraModel& camera) {
   Intrinsics k;
-  k.fx = k.fy = (kFrameWidth / 2.0) / std::tan(camera.hfov_deg * kDeg / 2);
+  k.fx = k.fy = (kFrameWidth / 2.0) / std::tan(DegToRad(camera.hfov_deg) / 2);
   k.cx = (kFrameWidth - 1) / 2.0;
   k.cy = (kFrameHeight - 1) / 2.0;
   k.k1 = camera.k1;
@@ -36,12 +36,12 @@ ChairPose ChairAt(const Scene& scene, double time_s, double speed) {
   c.z = std::min(p.end, p.start + c.speed * time_s);
   // Wobble: two incommensurate sinusoids per axis, phases fixed by the scene's seed.
   const double ph = (scene.seed % 997) * 0.7;
-  const double w = 2 * 3.14159265358979323846 * p.wobble_hz * time_s;
+  const double w = 2 * kPi * p.wobble_hz * time_s;
   c.pitch_deg = p.wobble_pitch_deg * (0.7 * std::sin(w + ph) + 0.3 * std::sin(2.71 * w + 2 * ph));
   c.roll_deg =
       p.wobble_roll_deg * (0.6 * std::sin(1.37 * w + 3 * ph) + 0.4 * std::sin(3.1 * w + ph));
   // Looking left and right, not quite periodically (a person, not a metronome).
-  const double sw = 2 * 3.14159265358979323846 * p.sway_hz * time_s;
+  const double sw = 2 * kPi * p.sway_hz * time_s;
   c.yaw_deg = p.sway_deg * (0.8 * std::sin(sw + ph) + 0.2 * std::sin(2.3 * sw + 2 * ph));
   return c;
 }
@@ -50,7 +50,7 @@ CameraPose MakeCameraPose(const Rig& rig, const ChairPose& chair, const RigState
   // Unit axes start as world right (x), up (y), forward (z); each rotation turns all three.
   cv::Vec3d right(1, 0, 0), up(0, 1, 0), forward(0, 0, 1);
   auto turn = [&](const cv::Vec3d& axis, double deg) {
-    const cv::Matx33d r = Rotation(cv::normalize(axis), deg * kDeg);
+    const cv::Matx33d r = Rotation(cv::normalize(axis), DegToRad(deg));
     right = r * right;
     up = r * up;
     forward = r * forward;
@@ -69,7 +69,7 @@ CameraPose MakeCameraPose(const Rig& rig, const ChairPose& chair, const RigState
   pose.unit_right = right;
   pose.centre = pose.laser_origin + up * rig.camera_above_laser;
   // The camera is pitched down by laser_pitch_deg relative to the laser sheet.
-  const cv::Matx33d mount = Rotation(right, rig.laser_pitch_deg * kDeg);
+  const cv::Matx33d mount = Rotation(right, DegToRad(rig.laser_pitch_deg));
   const cv::Vec3d cam_forward = mount * forward, cam_down = mount * (-up);
   pose.R = cv::Matx33d(right[0], cam_down[0], cam_forward[0], right[1], cam_down[1], cam_forward[1],
                        right[2], cam_down[2], cam_forward[2]);

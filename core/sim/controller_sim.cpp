@@ -1,4 +1,5 @@
 #include "core/sim/controller_sim.h"
+#include "core/util/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -113,10 +114,10 @@ void ControllerSim::HostGone(double now_s) {
 
 int ControllerSim::SonarCm(int i) const {
   // A 15 degree cone as five rays; the nearest echo wins.
-  const double bearing = (chair_.yaw_deg + kSonarBearingDeg[i]) * 3.14159265358979323846 / 180;
+  const double bearing = DegToRad(chair_.yaw_deg + kSonarBearingDeg[i]);
   double best = protocol::kSonarNoEcho / 100.0;
   for (int k = -2; k <= 2; ++k) {
-    const double a = bearing + k * 3.75 * 3.14159265358979323846 / 180;
+    const double a = bearing + DegToRad(k * 3.75);
     const cv::Vec3d dir(-std::sin(a), 0, std::cos(a));
     const double t = CastRay(world_, {chair_.x, params_.sonar_height_m, chair_.z}, dir, best);
     if (t > 0) best = std::min(best, t);

@@ -11,7 +11,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
+
+#include "core/util/guarded.h"
 
 namespace lintel::sim {
 namespace {
@@ -88,7 +91,15 @@ std::unique_ptr<DeviceServer> DeviceServer::Start(const DeviceServerOptions& opt
   }
   s->link_->PublishRig(s->controller_.Rig());
   s->t0_ = Now();
-  s->thread_ = std::thread([p = s.get()] { p->Loop(); });
+  s->thread_ = GuardedThread(
+      "simulated devices", [p = s.get()] { p->Loop(); },
+      [p = s.get()](const std::string& message) {
+        std::cerr << "lintel: " << message
+                  << "; the simulated devices "
+                     "stopped answering\n";
+        std::lock_guard<std::mutex> lock(p->mu_);
+        p->failure_ = message;
+      });
   return s;
 }
 
@@ -173,6 +184,11 @@ size_t DeviceServer::garbage_bytes() const {
   return controller_.parser().garbage_bytes();
 }
 
+std::string DeviceServer::failure() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return failure_;
+}
+
 void DeviceServer::Loop() {
   std::ofstream log;
   if (!options_.glove_log.empty()) log.open(options_.glove_log, std::ios::app);
@@ -192,6 +208,7 @@ void DeviceServer::Loop() {
     if (ctl_fd >= 0) fds[n++] = {ctl_fd, POLLIN, 0};
     const int gi = n;
     fds[n++] = {glv_fd, POLLIN, 0};
+    FaultPoint("simulated devices");
     // Wake at least every 5 ms to slew the servos and send reports on time.
     ::poll(fds, static_cast<nfds_t>(n), 5);
     if (fds[0].revents & POLLIN) {

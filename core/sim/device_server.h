@@ -64,6 +64,9 @@ class DeviceServer {
   // When the simulated laser was actually lit (server seconds, on..off; off < 0 while on).
   std::vector<std::pair<double, double>> LaserSpans() const;
   size_t garbage_bytes() const;
+  // What stopped the server's thread ("" while it runs): after it the devices are silent, as
+  // a controller that hung, and the host's watchdog takes over.
+  std::string failure() const;
 
  private:
   explicit DeviceServer(const DeviceServerOptions& options);
@@ -88,6 +91,7 @@ class DeviceServer {
   std::string controller_link_, glove_link_, controller_pty_, glove_pty_;
   int wake_[2] = {-1, -1};
   bool stop_ = false;
+  std::string failure_;
   double t0_ = 0;
   std::thread thread_;
 };

@@ -3,6 +3,7 @@
 // laser stripe where the laser sheet meets a surface seen by both laser and camera, then
 // apply the sensor model.
 #include "core/sim/renderer.h"
+#include "core/util/angles.h"
 
 #include <algorithm>
 #include <array>
@@ -15,7 +16,6 @@
 namespace lintel::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kNear = 0.02;         // m, camera near plane
 constexpr double kLaserFanDeg = 45;    // half angle of the line generator's fan
@@ -349,7 +349,8 @@ struct Renderer::Impl {
   // A quad of the floor plane (the corridor's, a room's): what a polished floor mirrors in.
   static bool OnFloor(const Quad& q) { return q.n[1] > 0.9 && std::abs(q.p0[1]) < 1e-3; }
 
-  void Rasterise(const std::vector<Quad>& quads, const CameraPose& pose, bool glass, bool skip_floor = false) {
+  void Rasterise(const std::vector<Quad>& quads, const CameraPose& pose, bool glass,
+                 bool skip_floor = false) {
     cv::Vec3d d0, dx, dy;
     Rays(pose, &d0, &dx, &dy);
     float* zb = glass ? glass_depth.data() : depth.data();
@@ -528,7 +529,7 @@ struct Renderer::Impl {
 
     // Polar maps around the laser: nearest opaque and nearest glass range per angle bin.
     constexpr int kBins = 2048;
-    const double span = kLaserFanDeg * kPi / 180;
+    const double span = DegToRad(kLaserFanDeg);
     std::vector<float> opaque(kBins, kInf), pane(kBins, kInf);
     auto plane2d = [&](const cv::Vec3d& p) {
       const cv::Vec3d w = p - o;
@@ -733,7 +734,7 @@ struct Renderer::Impl {
       const cv::Vec3d mid = (o.corners[0] + o.corners[1]) * 0.5 - pose.centre;
       t.distance_m = std::hypot(mid[0], mid[2]);
       const double cross = fh.y * mid[0] - fh.x * mid[2], dot = fh.x * mid[0] + fh.y * mid[2];
-      t.bearing_deg = std::atan2(-cross, dot) * 180 / kPi;
+      t.bearing_deg = RadToDeg(std::atan2(-cross, dot));
       out->push_back(t);
     }
   }
@@ -749,7 +750,7 @@ struct Renderer::Impl {
     if (s.camera.motion_blur) {
       const double exp_s = s.camera.exposure_s;
       // Panning smears along rows; driving forward zooms about the principal point.
-      const double pan_px = std::abs(req.pan_rate_deg_s) * kPi / 180 * exp_s * k.fx;
+      const double pan_px = DegToRad(std::abs(req.pan_rate_deg_s)) * exp_s * k.fx;
       if (pan_px >= 1.5) {
         const int n = std::max(3, int(std::lround(pan_px)) | 1);
         cv::blur(*img, *img, cv::Size(n, 1));
@@ -765,7 +766,8 @@ struct Renderer::Impl {
     }
     if (!noise_pos.empty()) {
       // A laser-on and a laser-off frame of the same pose are two exposures: their noise differs.
-      const size_t i = static_cast<size_t>(req.frame * 5 + 3 + (req.rig.laser_on ? 4 : 0)) % noise_pos.size();
+      const size_t i =
+          static_cast<size_t>(req.frame * 5 + 3 + (req.rig.laser_on ? 4 : 0)) % noise_pos.size();
       cv::add(*img, noise_pos[i], *img);
       cv::subtract(*img, noise_neg[(i + 3) % noise_neg.size()], *img);
     }
@@ -799,7 +801,8 @@ struct Renderer::Impl {
       for (int x = 0; x < cw; ++x) {
         const int qi = gid[size_t(y) * cw + x];
         if (qi < 0 || !OnFloor(world.quads[size_t(qi)])) continue;
-        for (int c = 0; c < 3; ++c) row[x][c] = cv::saturate_cast<uchar>((1 - r) * row[x][c] + r * mr[x][c]);
+        for (int c = 0; c < 3; ++c)
+          row[x][c] = cv::saturate_cast<uchar>((1 - r) * row[x][c] + r * mr[x][c]);
       }
     }
   }

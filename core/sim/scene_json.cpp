@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/edit_distance.h"
+#include "core/util/edit_distance.h"
 #include "core/util/json_read.h"
 
 namespace lintel::sim {

@@ -1,6 +1,7 @@
 // Scene -> quads. Walls are cut around their openings; each doorway gets a moulding, reveals
 // (the recess in the wall's thickness), a leaf and, when open, a room behind it.
 #include "core/sim/world.h"
+#include "core/util/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@
 namespace lintel::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 cv::Vec3f Albedo(const Rgb& c) {
   return {float(c[2]) / 255.f, float(c[1]) / 255.f, float(c[0]) / 255.f};
@@ -204,7 +204,8 @@ class Builder {
       // Daylight through a window: brighter than anything lit inside, just proud of the wall.
       const double hw = std::min(c.window_width, c.width) / 2;
       const double top = std::min(c.height - 0.05, c.window_bottom + c.window_height);
-      WallRect(f, -hw, hw, c.window_bottom, top, 0.01, Material({250, 250, 255}, Texture::kFlat), -1, Shade::kEmissive);
+      WallRect(f, -hw, hw, c.window_bottom, top, 0.01, Material({250, 250, 255}, Texture::kFlat),
+               -1, Shade::kEmissive);
     }
     // The wall behind the start, which only the rear sonars see.
     Rect({-c.width / 2, 0, 0}, {1, 0, 0}, c.width, {0, 1, 0}, c.height, {0, 0, 1}, wall_, -1);
@@ -271,7 +272,7 @@ class Builder {
     const int metal = Material({200, 195, 170}, Texture::kMetal);
     auto swing = [&](double hinge_s, double dir, double width, double deg) {
       // dir: +1 leaf extends toward larger s from its hinge when closed.
-      const double rad = deg * kPi / 180;
+      const double rad = DegToRad(deg);
       const cv::Vec3d hinge = f.At(hinge_s, 0, plane);
       const cv::Vec3d e = dir * std::cos(rad) * f.along - std::sin(rad) * f.out;
       Rect(hinge, e, width, f.up, h - 0.008, f.out + 0.3 * dir * f.along, leaf, object,
@@ -426,7 +427,7 @@ class Builder {
   // A door unit standing on its own: a frame of three posts, a closed leaf and a plinth.
   void BuildStoreDoor(int index) {
     const Trap& t = s_.traps[index];
-    const double yaw = t.yaw_deg * kPi / 180;
+    const double yaw = DegToRad(t.yaw_deg);
     // Facing the camera (-z) at yaw 0; `along` runs to the viewer's right.
     WallFrame f;
     f.along = {std::cos(yaw), 0, -std::sin(yaw)};

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "core/param_table.h"
+#include "core/params/param_table.h"
 
 namespace lintel::tune {
 namespace {
@@ -17,9 +17,9 @@ std::string F3(double v) {
   return b;
 }
 
-const cv::Scalar kColours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214},
-                               {189, 103, 148}, {75, 86, 140}, {194, 119, 227}, {127, 127, 127},
-                               {34, 189, 188}, {207, 190, 23}};
+const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                               {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
+                               {34, 189, 188},  {207, 190, 23}};
 
 }  // namespace
 
@@ -35,8 +35,8 @@ std::string ReportMarkdown(const TuneResult& r, const DetectorParams& base,
       << ". A search keeps a change only if it helps a quarter of its items held back from "
          "it and loses on none of its four quarters.  \n"
       << "Search: CMA-ES over " << r.keys.size() << " parameters (the table's ranges), "
-      << o.evaluations << " evaluations per search, seed " << o.seed << ", "
-      << r.history.size() << " evaluations in " << F3(r.seconds) << " s"
+      << o.evaluations << " evaluations per search, seed " << o.seed << ", " << r.history.size()
+      << " evaluations in " << F3(r.seconds) << " s"
       << (r.cancelled ? " (cancelled: the result is the base)" : "") << ".\n\n";
   if (!r.folds.empty()) {
     out << "## Cross-validation (" << r.folds.size() << " folds)\n\n"
@@ -49,9 +49,8 @@ std::string ReportMarkdown(const TuneResult& r, const DetectorParams& base,
       out << "| " << f.fold + 1 << " | " << f.train_items << " / " << f.test_items << " | "
           << F3(f.base_train) << " | " << F3(f.tuned_train) << " | " << F3(f.base_test) << " | "
           << (o.tune_threshold ? F3(f.base_threshold_test) + " | " : "") << F3(f.tuned_test)
-          << " | "
-          << F3(f.tuned_test_metrics.Recall()) << " | " << F3(f.tuned_test_metrics.Precision())
-          << " |\n";
+          << " | " << F3(f.tuned_test_metrics.Recall()) << " | "
+          << F3(f.tuned_test_metrics.Precision()) << " |\n";
     }
     double thr = 0;
     for (const FoldResult& f : r.folds) thr += f.base_threshold_test;
@@ -112,10 +111,10 @@ cv::Mat PlotSearch(const TuneResult& r, cv::Size size) {
                 cv::LINE_AA);
   }
   cv::rectangle(img, plot, ink, 1);
-  cv::putText(img, "Search: objective (F1) per evaluation; line: best so far", {left, 25}, font, 0.6,
-              ink, 1, cv::LINE_AA);
-  cv::putText(img, "evaluation", {plot.x + plot.width / 2 - 40, size.height - 12}, font, 0.5,
-              ink, 1, cv::LINE_AA);
+  cv::putText(img, "Search: objective (F1) per evaluation; line: best so far", {left, 25}, font,
+              0.6, ink, 1, cv::LINE_AA);
+  cv::putText(img, "evaluation", {plot.x + plot.width / 2 - 40, size.height - 12}, font, 0.5, ink,
+              1, cv::LINE_AA);
   for (int s = 0; s < searches; ++s) {
     const cv::Scalar c = kColours[s % 10];
     double best = -1;

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <random>
 
-#include "core/param_table.h"
+#include "core/params/param_table.h"
 #include "core/tune/cmaes.h"
 
 namespace lintel::tune {
@@ -90,15 +90,16 @@ std::vector<std::vector<int>> Quarters(const LabelledSet& set, const std::vector
 }
 
 SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const Space& space,
-                     const std::vector<int>& items, const TuneOptions& o, int search,
-                     int searches, Clock::time_point deadline,
+                     const std::vector<int>& items, const TuneOptions& o, int search, int searches,
+                     Clock::time_point deadline,
                      const std::function<void(const TuneProgress&)>& progress,
                      const std::atomic<bool>* cancel, std::vector<Evaluation>* history,
                      const std::vector<DetectorParams>& also_consider = {}) {
   const std::vector<std::vector<int>> quarters =
       Quarters(set, items, o.seed + static_cast<unsigned>(search));
   std::vector<int> part;  // what the search sees: quarters 1 to 3
-  for (size_t q = 1; q < quarters.size(); ++q) part.insert(part.end(), quarters[q].begin(), quarters[q].end());
+  for (size_t q = 1; q < quarters.size(); ++q)
+    part.insert(part.end(), quarters[q].begin(), quarters[q].end());
   std::sort(part.begin(), part.end());
   SearchOutcome out;
   const Scored base_part = Objective(set, base, part, o);
@@ -141,7 +142,8 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
   // gains more than min_gain over the four. Small sets are uneven, and a change that trades
   // one kind of picture for another does not carry over to pictures the search never saw.
   // The folds' winners are candidates too (each already held up on a fold it never saw).
-  for (const DetectorParams& p : also_consider) improvements.emplace_back(p, Scored{0, p.score.min});
+  for (const DetectorParams& p : also_consider)
+    improvements.emplace_back(p, Scored{0, p.score.min});
   std::vector<double> base_q;
   for (const auto& q : quarters) base_q.push_back(F1At(set, base, q, o.rules, nullptr));
   DetectorParams chosen = base;
@@ -199,7 +201,8 @@ std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsig
 std::vector<std::vector<int>> MakeFolds(LabelledSet::Kind kind, int n, int folds, unsigned seed) {
   folds = std::clamp(folds, 1, std::max(1, n));
   std::vector<std::vector<int>> out(static_cast<size_t>(folds));
-  if (kind == LabelledSet::Kind::kSim || kind == LabelledSet::Kind::kVideo) {  // neighbours are alike
+  if (kind == LabelledSet::Kind::kSim ||
+      kind == LabelledSet::Kind::kVideo) {  // neighbours are alike
     for (int i = 0; i < n; ++i) out[static_cast<size_t>(i * folds / n)].push_back(i);
     return out;
   }
@@ -207,7 +210,8 @@ std::vector<std::vector<int>> MakeFolds(LabelledSet::Kind kind, int n, int folds
   std::iota(order.begin(), order.end(), 0);
   std::mt19937 rng(seed);
   std::shuffle(order.begin(), order.end(), rng);
-  for (int i = 0; i < n; ++i) out[static_cast<size_t>(i % folds)].push_back(order[static_cast<size_t>(i)]);
+  for (int i = 0; i < n; ++i)
+    out[static_cast<size_t>(i % folds)].push_back(order[static_cast<size_t>(i)]);
   for (auto& f : out) std::sort(f.begin(), f.end());
   return out;
 }
@@ -235,19 +239,22 @@ TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOp
     if (const ParamSpec* s = FindParam(k)) space.specs.push_back(s);
   }
   const int k = o.folds >= 2 ? o.folds : 1;
-  const std::vector<std::vector<int>> folds = k >= 2 ? MakeFolds(set, k, o.seed) : std::vector<std::vector<int>>{};
+  const std::vector<std::vector<int>> folds =
+      k >= 2 ? MakeFolds(set, k, o.seed) : std::vector<std::vector<int>>{};
   const int searches = static_cast<int>(folds.size()) + 1;
   auto deadline_for = [&](int search) {
     // The time budget is shared out evenly over the searches still to run.
     const double left = o.seconds - std::chrono::duration<double>(Clock::now() - start).count();
-    return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                              std::chrono::duration<double>(std::max(0.0, left) / (searches - search)));
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                              std::max(0.0, left) / (searches - search)));
   };
   std::vector<DetectorParams> fold_winners;
   for (int f = 0; f < static_cast<int>(folds.size()); ++f) {
     std::vector<int> train, test = folds[static_cast<size_t>(f)];
     for (int g = 0; g < static_cast<int>(folds.size()); ++g) {
-      if (g != f) train.insert(train.end(), folds[static_cast<size_t>(g)].begin(), folds[static_cast<size_t>(g)].end());
+      if (g != f)
+        train.insert(train.end(), folds[static_cast<size_t>(g)].begin(),
+                     folds[static_cast<size_t>(g)].end());
     }
     std::sort(train.begin(), train.end());
     const SearchOutcome s = Search(set, base, space, train, o, f, searches, deadline_for(f),
@@ -274,9 +281,9 @@ TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOp
   }
   std::vector<int> all(set.items.size());
   std::iota(all.begin(), all.end(), 0);
-  const SearchOutcome s = Search(set, base, space, all, o, searches - 1, searches,
-                                 deadline_for(searches - 1), progress, cancel, &r.history,
-                                 fold_winners);
+  const SearchOutcome s =
+      Search(set, base, space, all, o, searches - 1, searches, deadline_for(searches - 1), progress,
+             cancel, &r.history, fold_winners);
   r.tuned = s.params;
   r.base_all = s.base.objective;
   r.tuned_all = s.best.objective;

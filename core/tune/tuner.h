@@ -40,11 +40,12 @@ std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score
 // contiguous blocks (neighbouring frames are nearly the same picture).
 std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsigned seed);
 // The same for `count` items of a set of `kind`.
-std::vector<std::vector<int>> MakeFolds(LabelledSet::Kind kind, int count, int folds, unsigned seed);
+std::vector<std::vector<int>> MakeFolds(LabelledSet::Kind kind, int count, int folds,
+                                        unsigned seed);
 
 struct Evaluation {
-  int search = 0;       // fold number, or folds for the final search
-  int index = 0;        // within its search
+  int search = 0;        // fold number, or folds for the final search
+  int index = 0;         // within its search
   double objective = 0;  // best F1 on the search's items
   double threshold = 0;
 };
@@ -60,7 +61,7 @@ struct FoldResult {
 };
 
 struct TuneProgress {
-  int search = 0, searches = 0;  // which search is running (folds, then the final one)
+  int search = 0, searches = 0;     // which search is running (folds, then the final one)
   int evaluations = 0, budget = 0;  // in this search
   double best = 0;                  // its best objective so far
 };

@@ -13,66 +13,48 @@
 #include <sstream>
 
 #include "core/laser/laser_frame.h"
-#include "core/loop/recording.h"
-#include "core/sim_source.h"
+#include "core/loop/sim_capture.h"
+#include "core/record/recording.h"
 #include "core/sim/calibration_target.h"
 #include "core/sim/device_server.h"
+#include "core/sources/sim_source.h"
+#include "tests/support/run_binary.h"
+#include "tests/support/temp_dir.h"
 
 namespace lintel {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string ReadFile(const fs::path& p) {
-  std::stringstream s;
-  s << std::ifstream(p, std::ios::binary).rdbuf();
-  return s.str();
-}
+using test::Outcome;
+using test::ReadFile;
 
 class CaptureTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lintel_capture_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("lintel_capture_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     samples_ = (dir_ / "samples.json").string();
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Outcome Lintel(std::vector<std::string> args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      std::freopen(out.c_str(), "w", stdout);
-      std::freopen(err.c_str(), "w", stderr);
-      std::vector<char*> argv = {const_cast<char*>(LINTEL_BINARY_PATH)};
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(LINTEL_BINARY_PATH, argv.data());
-      ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
-  }
+  Outcome Lintel(const std::vector<std::string>& args) { return test::RunLintel(args, dir_); }
 
   // The simulated controller on a pty, its sonars facing the target at `distance_m`.
   std::unique_ptr<sim::DeviceServer> Devices(double distance_m, const std::string& name) {
     std::string error;
-    auto server = sim::DeviceServer::Start({(dir_ / name).string(), sim::CalibrationTargetScene(distance_m), {}, ""}, &error);
+    auto server = sim::DeviceServer::Start(
+        {(dir_ / name).string(), sim::CalibrationTargetScene(distance_m), {}, ""}, &error);
     EXPECT_TRUE(server) << error;
     return server;
   }
 
   Outcome Capture(double distance_m, const sim::DeviceServer& server, int pairs) {
-    return Lintel({"--no-gui", "calibrate", "--capture", "--distance", std::to_string(distance_m), "--append",
-                   samples_, "--pairs", std::to_string(pairs), "--source", "sim:calibration", "--sim-link",
-                   server.link_dir()});
+    return Lintel({"--no-gui", "calibrate", "--capture", "--distance", std::to_string(distance_m),
+                   "--append", samples_, "--pairs", std::to_string(pairs), "--source",
+                   "sim:calibration", "--sim-link", server.link_dir()});
   }
 
   fs::path dir_;
@@ -113,7 +95,8 @@ TEST_F(CaptureTest, EightDistancesCapturedThroughTheControllerFitTheTrueCamera) 
   EXPECT_GT(cv::norm(on, off, cv::NORM_L1), 1000.0);
 
   const std::string config = (dir_ / "chair.json").string();
-  const Outcome fit = Lintel({"--no-gui", "calibrate", "--samples", samples_, "--save-calibration", config});
+  const Outcome fit =
+      Lintel({"--no-gui", "calibrate", "--samples", samples_, "--save-calibration", config});
   ASSERT_EQ(fit.exit_code, 0) << fit.out << fit.err;
   const auto model = nlohmann::json::parse(ReadFile(config))["calibration"]["model"];
   const LaserModel truth = SimTrueModel();
@@ -165,23 +148,24 @@ TEST_F(CaptureTest, ARecordingWithLaserPairsCalibratesLikeTheLiveCapture) {
     in.devices.controller_ok = true;
     in.devices.laser_on = laser;
     in.devices.last_report_s = t;
-    if (frame) in.frame = loop::CameraFrame{t, index, target.RenderFrame(index, laser, nullptr)}, ++index;
+    if (frame)
+      in.frame = loop::CameraFrame{t, index, target.RenderFrame(index, laser, nullptr)}, ++index;
     writer->Step(in);
   };
   double t = 1;
   step(t, true, true);  // on, with no off frame before it
   step(t += 0.1, false, false);
   for (int k = 0; k < 3; ++k) {
-    step(t += 0.05, false, true);   // off frame
-    step(t += 0.03, true, false);   // reported on
-    step(t += 0.005, true, true);   // not settled (10 ms): not the partner
-    step(t += 0.03, true, true);    // the on frame
+    step(t += 0.05, false, true);  // off frame
+    step(t += 0.03, true, false);  // reported on
+    step(t += 0.005, true, true);  // not settled (10 ms): not the partner
+    step(t += 0.03, true, true);   // the on frame
     step(t += 0.002, false, false);
   }
   ASSERT_TRUE(writer->Close(&error)) << error;
 
-  const Outcome c = Lintel({"--no-gui", "calibrate", "--capture", "--distance", "1.6", "--append", samples_,
-                            "--source", rec});
+  const Outcome c = Lintel({"--no-gui", "calibrate", "--capture", "--distance", "1.6", "--append",
+                            samples_, "--source", rec});
   ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
   EXPECT_NE(c.out.find("3 laser pairs in"), std::string::npos) << c.out;
   const auto file = nlohmann::json::parse(ReadFile(samples_));
@@ -196,8 +180,8 @@ TEST_F(CaptureTest, ARecordingWithLaserPairsCalibratesLikeTheLiveCapture) {
   ASSERT_TRUE(empty);
   empty->Header({"{}", 0.5, "x"});
   ASSERT_TRUE(empty->Close(&error));
-  const Outcome none = Lintel({"--no-gui", "calibrate", "--capture", "--distance", "2.0", "--append", samples_,
-                               "--source", (dir_ / "none.rec").string()});
+  const Outcome none = Lintel({"--no-gui", "calibrate", "--capture", "--distance", "2.0",
+                               "--append", samples_, "--source", (dir_ / "none.rec").string()});
   EXPECT_EQ(none.exit_code, 4);
   EXPECT_NE(none.err.find("no laser pairs"), std::string::npos) << none.err;
 }

@@ -1,6 +1,6 @@
 // The command line: a plain file argument opens the bench on it, as a viewer would; headless
 // commands keep refusing what they do not know.
-#include "app/cli.h"
+#include "app/cli/cli.h"
 
 #include <gtest/gtest.h>
 
@@ -46,8 +46,8 @@ namespace {
 
 TEST(Cli, CalibrateCaptureNeedsItsDistanceAndFileAndRefusesBadNumbers) {
   std::string error;
-  auto o = Parse({"--no-gui", "calibrate", "--capture", "--distance", "1.20", "--append", "s.json", "--pairs", "3",
-                  "--columns", "200-420"},
+  auto o = Parse({"--no-gui", "calibrate", "--capture", "--distance", "1.20", "--append", "s.json",
+                  "--pairs", "3", "--columns", "200-420"},
                  &error);
   ASSERT_TRUE(o) << error;
   EXPECT_TRUE(o->capture);
@@ -58,9 +58,11 @@ TEST(Cli, CalibrateCaptureNeedsItsDistanceAndFileAndRefusesBadNumbers) {
   EXPECT_EQ(o->columns_last, 420);
   EXPECT_FALSE(Parse({"--no-gui", "calibrate", "--capture", "--append", "s.json"}, &error));
   EXPECT_NE(error.find("--distance M"), std::string::npos) << error;
-  EXPECT_FALSE(Parse({"--no-gui", "calibrate", "--capture", "--distance", "120", "--append", "s.json"}, &error));
+  EXPECT_FALSE(Parse(
+      {"--no-gui", "calibrate", "--capture", "--distance", "120", "--append", "s.json"}, &error));
   EXPECT_NE(error.find("0.3 to 10"), std::string::npos) << error;  // typed in cm
-  EXPECT_FALSE(Parse({"--no-gui", "calibrate", "--capture", "--distance", "1", "--append", "s", "--columns", "300-310"},
+  EXPECT_FALSE(Parse({"--no-gui", "calibrate", "--capture", "--distance", "1", "--append", "s",
+                      "--columns", "300-310"},
                      &error));
   EXPECT_NE(error.find("at least 20 wide"), std::string::npos) << error;
   EXPECT_FALSE(Parse({"--geometry", "800"}, &error));
@@ -69,6 +71,76 @@ TEST(Cli, CalibrateCaptureNeedsItsDistanceAndFileAndRefusesBadNumbers) {
   ASSERT_TRUE(o) << error;
   EXPECT_EQ(o->window_width, 1024);
   EXPECT_EQ(o->layout, "metrics");
+}
+
+}  // namespace
+}  // namespace lintel
+
+namespace lintel {
+namespace {
+
+// Options are scoped to the commands that read them (issue 16): a flag of another command is
+// refused, and the message says whose it is.
+TEST(Cli, AnOptionOfAnotherCommandIsRefusedAndItsOwnerNamed) {
+  std::string error;
+  EXPECT_FALSE(Parse({"--no-gui", "run", "--budget", "5"}, &error));
+  EXPECT_NE(error.find("--budget is an option of tune, not of run"), std::string::npos) << error;
+  EXPECT_FALSE(Parse({"--no-gui", "--budget", "5"}, &error));  // run is the default command
+  EXPECT_NE(error.find("not of run"), std::string::npos) << error;
+  EXPECT_FALSE(Parse({"--no-gui", "loop", "--labels", "x.jsonl"}, &error));
+  EXPECT_NE(error.find("an option of gui, eval, tune"), std::string::npos) << error;
+  EXPECT_FALSE(Parse({"--screenshot", "a.png", "--no-gui", "eval"}, &error));
+  EXPECT_NE(error.find("--screenshot is an option of gui"), std::string::npos) << error;
+  // The global options go before or after the command word.
+  auto o =
+      Parse({"--no-gui", "--config", "c.json", "tune", "--budget", "5", "--source", "sim:corridor"},
+            &error);
+  ASSERT_TRUE(o) << error;
+  EXPECT_EQ(o->command, "tune");
+  EXPECT_EQ(o->tune_budget, 5);
+  EXPECT_EQ(o->config_file, "c.json");
+  EXPECT_EQ(o->source, "sim:corridor");
+  // A value that is also a command word is a value.
+  o = Parse({"--layout", "run", "sim:corridor"}, &error);
+  ASSERT_TRUE(o) << error;
+  EXPECT_EQ(o->layout, "run");
+  EXPECT_FALSE(o->no_gui);
+}
+
+// Every number is read one way: whole, finite, in range, with the unit in the message.
+TEST(Cli, NumbersAreWholeFiniteAndInRangeWithTheUnitSaid) {
+  std::string error;
+  EXPECT_FALSE(
+      Parse({"--no-gui", "calibrate", "--capture", "--distance", "1.5m", "--append", "s"}, &error));
+  EXPECT_NE(error.find("metres"), std::string::npos) << error;
+  EXPECT_FALSE(
+      Parse({"--no-gui", "calibrate", "--capture", "--distance", "nan", "--append", "s"}, &error));
+  EXPECT_FALSE(Parse(
+      {"--no-gui", "calibrate", "--capture", "--distance", "1", "--append", "s", "--pairs", "2.5"},
+      &error));
+  EXPECT_NE(error.find("--pairs: expected laser pairs from 1 to 50, got '2.5'"), std::string::npos)
+      << error;
+  EXPECT_FALSE(Parse({"--no-gui", "--sim-speed", "inf"}, &error));
+  EXPECT_NE(error.find("m/s"), std::string::npos) << error;
+  EXPECT_FALSE(Parse({"--no-gui", "loop", "--duration", "-1"}, &error));
+  EXPECT_NE(error.find("seconds"), std::string::npos) << error;
+  EXPECT_FALSE(Parse({"--no-gui", "eval", "--iou", "0"}, &error));
+  EXPECT_NE(error.find("an IoU in (0, 1]"), std::string::npos) << error;
+}
+
+// The help is generated from the declarations: each command lists its own options only.
+TEST(Cli, HelpIsGeneratedPerCommand) {
+  std::string error;
+  auto o = Parse({"--no-gui", "eval", "--help"}, &error);
+  ASSERT_TRUE(o) << error;
+  EXPECT_TRUE(o->help);
+  EXPECT_NE(o->help_text.find("--labels"), std::string::npos) << o->help_text;
+  EXPECT_EQ(o->help_text.find("--budget"), std::string::npos) << o->help_text;
+  o = Parse({"--help"}, &error);
+  ASSERT_TRUE(o) << error;
+  for (const char* word :
+       {"loop", "eval", "tune", "calibrate", "--no-gui", "--config", "--verbose", "70"})
+    EXPECT_NE(o->help_text.find(word), std::string::npos) << word;
 }
 
 }  // namespace

@@ -16,25 +16,17 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
-#include "tests/core/test_scenes.h"
+#include "tests/support/run_binary.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/test_scenes.h"
 
 namespace lintel {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::Outcome;
+using test::ReadFile;
 
 class RunnerTest : public ::testing::Test {
  protected:
@@ -47,31 +39,8 @@ class RunnerTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // Runs lintel with `args`; stdout and stderr captured through files.
-  Outcome Lintel(std::vector<std::string> args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(o, 1);
-      ::dup2(e, 2);
-      std::vector<char*> argv = {const_cast<char*>(LINTEL_BINARY_PATH)};
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(LINTEL_BINARY_PATH, argv.data());
-      ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
-  }
-
-  std::vector<nlohmann::json> JsonLines(const std::string& text) {
-    std::vector<nlohmann::json> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
-    return lines;
-  }
+  Outcome Lintel(const std::vector<std::string>& args) { return test::RunLintel(args, dir_); }
+  std::vector<nlohmann::json> JsonLines(const std::string& text) { return test::JsonLines(text); }
 
   std::string DoorVideo(int frames) {
     const std::string path = (dir_ / "door.avi").string();
@@ -137,7 +106,8 @@ TEST_F(RunnerTest, TruncatedVideoKeepsResultsAndExits3) {
 // Issue 18: the outputs never destroy what they are pointed at.
 TEST_F(RunnerTest, ACharacterDeviceGivenAsOutIsStillADeviceAfterwards) {
   const fs::path node = dir_ / "x";
-  if (::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0) GTEST_SKIP() << "SKIPPED: mknod needs root";
+  if (::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0)
+    GTEST_SKIP() << "SKIPPED: mknod needs root";
   const Outcome r = Lintel({"--no-gui", "--max-frames", "2", "--quiet", "--out", node.string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   struct stat st {};
@@ -156,7 +126,8 @@ TEST_F(RunnerTest, DashIsStandardOutput) {
 TEST_F(RunnerTest, AFullFilesystemExits2AndKeepsTheOldResults) {
   const fs::path full = dir_ / "full";
   fs::create_directories(full);
-  if (::mount("tmpfs", full.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "SKIPPED: mounting a tmpfs needs root";
+  if (::mount("tmpfs", full.c_str(), "tmpfs", 0, "size=64k") != 0)
+    GTEST_SKIP() << "SKIPPED: mounting a tmpfs needs root";
   const std::string old = "{\"frame\": 0, \"old\": true}\n";
   std::ofstream(full / "r.jsonl") << old;
   {
@@ -165,11 +136,13 @@ TEST_F(RunnerTest, AFullFilesystemExits2AndKeepsTheOldResults) {
     while (fill.write(block.data(), std::streamsize(block.size())) && fill.flush()) {
     }
   }
-  const Outcome r = Lintel({"--no-gui", "--max-frames", "200", "--quiet", "--out", (full / "r.jsonl").string()});
+  const Outcome r =
+      Lintel({"--no-gui", "--max-frames", "200", "--quiet", "--out", (full / "r.jsonl").string()});
   const std::string kept = ReadFile(full / "r.jsonl");
   ::umount2(full.c_str(), MNT_DETACH);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("r.jsonl.partial: write failed: No space left on device"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("r.jsonl.partial: write failed: No space left on device"), std::string::npos)
+      << r.err;
   EXPECT_EQ(kept, old);
 }
 
@@ -186,8 +159,8 @@ TEST_F(RunnerTest, AnInterruptedRunLeavesTheOldOutAndKeepsItsLinesInPartial) {
   std::ofstream(out) << "old\n";
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::execl(LINTEL_BINARY_PATH, LINTEL_BINARY_PATH, "--no-gui", "--source", images.c_str(), "--quiet", "--out",
-            out.c_str(), static_cast<char*>(nullptr));
+    ::execl(LINTEL_BINARY_PATH, LINTEL_BINARY_PATH, "--no-gui", "--source", images.c_str(),
+            "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Wait for the run to have written lines (a condition, with a generous bound), then stop it.
@@ -209,18 +182,24 @@ TEST_F(RunnerTest, AnImageWhoseHeaderLiesAboutItsSizeIsSkippedAndTheFolderGoesOn
   cv::imwrite((images / "a.png").string(), test::DrawDoor().frame);
   std::vector<uchar> png;
   cv::imencode(".png", cv::Mat(6, 8, CV_8UC3), png);
-  for (int i : {16, 20}) png[size_t(i)] = 0, png[size_t(i) + 1] = 0, png[size_t(i) + 2] = 0xEA, png[size_t(i) + 3] = 0x60;
-  std::ofstream(images / "b.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  for (int i : {16, 20})
+    png[size_t(i)] = 0, png[size_t(i) + 1] = 0, png[size_t(i) + 2] = 0xEA,
+    png[size_t(i) + 3] = 0x60;
+  std::ofstream(images / "b.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   cv::imwrite((images / "c.png").string(), test::DrawDoor().frame);
   const Outcome r = Lintel({"--no-gui", "--source", images.string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(r.err.find("b.png: frame 1: the header says 60000x60000 pixels, over the limit"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("b.png: frame 1: the header says 60000x60000 pixels, over the limit"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(JsonLines(r.out).size(), 2u) << "the images after the bad one were read";
 }
 
 TEST_F(RunnerTest, NumbersThatOverflowAndDuplicateKeysAreBadInputNotInternalErrors) {
   const fs::path config = dir_ / "c.json";
-  std::ofstream(config) << R"({"lintel_config_version": 1, "params": {"vertical": {"edge_threshold": 1e309}}})";
+  std::ofstream(config)
+      << R"({"lintel_config_version": 1, "params": {"vertical": {"edge_threshold": 1e309}}})";
   Outcome r = Lintel({"--no-gui", "--config", config.string(), "--max-frames", "1"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("c.json: not valid JSON: number overflow"), std::string::npos) << r.err;
@@ -254,12 +233,13 @@ TEST_F(RunnerTest, EvalScoresAVideoAgainstItsLabelsAndNamesABadLine) {
     std::ofstream out(labels);
     for (int i : {0, 2, 4})
       out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 200 + i << ", 90, " << 400 + i
-          << ", 440], \"visible\": \"full\", \"near\": \"yes\"}], \"distractors\": [{\"bbox\": [0, 0, 60, 60], "
+          << ", 440], \"visible\": \"full\", \"near\": \"yes\"}], \"distractors\": [{\"bbox\": [0, "
+             "0, 60, 60], "
              "\"type\": \"bulletin_board\"}]}\n";
   }
   const fs::path summary = dir_ / "summary.json";
-  Outcome r = Lintel({"--no-gui", "eval", "--source", video, "--labels", labels.string(), "--frames", "0-3",
-                      "--summary", summary.string()});
+  Outcome r = Lintel({"--no-gui", "eval", "--source", video, "--labels", labels.string(),
+                      "--frames", "0-3", "--summary", summary.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("frames 2  doors 2"), std::string::npos) << r.out;
   const auto s = nlohmann::json::parse(ReadFile(summary));
@@ -270,8 +250,11 @@ TEST_F(RunnerTest, EvalScoresAVideoAgainstItsLabelsAndNamesABadLine) {
   std::ofstream(labels, std::ios::app) << "{\"frame\": 5, \"doors\": [{\"bbox\": [1, 2, 3]}]}\n";
   r = Lintel({"--no-gui", "eval", "--source", video, "--labels", labels.string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("labels.jsonl:4: doors[0]: bbox must be [x0, y0, x1, y1]"), std::string::npos) << r.err;
-  r = Lintel({"--no-gui", "eval", "--source", video, "--labels", labels.string(), "--frames", "9-3"});
+  EXPECT_NE(r.err.find("labels.jsonl:4: doors[0]: bbox must be [x0, y0, x1, y1]"),
+            std::string::npos)
+      << r.err;
+  r = Lintel(
+      {"--no-gui", "eval", "--source", video, "--labels", labels.string(), "--frames", "9-3"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
 }
 
@@ -477,8 +460,9 @@ namespace {
 TEST_F(RunnerTest, CalibrateSavesOnlyAnAcceptedCalibrationAndBadSamplesAreNamed) {
   const std::string config = (dir_ / "cal.json").string();
   // Accepted: saved into the config with its samples and statistics.
-  const Outcome good = Lintel({"--no-gui", "calibrate", "--sim-distances", "0.8,1.2,1.6,2.0,2.5,3.0,3.6",
-                               "--save-calibration", config, "--out", (dir_ / "samples.json").string()});
+  const Outcome good =
+      Lintel({"--no-gui", "calibrate", "--sim-distances", "0.8,1.2,1.6,2.0,2.5,3.0,3.6",
+              "--save-calibration", config, "--out", (dir_ / "samples.json").string()});
   ASSERT_EQ(good.exit_code, 0) << good.out << good.err;
   EXPECT_NE(good.out.find("accepted"), std::string::npos) << good.out;
   const auto saved = nlohmann::json::parse(std::ifstream(config));
@@ -491,10 +475,11 @@ TEST_F(RunnerTest, CalibrateSavesOnlyAnAcceptedCalibrationAndBadSamplesAreNamed)
   std::ofstream(dir_ / "bad.json") << R"({"samples": [{"distance_m": 1.0, "row": 375.0},
       {"distance_m": 150, "row": 300.0}, {"distance_m": 1.0, "row": 375.1},
       {"distance_m": 2.0, "row": 319.0}]})";
-  const Outcome bad = Lintel({"--no-gui", "--config", config, "calibrate", "--samples", (dir_ / "bad.json").string(),
-                              "--save-calibration", config});
+  const Outcome bad = Lintel({"--no-gui", "--config", config, "calibrate", "--samples",
+                              (dir_ / "bad.json").string(), "--save-calibration", config});
   EXPECT_EQ(bad.exit_code, 4) << bad.out;
-  EXPECT_NE(bad.out.find("(150.000 m) left out: distance 150 m is outside"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("(150.000 m) left out: distance 150 m is outside"), std::string::npos)
+      << bad.out;
   EXPECT_NE(bad.out.find("exists already"), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("calibration not saved"), std::string::npos) << bad.out;
   std::stringstream after;

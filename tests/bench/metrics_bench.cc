@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/metrics/set_metrics.h"
-#include "core/param_table.h"
+#include "core/params/param_table.h"
 
 namespace lintel {
 namespace {
@@ -27,7 +27,8 @@ void BM_EvaluateDoorPhotos(benchmark::State& state) {
     return;
   }
   std::string error;
-  static const auto set = LoadImageSet(dir + "/images", dir + "/labels", FrameFit::kFit, {}, &error);
+  static const auto set =
+      LoadImageSet(dir + "/images", dir + "/labels", FrameFit::kFit, {}, &error);
   const DetectorParams p = MakePreset(Preset::kDefault);
   for (auto _ : state) benchmark::DoNotOptimize(EvaluateSet(*set, p, {}).true_positives);
   state.counters["images"] = static_cast<double>(set->items.size());

@@ -10,11 +10,11 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/camera_frame.h"
-#include "core/frame_source.h"
-#include "core/param_table.h"
-#include "core/pipeline.h"
-#include "core/sim_source.h"
+#include "core/detect/pipeline.h"
+#include "core/params/param_table.h"
+#include "core/sources/camera_frame.h"
+#include "core/sources/frame_source.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel {
 namespace {

@@ -5,7 +5,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "core/sim/scene_json.h"
-#include "core/sim_source.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel {
 namespace {

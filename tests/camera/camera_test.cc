@@ -24,7 +24,7 @@ TEST(PixelFormats, YuyvGreyAndColourDecodeToTheirBgr) {
   std::string error;
   cv::Mat m = DecodeYuyv(row, 2, 1, 4, &error);
   ASSERT_FALSE(m.empty()) << error;
-  EXPECT_NEAR(m.at<cv::Vec3b>(0, 0)[1], (50 - 16) * 255 / 219, 2);   // BT.601 studio range
+  EXPECT_NEAR(m.at<cv::Vec3b>(0, 0)[1], (50 - 16) * 255 / 219, 2);  // BT.601 studio range
   EXPECT_NEAR(m.at<cv::Vec3b>(0, 1)[1], (200 - 16) * 255 / 219, 2);
   // Strong V (red difference) makes red exceed blue.
   std::vector<uint8_t> red = {100, 128, 100, 240};
@@ -34,8 +34,7 @@ TEST(PixelFormats, YuyvGreyAndColourDecodeToTheirBgr) {
 
 TEST(PixelFormats, YuyvHonoursTheStrideAndRefusesShortBuffers) {
   // 2x2 image with 8 bytes per row (4 of padding): the padding must not leak into pixels.
-  std::vector<uint8_t> buf = {16, 128, 16, 128, 255, 255, 255, 255,
-                              235, 128, 235, 128, 0, 0, 0, 0};
+  std::vector<uint8_t> buf = {16, 128, 16, 128, 255, 255, 255, 255, 235, 128, 235, 128, 0, 0, 0, 0};
   std::string error;
   cv::Mat m = DecodeYuyv(buf, 2, 2, 8, &error);
   ASSERT_FALSE(m.empty()) << error;
@@ -107,9 +106,9 @@ TEST(Controls, PlanClampsToTheDeviceRangeAndSaysSo) {
 }
 
 TEST(Controls, PlanSnapsToStepAndRefusesWhatCannotBeSet) {
-  const ApplyPlan plan = PlanApply(
-      SomeControls(),
-      {{"gain", 103}, {"power_line_frequency", 1}, {"exposure_time", 5}, {"zoom", 2}});
+  const ApplyPlan plan =
+      PlanApply(SomeControls(),
+                {{"gain", 103}, {"power_line_frequency", 1}, {"exposure_time", 5}, {"zoom", 2}});
   ASSERT_EQ(plan.sets.size(), 1u);
   EXPECT_EQ(plan.sets[0].second, 100);  // 103 is not on the step-5 grid
   std::string all;

@@ -9,7 +9,7 @@
 
 #include "core/camera/controls_json.h"
 #include "core/camera/v4l2_camera.h"
-#include "core/frame_source.h"
+#include "core/sources/frame_source.h"
 
 namespace lintel::camera {
 namespace {
@@ -121,7 +121,8 @@ TEST_F(Vivid, Negotiates15FpsAndFallsBackFromMjpeg) {
 
   V4l2Camera only_mjpeg;
   EXPECT_FALSE(only_mjpeg.Open(path_, {.formats = {kMjpeg}}));
-  EXPECT_NE(only_mjpeg.error().find("offers none of MJPG"), std::string::npos) << only_mjpeg.error();
+  EXPECT_NE(only_mjpeg.error().find("offers none of MJPG"), std::string::npos)
+      << only_mjpeg.error();
   EXPECT_NE(only_mjpeg.error().find("YUYV"), std::string::npos) << only_mjpeg.error();
 }
 
@@ -241,7 +242,8 @@ TEST_F(Vivid, RecoversFromAFatalStreamingError) {
   for (int i = 0; i < 10 && status == GrabStatus::kFrame; ++i) {
     Grab g = cam.Read(2000);
     status = g.status;
-    if (status != GrabStatus::kFrame) std::printf("  [%s] %s\n", StatusName(status), g.message.c_str());
+    if (status != GrabStatus::kFrame)
+      std::printf("  [%s] %s\n", StatusName(status), g.message.c_str());
   }
   EXPECT_EQ(status, GrabStatus::kStreamError);
   ASSERT_TRUE(cam.Recover()) << cam.error();

@@ -1,5 +1,5 @@
 // Config JSON: round trip, every error kind, atomic save.
-#include "core/config.h"
+#include "core/config/config.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/param_table.h"
+#include "core/params/param_table.h"
 
 namespace lintel {
 namespace {

@@ -1,8 +1,9 @@
 // The config's devices and glove sections, and the glove's built-in vocabulary.
+#include "core/devices/devices_config.h"
+
 #include <gtest/gtest.h>
 
-#include "core/config.h"
-#include "core/devices/devices_config.h"
+#include "core/config/config.h"
 #include "core/devices/glove_patterns.h"
 
 namespace lintel::devices {
@@ -19,7 +20,8 @@ TEST(DevicesConfig, RoundTripsThroughTheConfigFile) {
   Config c;
   c.devices.controller = PortChoice{"usb:2341:0043:75735323", 115200};
   c.devices.glove = PortChoice{"/tmp/sim/glove", 57600};
-  c.devices.camera = CameraChoice{"bus:usb-0000:00:14.0-2", "MJPG", 15, false, {{"gain", 40}, {"brightness", 120}}};
+  c.devices.camera = CameraChoice{
+      "bus:usb-0000:00:14.0-2", "MJPG", 15, false, {{"gain", 40}, {"brightness", 120}}};
   c.devices.safety.laser_max_on_s = 1.5;
   c.devices.safety.pan_min = 120;
   c.glove_patterns["tap"] = DoorwayVerified();
@@ -74,8 +76,11 @@ TEST(GlovePatternsConfig, RefusesPatternsTheGloveCannotPlay) {
   const ConfigLoad load = ParseConfig(text, "g.json", Config{});
   std::string all;
   for (const auto& e : load.errors) all += e + "\n";
-  EXPECT_NE(all.find("glove_patterns.bad.frames[0].tactors[4]: 300 is not an intensity"), std::string::npos) << all;
-  EXPECT_NE(all.find("glove_patterns.short.frames[0].tactors: expected 9"), std::string::npos) << all;
+  EXPECT_NE(all.find("glove_patterns.bad.frames[0].tactors[4]: 300 is not an intensity"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("glove_patterns.short.frames[0].tactors: expected 9"), std::string::npos)
+      << all;
   EXPECT_FALSE(load.config);
 }
 
@@ -90,7 +95,10 @@ double MeanOf(const protocol::GloveFrame& f, int (*axis)(int)) {
 }
 
 TEST(GlovePatterns, DirectionSweepsMoveTowardsTheirDirection) {
-  struct Case { Direction d; int drow, dcol; };  // the sign of the movement per step
+  struct Case {
+    Direction d;
+    int drow, dcol;
+  };  // the sign of the movement per step
   for (const Case& c : {Case{Direction::kAhead, -1, 0}, Case{Direction::kLeft, 0, -1},
                         Case{Direction::kRight, 0, 1}, Case{Direction::kAheadLeft, -1, -1},
                         Case{Direction::kAheadRight, -1, 1}, Case{Direction::kBehindLeft, 1, -1},
@@ -119,11 +127,11 @@ TEST(GlovePatterns, PulsesQuickenAsTheDoorwayNears) {
 }
 
 TEST(GlovePatterns, ObstaclesUseTheOuterTactorTowardsThem) {
-  EXPECT_EQ(OuterTactorForBearing(0), 1);      // ahead: top middle
-  EXPECT_EQ(OuterTactorForBearing(90), 3);     // left: middle left
-  EXPECT_EQ(OuterTactorForBearing(-90), 5);    // right
-  EXPECT_EQ(OuterTactorForBearing(180), 7);    // behind
-  EXPECT_EQ(OuterTactorForBearing(45), 0);     // ahead-left corner
+  EXPECT_EQ(OuterTactorForBearing(0), 1);    // ahead: top middle
+  EXPECT_EQ(OuterTactorForBearing(90), 3);   // left: middle left
+  EXPECT_EQ(OuterTactorForBearing(-90), 5);  // right
+  EXPECT_EQ(OuterTactorForBearing(180), 7);  // behind
+  EXPECT_EQ(OuterTactorForBearing(45), 0);   // ahead-left corner
   EXPECT_EQ(OuterTactorForBearing(-45), 2);
   EXPECT_EQ(OuterTactorForBearing(-160), 7);
   for (int b = -180; b <= 180; b += 15) EXPECT_NE(OuterTactorForBearing(b), 4);  // never the centre

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "core/metrics/set_metrics.h"
-#include "core/param_table.h"
+#include "core/params/param_table.h"
 
 namespace lintel {
 namespace {
@@ -64,7 +64,8 @@ class RealCorridor : public ::testing::Test {
     const char* video = std::getenv("LINTEL_CORRIDOR_VIDEO");
     labels_ = std::string(LINTEL_SHARED_DATA_DIR) + "/corridor-c270_2/labels-dev.jsonl";
     if (!video || !fs::is_regular_file(video) || !fs::is_regular_file(labels_))
-      GTEST_SKIP() << "SKIPPED: set LINTEL_CORRIDOR_VIDEO to c270_2.mp4 (and have " << labels_ << ")";
+      GTEST_SKIP() << "SKIPPED: set LINTEL_CORRIDOR_VIDEO to c270_2.mp4 (and have " << labels_
+                   << ")";
     video_ = video;
   }
   SetMetrics Evaluate(Preset preset) {
@@ -80,8 +81,8 @@ class RealCorridor : public ::testing::Test {
 
 TEST_F(RealCorridor, DefaultFindsSevenInTenNearDoorsAtUnderAThirdOfAFalsePositivePerFrame) {
   const SetMetrics s = Evaluate(Preset::kDefault);
-  std::printf("real corridor, frames 0-239: recall %.3f (%d of %d), %.3f false positives/frame\n", s.Recall(),
-              s.true_positives, s.doors, s.FalsePositivesPerItem());
+  std::printf("real corridor, frames 0-239: recall %.3f (%d of %d), %.3f false positives/frame\n",
+              s.Recall(), s.true_positives, s.doors, s.FalsePositivesPerItem());
   EXPECT_EQ(s.doors, 41);
   EXPECT_GE(s.Recall(), 0.70);
   EXPECT_LE(s.FalsePositivesPerItem(), 0.30);

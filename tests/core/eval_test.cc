@@ -1,12 +1,13 @@
 // YOLO labels and the matching rule.
-#include "core/eval.h"
-#include "core/metrics/set_metrics.h"
+#include "core/eval/eval.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+
+#include "core/metrics/set_metrics.h"
 
 namespace lintel {
 namespace {
@@ -57,9 +58,8 @@ TEST(ScoreImage, OneDetectionPerDoorAndHardNegatives) {
   // The totals over both images, as eval and the metrics panel count them.
   LabelledItem item;
   item.labels = labels;
-  const SetMetrics sum = Summarise({ScoreItem(item, dets, {0.9f, 0.8f, 0.7f, 0.6f}, {}),
-                                    ScoreItem(item, {}, {}, {})},
-                                   {0, 1});
+  const SetMetrics sum = Summarise(
+      {ScoreItem(item, dets, {0.9f, 0.8f, 0.7f, 0.6f}, {}), ScoreItem(item, {}, {}, {})}, {0, 1});
   EXPECT_DOUBLE_EQ(sum.Recall(), 0.5);
   EXPECT_DOUBLE_EQ(sum.Precision(), 0.25);
   EXPECT_DOUBLE_EQ(sum.FalsePositivesPerItem(), 1.5);

@@ -1,6 +1,6 @@
 // Exact random access over real videos (OpenCV's FFmpeg backend) with a cache too small to
 // hold them, so that stepping back must seek: every frame equals the sequentially decoded one.
-#include "core/frame_cache.h"
+#include "core/sources/frame_cache.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,5 +1,5 @@
 // Frame sources: video through OpenCV's FFmpeg backend, image folders, bad inputs.
-#include "core/frame_source.h"
+#include "core/sources/frame_source.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "core/sim_source.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel {
 namespace {

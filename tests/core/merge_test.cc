@@ -1,9 +1,9 @@
 // Merge rules: the thesis's cases (and defects) and the collinear replacements.
 #include <gtest/gtest.h>
 
-#include "core/collinear_merge.h"
-#include "core/thesis_seq.h"
-#include "core/thesis_stages.h"
+#include "core/detect/collinear_merge.h"
+#include "core/detect/thesis_seq.h"
+#include "core/detect/thesis_stages.h"
 
 namespace lintel {
 namespace {

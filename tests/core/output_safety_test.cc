@@ -14,9 +14,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "core/atomic_file.h"
-#include "core/config.h"
-#include "core/image_file.h"
+#include "core/config/config.h"
+#include "core/sources/image_file.h"
+#include "core/util/atomic_file.h"
 #include "core/util/json_read.h"
 
 namespace lintel {
@@ -34,8 +34,9 @@ std::string Slurp(const fs::path& p) {
 class OutputSafety : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lintel_out_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("lintel_out_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override {
@@ -61,7 +62,8 @@ class OutputSafety : public ::testing::Test {
 
 TEST_F(OutputSafety, ACharacterDeviceStaysADevice) {
   const fs::path node = dir_ / "null";
-  if (::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0) GTEST_SKIP() << "SKIPPED: mknod needs root";
+  if (::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0)
+    GTEST_SKIP() << "SKIPPED: mknod needs root";
   std::string error;
   EXPECT_TRUE(WriteFileAtomically(node.string(), "{}\n", &error)) << error;
   OutputFile out;
@@ -136,7 +138,8 @@ TEST_F(OutputSafety, AFullFilesystemFailsTheWriteAndKeepsTheOldFile) {
   EXPECT_FALSE(SaveConfigFile(target, config, &error));
   EXPECT_EQ(Slurp(target), old);
   size_t temporaries = 0;
-  for (const auto& e : fs::directory_iterator(full_)) temporaries += e.path().filename().string().rfind(".old.txt.tmp", 0) == 0;
+  for (const auto& e : fs::directory_iterator(full_))
+    temporaries += e.path().filename().string().rfind(".old.txt.tmp", 0) == 0;
   EXPECT_EQ(temporaries, 0u);
 }
 
@@ -146,15 +149,18 @@ TEST(StrictJson, OverflowDuplicatesAndPositionsAreErrorsNotExceptions) {
   EXPECT_NE(error.find("number overflow"), std::string::npos) << error;
   EXPECT_FALSE(ParseJsonStrict("{\"a\": 1,\n \"b\": {\"c\": 2, \"c\": 3}}", &error));
   EXPECT_NE(error.find("\"c\" is given twice"), std::string::npos) << error;
-  EXPECT_TRUE(ParseJsonStrict(R"({"c": 1, "d": {"c": 2}})", &error)) << "the same key in two objects is fine";
+  EXPECT_TRUE(ParseJsonStrict(R"({"c": 1, "d": {"c": 2}})", &error))
+      << "the same key in two objects is fine";
   EXPECT_FALSE(ParseJsonStrict("{\n  \"a\": ,\n}", &error));
   EXPECT_NE(error.find("line 2, column"), std::string::npos) << error;
   // Through the config reader: a clear refusal with the file's name, not an internal error.
-  const ConfigLoad load = ParseConfig(R"({"lintel_config_version": 1, "params": {"vertical": {"edge_threshold": 1e309}}})",
-                                      "big.json", Config{});
+  const ConfigLoad load = ParseConfig(
+      R"({"lintel_config_version": 1, "params": {"vertical": {"edge_threshold": 1e309}}})",
+      "big.json", Config{});
   EXPECT_FALSE(load.config);
   ASSERT_FALSE(load.errors.empty());
-  EXPECT_NE(load.errors[0].find("big.json: not valid JSON: number overflow"), std::string::npos) << load.errors[0];
+  EXPECT_NE(load.errors[0].find("big.json: not valid JSON: number overflow"), std::string::npos)
+      << load.errors[0];
 }
 
 TEST(StrictJson, ReadsAreBounded) {
@@ -174,7 +180,8 @@ TEST_F(OutputSafety, AnImageHeaderClaimingTooManyPixelsIsRefusedBeforeDecoding) 
   std::vector<uchar> png;
   cv::imencode(".png", cv::Mat(6, 8, CV_8UC3, cv::Scalar(1, 2, 3)), png);
   const fs::path ok = dir_ / "ok.png", liar = dir_ / "liar.png";
-  std::ofstream(ok, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  std::ofstream(ok, std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   EXPECT_EQ(ImageHeaderSize(ok.string()), cv::Size(8, 6));
   for (int i : {16, 20}) {
     png[size_t(i)] = 0;
@@ -182,7 +189,8 @@ TEST_F(OutputSafety, AnImageHeaderClaimingTooManyPixelsIsRefusedBeforeDecoding) 
     png[size_t(i) + 2] = 0xEA;
     png[size_t(i) + 3] = 0x60;
   }
-  std::ofstream(liar, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  std::ofstream(liar, std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   EXPECT_EQ(ImageHeaderSize(liar.string()), cv::Size(60000, 60000));
   std::string error;
   EXPECT_TRUE(ReadImageFile(liar.string(), &error).empty());
@@ -193,7 +201,8 @@ TEST_F(OutputSafety, AnImageHeaderClaimingTooManyPixelsIsRefusedBeforeDecoding) 
   std::vector<uchar> jpg;
   cv::imencode(".jpg", cv::Mat(30, 40, CV_8UC3, cv::Scalar(9, 9, 9)), jpg);
   const fs::path j = dir_ / "a.jpg";
-  std::ofstream(j, std::ios::binary).write(reinterpret_cast<const char*>(jpg.data()), std::streamsize(jpg.size()));
+  std::ofstream(j, std::ios::binary)
+      .write(reinterpret_cast<const char*>(jpg.data()), std::streamsize(jpg.size()));
   EXPECT_EQ(ImageHeaderSize(j.string()), cv::Size(40, 30));
 }
 

@@ -1,5 +1,5 @@
 // The parameter table: defaults, presets, ranges, suggestions.
-#include "core/param_table.h"
+#include "core/params/param_table.h"
 
 #include <gtest/gtest.h>
 

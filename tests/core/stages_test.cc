@@ -3,13 +3,13 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/chain_segments.h"
-#include "core/edges.h"
-#include "core/param_table.h"
-#include "core/pipeline.h"
-#include "core/preprocess.h"
-#include "core/result_json.h"
-#include "tests/core/test_scenes.h"
+#include "core/detect/chain_segments.h"
+#include "core/detect/edges.h"
+#include "core/detect/pipeline.h"
+#include "core/detect/preprocess.h"
+#include "core/detect/result_json.h"
+#include "core/params/param_table.h"
+#include "tests/support/test_scenes.h"
 
 namespace lintel {
 namespace {

@@ -1,20 +1,19 @@
-// Video labels (core/video_labels.h): the real corridor's format read and written back, every
+// Video labels (core/eval/video_labels.h): the real corridor's format read and written back, every
 // kind of bad line named with its line number and nothing loaded from a bad file; per-frame
-// scoring; and the leaf cue (core/leaf_match.h) on drawn side doors.
-#include "core/video_labels.h"
+// scoring; and the leaf cue (core/detect/leaf_match.h) on drawn side doors.
+#include "core/eval/video_labels.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-
 #include <opencv2/imgproc.hpp>
 
-#include "core/label_edit.h"
-#include "core/leaf_match.h"
-#include "core/param_table.h"
-#include "core/pipeline.h"
-#include "core/result_json.h"
+#include "core/detect/leaf_match.h"
+#include "core/detect/pipeline.h"
+#include "core/detect/result_json.h"
+#include "core/eval/label_edit.h"
+#include "core/params/param_table.h"
 
 namespace lintel {
 namespace {
@@ -53,11 +52,14 @@ TEST(VideoLabels, ABadLineIsNamedAndNothingIsLoaded) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"{\"frame\": 3, \"doors\": [}", "dev.jsonl:2: not valid JSON"},
       {"{\"frame\": 3, \"dors\": []}", "dev.jsonl:2: unknown key \"dors\""},
-      {"{\"frame\": 3, \"doors\": [{\"bbox\": [10, 10, 5, 40]}]}", "dev.jsonl:2: doors[0]: bbox has x1 < x0"},
+      {"{\"frame\": 3, \"doors\": [{\"bbox\": [10, 10, 5, 40]}]}",
+       "dev.jsonl:2: doors[0]: bbox has x1 < x0"},
       {"{\"frame\": 3, \"doors\": [{\"bbox\": [1, 2, 3]}]}", "dev.jsonl:2: doors[0]: bbox must be"},
       {"{\"frame\": 3, \"doors\": [{\"bbox\": [1, 2, 3, 4.5]}]}", "whole pixels"},
-      {"{\"frame\": 3, \"doors\": [{\"bbox\": [1, 2, 3, 4], \"visible\": \"most\"}]}", "full or partial"},
-      {"{\"frame\": 3, \"distractors\": [{\"bbox\": [1, 2, 3, 4]}]}", "dev.jsonl:2: distractors[0]"},
+      {"{\"frame\": 3, \"doors\": [{\"bbox\": [1, 2, 3, 4], \"visible\": \"most\"}]}",
+       "full or partial"},
+      {"{\"frame\": 3, \"distractors\": [{\"bbox\": [1, 2, 3, 4]}]}",
+       "dev.jsonl:2: distractors[0]"},
       {"{\"frame\": 0, \"doors\": []}", "dev.jsonl:2: frame 0 after frame 0: lines must be sorted"},
       {"{\"frame\": -1}", "\"frame\" must be a whole number"},
       {"{\"frame\": 1e309}", "number overflow"},
@@ -112,7 +114,8 @@ TEST(LeafMatch, FindsASideDoorWithNoLintelThatTheThesisMisses) {
   const cv::Mat door = SideDoor(true);
   const FrameResult found = DetectDoorways(door, MakePreset(Preset::kDefault));
   ASSERT_FALSE(found.doors.empty());
-  const cv::Rect2f box(found.doors[0].bbox.x * 2, found.doors[0].bbox.y * 2, found.doors[0].bbox.width * 2,
+  const cv::Rect2f box(found.doors[0].bbox.x * 2, found.doors[0].bbox.y * 2,
+                       found.doors[0].bbox.width * 2,
                        found.doors[0].bbox.height * 2);  // working px -> frame px
   EXPECT_NEAR(box.x, 300, 8);
   EXPECT_NEAR(box.x + box.width, 350, 8);
@@ -140,7 +143,10 @@ TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
     o.horizon_row = horizon_row;
     cv::Mat integral;
     cv::integral(w, integral, CV_64F);
-    return FindLeaves(integral, {{{150, float(bottom)}, {150, float(top)}}, {{170, float(bottom)}, {170, float(top)}}}, o)
+    return FindLeaves(integral,
+                      {{{150, float(bottom)}, {150, float(top)}},
+                       {{170, float(bottom)}, {170, float(top)}}},
+                      o)
         .size();
   };
   EXPECT_EQ(leaves(20, 220, 50, 120), 1u);
@@ -155,7 +161,8 @@ TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
     cv::integral(w, integral, CV_64F);
     LeafOptions o;
     o.horizon_row = 120;
-    EXPECT_TRUE(FindLeaves(integral, {{{150, 220}, {150, 20}}, {{210, 220}, {210, 20}}}, o).empty());
+    EXPECT_TRUE(
+        FindLeaves(integral, {{{150, 220}, {150, 20}}, {{210, 220}, {210, 20}}}, o).empty());
   }
   // A dark strip between the wall and something darker still (a picture's frame, a casing):
   // darker than the wall on one side, brighter than the other, so not a leaf.
@@ -167,7 +174,8 @@ TEST(LeafMatch, ALeafLikeTheWallOrAboveTheHorizonIsNotADoor) {
     cv::integral(w, integral, CV_64F);
     LeafOptions o;
     o.horizon_row = 120;
-    EXPECT_TRUE(FindLeaves(integral, {{{150, 220}, {150, 20}}, {{180, 220}, {180, 20}}}, o).empty());
+    EXPECT_TRUE(
+        FindLeaves(integral, {{{150, 220}, {150, 20}}, {{180, 220}, {180, 20}}}, o).empty());
   }
   // The measured levels themselves.
   cv::Mat working(240, 320, CV_8U, cv::Scalar(200));
@@ -193,7 +201,8 @@ TEST(LabelEdit, HitsTheEdgeGrabbedAndTheSmallestBoxInside) {
   EXPECT_EQ(HitLabel(f, {160, 160}, 3), (LabelHit{LabelHit::Kind::kDoor, 1, 0}));
   EXPECT_EQ(HitLabel(f, {120, 250}, 3), (LabelHit{LabelHit::Kind::kDoor, 0, 0}));
   EXPECT_EQ(HitLabel(f, {301, 250}, 3), (LabelHit{LabelHit::Kind::kDoor, 0, LabelHit::kRight}));
-  EXPECT_EQ(HitLabel(f, {99, 399}, 3), (LabelHit{LabelHit::Kind::kDoor, 0, LabelHit::kLeft | LabelHit::kBottom}));
+  EXPECT_EQ(HitLabel(f, {99, 399}, 3),
+            (LabelHit{LabelHit::Kind::kDoor, 0, LabelHit::kLeft | LabelHit::kBottom}));
   EXPECT_EQ(HitLabel(f, {420, 120}, 3), (LabelHit{LabelHit::Kind::kDistractor, 0, 0}));
   EXPECT_EQ(HitLabel(f, {50, 50}, 3).kind, LabelHit::Kind::kNone);
   EXPECT_TRUE(ProposeDoor({0, 0, 10, 150}).near);
@@ -220,8 +229,10 @@ TEST(LabelEdit, YoloRoundTripAndWhatItCannotHold) {
   std::string error;
   const auto text = ToYoloText(f, {1000, 800}, &error);
   ASSERT_TRUE(text) << error;
-  EXPECT_EQ(*text, "0 0.200000 0.312500 0.200000 0.500000\n2 0.030000 0.062500 0.040000 0.100000\n");
-  const std::string path = (std::filesystem::temp_directory_path() / "lintel_label_edit_yolo.txt").string();
+  EXPECT_EQ(*text,
+            "0 0.200000 0.312500 0.200000 0.500000\n2 0.030000 0.062500 0.040000 0.100000\n");
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "lintel_label_edit_yolo.txt").string();
   std::ofstream(path) << *text;
   const auto boxes = LoadYoloLabels(path, {1000, 800}, &error);
   ASSERT_TRUE(boxes) << error;
@@ -253,7 +264,8 @@ TEST(LabelEdit, ALabelSetKnowsLabelledFramesAndSavesAtomically) {
   EXPECT_EQ(set.Previous(30), 10);
   EXPECT_FALSE(set.Previous(10));
   EXPECT_EQ(set.Next(15), 30);
-  const std::string path = (std::filesystem::temp_directory_path() / "lintel_label_set.jsonl").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "lintel_label_set.jsonl").string();
   std::string error;
   ASSERT_TRUE(set.SaveJsonl(path, &error)) << error;
   const auto back = LabelSet::LoadJsonl(path, &error);

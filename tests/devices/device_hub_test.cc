@@ -1,14 +1,15 @@
 // The GUI's device layer (Qt SerialPort) end to end over real pseudo-terminals against the
 // simulated controller and glove: commands reach the servo, the interlocks act on their
 // own, an unplug is noticed and the link comes back by itself, line noise is counted.
+#include "app/devices/device_hub.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <filesystem>
-#include <unistd.h>
 
-#include "app/devices/device_hub.h"
 #include "app/devices/qt_serial_transport.h"
 #include "app/devices/serial_ports.h"
 #include "core/devices/glove_patterns.h"
@@ -40,7 +41,8 @@ class DeviceHubTest : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     std::string error;
-    server_ = sim::DeviceServer::Start({dir_.string(), *sim::BuiltinScene("corridor"), {}, ""}, &error);
+    server_ =
+        sim::DeviceServer::Start({dir_.string(), *sim::BuiltinScene("corridor"), {}, ""}, &error);
     ASSERT_TRUE(server_) << error;
   }
   void TearDown() override {
@@ -56,7 +58,8 @@ class DeviceHubTest : public ::testing::Test {
 TEST_F(DeviceHubTest, APanCommandMovesTheSimulatedServo) {
   DeviceHub hub({});
   hub.ConnectController(Controller());
-  ASSERT_EQ(hub.controller_link().status, LinkStatus::kConnected) << hub.controller_link().message.toStdString();
+  ASSERT_EQ(hub.controller_link().status, LinkStatus::kConnected)
+      << hub.controller_link().message.toStdString();
   hub.controller().SetPan(220);
   ASSERT_TRUE(Until([&] { return hub.controller().state().pan == std::optional<int>(220); }, 5));
   EXPECT_NEAR(server_->Rig().pan_deg, 40, 0.5);  // protocol 220 = 40 deg left of ahead
@@ -93,7 +96,8 @@ TEST_F(DeviceHubTest, AnUnpluggedControllerIsNoticedAndReconnectsByItself) {
   ASSERT_TRUE(server_->Replug(&error)) << error;  // a new pty behind the same name
   ASSERT_TRUE(Until([&] { return hub.controller_link().status == LinkStatus::kConnected; }, 5));
   EXPECT_EQ(hub.controller_link().reconnects, 1);
-  ASSERT_TRUE(Until([&] { return hub.controller().state().laser == std::optional<bool>(false); }, 3));
+  ASSERT_TRUE(
+      Until([&] { return hub.controller().state().laser == std::optional<bool>(false); }, 3));
   hub.controller().SetTilt(100);
   EXPECT_TRUE(Until([&] { return hub.controller().state().tilt == std::optional<int>(100); }, 5));
 }
@@ -128,7 +132,8 @@ TEST_F(DeviceHubTest, AMissingDeviceIsWaitedForAndPickedUpWhenItAppears) {
   DeviceHub hub({});
   hub.ConnectController(Controller());
   EXPECT_EQ(hub.controller_link().status, LinkStatus::kSearching);
-  EXPECT_TRUE(hub.controller_link().message.contains("not present")) << hub.controller_link().message.toStdString();
+  EXPECT_TRUE(hub.controller_link().message.contains("not present"))
+      << hub.controller_link().message.toStdString();
   std::string error;
   ASSERT_TRUE(server_->Replug(&error));
   EXPECT_TRUE(Until([&] { return hub.controller_link().status == LinkStatus::kConnected; }, 5));

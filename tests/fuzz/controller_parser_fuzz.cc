@@ -25,7 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::vector<StreamParser::Event> back;
     const auto bytes = lintel::protocol::Encode(e.packet);
     again.Feed(bytes, &back);
-    if (back.size() != 1 || back[0].kind != StreamParser::Event::Kind::kPacket || !(back[0].packet == e.packet))
+    if (back.size() != 1 || back[0].kind != StreamParser::Event::Kind::kPacket ||
+        !(back[0].packet == e.packet))
       std::abort();
     (void)lintel::protocol::Describe(e.packet);
   }

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/loop/recording.h"
+#include "core/record/recording.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = "/tmp/lintel_rec_fuzz_" + std::to_string(::getpid()) + ".rec";

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/video_labels.h"
+#include "core/eval/video_labels.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -17,6 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto again = lintel::ParseVideoLabels(lintel::VideoLabelsToJsonl(*labels), "again", &error);
   if (!again || again->size() != labels->size()) std::abort();
   for (size_t i = 0; i < labels->size(); ++i)
-    if ((*again)[i].frame != (*labels)[i].frame || (*again)[i].doors.size() != (*labels)[i].doors.size()) std::abort();
+    if ((*again)[i].frame != (*labels)[i].frame ||
+        (*again)[i].doors.size() != (*labels)[i].doors.size())
+      std::abort();
   return 0;
 }

@@ -3,7 +3,7 @@
 function(lintel_add_gui_test name timeout)
   add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
-  target_link_libraries(${name} PRIVATE lintel_gui_lib Qt6::Test opencv_imgcodecs opencv_videoio)
+  target_link_libraries(${name} PRIVATE lintel_gui lintel_test_support lintel_test_support_qt Qt6::Test opencv_imgcodecs opencv_videoio)
   target_compile_definitions(${name} PRIVATE LINTEL_BINARY_PATH="$<TARGET_FILE:lintel>"
                              LINTEL_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
   lintel_set_common(${name})
@@ -14,14 +14,14 @@ function(lintel_add_gui_test name timeout)
 endfunction()
 
 # The real main window, its worker thread and the runner.
-lintel_add_gui_test(lintel_gui_tests 300 main_window_test.cc ../core/test_scenes.cc)
+lintel_add_gui_test(lintel_gui_tests 300 main_window_test.cc)
 # The device panels against the simulated controller and glove on pseudo-terminals.
 lintel_add_gui_test(lintel_devices_gui_tests 120 devices_window_test.cc)
 # Run mode: the runner followed live, a recording stepped through.
 lintel_add_gui_test(lintel_run_gui_tests 180 run_window_test.cc)
 # The metrics panel against `eval`, its restart on a parameter change, and the tune dialog.
-lintel_add_gui_test(lintel_metrics_gui_tests 300 metrics_panel_test.cc ../core/test_scenes.cc)
+lintel_add_gui_test(lintel_metrics_gui_tests 300 metrics_panel_test.cc)
 # The labelling mode: real mouse events on the panes, undo, save and reload, YOLO for folders.
-lintel_add_gui_test(lintel_label_gui_tests 180 label_mode_test.cc ../core/test_scenes.cc)
+lintel_add_gui_test(lintel_label_gui_tests 180 label_mode_test.cc)
 # The rig over ptys: calibration captured from laser pairs, the laser pairs mode.
 lintel_add_gui_test(lintel_rig_gui_tests 240 rig_test.cc)

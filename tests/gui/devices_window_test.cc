@@ -38,7 +38,8 @@ std::vector<camera::ControlInfo> VividControls() {
   return camera::ControlsFromJson(f.readAll().toStdString(), &error);
 }
 
-const camera::ControlInfo* Find(const std::vector<camera::ControlInfo>& cs, const std::string& key) {
+const camera::ControlInfo* Find(const std::vector<camera::ControlInfo>& cs,
+                                const std::string& key) {
   for (const auto& c : cs)
     if (c.key == key) return &c;
   return nullptr;
@@ -81,7 +82,8 @@ class DevicesWindowTest : public QObject {
     c.devices.safety.laser_max_on_s = 0.5;
     window_->SetConfig(c, false);
     // Limits take effect on the next connect: reconnect to the simulated controller.
-    window_->hub()->ConnectController({window_->simulated_dir().toStdString() + "/controller", 115200});
+    window_->hub()->ConnectController(
+        {window_->simulated_dir().toStdString() + "/controller", 115200});
     QTRY_COMPARE(window_->hub()->controller_link().status, LinkStatus::kConnected);
     auto* laser = window_->findChild<QPushButton*>("laser");
     auto* time = window_->findChild<QProgressBar*>("laser-time");
@@ -113,7 +115,8 @@ class DevicesWindowTest : public QObject {
     const uint64_t before = window_->hub()->controller().log_serial();
     auto laser_on_sent = [&] {
       const auto& log = window_->hub()->controller().log();
-      const uint64_t fresh = std::min<uint64_t>(window_->hub()->controller().log_serial() - before, log.size());
+      const uint64_t fresh =
+          std::min<uint64_t>(window_->hub()->controller().log_serial() - before, log.size());
       for (size_t i = log.size() - fresh; i < log.size(); ++i)
         if (log[i].sent && log[i].packet == protocol::Laser(true)) return true;
       return false;
@@ -126,7 +129,8 @@ class DevicesWindowTest : public QObject {
       ++tried;
       QTest::keyClick(w, Qt::Key_Space);
       QTest::keyClick(w, Qt::Key_Return);
-      QVERIFY2(!window_->hub()->controller().laser_commanded(), qPrintable(w->objectName() + " " + w->metaObject()->className()));
+      QVERIFY2(!window_->hub()->controller().laser_commanded(),
+               qPrintable(w->objectName() + " " + w->metaObject()->className()));
     }
     QVERIFY(tried > 3);
     QVERIFY(!laser_on_sent());
@@ -237,7 +241,8 @@ class DevicesWindowTest : public QObject {
     const uint32_t gain = Find(controls, "gain")->id;
     panel->ApplyEvent({.id = gain, .flags_changed = true, .inactive = false});
     QVERIFY(panel->Editor("gain")->isEnabled());
-    panel->ApplyEvent({.id = Find(controls, "brightness")->id, .value_changed = true, .value = 200});
+    panel->ApplyEvent(
+        {.id = Find(controls, "brightness")->id, .value_changed = true, .value = 200});
     QCOMPARE(qobject_cast<QSlider*>(panel->Editor("brightness"))->value(), 200);
     // A user's edit goes out with its control id.
     QSignalSpy edited(panel, &CameraPanel::controlEdited);
@@ -249,7 +254,8 @@ class DevicesWindowTest : public QObject {
       window_->ShowTab("camera");
       window_->show();
       QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-      window_->grab().save(qEnvironmentVariable("LINTEL_SCREENSHOT_DIR") + "/gui-devices-camera.png");
+      window_->grab().save(qEnvironmentVariable("LINTEL_SCREENSHOT_DIR") +
+                           "/gui-devices-camera.png");
     }
   }
 
@@ -269,10 +275,12 @@ class DevicesWindowTest : public QObject {
     QVERIFY(load.config);
     QVERIFY(load.config->glove_patterns.count(mine.toStdString()));
     // The simulated ports were connected through the picker's choice.
-    d->controller_panel()->port_picker()->SetChoice({d->simulated_dir().toStdString() + "/controller", 57600});
+    d->controller_panel()->port_picker()->SetChoice(
+        {d->simulated_dir().toStdString() + "/controller", 57600});
     emit d->controller_panel()->port_picker()->disconnectRequested();
     QTRY_COMPARE(d->hub()->controller_link().status, LinkStatus::kOff);
-    emit d->controller_panel()->port_picker()->connectRequested(d->controller_panel()->port_picker()->choice());
+    emit d->controller_panel()->port_picker()->connectRequested(
+        d->controller_panel()->port_picker()->choice());
     QVERIFY2(w.SaveConfig(path, &error), qPrintable(error));
     const ConfigLoad again = LoadConfigFile(path.toStdString(), Config{});
     QVERIFY(again.config && again.config->devices.controller);

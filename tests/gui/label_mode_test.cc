@@ -3,40 +3,33 @@
 // visible, a candidate turned into a label, copy of the previous labelled frame, save and
 // reload (JSON lines for a video, YOLO for a folder), and the metrics scoring what was saved.
 // And the bench's Record button: what a live source showed, opened again as a source.
+#include "app/gui/label_mode.h"
+
 #include <QAction>
-#include <QToolButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QtTest>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "app/gui/label_mode.h"
 #include "app/gui/main_window.h"
 #include "app/gui/metrics_panel.h"
-#include "core/eval.h"
-#include "core/loop/recording.h"
-#include "core/video_labels.h"
-#include "tests/core/test_scenes.h"
+#include "core/eval/eval.h"
+#include "core/eval/video_labels.h"
+#include "core/record/recording.h"
+#include "tests/support/qt/qt_sandbox.h"
+#include "tests/support/test_scenes.h"
 #include "widgets/image_view.h"
 
 using namespace lintel;
 
 namespace {
 
-template <typename Pred>
-bool WaitFor(Pred done, int timeout_ms = 60000) {
-  QElapsedTimer t;
-  t.start();
-  while (t.elapsed() < timeout_ms) {
-    if (done()) return true;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return done();
-}
+using lintel::test::WaitFor;
 
 bool ShowFrame(MainWindow& w, int frame) {
   w.GoToFrame(frame);
@@ -46,7 +39,8 @@ bool ShowFrame(MainWindow& w, int frame) {
 // The widget point over frame point `f` (the inverse of ImageView::ToFrame, which is affine).
 QPoint At(ImageView* pane, QPointF f) {
   const QPointF o = pane->ToFrame({0, 0}), u = pane->ToFrame({1, 1});
-  return QPoint(int(std::lround((f.x() - o.x()) / (u.x() - o.x()))), int(std::lround((f.y() - o.y()) / (u.y() - o.y()))));
+  return QPoint(int(std::lround((f.x() - o.x()) / (u.x() - o.x()))),
+                int(std::lround((f.y() - o.y()) / (u.y() - o.y()))));
 }
 
 void Drag(ImageView* pane, QPointF from, QPointF to, Qt::KeyboardModifiers mods = {}) {
@@ -70,9 +64,10 @@ QAction* UndoAction(MainWindow& w) {
 
 // An MJPEG video of `frames` drawn doorways, jambs at x0 + step * i and x1 + step * i.
 void WriteDoorVideo(const QString& path, int frames, int x0, int x1, int step) {
-  cv::VideoWriter out(path.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
-                      cv::Size(640, 480));
-  for (int i = 0; i < frames; ++i) out.write(test::DrawDoor(x0 + step * i, x1 + step * i, 90, 440).frame);
+  cv::VideoWriter out(path.toStdString(), cv::CAP_FFMPEG,
+                      cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15, cv::Size(640, 480));
+  for (int i = 0; i < frames; ++i)
+    out.write(test::DrawDoor(x0 + step * i, x1 + step * i, 90, 440).frame);
 }
 
 // One pane pixel is a frame pixel or more; boxes land within a couple of them.
@@ -93,11 +88,7 @@ class LabelModeTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    qputenv("XDG_CONFIG_HOME", dir_.filePath("config").toUtf8());
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("lintel-tests");
-    QCoreApplication::setApplicationName("lintel-label-tests");
-    QSettings().clear();
+    test::EnterQtSandbox(dir_);
   }
 
   void drawEditUndoSaveReloadOnAVideo() {
@@ -128,7 +119,8 @@ class LabelModeTest : public QObject {
     Drag(original, {60, 40}, {120, 300});
     QCOMPARE(int(m->current().doors.size()), 1);
     cv::Rect2f b = m->current().doors[0].box;
-    QVERIFY2(std::abs(b.x - 60) < kPx && std::abs(b.y - 40) < kPx, "the box starts where the drag did");
+    QVERIFY2(std::abs(b.x - 60) < kPx && std::abs(b.y - 40) < kPx,
+             "the box starts where the drag did");
     QVERIFY(std::abs(b.x + b.width - 1 - 120) < kPx && std::abs(b.y + b.height - 1 - 300) < kPx);
     QVERIFY(m->current().doors[0].near);
     QVERIFY(m->current().doors[0].full);
@@ -179,7 +171,8 @@ class LabelModeTest : public QObject {
     const double k = w.shown()->result.working_to_frame;
     const cv::Rect2f c = w.shown()->result.doors[0].bbox;
     const cv::Rect2f want(float(c.x * k), float(c.y * k), float(c.width * k), float(c.height * k));
-    QTest::mouseClick(doors, Qt::LeftButton, Qt::ControlModifier, At(doors, {want.x + want.width / 2, want.y + want.height / 2}));
+    QTest::mouseClick(doors, Qt::LeftButton, Qt::ControlModifier,
+                      At(doors, {want.x + want.width / 2, want.y + want.height / 2}));
     QCOMPARE(int(m->current().doors.size()), 1);
     QVERIFY(std::abs(m->current().doors[0].box.x - want.x) < 0.5f);
     QVERIFY(std::abs(m->current().doors[0].box.height - want.height) < 0.5f);
@@ -215,7 +208,8 @@ class LabelModeTest : public QObject {
     QVERIFY(!(*read)[0].doors[1].full && (*read)[0].doors[1].near);
     QCOMPARE((*read)[1].frame, 3);
     MetricsPanel* panel = w.metrics_panel();
-    QVERIFY(WaitFor([&] { return panel->current() != nullptr && panel->current()->metrics.items == 2; }));
+    QVERIFY(WaitFor(
+        [&] { return panel->current() != nullptr && panel->current()->metrics.items == 2; }));
     QCOMPARE(panel->current()->metrics.doors, 2);  // the near, fully visible ones
 
     // Reload: a new window over the same video finds the file beside it.
@@ -261,7 +255,8 @@ class LabelModeTest : public QObject {
     const QString video = dir_.filePath("bad.avi");
     WriteDoorVideo(video, 3, 150, 330, 0);
     const QString labels = dir_.filePath("bad.jsonl");
-    std::ofstream(labels.toStdString()) << "{\"frame\": 0, \"doors\": []}\n{\"frame\": 1, \"doors\": [{\"bbox\": [1, 2]}]}\n";
+    std::ofstream(labels.toStdString())
+        << "{\"frame\": 0, \"doors\": []}\n{\"frame\": 1, \"doors\": [{\"bbox\": [1, 2]}]}\n";
     MainWindow w(Options());
     w.show();
     w.OpenSource(video);
@@ -292,16 +287,20 @@ class LabelModeTest : public QObject {
     Drag(w.panes()[0], {100, 50}, {200, 400});
     QCOMPARE(int(m->current().doors.size()), 1);
     const cv::Rect2f b = m->current().doors[0].box;
-    QVERIFY2(std::abs(b.x - 200) < 2 * kPx && std::abs(b.y - 100) < 2 * kPx, "source pixels: twice the frame's");
+    QVERIFY2(std::abs(b.x - 200) < 2 * kPx && std::abs(b.y - 100) < 2 * kPx,
+             "source pixels: twice the frame's");
     QString error;
     QVERIFY2(m->Save(&error), qPrintable(error));
     std::string why;
-    const auto yolo = LoadYoloLabels(dir_.filePath("photos/labels/p0.txt").toStdString(), cv::Size(1280, 960), &why);
+    const auto yolo = LoadYoloLabels(dir_.filePath("photos/labels/p0.txt").toStdString(),
+                                     cv::Size(1280, 960), &why);
     QVERIFY2(yolo.has_value(), why.c_str());
     QCOMPARE(int(yolo->size()), 1);
     QCOMPARE((*yolo)[0].cls, 0);
-    QVERIFY(std::abs((*yolo)[0].box.x - b.x) < 0.5f && std::abs((*yolo)[0].box.height - b.height) < 0.5f);
-    QVERIFY(!QFile::exists(dir_.filePath("photos/labels/p1.txt")));  // never labelled, never written
+    QVERIFY(std::abs((*yolo)[0].box.x - b.x) < 0.5f &&
+            std::abs((*yolo)[0].box.height - b.height) < 0.5f);
+    QVERIFY(
+        !QFile::exists(dir_.filePath("photos/labels/p1.txt")));  // never labelled, never written
     // A distractor type YOLO has no class for is refused, naming it; nothing is lost.
     MainWindow again(Options());
     again.show();
@@ -313,7 +312,9 @@ class LabelModeTest : public QObject {
     again.label_mode()->ReplaceCurrent(f, "test");
     QVERIFY(!again.label_mode()->Save(&error));
     QVERIFY2(error.contains("bulletin_board"), qPrintable(error));
-    QVERIFY(LoadYoloLabels(dir_.filePath("photos/labels/p0.txt").toStdString(), cv::Size(1280, 960), &why)->size() == 1);
+    QVERIFY(LoadYoloLabels(dir_.filePath("photos/labels/p0.txt").toStdString(), cv::Size(1280, 960),
+                           &why)
+                ->size() == 1);
   }
 
   void recordWhatIsShownAndStepItAsASource() {

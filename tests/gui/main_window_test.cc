@@ -1,38 +1,41 @@
 // The tuning bench as a user drives it, on the offscreen platform: sliders, undo, exact
 // stepping over a real video, config export checked against the runner, bad sources,
 // bookmarks checked by the runner, snapshots.
-#include "app/gui/devices_window.h"
-#include "widgets/image_view.h"
 #include "app/gui/main_window.h"
-#include "app/gui/run_window.h"
 
 #include <QCheckBox>
-#include <QDockWidget>
-#include <QLayout>
 #include <QDir>
-#include <QLineEdit>
-#include <QStyle>
-#include <QStyleOptionSlider>
+#include <QDockWidget>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
+#include <QLayout>
+#include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSpinBox>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <QSpinBox>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "app/gui/calibration_page.h"
+#include "app/gui/devices_window.h"
 #include "app/gui/export_dialog.h"
-#include "core/param_table.h"
-#include "core/result_json.h"
-#include "tests/core/test_scenes.h"
+#include "app/gui/run_window.h"
+#include "core/detect/result_json.h"
+#include "core/params/param_table.h"
+#include "core/util/guarded.h"
+#include "tests/support/qt/qt_sandbox.h"
+#include "tests/support/test_scenes.h"
+#include "widgets/image_view.h"
 #include "widgets/param_panel.h"
 
 using namespace lintel;
@@ -41,6 +44,8 @@ namespace {
 
 // Waits (running the event loop, not sleeping) until the window shows `frame` with nothing
 // pending.
+using lintel::test::WaitFor;
+
 bool WaitShown(MainWindow& w, int frame, int timeout_ms = 20000) {
   QElapsedTimer t;
   t.start();
@@ -75,18 +80,15 @@ class MainWindowTest : public QObject {
   MainWindowOptions Options() {
     MainWindowOptions o;
     o.restore_settings = false;
-    o.binary = LINTEL_BINARY_PATH;  // what the exported command names, as the real bench names itself
+    o.binary =
+        LINTEL_BINARY_PATH;  // what the exported command names, as the real bench names itself
     return o;
   }
 
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    qputenv("XDG_CONFIG_HOME", dir_.filePath("config").toUtf8());  // keep QSettings in the sandbox
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("lintel-tests");
-    QCoreApplication::setApplicationName("lintel-tests");
-    QSettings().clear();
+    test::EnterQtSandbox(dir_);
     door_image_ = dir_.filePath("door.png");
     QVERIFY(cv::imwrite(door_image_.toStdString(), test::DrawDoor().frame));
     // A video whose frames all differ (a moving door and the index as a bar code), MPEG-4
@@ -220,6 +222,34 @@ class MainWindowTest : public QObject {
     QVERIFY(w.isWindowModified());
   }
 
+  // A worker that throws shows its error and goes on: the window stays up (issue 16).
+  void anExceptionInTheWorkersIsShownAndTheBenchGoesOn() {
+    MainWindow w(Options());
+    w.show();
+    w.OpenSource("sim:corridor");
+    QVERIFY(WaitShown(w, 0));
+    ArmFault("pipeline worker");
+    w.GoToFrame(1);
+    auto* banner = w.findChild<QLabel*>("error-banner");
+    QVERIFY(banner);
+    QVERIFY(WaitFor([&] { return !banner->isHidden(); }));
+    QVERIFY2(banner->text().contains("pipeline worker: injected fault"),
+             qPrintable(banner->text()));
+    w.GoToFrame(2);  // the worker is still there
+    QVERIFY(WaitShown(w, 2));
+
+    CalibrationPage* page = w.calibration_page();
+    for (double d : {0.8, 1.6, 2.5, 3.6}) QVERIFY(page->Capture(d));
+    ArmFault("calibration fit");
+    page->Fit();
+    QVERIFY(WaitFor([&] { return page->message().contains("Fit failed"); }));
+    QVERIFY(page->message().contains("injected fault in the calibration fit"));
+    QSignalSpy fitted(page, &CalibrationPage::fitted);
+    page->Fit();  // and fits again
+    QVERIFY(fitted.wait(30000));
+    QVERIFY(page->report());
+  }
+
   void aDragOnTheOriginalPaneMarksTheCalibrationTarget() {
     MainWindow w(Options());
     w.resize(1400, 900);
@@ -230,7 +260,8 @@ class MainWindowTest : public QObject {
     QVERIFY(!page->target_columns());
     page->SetMarking(true);
     ImageView* original = w.panes()[0];
-    const QPoint a(original->width() / 3, original->height() / 2), b(2 * original->width() / 3, original->height() / 2);
+    const QPoint a(original->width() / 3, original->height() / 2),
+        b(2 * original->width() / 3, original->height() / 2);
     QTest::mousePress(original, Qt::LeftButton, {}, a);
     QTest::mouseMove(original, b);
     QTest::mouseRelease(original, Qt::LeftButton, {}, b);
@@ -290,7 +321,8 @@ class MainWindowTest : public QObject {
     QVERIFY2(dialog.output().contains("recall"), qPrintable(dialog.output()));
     QFile again(now_dir.filePath("results.jsonl"));
     QVERIFY(again.open(QIODevice::ReadOnly));
-    QCOMPARE(QString::fromUtf8(again.readAll()).split('\n', Qt::SkipEmptyParts).size(), lines.size());
+    QCOMPARE(QString::fromUtf8(again.readAll()).split('\n', Qt::SkipEmptyParts).size(),
+             lines.size());
   }
 
   void everyLayoutFitsA1024By700ScreenWithTheTimelineWhole() {
@@ -306,16 +338,21 @@ class MainWindowTest : public QObject {
       w.resize(1024, 700);
       QCoreApplication::processEvents();
       QVERIFY2(w.minimumSizeHint().width() <= 1024 && w.minimumSizeHint().height() <= 700,
-               qPrintable(QString("%1: %2x%3").arg(layout).arg(w.minimumSizeHint().width()).arg(w.minimumSizeHint().height())));
+               qPrintable(QString("%1: %2x%3")
+                              .arg(layout)
+                              .arg(w.minimumSizeHint().width())
+                              .arg(w.minimumSizeHint().height())));
       QCOMPARE(w.width(), 1024);
       QVERIFY2(timeline->width() >= 200, qPrintable(QString::number(timeline->width())));
     }
     w.ApplyLayout("devices");
     QVERIFY(w.devices_window()->isVisible());
-    QVERIFY(w.devices_window()->minimumSizeHint().width() <= 1024 && w.devices_window()->minimumSizeHint().height() <= 700);
+    QVERIFY(w.devices_window()->minimumSizeHint().width() <= 1024 &&
+            w.devices_window()->minimumSizeHint().height() <= 700);
     w.ApplyLayout("run");
     QVERIFY(w.run_window()->isVisible());
-    QVERIFY(w.run_window()->minimumSizeHint().width() <= 1024 && w.run_window()->minimumSizeHint().height() <= 700);
+    QVERIFY(w.run_window()->minimumSizeHint().width() <= 1024 &&
+            w.run_window()->minimumSizeHint().height() <= 700);
   }
 
   void theParameterPanelFiltersAndShiftDragsInFineSteps() {
@@ -352,13 +389,18 @@ class MainWindowTest : public QObject {
       opt.maximum = slider->maximum();
       opt.sliderPosition = opt.sliderValue = start;
       const QPoint handle =
-          slider->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider).center();
-      QMouseEvent press(QEvent::MouseButtonPress, handle, slider->mapToGlobal(handle), Qt::LeftButton, Qt::LeftButton, mods);
+          slider->style()
+              ->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider)
+              .center();
+      QMouseEvent press(QEvent::MouseButtonPress, handle, slider->mapToGlobal(handle),
+                        Qt::LeftButton, Qt::LeftButton, mods);
       QApplication::sendEvent(slider, &press);
       const QPoint to = handle + QPoint(40, 0);
-      QMouseEvent move(QEvent::MouseMove, to, slider->mapToGlobal(to), Qt::NoButton, Qt::LeftButton, mods);
+      QMouseEvent move(QEvent::MouseMove, to, slider->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                       mods);
       QApplication::sendEvent(slider, &move);
-      QMouseEvent release(QEvent::MouseButtonRelease, to, slider->mapToGlobal(to), Qt::LeftButton, Qt::NoButton, mods);
+      QMouseEvent release(QEvent::MouseButtonRelease, to, slider->mapToGlobal(to), Qt::LeftButton,
+                          Qt::NoButton, mods);
       QApplication::sendEvent(slider, &release);
       return slider->value() - start;
     };
@@ -378,7 +420,9 @@ class MainWindowTest : public QObject {
     auto* field = w.findChild<QSpinBox*>("goto");
     QVERIFY(field);
     QTest::mouseClick(field, Qt::LeftButton);
-    QCOMPARE(QApplication::focusWidget() == field || QApplication::focusWidget()->parentWidget() == field, true);
+    QCOMPARE(QApplication::focusWidget() == field ||
+                 QApplication::focusWidget()->parentWidget() == field,
+             true);
     QTest::keyClick(QApplication::focusWidget(), Qt::Key_Right);  // moves the cursor in the field
     QCOMPARE(w.frame(), 0);
     ImageView* pane = w.panes()[2];
@@ -465,8 +509,8 @@ class MainWindowTest : public QObject {
              qPrintable(ok.out));
     QVERIFY(ok.out.contains("2 bookmarks"));
     // A configuration that finds nothing breaks the frame marked correct.
-    Run bad = Lintel({"--no-gui", "check", "--bookmarks", file, "--set", "match.min_height=240", "--set",
-                      "leaf.enabled=false"});
+    Run bad = Lintel({"--no-gui", "check", "--bookmarks", file, "--set", "match.min_height=240",
+                      "--set", "leaf.enabled=false"});
     QCOMPARE(bad.exit_code, 4);
     QVERIFY2(bad.out.contains("regressed"), qPrintable(bad.out));
   }

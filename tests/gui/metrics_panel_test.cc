@@ -1,6 +1,9 @@
 // The metrics panel and the tune dialog as a user drives them, offscreen: the panel's
 // numbers are `eval`'s, a parameter change cancels and restarts the computation, a click on
 // a finding shows its frame, and a tuning run can be cancelled or loaded as a preset.
+#include "app/gui/metrics_panel.h"
+
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -12,7 +15,6 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
-#include <QComboBox>
 #include <QtTest>
 #include <filesystem>
 #include <fstream>
@@ -20,30 +22,23 @@
 #include <opencv2/videoio.hpp>
 
 #include "app/gui/main_window.h"
-#include "app/gui/metrics_panel.h"
 #include "app/gui/tune_dialog.h"
-#include "core/param_table.h"
-#include "tests/core/test_scenes.h"
+#include "core/params/param_table.h"
+#include "core/util/guarded.h"
+#include "tests/support/qt/qt_sandbox.h"
+#include "tests/support/test_scenes.h"
 #include "widgets/param_panel.h"
 
 using namespace lintel;
 
 namespace {
 
-template <typename Pred>
-bool WaitFor(Pred done, int timeout_ms = 60000) {
-  QElapsedTimer t;
-  t.start();
-  while (t.elapsed() < timeout_ms) {
-    if (done()) return true;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return done();
-}
+using lintel::test::WaitFor;
 
 QJsonObject RunEvalSummary(const QStringList& args, const QString& summary) {
   QProcess p;
-  p.start(LINTEL_BINARY_PATH, QStringList{"--no-gui", "eval", "--quiet", "--summary", summary} + args);
+  p.start(LINTEL_BINARY_PATH,
+          QStringList{"--no-gui", "eval", "--quiet", "--summary", summary} + args);
   p.waitForFinished(120000);
   QFile f(summary);
   if (!f.open(QIODevice::ReadOnly)) return {};
@@ -65,8 +60,10 @@ void CompareWithEval(const MetricsPanel& panel, const QJsonObject& j) {
   QCOMPARE(m.best.f1, j["best"].toObject()["f1"].toDouble());
   QCOMPARE(qsizetype(m.curve.size()), j["curve"].toArray().size());
   QVERIFY(panel.MetricText("recall").startsWith(QString::number(j["recall"].toDouble(), 'f', 3)));
-  QVERIFY(panel.MetricText("precision").startsWith(QString::number(j["precision"].toDouble(), 'f', 3)));
-  QVERIFY(panel.MetricText("hard_negatives").startsWith(QString::number(j["hard_negative_hits"].toInt())));
+  QVERIFY(
+      panel.MetricText("precision").startsWith(QString::number(j["precision"].toDouble(), 'f', 3)));
+  QVERIFY(panel.MetricText("hard_negatives")
+              .startsWith(QString::number(j["hard_negative_hits"].toInt())));
 }
 
 }  // namespace
@@ -85,11 +82,7 @@ class MetricsPanelTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    qputenv("XDG_CONFIG_HOME", dir_.filePath("config").toUtf8());
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("lintel-tests");
-    QCoreApplication::setApplicationName("lintel-metrics-tests");
-    QSettings().clear();
+    test::EnterQtSandbox(dir_);
     // The shared door photos when they are here, else drawn doorways with YOLO labels.
     const QString shared = QString(LINTEL_FIXTURES_DIR) + "/../../../shared/data/doors";
     if (QDir(shared + "/images").exists()) {
@@ -120,16 +113,17 @@ class MetricsPanelTest : public QObject {
     MetricsPanel* panel = w.metrics_panel();
     QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
     CompareWithEval(*panel, RunEvalSummary({"--images", images_, "--labels", labels_},
-                                        dir_.filePath("images.json")));
+                                           dir_.filePath("images.json")));
     // After a slider change, again equal: eval run with the same --set.
     w.SetParam("vertical.edge_threshold", 20);
     QVERIFY(WaitFor([&] { return panel->current()->params.vertical.edge_threshold == 20; }));
     QVERIFY(panel->previous());
     CompareWithEval(*panel, RunEvalSummary({"--images", images_, "--labels", labels_, "--set",
-                                         "vertical.edge_threshold=20"},
-                                        dir_.filePath("images20.json")));
+                                            "vertical.edge_threshold=20"},
+                                           dir_.filePath("images20.json")));
     // The change from the previous parameters is shown beside each number.
-    QVERIFY(panel->MetricText("recall").contains("(") || panel->MetricText("recall").contains("no change"));
+    QVERIFY(panel->MetricText("recall").contains("(") ||
+            panel->MetricText("recall").contains("no change"));
   }
 
   void panelNumbersEqualEvalOnASimScene() {
@@ -140,7 +134,7 @@ class MetricsPanelTest : public QObject {
     QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
     QCOMPARE(panel->current()->metrics.items, 50);
     CompareWithEval(*panel, RunEvalSummary({"--source", "sim:corridor", "--max-frames", "50"},
-                                        dir_.filePath("sim.json")));
+                                           dir_.filePath("sim.json")));
   }
 
   // A video with per-frame labels (the real corridor's format): the panel's numbers, the false
@@ -148,16 +142,19 @@ class MetricsPanelTest : public QObject {
   void panelNumbersEqualEvalOnAVideoWithLabels() {
     const QString video = dir_.filePath("doors.avi");
     {
-      cv::VideoWriter out(video.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15,
-                          cv::Size(640, 480));
-      for (int i = 0; i < 8; ++i) out.write(test::DrawDoor(150 + 20 * i, 330 + 20 * i, 90, 440).frame);
+      cv::VideoWriter out(video.toStdString(), cv::CAP_FFMPEG,
+                          cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15, cv::Size(640, 480));
+      for (int i = 0; i < 8; ++i)
+        out.write(test::DrawDoor(150 + 20 * i, 330 + 20 * i, 90, 440).frame);
     }
     const QString labels = dir_.filePath("doors.jsonl");
     {
       std::ofstream out(labels.toStdString());
       for (int i : {1, 3, 5, 7})
-        out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 150 + 20 * i << ", 90, " << 330 + 20 * i
-            << ", 440]}], \"distractors\": [{\"bbox\": [0, 0, 100, 479], \"type\": \"display_case\"}]}\n";
+        out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 150 + 20 * i << ", 90, "
+            << 330 + 20 * i
+            << ", 440]}], \"distractors\": [{\"bbox\": [0, 0, 100, 479], \"type\": "
+               "\"display_case\"}]}\n";
     }
     MainWindow w(Options());
     w.show();
@@ -165,7 +162,8 @@ class MetricsPanelTest : public QObject {
     MetricsPanel* panel = w.metrics_panel();
     QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
     QCOMPARE(panel->current()->metrics.items, 3);  // frames 1, 3 and 5
-    QCOMPARE(QString::fromStdString(panel->set()->Description()), QString("doors.avi: 3 frames, 3 near, fully visible doors"));
+    QCOMPARE(QString::fromStdString(panel->set()->Description()),
+             QString("doors.avi: 3 frames, 3 near, fully visible doors"));
     const QJsonObject j = RunEvalSummary({"--source", video, "--labels", labels, "--frames", "0-5"},
                                          dir_.filePath("video.json"));
     CompareWithEval(*panel, j);
@@ -228,7 +226,8 @@ class MetricsPanelTest : public QObject {
     emit params->liveChange("vertical.edge_threshold", v0 + 60);
     emit params->committed("vertical.edge_threshold", v0, v0 + 60);
     QVERIFY(WaitFor([&] {
-      return panel->current()->params.vertical.edge_threshold == v0 + 60 && !panel->engine()->busy();
+      return panel->current()->params.vertical.edge_threshold == v0 + 60 &&
+             !panel->engine()->busy();
     }));
     const SetMetrics& now = panel->current()->metrics;
     QVERIFY(panel->previous());
@@ -237,10 +236,13 @@ class MetricsPanelTest : public QObject {
     const double d = now.Recall() - before->metrics.Recall();
     const QString shown = panel->MetricText("recall");
     if (std::abs(d) > 1e-9)
-      QVERIFY2(shown.contains(QString("%1%2").arg(d > 0 ? "+" : "").arg(d, 0, 'f', 3)), qPrintable(shown));
+      QVERIFY2(shown.contains(QString("%1%2").arg(d > 0 ? "+" : "").arg(d, 0, 'f', 3)),
+               qPrintable(shown));
     // Undo is one step: the metrics then compare with the dragged value.
     w.undo_stack()->undo();
-    QVERIFY(WaitFor([&] { return panel->current()->params.vertical.edge_threshold == v0 && !panel->engine()->busy(); }));
+    QVERIFY(WaitFor([&] {
+      return panel->current()->params.vertical.edge_threshold == v0 && !panel->engine()->busy();
+    }));
     QVERIFY(panel->previous());
     QCOMPARE(panel->previous()->params.vertical.edge_threshold, v0 + 60);
   }
@@ -262,16 +264,23 @@ class MetricsPanelTest : public QObject {
     QCOMPARE(compare->currentText(), QString("thesis"));
     // A parameter step does not move a pinned baseline.
     w.SetParam("vertical.edge_threshold", w.params().vertical.edge_threshold + 10);
-    QVERIFY(WaitFor([&] { return ParamValues(panel->current()->params) == ParamValues(w.params()) && !panel->engine()->busy(); }));
+    QVERIFY(WaitFor([&] {
+      return ParamValues(panel->current()->params) == ParamValues(w.params()) &&
+             !panel->engine()->busy();
+    }));
     QVERIFY(ParamValues(panel->previous()->params) == ParamValues(thesis));
     const double d = panel->current()->metrics.Recall() - panel->previous()->metrics.Recall();
-    QVERIFY2(panel->MetricText("recall").contains(QString("%1%2").arg(d > 0 ? "+" : "").arg(d, 0, 'f', 3)),
+    QVERIFY2(panel->MetricText("recall").contains(
+                 QString("%1%2").arg(d > 0 ? "+" : "").arg(d, 0, 'f', 3)),
              qPrintable(panel->MetricText("recall")));
     // Back to "before this step".
     emit panel->baselineRequested("");
     QVERIFY(!panel->pinned());
     w.SetParam("vertical.edge_threshold", w.params().vertical.edge_threshold + 10);
-    QVERIFY(WaitFor([&] { return ParamValues(panel->current()->params) == ParamValues(w.params()) && !panel->engine()->busy(); }));
+    QVERIFY(WaitFor([&] {
+      return ParamValues(panel->current()->params) == ParamValues(w.params()) &&
+             !panel->engine()->busy();
+    }));
     QVERIFY(panel->previous());
     QVERIFY(ParamValues(panel->previous()->params) != ParamValues(thesis));
   }
@@ -293,6 +302,33 @@ class MetricsPanelTest : public QObject {
     Q_UNUSED(r);
     QVERIFY(WaitFor([&] { return w.idle() && w.shown() && w.shown()->frame == frame; }));
     QCOMPARE(w.source(), QString("sim:corridor"));
+  }
+
+  // The metrics engine and the tune dialog's thread turn an exception into a message and go on.
+  void anExceptionInTheMetricsOrTheTuneThreadIsShownAndTheyGoOn() {
+    MainWindow w(Options());
+    w.show();
+    MetricsPanel* panel = w.metrics_panel();
+    ArmFault("metrics");
+    w.AttachMetrics("sim:corridor", {}, 24);
+    QVERIFY(WaitFor([&] { return panel->status_text().contains("injected fault"); }));
+    QVERIFY2(panel->status_text().contains("Cannot attach: metrics:"),
+             qPrintable(panel->status_text()));
+    w.AttachMetrics("sim:corridor", {}, 24);  // the engine is still there
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+
+    TuneDialog* tune = w.OpenTuneDialog();
+    QVERIFY(tune);
+    tune->budget()->setValue(15);
+    QSignalSpy done(tune, &TuneDialog::done);
+    ArmFault("tune");
+    tune->Start();
+    QVERIFY(WaitFor([&] { return !done.isEmpty(); }));
+    QCOMPARE(done.takeFirst().at(0).toBool(), false);
+    QVERIFY2(tune->status_text().contains("Tuning failed: tune: injected fault"),
+             qPrintable(tune->status_text()));
+    QVERIFY(!tune->running());
+    QVERIFY(tune->saved_preset().isEmpty());
   }
 
   void tuneCancelsAndThenLoadsItsResultAsAPreset() {
@@ -324,7 +360,8 @@ class MetricsPanelTest : public QObject {
     QVERIFY(name.startsWith("tuned-"));
     QVERIFY(tune->result());
     // The window now runs the tuned parameters, as one undo step, and the panel follows.
-    for (const ParamSpec& s : ParamTable()) QCOMPARE(s.get(w.params()), s.get(tune->result()->tuned));
+    for (const ParamSpec& s : ParamTable())
+      QCOMPARE(s.get(w.params()), s.get(tune->result()->tuned));
     QCOMPARE(w.undo_stack()->undoText(), "preset " + name);
     QVERIFY(WaitFor([&] {
       return panel->current() && ChangedKeys(panel->current()->params) == ChangedKeys(w.params());

@@ -6,8 +6,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <nlohmann/json.hpp>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "app/devices/device_hub.h"
 #include "app/gui/calibration_page.h"
@@ -16,7 +16,9 @@
 #include "app/gui/rig_pairs.h"
 #include "core/laser/laser_frame.h"
 #include "core/loop/recorded_pairs.h"
+#include "core/loop/sim_capture.h"
 #include "core/sim/device_server.h"
+#include "tests/support/qt/qt_sandbox.h"
 
 using namespace lintel;
 
@@ -47,8 +49,10 @@ class RigTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(w_->shown() != nullptr, 20000);
     QString error;
     QVERIFY2(w_->devices_window()->StartSimulatedDevices("corridor", &error), qPrintable(error));
-    QTRY_COMPARE_WITH_TIMEOUT(w_->devices_window()->hub()->controller_link().status, LinkStatus::kConnected, 10000);
-    QTRY_VERIFY_WITH_TIMEOUT(w_->devices_window()->hub()->controller().state().laser.has_value(), 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(w_->devices_window()->hub()->controller_link().status,
+                              LinkStatus::kConnected, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(w_->devices_window()->hub()->controller().state().laser.has_value(),
+                             5000);
     server_ = w_->devices_window()->simulated_server();
     QVERIFY(server_);
   }
@@ -56,10 +60,7 @@ class RigTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    qputenv("XDG_CONFIG_HOME", dir_.filePath("config").toUtf8());
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("lintel-tests");
-    QCoreApplication::setApplicationName("lintel-tests");
+    test::EnterQtSandbox(dir_);
   }
   void cleanup() {
     w_.reset();
@@ -105,7 +106,8 @@ class RigTest : public QObject {
     QVERIFY(fit.waitForFinished(60000));
     QCOMPARE(fit.exitCode(), 0);
     const auto file = nlohmann::json::parse(std::ifstream(path.toStdString()));
-    QVERIFY(QFile::exists(dir_.filePath(QString::fromStdString(file["samples"][0]["pairs"][0]["on"].get<std::string>()))));
+    QVERIFY(QFile::exists(dir_.filePath(
+        QString::fromStdString(file["samples"][0]["pairs"][0]["on"].get<std::string>()))));
 
     // A laser driver that never answers: no sample, a message, the laser off.
     server_->SetLaserDead(true);
@@ -123,7 +125,8 @@ class RigTest : public QObject {
     const QString rec = dir_.filePath("pairs.rec");
     QVERIFY2(w_->StartRecording(rec, &error), qPrintable(error));
     QVERIFY2(w_->SetLaserPairs(true, &error), qPrintable(error));
-    QTRY_VERIFY_WITH_TIMEOUT(w_->shown() && w_->shown()->pair_serial > 0 && w_->shown()->laser, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(w_->shown() && w_->shown()->pair_serial > 0 && w_->shown()->laser,
+                             20000);
     QVERIFY(w_->pairs_status().contains("pairs/s"));
     // Esc ends the mode with the laser off (the simulated laser's own state).
     w_->activateWindow();

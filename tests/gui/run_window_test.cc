@@ -57,7 +57,8 @@ class RunWindowTest : public QObject {
     QTemporaryDir dir;
     const QString rec = dir.filePath("s.rec"), log = dir.filePath("s.jsonl");
     QProcess p;
-    p.start(LINTEL_BINARY_PATH, {"--no-gui", "loop", "--source", "sim:corridor", "--duration", "6", "--record", rec, "--log", log});
+    p.start(LINTEL_BINARY_PATH, {"--no-gui", "loop", "--source", "sim:corridor", "--duration", "6",
+                                 "--record", rec, "--log", log});
     QVERIFY(p.waitForFinished(60000));
     QCOMPARE(p.exitCode(), 0);
     int logged = 0;
@@ -66,7 +67,8 @@ class RunWindowTest : public QObject {
     while (!f.atEnd()) {
       const auto j = nlohmann::json::parse(f.readLine().toStdString());
       const std::string e = j["event"];
-      logged += e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip" || e == "aimed";
+      logged += e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip" ||
+                e == "aimed";
     }
     RunWindow w;
     QString error;

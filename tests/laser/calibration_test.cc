@@ -5,13 +5,15 @@
 #include <cmath>
 
 #include "calibration/laser_calibration.h"
+#include "core/util/angles.h"
 #include "core/laser/laser_frame.h"
-#include "core/param_table.h"
+#include "core/loop/sim_capture.h"
+#include "core/params/param_table.h"
 
 namespace lintel {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180;
+constexpr double kDeg = DegToRad(1);
 const std::vector<double> kDistances(std::begin(kSimCalibrationDistances),
                                      std::end(kSimCalibrationDistances));
 

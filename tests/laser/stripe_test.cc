@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/param_table.h"
-#include "core/sim_source.h"
+#include "core/params/param_table.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel {
 namespace {

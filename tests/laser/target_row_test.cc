@@ -28,8 +28,9 @@ void Put(StripeProfile* p, int x, float row) {
 
 TEST(TargetRow, TheWidestFlatRunIsTheTargetTrimmedAtItsCorners) {
   StripeProfile p = Profile(640);
-  for (int x = 0; x < 100; ++x) Put(&p, x, 300 + 0.5f * float(x));  // a side wall: sloped, 0.5 px a column
-  for (int x = 100; x < 110; ++x) Put(&p, x, 260);                  // a short flat bit
+  for (int x = 0; x < 100; ++x)
+    Put(&p, x, 300 + 0.5f * float(x));              // a side wall: sloped, 0.5 px a column
+  for (int x = 100; x < 110; ++x) Put(&p, x, 260);  // a short flat bit
   for (int x = 200; x < 400; ++x) Put(&p, x, 312.0f + 0.1f * float(x % 3));  // the target
   const auto span = WidestFlatRun(p, 0.3);
   ASSERT_TRUE(span);
@@ -42,7 +43,8 @@ TEST(TargetRow, TheWidestFlatRunIsTheTargetTrimmedAtItsCorners) {
   // Columns given by hand win, and too few stripe columns there is an error that says so.
   const TargetRow small = MeasureTargetRow(p, ColumnSpan{100, 115});
   EXPECT_NE(small.error.find("found in 10 of columns 100-115"), std::string::npos) << small.error;
-  EXPECT_NE(MeasureTargetRow(Profile(640), std::nullopt).error.find("no flat laser stripe"), std::string::npos);
+  EXPECT_NE(MeasureTargetRow(Profile(640), std::nullopt).error.find("no flat laser stripe"),
+            std::string::npos);
 }
 
 TEST(TargetRow, PairsCombineByMedianWhenMostOfThemGaveARow) {
@@ -60,7 +62,8 @@ TEST(TargetRow, PairsCombineByMedianWhenMostOfThemGaveARow) {
   EXPECT_EQ(c.columns, 140);
   EXPECT_EQ(c.valid, 3);
   const CombinedRow half = CombinePairRows({good(310, 150), bad});
-  EXPECT_NE(half.error.find("1 of 2 laser pairs gave a row: no stripe"), std::string::npos) << half.error;
+  EXPECT_NE(half.error.find("1 of 2 laser pairs gave a row: no stripe"), std::string::npos)
+      << half.error;
 }
 
 TEST(SamplesFile, RoundTripsWithItsFramesAndRefusesABadOneNamingTheSample) {
@@ -102,7 +105,8 @@ TEST(SamplesFile, RoundTripsWithItsFramesAndRefusesABadOneNamingTheSample) {
   // A missing file is empty only for appending; a bad sample is named.
   EXPECT_FALSE(calibration::LoadSamplesFile((dir / "none.json").string(), false, &error));
   EXPECT_TRUE(calibration::LoadSamplesFile((dir / "none.json").string(), true, &error));
-  std::ofstream(dir / "bad.json") << R"({"samples": [{"distance_m": 1.0, "row": 300}, {"row": 290}]})";
+  std::ofstream(dir / "bad.json")
+      << R"({"samples": [{"distance_m": 1.0, "row": 300}, {"row": 290}]})";
   EXPECT_FALSE(calibration::LoadSamplesFile((dir / "bad.json").string(), false, &error));
   EXPECT_NE(error.find("sample 2"), std::string::npos) << error;
   fs::remove_all(dir);

@@ -2,8 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "core/laser/laser_frame.h"
-#include "core/param_table.h"
-#include "core/sim_source.h"
+#include "core/loop/sim_capture.h"
+#include "core/params/param_table.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel {
 namespace {

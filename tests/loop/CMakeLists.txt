@@ -1,9 +1,9 @@
 lintel_add_test(lintel_loop_tests
-  SOURCES loop_test.cc loop_score_test.cc recording_test.cc pair_taker_test.cc
+  SOURCES loop_test.cc loop_score_test.cc recording_test.cc pair_taker_test.cc session_tally_test.cc
   DEPS lintel_core)
 
 # Real time over ptys: each run lasts as long as the scene's path (15-30 s).
 lintel_add_test(lintel_loop_e2e_tests SERIAL
   SOURCES loop_e2e_test.cc
-  DEPS nlohmann_json::nlohmann_json)
+  DEPS lintel_test_support)
 add_dependencies(lintel_loop_e2e_tests lintel)

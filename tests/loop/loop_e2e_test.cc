@@ -4,28 +4,25 @@
 // the same decisions.
 #include <fcntl.h>
 #include <gtest/gtest.h>
-
-#include <map>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "tests/support/run_binary.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using lintel::test::ReadFile;
 
 std::vector<json> Lines(const fs::path& p) {
   std::vector<json> out;
@@ -37,34 +34,19 @@ std::vector<json> Lines(const fs::path& p) {
 class LoopRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lintel_loop_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("lintel_loop_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   // Starts lintel --no-gui loop ARGS with stdout and stderr to files; returns its pid.
   pid_t Start(std::vector<std::string> args) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      const int o = ::open((dir_ / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = ::open((dir_ / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(o, 1);
-      ::dup2(e, 2);
-      std::vector<char*> argv = {const_cast<char*>(LINTEL_BINARY_PATH), const_cast<char*>("--no-gui"),
-                                 const_cast<char*>("loop")};
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(LINTEL_BINARY_PATH, argv.data());
-      ::_exit(127);
-    }
-    return pid;
+    args.insert(args.begin(), {"--no-gui", "loop"});
+    return lintel::test::StartLintel(args, dir_);
   }
-  int Wait(pid_t pid) {
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
+  int Wait(pid_t pid) { return lintel::test::WaitExit(pid); }
   int Run(std::vector<std::string> args) { return Wait(Start(std::move(args))); }
   json Summary() { return json::parse(ReadFile(dir_ / "summary.json")); }
   std::string Out() { return ReadFile(dir_ / "stdout.txt"); }
@@ -79,14 +61,16 @@ std::vector<json> Decisions(const std::vector<json>& log) {
   std::vector<json> out;
   for (const json& j : log) {
     const std::string e = j["event"];
-    if (e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip" || e == "aimed") out.push_back(j);
+    if (e == "state" || e == "verify" || e == "announce" || e == "fault" || e == "skip" ||
+        e == "aimed")
+      out.push_back(j);
   }
   return out;
 }
 
 TEST_F(LoopRun, TheCorridorsDoorwaysAreAnnouncedOnceAndNothingElseAndTheReplayAgrees) {
-  ASSERT_EQ(Run({"--source", "sim:corridor", "--log", P("live.jsonl"), "--summary", P("summary.json"),
-                 "--record", P("session.rec")}),
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--log", P("live.jsonl"), "--summary",
+                 P("summary.json"), "--record", P("session.rec")}),
             0)
       << Err();
   const json s = Summary();
@@ -95,7 +79,8 @@ TEST_F(LoopRun, TheCorridorsDoorwaysAreAnnouncedOnceAndNothingElseAndTheReplayAg
   // The goal is 95%; the real-time run announces all 7 of the corridor's doorways on
   // this 2-core machine (README), one may be lost on a loaded one. What must never happen is
   // asserted exactly below.
-  EXPECT_GE(score["doors_announced"].get<int>(), score["doors_passed"].get<int>() - 1) << score.dump();
+  EXPECT_GE(score["doors_announced"].get<int>(), score["doors_passed"].get<int>() - 1)
+      << score.dump();
   EXPECT_EQ(score["trap_announcements"], 0);
   EXPECT_EQ(score["false_announcements"], 0);
   EXPECT_EQ(score["duplicate_announcements"], 0);
@@ -110,8 +95,10 @@ TEST_F(LoopRun, TheCorridorsDoorwaysAreAnnouncedOnceAndNothingElseAndTheReplayAg
   std::map<int, int> track_doorway;
   int announced = 0;
   for (const json& j : live) {
-    if (j["event"] == "verify" && j.contains("doorway")) track_doorway[j["track"].get<int>()] = j["doorway"].get<int>();
-    const bool device_gave_up = j.value("reason", "").rfind("timed out", 0) == 0 || j.value("reason", "").rfind("abandoned", 0) == 0;
+    if (j["event"] == "verify" && j.contains("doorway"))
+      track_doorway[j["track"].get<int>()] = j["doorway"].get<int>();
+    const bool device_gave_up = j.value("reason", "").rfind("timed out", 0) == 0 ||
+                                j.value("reason", "").rfind("abandoned", 0) == 0;
     if (j["event"] == "verify" && !device_gave_up && track_doorway.count(j["track"].get<int>()))
       doorway_ok[track_doorway[j["track"].get<int>()]] = j["verified"].get<bool>();
     if (j["event"] == "announce") {
@@ -143,28 +130,31 @@ TEST_F(LoopRun, ATrapSceneAnnouncesOnlyItsRealDoorway) {
 TEST_F(LoopRun, FaultsEndWithTheLaserOffAReasonAndTheLoopResuming) {
   // Line noise at 2 s, the controller unplugged at 4 s for 1.5 s, the camera stalled at 8 s
   // for 2 s, the laser driver dead from 12 s for 5 s (verifications time out).
-  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "27", "--log", P("log.jsonl"), "--summary", P("summary.json"),
-                 "--sim-fault", "noise@2", "--sim-fault", "unplug@4+1.5", "--sim-fault", "stall@8+2",
-                 "--sim-fault", "laser-dead@12+5"}),
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "27", "--log", P("log.jsonl"),
+                 "--summary", P("summary.json"), "--sim-fault", "noise@2", "--sim-fault",
+                 "unplug@4+1.5", "--sim-fault", "stall@8+2", "--sim-fault", "laser-dead@12+5"}),
             0)
       << Err();
   const auto log = Lines(dir_ / "log.jsonl");
   auto first = [&](const std::string& event, const std::string& text, double after) -> double {
     for (const json& j : log)
-      if (j["event"] == event && j["t"].get<double>() >= after && j.dump().find(text) != std::string::npos)
+      if (j["event"] == event && j["t"].get<double>() >= after &&
+          j.dump().find(text) != std::string::npos)
         return j["t"].get<double>();
     return -1;
   };
   const double lost = first("fault", "controller link lost", 4);
   ASSERT_GT(lost, 0) << Err();
-  EXPECT_LT(lost, 4 + 2.0) << "the link's loss is noticed (generous: the bound is the test's, not the loop's)";
+  EXPECT_LT(lost, 4 + 2.0)
+      << "the link's loss is noticed (generous: the bound is the test's, not the loop's)";
   EXPECT_GT(first("reconnected", "controller", lost), 0);
   EXPECT_GT(first("state", "devices back", lost), 0);
   const double stalled = first("fault", "camera stalled", 8);
   ASSERT_GT(stalled, 0);
   EXPECT_GT(first("state", "devices back", stalled), stalled);
   EXPECT_GT(first("verify", "timed out: the controller did not report the laser on", 12), 0);
-  EXPECT_GT(first("verify", "", 17.0), 0) << "the loop verifies again after the faults (10 s left for it)";
+  EXPECT_GT(first("verify", "", 17.0), 0)
+      << "the loop verifies again after the faults (10 s left for it)";
   const json s = Summary();
   EXPECT_GE(s["garbage_bytes"].get<int>(), 3);
   EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
@@ -184,10 +174,12 @@ TEST_F(LoopRun, FaultsEndWithTheLaserOffAReasonAndTheLoopResuming) {
 TEST_F(LoopRun, SigtermAndSighupStopItWithTheLaserOff) {
   for (const int sig : {SIGTERM, SIGHUP}) {
     fs::remove(dir_ / "summary.json");
-    const pid_t pid = Start({"--source", "sim:corridor", "--summary", P("summary.json"), "--log", P("log.jsonl")});
+    const pid_t pid = Start(
+        {"--source", "sim:corridor", "--summary", P("summary.json"), "--log", P("log.jsonl")});
     // Wait for the loop to be verifying (the log names a verification), then stop it.
     for (int i = 0; i < 3000; ++i) {
-      if (ReadFile(dir_ / "log.jsonl.partial").find("\"event\":\"verify\"") != std::string::npos) break;
+      if (ReadFile(dir_ / "log.jsonl.partial").find("\"event\":\"verify\"") != std::string::npos)
+        break;
       ::usleep(10000);  // polling a file another process writes; not a race on the outcome
     }
     ::kill(pid, sig);
@@ -198,7 +190,9 @@ TEST_F(LoopRun, SigtermAndSighupStopItWithTheLaserOff) {
     // The last laser command in the log is "off".
     std::string last;
     for (const json& j : Lines(dir_ / "log.jsonl"))
-      if (j["event"] == "packet" && j["dir"] == "sent" && j.value("text", "").rfind("Laser", 0) == 0) last = j["text"];
+      if (j["event"] == "packet" && j["dir"] == "sent" &&
+          j.value("text", "").rfind("Laser", 0) == 0)
+        last = j["text"];
     EXPECT_EQ(last, "Laser off") << sig;
   }
 }
@@ -214,8 +208,8 @@ TEST_F(LoopRun, ABrokenPipeStopsItWithTheLaserOffAndASummary) {
     ::close(fds[1]);
     const int e = ::open((dir_ / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(e, 2);
-    ::execl(LINTEL_BINARY_PATH, LINTEL_BINARY_PATH, "--no-gui", "loop", "--summary", P("summary.json").c_str(),
-            static_cast<char*>(nullptr));
+    ::execl(LINTEL_BINARY_PATH, LINTEL_BINARY_PATH, "--no-gui", "loop", "--summary",
+            P("summary.json").c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(fds[1]);
@@ -237,14 +231,16 @@ TEST_F(LoopRun, ABrokenPipeStopsItWithTheLaserOffAndASummary) {
 TEST_F(LoopRun, AForgedLaserOnIsSwitchedOffLoggedAndCounted) {
   // A candidate must persist 30 frames (2 s at 15 fps) before the loop verifies it, so in this
   // 1.8 s run the loop never commands the laser: whatever light there is, is the forger's.
-  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "1.8", "--set", "loop.persist_frames=30", "--log",
-                 P("log.jsonl"), "--summary", P("summary.json"), "--sim-fault", "laser-forge@0.5"}),
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "1.8", "--set", "loop.persist_frames=30",
+                 "--log", P("log.jsonl"), "--summary", P("summary.json"), "--sim-fault",
+                 "laser-forge@0.5"}),
             0)
       << Err();
   const json s = Summary();
   EXPECT_EQ(s["verifications"], 0) << s.dump();
   EXPECT_EQ(s["laser"]["uncommanded_on"], 1) << s.dump();
-  EXPECT_EQ(s.value("fault_kinds", json::object()).value("laser on without a command", 0), 1) << s.dump();
+  EXPECT_EQ(s.value("fault_kinds", json::object()).value("laser on without a command", 0), 1)
+      << s.dump();
   EXPECT_GT(s["laser"]["on_share"].get<double>(), 0.0);
   // The lease (250 ms) + 100 ms bounds it even if the host had not looked.
   EXPECT_LT(s["laser"]["longest_on_s"].get<double>(), 0.35);
@@ -255,17 +251,19 @@ TEST_F(LoopRun, AForgedLaserOnIsSwitchedOffLoggedAndCounted) {
 // The controller is gone at the end: nobody can confirm the laser is off, so the run says so
 // and fails, instead of claiming `off_at_end`.
 TEST_F(LoopRun, AControllerLostAtTheEndIsNotReportedAsLaserOff) {
-  EXPECT_EQ(Run({"--source", "sim:corridor", "--duration", "3", "--summary", P("summary.json"), "--sim-fault",
-                 "unplug@1+100"}),
+  EXPECT_EQ(Run({"--source", "sim:corridor", "--duration", "3", "--summary", P("summary.json"),
+                 "--sim-fault", "unplug@1+100"}),
             4)
       << Err();
   const json s = Summary();
   EXPECT_FALSE(s["laser"]["off_at_end"].get<bool>());
-  EXPECT_NE(Err().find("did not confirm the laser off at the end (link down)"), std::string::npos) << Err();
+  EXPECT_NE(Err().find("did not confirm the laser off at the end (link down)"), std::string::npos)
+      << Err();
 }
 
 TEST_F(LoopRun, ADamagedRecordingReplaysUpToTheDamageAndSaysWhere) {
-  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "3", "--record", P("s.rec")}), 0) << Err();
+  ASSERT_EQ(Run({"--source", "sim:corridor", "--duration", "3", "--record", P("s.rec")}), 0)
+      << Err();
   const auto size = fs::file_size(dir_ / "s.rec");
   fs::resize_file(dir_ / "s.rec", size * 2 / 3);
   EXPECT_EQ(Run({"--replay", P("s.rec")}), 3);

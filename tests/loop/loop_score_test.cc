@@ -1,15 +1,17 @@
 // The closed loop's scorer (core/loop/loop_score.h) on hand-made ground truth, and the laser
 // account (core/loop/laser_account.h) on hand-made reports: the arithmetic the loop's
 // figures and safety summary rest on.
+#include "core/loop/loop_score.h"
+
 #include <gtest/gtest.h>
 
 #include "core/loop/laser_account.h"
-#include "core/loop/loop_score.h"
 
 namespace lintel {
 namespace {
 
-sim::ObjectTruth Object(sim::ObjectKind kind, int index, double distance_m, double bearing_deg, double width_m = 0.9) {
+sim::ObjectTruth Object(sim::ObjectKind kind, int index, double distance_m, double bearing_deg,
+                        double width_m = 0.9) {
   sim::ObjectTruth o;
   o.kind = kind;
   o.index = index;
@@ -25,7 +27,8 @@ sim::FrameTruth Frame(int frame, std::vector<sim::ObjectTruth> objects) {
   t.objects = std::move(objects);
   return t;
 }
-loop::Announcement Said(int frame, double distance_m, double bearing_deg, const std::string& cls = "near",
+loop::Announcement Said(int frame, double distance_m, double bearing_deg,
+                        const std::string& cls = "near",
                         devices::Direction dir = devices::Direction::kLeft) {
   loop::Announcement a;
   a.measured_frame = frame;
@@ -38,8 +41,10 @@ loop::Announcement Said(int frame, double distance_m, double bearing_deg, const 
 
 TEST(LoopScore, CountsDoorwaysPassedWithin3mAndTheOnesAnnounced) {
   LoopScorer s(0.6, 1.4);
-  s.OnFrame(Frame(0, {Object(sim::ObjectKind::kDoor, 0, 5, 30), Object(sim::ObjectKind::kDoor, 1, 9, -10)}));
-  s.OnFrame(Frame(1, {Object(sim::ObjectKind::kDoor, 0, 2.5, 40), Object(sim::ObjectKind::kDoor, 1, 4, -20)}));
+  s.OnFrame(Frame(
+      0, {Object(sim::ObjectKind::kDoor, 0, 5, 30), Object(sim::ObjectKind::kDoor, 1, 9, -10)}));
+  s.OnFrame(Frame(
+      1, {Object(sim::ObjectKind::kDoor, 0, 2.5, 40), Object(sim::ObjectKind::kDoor, 1, 4, -20)}));
   s.OnAnnouncement(Said(1, 2.5, 40));
   const LoopScore score = s.Finish();
   EXPECT_EQ(score.doors_passed, 1);  // door 1 never came within 3 m
@@ -51,7 +56,8 @@ TEST(LoopScore, CountsDoorwaysPassedWithin3mAndTheOnesAnnounced) {
 
 TEST(LoopScore, AMissIsNamedAndWidthsVerificationRefusesAreLeftOut) {
   LoopScorer s(0.6, 1.4);
-  s.OnFrame(Frame(0, {Object(sim::ObjectKind::kDoor, 0, 2, 30), Object(sim::ObjectKind::kDoor, 1, 2, -30, 1.8)}));
+  s.OnFrame(Frame(0, {Object(sim::ObjectKind::kDoor, 0, 2, 30),
+                      Object(sim::ObjectKind::kDoor, 1, 2, -30, 1.8)}));
   const LoopScore score = s.Finish();
   EXPECT_EQ(score.doors_passed, 1);
   EXPECT_EQ(score.doors_announced, 0);
@@ -63,13 +69,14 @@ TEST(LoopScore, AMissIsNamedAndWidthsVerificationRefusesAreLeftOut) {
 
 TEST(LoopScore, TrapsNothingWrongSidesAndDuplicatesAreTold) {
   LoopScorer s(0.6, 1.4);
-  s.OnFrame(Frame(0, {Object(sim::ObjectKind::kDoor, 0, 2, 30), Object(sim::ObjectKind::kTrap, 0, 3, -30)}));
-  s.OnAnnouncement(Said(0, 3, -30));                 // the trap
-  s.OnAnnouncement(Said(0, 6, 0));                   // nothing there
-  s.OnAnnouncement(Said(0, 2, -30));                 // the door's place mirrored: nothing either
-  s.OnAnnouncement(Said(0, 2.1, 30));                // the door
-  s.OnAnnouncement(Said(0, 2.1, 30));                // again, same class: a duplicate
-  s.OnAnnouncement(Said(0, 2.0, 30, "very near"));   // again after its class changed
+  s.OnFrame(Frame(
+      0, {Object(sim::ObjectKind::kDoor, 0, 2, 30), Object(sim::ObjectKind::kTrap, 0, 3, -30)}));
+  s.OnAnnouncement(Said(0, 3, -30));                // the trap
+  s.OnAnnouncement(Said(0, 6, 0));                  // nothing there
+  s.OnAnnouncement(Said(0, 2, -30));                // the door's place mirrored: nothing either
+  s.OnAnnouncement(Said(0, 2.1, 30));               // the door
+  s.OnAnnouncement(Said(0, 2.1, 30));               // again, same class: a duplicate
+  s.OnAnnouncement(Said(0, 2.0, 30, "very near"));  // again after its class changed
   LoopScore score = s.Finish();
   EXPECT_EQ(score.trap_announcements, 1);
   EXPECT_EQ(score.false_announcements, 2);

@@ -6,14 +6,16 @@
 #include <cmath>
 
 #include "core/laser/laser_frame.h"
+#include "core/util/angles.h"
 #include "core/loop/doorway_loop.h"
 #include "core/loop/doorway_memory.h"
 #include "core/loop/loop_score.h"
 #include "core/loop/pan_geometry.h"
+#include "core/loop/sim_capture.h"
 #include "core/loop/tracker.h"
-#include "core/params.h"
+#include "core/params/params.h"
 #include "core/sim/scene_json.h"
-#include "core/sim_source.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel::loop {
 namespace {
@@ -44,7 +46,8 @@ class Bench {
     StepInput in{now_, std::nullopt, view_};
     if (camera && index_ < sim_->FrameCount()) {
       sim::FrameTruth truth;
-      in.frame = CameraFrame{now_, index_, sim_->RenderFrame(index_, laser_actual_, pan_ - 180, 0, &truth)};
+      in.frame = CameraFrame{now_, index_,
+                             sim_->RenderFrame(index_, laser_actual_, pan_ - 180, 0, &truth)};
       last_truth_ = truth;
       ++index_;
     }
@@ -57,13 +60,14 @@ class Bench {
   std::optional<sim::ObjectKind> TruthAt(const Announcement& a) {
     sim::FrameTruth truth;
     sim_->RenderFrame(a.measured_frame, false, &truth);
-    const double r = M_PI / 180;
+    const double r = DegToRad(1);
     const double ax = a.measured_distance_m * std::sin(a.measured_bearing_deg * r);
     const double az = a.measured_distance_m * std::cos(a.measured_bearing_deg * r);
     std::optional<sim::ObjectKind> best;
     double best_d = 0.7;
     for (const auto& o : truth.objects) {
-      const double d = std::hypot(ax - o.distance_m * std::sin(o.bearing_deg * r), az - o.distance_m * std::cos(o.bearing_deg * r));
+      const double d = std::hypot(ax - o.distance_m * std::sin(o.bearing_deg * r),
+                                  az - o.distance_m * std::cos(o.bearing_deg * r));
       if (d < best_d) best_d = d, best = o.kind;
     }
     return best;
@@ -113,10 +117,11 @@ class Bench {
   sim::FrameTruth last_truth_;
 };
 
-bool HasEvent(const std::vector<StepOutput>& outs, const std::string& kind, const std::string& text = "") {
+bool HasEvent(const std::vector<StepOutput>& outs, const std::string& kind,
+              const std::string& text = "") {
   for (const auto& o : outs)
     for (const auto& e : o.events)
-      if (e.kind == kind && e.data.dump().find(text) != std::string::npos) return true;
+      if (e.Kind() == kind && e.ToJson().dump().find(text) != std::string::npos) return true;
   return false;
 }
 bool CommandsLaserOff(const std::vector<StepOutput>& outs) {
@@ -176,7 +181,8 @@ TEST(PanGeometry, AColumnTurnsWithTheCameraAsTheRendererSeesIt) {
   for (size_t i = 0; i < ahead.objects.size(); ++i) {
     const auto& a = ahead.objects[i];
     const auto& b = turned.objects[i];
-    if (a.kind != sim::ObjectKind::kDoor || a.visible_fraction < 0.9 || b.visible_fraction < 0.9) continue;
+    if (a.kind != sim::ObjectKind::kDoor || a.visible_fraction < 0.9 || b.visible_fraction < 0.9)
+      continue;
     const cv::Rect2f predicted = TurnedBox(model, cv::Rect2f(a.bbox), 15);
     EXPECT_NEAR(predicted.x, b.bbox.x, 1.0) << a.label;
     EXPECT_NEAR(predicted.x + predicted.width, b.bbox.x + b.bbox.width, 1.0) << a.label;
@@ -188,12 +194,12 @@ TEST(PanGeometry, AColumnTurnsWithTheCameraAsTheRendererSeesIt) {
 TEST(DoorwayMemory, FollowsADoorwayAsTheChairApproachesAndTellsNeighboursApart) {
   LoopParams p;  // chair_speed 0.8 m/s
   DoorwayMemory m;
-  const int a = m.Observe(3.5, 18, 0, p).id;        // left, about 3.3 m ahead
-  EXPECT_EQ(m.Observe(2.7, 23, 1.0, p).id, a);      // a second later, 0.8 m nearer: the same
-  const int b = m.Observe(4.6, 14, 1.0, p).id;      // further along the same wall: another
+  const int a = m.Observe(3.5, 18, 0, p).id;    // left, about 3.3 m ahead
+  EXPECT_EQ(m.Observe(2.7, 23, 1.0, p).id, a);  // a second later, 0.8 m nearer: the same
+  const int b = m.Observe(4.6, 14, 1.0, p).id;  // further along the same wall: another
   EXPECT_NE(b, a);
-  EXPECT_NE(m.Observe(2.7, -23, 1.0, p).id, a);     // the mirror image across the corridor
-  m.Forget(10, p);                                  // passed: behind the chair now
+  EXPECT_NE(m.Observe(2.7, -23, 1.0, p).id, a);  // the mirror image across the corridor
+  m.Forget(10, p);                               // passed: behind the chair now
   EXPECT_TRUE(m.doorways().empty());
 }
 
@@ -206,14 +212,19 @@ TEST(DoorwayLoop, AnnouncesOnlyWhatTheLaserVerifiedAndSaysEachDoorwayOnce) {
   while (!bench.done()) {
     for (const StepOutput& o : bench.Frame()) {
       for (const auto& e : o.events)
-        if (e.kind == "verify" && e.data["verified"].get<bool>()) verified_at[e.data["doorway"].get<int>()] = e.time_s;
+        if (const auto* v = e.As<VerifyEvent>(); v && v->verified) {
+          EXPECT_EQ(v->outcome, VerifyOutcome::kVerified);
+          ASSERT_TRUE(v->doorway);
+          verified_at[*v->doorway] = e.time_s;
+        }
       for (const auto& c : o.commands) {
         if (c.kind != Command::Kind::kGlove) continue;
         ++announcements;
         ASSERT_TRUE(o.announcement);
         const Announcement& a = *o.announcement;
         // Told only of a doorway the laser verified, lately; one pattern at a time.
-        ASSERT_TRUE(verified_at.count(a.doorway)) << "a glove command for a doorway never verified: " << a.Text();
+        ASSERT_TRUE(verified_at.count(a.doorway))
+            << "a glove command for a doorway never verified: " << a.Text();
         EXPECT_NEAR(a.waited_s, a.time_s - verified_at[a.doorway], 1e-9);
         EXPECT_LT(a.waited_s, 2.5) << a.Text();
         EXPECT_GE(a.time_s, glove_free_s) << "a pattern sent over the last one: " << a.Text();
@@ -224,11 +235,13 @@ TEST(DoorwayLoop, AnnouncesOnlyWhatTheLaserVerifiedAndSaysEachDoorwayOnce) {
       }
       EXPECT_LE(bench.machine().Duty(bench.now()), 0.2 + 1e-9);
       for (const auto& e : o.events) {
-        if (e.kind != "state" || !e.data.contains("trigger_frame")) continue;
+        const auto* s = e.As<StateEvent>();
+        if (!s || !s->trigger_frame) continue;
         // A verification starts from a persistent candidate and says how confident it is.
-        EXPECT_EQ(e.data["persistence"].get<double>(), 1.0) << e.data.dump();
-        EXPECT_GT(e.data["confidence"].get<double>(), 0.3) << e.data.dump();
-        EXPECT_LE(e.data["confidence"].get<double>(), 1.0) << e.data.dump();
+        EXPECT_EQ(s->why, StateWhy::kPersisted);
+        EXPECT_EQ(s->persistence, 1.0) << e.ToJson().dump();
+        EXPECT_GT(s->confidence, 0.3) << e.ToJson().dump();
+        EXPECT_LE(s->confidence, 1.0) << e.ToJson().dump();
       }
     }
   }
@@ -269,7 +282,7 @@ TEST(DoorwayLoop, NeverAnnouncesATrap) {
     int verifications = 0, announcements = 0;
     while (!bench.done()) {
       for (const StepOutput& o : bench.Frame()) {
-        for (const auto& e : o.events) verifications += e.kind == "verify";
+        for (const auto& e : o.events) verifications += e.As<VerifyEvent>() != nullptr;
         // Each trap scene has one real doorway too: only it may be announced.
         if (o.announcement) {
           ++announcements;
@@ -295,7 +308,18 @@ TEST(DoorwayLoop, AControllerLostMidVerificationLeavesTheLaserOffAndTheLoopResum
   EXPECT_TRUE(CommandsLaserOff(outs));
   EXPECT_TRUE(HasEvent(outs, "fault", "controller link lost"));
   EXPECT_TRUE(HasEvent(outs, "verify", "abandoned: controller link lost"));
-  for (int i = 0; i < 5; ++i) EXPECT_FALSE(HasEvent(bench.Frame(), "announce"));  // nothing while safe
+  // The same as values: what the runner and run mode act on.
+  bool fault = false, abandoned = false;
+  for (const auto& o : outs)
+    for (const auto& e : o.events) {
+      if (const auto* f = e.As<FaultEvent>()) fault |= f->kind == FaultKind::kControllerLost;
+      if (const auto* v = e.As<VerifyEvent>())
+        abandoned |= v->end == VerifyEnd::kAbandoned && !v->verified;
+    }
+  EXPECT_TRUE(fault);
+  EXPECT_TRUE(abandoned);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_FALSE(HasEvent(bench.Frame(), "announce"));  // nothing while safe
   bench.view().controller_ok = true;
   outs = bench.Frame();
   EXPECT_TRUE(HasEvent(outs, "state", "devices back"));
@@ -346,7 +370,8 @@ TEST(DoorwayLoop, APanUnitThatDoesNotTurnAbandonsTheCentringWithTheLaserOff) {
     for (auto& o : bench.Frame()) outs.push_back(o);
   ASSERT_TRUE(HasEvent(outs, "verify", "timed out: the pan unit did not reach"));
   for (const auto& o : outs)
-    for (const auto& c : o.commands) EXPECT_FALSE(c.kind == Command::Kind::kLaser && c.laser_on) << "laser on before aimed";
+    for (const auto& c : o.commands)
+      EXPECT_FALSE(c.kind == Command::Kind::kLaser && c.laser_on) << "laser on before aimed";
   EXPECT_FALSE(bench.machine().laser_commanded());
   EXPECT_EQ(bench.machine().state(), LoopState::kSearch);
   // The search goes on straight ahead (frames count again once the pan is home).
@@ -372,7 +397,6 @@ TEST(DoorwayLoop, TheDutyCycleLimitHoldsWhateverTheCandidates) {
   EXPECT_TRUE(HasEvent(outs, "skip", "duty cycle"));
 }
 
-
 // Every built-in scene through the loop in simulated time (no clock), scored against the
 // ground truth by the loop's own scorer: every doorway the chair passes within 3 m is
 // announced, and no trap, nothing, duplicate or wrong side is.
@@ -395,8 +419,8 @@ TEST_P(EveryScene, AnnouncesEveryDoorwayPassedWithin3mAndNothingElse) {
   const LoopScore s = scorer.Finish();
   std::string missed;
   for (const auto& m : s.missed) missed += m + "; ";
-  std::printf("%s: %d of %d doorways announced, %d announcements\n", GetParam().c_str(), s.doors_announced,
-              s.doors_passed, announcements);
+  std::printf("%s: %d of %d doorways announced, %d announcements\n", GetParam().c_str(),
+              s.doors_announced, s.doors_passed, announcements);
   // The proxy of the real corridor (white walls, dark doors, a mirroring floor) is there for
   // the candidate search; its doors return little of the laser and the loop's verification
   // refuses some of them (measured: 6 to 9 of 10 announced, README). That is a shortfall in
@@ -413,7 +437,9 @@ TEST_P(EveryScene, AnnouncesEveryDoorwayPassedWithin3mAndNothingElse) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, EveryScene, ::testing::ValuesIn(sim::BuiltinSceneNames()),
-                         [](const ::testing::TestParamInfo<std::string>& scene) { return scene.param; });
+                         [](const ::testing::TestParamInfo<std::string>& scene) {
+                           return scene.param;
+                         });
 
 }  // namespace
 }  // namespace lintel::loop

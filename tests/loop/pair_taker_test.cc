@@ -90,7 +90,8 @@ TEST(PairTaker, AControllerThatNeverConfirmsEndsTheRequestWithTheLaserOff) {
     }
     EXPECT_FALSE(tick.pair);
   }
-  EXPECT_NE(failure.find("did not confirm the laser on within 300 ms"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("did not confirm the laser on within 300 ms"), std::string::npos)
+      << failure;
   EXPECT_NEAR(failed_at - on_at, 0.300, 0.006);
   EXPECT_FALSE(t.laser_commanded());
   EXPECT_FALSE(t.busy());

@@ -1,5 +1,7 @@
-// Recordings (core/loop/recording.h) on disk: a whole one reads back record for record; a
+// Recordings (core/record/recording.h) on disk: a whole one reads back record for record; a
 // file cut at a record boundary, a flipped byte and a damaged header are each named as such.
+#include "core/record/recording.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -7,8 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/frame_source.h"
-#include "core/loop/recording.h"
+#include "core/sources/frame_source.h"
 
 namespace lintel::loop {
 namespace {
@@ -18,8 +19,9 @@ namespace fs = std::filesystem;
 class RecordingFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lintel_rec_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("lintel_rec_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     path_ = (dir_ / "s.rec").string();
     std::string error;

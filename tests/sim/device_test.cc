@@ -11,7 +11,7 @@
 #include "core/protocol/glove_protocol.h"
 #include "core/sim/device_server.h"
 #include "core/sim/scene_json.h"
-#include "core/sim_source.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel::sim {
 namespace {

@@ -132,7 +132,7 @@ TEST(LaserLease, AHungHostLosesTheLaserWithinTheLease) {
   const double on_cmd = rig.now;
   rig.Run(0.2);
   ASSERT_TRUE(rig.controller.laser_on());
-  rig.Run(1.0, /*host_ticks=*/false);  // the host process stops: no more renewals
+  rig.Run(1.0, /*host_ticks=*/false);              // the host process stops: no more renewals
   const double last_renewal_bound = on_cmd + 0.2;  // it renewed at most until then
   ASSERT_GE(rig.dark_at, 0);
   EXPECT_LT(rig.dark_at, last_renewal_bound + 0.25 + 0.1);
@@ -169,7 +169,8 @@ TEST(LaserInterlock, AForgedLaserOnIsSwitchedOffCountedAndLogged) {
   EXPECT_LT(rig.dark_at - forged, 0.15);
   EXPECT_EQ(rig.host->state().uncommanded_laser, 1u);
   bool logged = false;
-  for (const auto& e : rig.host->log()) logged |= e.problem && e.text.find("without a command") != std::string::npos;
+  for (const auto& e : rig.host->log())
+    logged |= e.problem && e.text.find("without a command") != std::string::npos;
   EXPECT_TRUE(logged);
   EXPECT_GT(rig.account.on_total_s(), 0.0) << "the stray light counts towards the duty cycle";
   EXPECT_GT(rig.account.duty_max(), 0.0);

@@ -6,15 +6,15 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/sim/renderer.h"
+#include "core/util/angles.h"
 #include "core/sim/scene_json.h"
 #include "core/sim/world.h"
-#include "core/sim_source.h"
+#include "core/sources/sim_source.h"
 
 namespace lintel::sim {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180;
-const double kF = 320.0 / std::tan(30 * kDeg);  // 554.256 px at 60 degrees
+const double kF = 320.0 / std::tan(DegToRad(30));  // 554.256 px at 60 degrees
 const double kCx = 319.5, kCy = 239.5;
 
 // A corridor with nothing moving or noisy, so pixels can be predicted by hand.
@@ -61,7 +61,7 @@ TEST(Renderer, DoorAtKnownDistanceProjectsToHandComputedPixels) {
   EXPECT_NEAR(o.right_top.y, v_top_far, 1.0);
   // Distance and bearing are to the middle of the threshold, 4.95 m ahead.
   EXPECT_NEAR(o.distance_m, std::hypot(1.1, 4.95), 1e-6);
-  EXPECT_NEAR(o.bearing_deg, std::atan2(1.1, 4.95) / kDeg, 1e-6);  // to the left: positive
+  EXPECT_NEAR(o.bearing_deg, RadToDeg(std::atan2(1.1, 4.95)), 1e-6);  // to the left: positive
   EXPECT_EQ(o.wall, "left");
   EXPECT_DOUBLE_EQ(o.visible_fraction, 1.0);
   // And the picture agrees: the wall-to-leaf edge on row 300 sits at the near jamb.
@@ -97,11 +97,14 @@ TEST(Renderer, APolishedFloorMirrorsTheDoorAndTheEndWallHasAWindow) {
   const cv::Mat mirrored = Render(s, 0.0, false, nullptr);
   // The leaf (4.0 to 4.9 m ahead, 1.1 m left and set back 0.1 m) 0.3 m above the floor, seen
   // mirrored in it: the camera (1.105 m up) sees its middle's reflection 1.405 m below eye level.
-  const int u = int(std::lround(kCx - kF * 1.15 / 4.45)), v = int(std::lround(kCy + kF * 1.405 / 4.45));
-  EXPECT_LT(grey_at(mirrored, u, v), grey_at(plain, u, v) - 20) << "the dark leaf darkens the floor below it";
+  const int u = int(std::lround(kCx - kF * 1.15 / 4.45)),
+            v = int(std::lround(kCy + kF * 1.405 / 4.45));
+  EXPECT_LT(grey_at(mirrored, u, v), grey_at(plain, u, v) - 20)
+      << "the dark leaf darkens the floor below it";
   // The white wall 7 m ahead, mirrored the same way, darkens the floor far less, if at all.
   const int uw = int(std::lround(kCx - kF * 1.1 / 7)), vw = int(std::lround(kCy + kF * 1.405 / 7));
-  EXPECT_GT(grey_at(mirrored, uw, vw) - grey_at(plain, uw, vw), grey_at(mirrored, u, v) - grey_at(plain, u, v) + 20);
+  EXPECT_GT(grey_at(mirrored, uw, vw) - grey_at(plain, uw, vw),
+            grey_at(mirrored, u, v) - grey_at(plain, u, v) + 20);
   // Above the floor nothing changes: the leaf itself.
   EXPECT_EQ(grey_at(mirrored, u, 300), grey_at(plain, u, 300));
   // The window: daylight at the middle of the end wall, 29.5 m ahead, 1.5 m up.
@@ -165,7 +168,7 @@ TEST(Renderer, LaserStripeLandsOnTheTriangulatedRowOfAFlatWall) {
       const cv::Mat on = Render(s, 0.0, true, &truth);
       const cv::Mat off = Render(s, 0.0, false, nullptr);
       // Camera 0.305 m above the laser sheet, pitched down by `pitch` relative to it.
-      const double v = kCy + kF * std::tan(std::atan(0.305 / distance) - pitch * kDeg);
+      const double v = kCy + kF * std::tan(std::atan(0.305 / distance) - DegToRad(pitch));
       ASSERT_EQ(truth.laser.row.size(), 640u);
       for (int x = 170; x <= 470; x += 50) {  // columns that see the end wall at 3.5 m
         EXPECT_NEAR(truth.laser.row[x], v, 0.05) << "column " << x << " at " << distance << " m";
@@ -184,7 +187,8 @@ TEST(Renderer, LaserStripeLandsOnTheTriangulatedRowOfAFlatWall) {
       // the laser-off frame to the pixel, and the off frame has no laser truth.
       FrameTruth off_truth;
       Render(s, 0.0, false, &off_truth);
-      for (const float r : off_truth.laser.row) EXPECT_TRUE(std::isnan(r)) << "laser truth with the laser off";
+      for (const float r : off_truth.laser.row)
+        EXPECT_TRUE(std::isnan(r)) << "laser truth with the laser off";
       cv::Mat differs;
       const cv::Rect end_wall(170, 0, 301, on.rows);  // the columns that see the end wall
       cv::compare(on(end_wall), off(end_wall), differs, cv::CMP_NE);
@@ -192,7 +196,8 @@ TEST(Renderer, LaserStripeLandsOnTheTriangulatedRowOfAFlatWall) {
       cv::reduce(differs.reshape(1, differs.rows), any, 1, cv::REDUCE_MAX);  // per row
       for (int y = 0; y < any.rows; ++y) {
         if (std::abs(y - v) > 8) {
-          EXPECT_EQ(any.at<uchar>(y), 0) << "row " << y << " changed by the laser at " << distance << " m";
+          EXPECT_EQ(any.at<uchar>(y), 0)
+              << "row " << y << " changed by the laser at " << distance << " m";
         }
       }
     }

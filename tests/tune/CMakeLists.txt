@@ -2,5 +2,4 @@
 # cross-validated tuner; the `tune` command end to end.
 lintel_add_test(lintel_tune_tests
   SOURCES score_test.cc metrics_test.cc cmaes_test.cc tuner_test.cc tune_command_test.cc
-          ../core/test_scenes.cc
-  DEPS lintel_tune opencv_imgcodecs)
+  DEPS lintel_core lintel_test_support opencv_imgcodecs)

@@ -1,7 +1,7 @@
 // CMA-ES finds the minimum of standard test functions, and is repeatable for a seed.
-#include <gtest/gtest.h>
-
 #include "core/tune/cmaes.h"
+
+#include <gtest/gtest.h>
 
 namespace lintel::tune {
 namespace {

@@ -7,10 +7,10 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/eval/sim_eval.h"
 #include "core/metrics/set_metrics.h"
-#include "core/param_table.h"
-#include "core/sim_eval.h"
-#include "tests/core/test_scenes.h"
+#include "core/params/param_table.h"
+#include "tests/support/test_scenes.h"
 
 namespace lintel {
 namespace {
@@ -133,14 +133,16 @@ TEST(LabelledSet, ImagesLoadWithProblemsNamed) {
   EXPECT_EQ(set->items.size(), 4u);
   ASSERT_EQ(set->problems.size(), 2u);
   EXPECT_NE(set->problems[0].find("badlabel.txt:1"), std::string::npos) << set->problems[0];
-  EXPECT_NE(set->problems[1].find("broken.png: cannot decode"), std::string::npos) << set->problems[1];
+  EXPECT_NE(set->problems[1].find("broken.png: cannot decode"), std::string::npos)
+      << set->problems[1];
   // Source indices follow the folder listing, which the GUI opens as a source.
   EXPECT_EQ(set->items[0].name, "door0.png");
   EXPECT_EQ(set->items[0].source_index, 2);  // badlabel.png, broken.png come first
   const SetMetrics m = EvaluateSet(*set, MakePreset(Preset::kDefault), {});
   EXPECT_EQ(m.doors, 4);
   EXPECT_GE(m.true_positives, 3);
-  EXPECT_FALSE(LoadImageSet((dir / "labels").string(), (dir / "labels").string(), FrameFit::kFit, {}, &error));
+  EXPECT_FALSE(LoadImageSet((dir / "labels").string(), (dir / "labels").string(), FrameFit::kFit,
+                            {}, &error));
   EXPECT_NE(error.find("no images"), std::string::npos);
   fs::remove_all(dir);
 }

@@ -3,10 +3,10 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/candidate_score.h"
-#include "core/param_table.h"
-#include "core/pipeline.h"
-#include "tests/core/test_scenes.h"
+#include "core/detect/candidate_score.h"
+#include "core/detect/pipeline.h"
+#include "core/params/param_table.h"
+#include "tests/support/test_scenes.h"
 
 namespace lintel {
 namespace {
@@ -51,21 +51,23 @@ TEST(CandidateScore, EachPartFallsWithItsEvidence) {
 
   Drawn gapped = FullEvidence();  // the lintel edge missing over its middle half
   cv::line(gapped.horizontal, {119, 40}, {156, 40}, 0);
-  const ScoreParts g = MeasureEvidence(gapped.door, gapped.vertical, gapped.horizontal, 13, kParams);
+  const ScoreParts g =
+      MeasureEvidence(gapped.door, gapped.vertical, gapped.horizontal, 13, kParams);
   EXPECT_NEAR(g.coverage, 0.5, 0.05);
   EXPECT_EQ(g.corners, base.corners);  // both ends still reach the jambs
 
   Drawn short_lintel = FullEvidence();  // edge stops 10 px short of the right jamb top
   cv::line(short_lintel.horizontal, {166, 40}, {175, 40}, 0);
-  const ScoreParts s =
-      MeasureEvidence(short_lintel.door, short_lintel.vertical, short_lintel.horizontal, 13, kParams);
+  const ScoreParts s = MeasureEvidence(short_lintel.door, short_lintel.vertical,
+                                       short_lintel.horizontal, 13, kParams);
   EXPECT_LT(s.corners, 0.7f);
 
   Drawn jagged = FullEvidence();  // the left jamb's edge zig-zags 2 px off its line
   jagged.vertical.setTo(0);
   for (int y = 40; y <= 220; ++y) jagged.vertical.at<uchar>(y, (y / 6) % 2 ? 102 : 98) = 60;
   cv::line(jagged.vertical, {175, 220}, {175, 40}, 60);
-  const ScoreParts j = MeasureEvidence(jagged.door, jagged.vertical, jagged.horizontal, 13, kParams);
+  const ScoreParts j =
+      MeasureEvidence(jagged.door, jagged.vertical, jagged.horizontal, 13, kParams);
   EXPECT_NEAR(j.straightness, 0.5, 0.05);  // one jamb straight, one not
 
   Drawn faint = FullEvidence(10);
@@ -99,7 +101,8 @@ TEST(CandidateScore, ThresholdDropsCandidatesBelowIt) {
   DetectorParams p = MakePreset(Preset::kDefault);
   const FrameResult all = DetectDoorways(drawn.frame, p);
   ASSERT_FALSE(all.doors.empty());
-  for (size_t i = 1; i < all.doors.size(); ++i) EXPECT_GE(all.doors[i - 1].score, all.doors[i].score);
+  for (size_t i = 1; i < all.doors.size(); ++i)
+    EXPECT_GE(all.doors[i - 1].score, all.doors[i].score);
   p.score.min = all.doors.front().score + 1e-3;
   EXPECT_TRUE(DetectDoorways(drawn.frame, p).doors.empty());
   p.score.min = all.doors.back().score;

@@ -9,9 +9,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "core/config.h"
+#include "core/config/config.h"
 #include "core/metrics/set_metrics.h"
-#include "core/param_table.h"
+#include "core/params/param_table.h"
 
 namespace lintel {
 namespace {
@@ -42,8 +42,9 @@ std::string Read(const fs::path& p) {
 TEST(TuneCommand, WritesConfigReportPlotAndHistory) {
   const fs::path dir = fs::temp_directory_path() / ("lintel_tune_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const Outcome r = Lintel("tune --source sim:corridor --stride 6 --folds 2 --budget 12 --quiet --report-dir " +
-                       dir.string());
+  const Outcome r =
+      Lintel("tune --source sim:corridor --stride 6 --folds 2 --budget 12 --quiet --report-dir " +
+             dir.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("## Cross-validation (2 folds)"), std::string::npos) << r.out;
   const ConfigLoad load = LoadConfigFile((dir / "tuned.json").string(), Config{});
@@ -65,7 +66,8 @@ TEST(TuneCommand, WritesConfigReportPlotAndHistory) {
 }
 
 TEST(TuneCommand, RefusesUnknownAndNonNumericKeys) {
-  Outcome r = Lintel("tune --source sim:corridor --tune-keys vertical.edge_treshold --report-dir /nonexistent");
+  Outcome r = Lintel(
+      "tune --source sim:corridor --tune-keys vertical.edge_treshold --report-dir /nonexistent");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find("did you mean vertical.edge_threshold"), std::string::npos) << r.out;
   r = Lintel("tune --source sim:corridor --tune-keys vertical.edge_op");
@@ -77,8 +79,10 @@ TEST(TuneCommand, RefusesUnknownAndNonNumericKeys) {
 }
 
 TEST(TuneCommand, EvalSummaryIsTheSetMetrics) {
-  const fs::path summary = fs::temp_directory_path() / ("lintel_summary_" + std::to_string(::getpid()) + ".json");
-  const Outcome r = Lintel("eval --source sim:corridor --max-frames 40 --quiet --summary " + summary.string());
+  const fs::path summary =
+      fs::temp_directory_path() / ("lintel_summary_" + std::to_string(::getpid()) + ".json");
+  const Outcome r =
+      Lintel("eval --source sim:corridor --max-frames 40 --quiet --summary " + summary.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(Read(summary));
   std::string error;

@@ -1,13 +1,14 @@
 // The tuner: folds partition the set, the searched keys are the ones the methods use, and
 // on a sim scene and on the labelled door photos the tuned parameters are at least as good
 // as `default` on every fold they were not tuned on (and better on average).
+#include "core/tune/tuner.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <set>
 
-#include "core/param_table.h"
-#include "core/tune/tuner.h"
+#include "core/params/param_table.h"
 
 namespace lintel::tune {
 namespace {
@@ -43,7 +44,9 @@ TEST(Tuner, FoldsPartitionTheSet) {
 
 TEST(Tuner, KeysAreTheNumericOnesTheMethodsUse) {
   const auto keys = TunableKeys(MakePreset(Preset::kDefault));
-  auto has = [&](const std::string& k) { return std::find(keys.begin(), keys.end(), k) != keys.end(); };
+  auto has = [&](const std::string& k) {
+    return std::find(keys.begin(), keys.end(), k) != keys.end();
+  };
   EXPECT_TRUE(has("vertical.edge_threshold"));
   EXPECT_TRUE(has("match.min_lintel_coverage"));
   EXPECT_FALSE(has("score.w_edges"));  // ranks only: searched with the threshold
@@ -84,12 +87,11 @@ TEST(Tuner, ImprovesHeldOutFoldsOnASimScene) {
   o.folds = 3;
   o.evaluations = 40;
   std::atomic<int> calls{0};
-  const TuneResult r = Tune(*set, MakePreset(Preset::kDefault), o,
-                            [&](const TuneProgress& p) {
-                              ++calls;
-                              EXPECT_LE(p.evaluations, p.budget);
-                              EXPECT_EQ(p.searches, 4);
-                            });
+  const TuneResult r = Tune(*set, MakePreset(Preset::kDefault), o, [&](const TuneProgress& p) {
+    ++calls;
+    EXPECT_LE(p.evaluations, p.budget);
+    EXPECT_EQ(p.searches, 4);
+  });
   EXPECT_EQ(static_cast<int>(r.history.size()), 4 * 40);
   EXPECT_EQ(calls.load(), 4 * 40);
   ExpectNotWorseAndBetter(r, 0.05, 0.01);

@@ -1,0 +1,184 @@
+// `lintel --no-gui eval`: detection quality against YOLO-labelled images.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
+#include "app/cli/progress.h"
+#include "core/detect/pipeline.h"
+#include "core/detect/result_json.h"
+#include "core/eval/eval.h"
+#include "core/metrics/set_metrics.h"
+#include "core/sources/frame_source.h"
+#include "core/sources/image_file.h"
+#include "core/util/atomic_file.h"
+
+namespace lintel {
+namespace {
+
+// Evaluation picture: labelled doors green, cabinet/fridge boxes grey, detections yellow when
+// they match a door and red when they do not.
+void SaveEvalImage(const std::string& path, const cv::Mat& camera_image, const SourceScale& scale,
+                   const std::vector<LabelBox>& labels, const std::vector<cv::Rect2f>& detections,
+                   double min_iou) {
+  cv::Mat out = camera_image.clone();
+  auto to_frame = [&](const cv::Rect2f& r) {
+    return cv::Rect(cvRound(r.x / scale.x), cvRound(r.y / scale.y), cvRound(r.width / scale.x),
+                    cvRound(r.height / scale.y));
+  };
+  for (const LabelBox& l : labels) {
+    if (l.cls == 0) cv::rectangle(out, to_frame(l.box), cv::Scalar(0, 200, 0), 2);
+    if (l.cls == 2 || l.cls == 3) cv::rectangle(out, to_frame(l.box), cv::Scalar(160, 160, 160), 1);
+  }
+  for (const cv::Rect2f& d : detections) {
+    const ImageScore s = ScoreImage({d}, labels, min_iou);
+    cv::rectangle(out, to_frame(d),
+                  s.true_positives ? cv::Scalar(0, 255, 255) : cv::Scalar(0, 0, 255), 2);
+  }
+  cv::imwrite(path, out);
+}
+
+// Prints a set's figures the way eval does for every kind of set (`item`: "image" or "frame");
+// writes --summary.
+int ReportSet(const CliOptions& o, const Config& config, const SetMetrics& m, const char* item) {
+  std::printf("%ss %d  doors %d  detections %d  true positives %d\n", item, m.items, m.doors,
+              m.detections, m.true_positives);
+  std::printf("recall %.3f  precision %.3f  false positives/%s %.3f  hard-negative hits %d\n",
+              m.Recall(), m.Precision(), item, m.FalsePositivesPerItem(), m.hard_negative_hits);
+  std::printf(
+      "F1 %.3f at score >= %.2f (score.min); best F1 %.3f at score >= %.2f "
+      "(recall %.3f, precision %.3f)\n",
+      m.F1(), config.detector.score.min, m.best.f1, m.best.threshold, m.best.recall,
+      m.best.precision);
+  if (!m.false_positives_by_kind.empty()) {
+    std::printf("false positives by what they overlap:");
+    for (const auto& [kind, n] : m.false_positives_by_kind)
+      std::printf("  %s %d (%.3f/%s)", kind.c_str(), n, m.items ? double(n) / m.items : 0.0, item);
+    std::printf("\n");
+  }
+  if (!o.summary_file.empty() && !WriteSummary(o.summary_file, MetricsJson(m)))
+    return kExitCannotOpen;
+  return kExitOk;
+}
+
+// A video (or any seekable source) with a video labels file: recall on near, fully visible
+// doors and false positives per frame by distractor.
+int RunVideoEval(const CliOptions& o, const Config& config) {
+  std::string error;
+  WorkControl control;
+  const auto set = LoadVideoSet(o.source, o.labels_dir, o.frame_fit, o.frames_first, o.frames_last,
+                                control, &error);
+  if (!set) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  for (const std::string& p : set->problems) std::cerr << "lintel: " << p << "\n";
+  const EvalRules rules{o.min_iou, o.hard_negative_iou};
+  const SetMetrics m = EvaluateSet(*set, config.detector, rules);
+  std::printf("%s, labels %s, frames %d-%s\n", o.source.c_str(), o.labels_dir.c_str(),
+              o.frames_first, o.frames_last < 0 ? "end" : std::to_string(o.frames_last).c_str());
+  const int code = ReportSet(o, config, m, "frame");
+  std::printf(
+      "(doors: near and fully visible; match: IoU >= %.2f with a labelled door, one detection per "
+      "door, "
+      "a match on a far or partial door counts neither way; a false positive is grouped with the "
+      "distractor it overlaps with IoU >= %.2f)\n",
+      o.min_iou, o.hard_negative_iou);
+  if (code != kExitOk) return code;
+  return set->problems.empty() ? kExitOk : kExitPartial;
+}
+
+}  // namespace
+
+int RunEval(const CliOptions& o, const Config& config) {
+  namespace fs = std::filesystem;
+  std::error_code labels_ec;
+  if (o.images_dir.empty() && !o.labels_dir.empty() && fs::is_regular_file(o.labels_dir, labels_ec))
+    return RunVideoEval(o, config);
+  if (o.images_dir.empty()) return RunSimEval(o, config);
+  const std::vector<std::string> images = ListImages(o.images_dir);
+  if (images.empty()) {
+    std::cerr << "lintel: " << o.images_dir << ": no images found\n";
+    return kExitCannotOpen;
+  }
+  std::ofstream details;
+  if (!o.out.empty()) {
+    details.open(o.out, std::ios::trunc);
+    if (!details) {
+      std::cerr << "lintel: " << o.out << ": cannot open for writing\n";
+      return kExitCannotOpen;
+    }
+  }
+  InstallInterruptHandlers();
+  Progress progress(static_cast<int>(images.size()), !o.quiet);
+  const EvalRules rules{o.min_iou, o.hard_negative_iou};
+  // Scored through the same functions as the GUI's metrics panel and the tuner.
+  std::vector<ItemOutcome> outcomes;
+  std::vector<int> item_index;
+  int problems = 0, done = 0;
+  for (size_t i = 0; i < images.size(); ++i) {
+    if (InterruptRequested()) break;
+    const std::string& path = images[i];
+    std::string error;
+    const auto item = LoadImageItem(path, o.labels_dir, o.frame_fit, static_cast<int>(i), &error);
+    if (!item) {
+      std::cerr << "\nlintel: " << error << " (image skipped)\n";
+      ++problems;
+      continue;
+    }
+    FrameResult result;
+    ItemOutcome outcome = EvaluateItem(*item, config.detector, rules, &result);
+    std::vector<cv::Rect2f> detections;
+    for (const DetectionOutcome& d : outcome.detections) detections.push_back(d.box);
+    if (!o.save_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(o.save_dir, ec);
+      const CameraFrame camera = ToCameraFrame(ReadImageFile(path, &error), o.frame_fit);
+      SaveEvalImage((fs::path(o.save_dir) / (fs::path(path).stem().string() + ".png")).string(),
+                    camera.image, item->scale, item->labels, detections, o.min_iou);
+    }
+    if (details) {
+      nlohmann::json line = FrameResultJson(result, path, done, item->name, item->scale);
+      int tp = 0, fp = 0, hn = 0;
+      for (const DetectionOutcome& d : outcome.detections) {
+        tp += d.true_positive;
+        fp += !d.true_positive;
+        hn += d.hard_negative;
+      }
+      line["eval"] = {{"doors", outcome.doors},
+                      {"true_positives", tp},
+                      {"false_positives", fp},
+                      {"hard_negative_hits", hn},
+                      {"missed", outcome.missed}};
+      details << line.dump() << "\n";
+    }
+    outcomes.push_back(std::move(outcome));
+    item_index.push_back(static_cast<int>(i));
+    progress.Update(++done);
+  }
+  progress.Finish(done);
+  const SetMetrics m = Summarise(std::move(outcomes), std::move(item_index));
+  const int code = ReportSet(o, config, m, "image");
+  std::printf(
+      "(match: IoU >= %.2f with a class-0 box, one detection per door; hard negative: "
+      "an unmatched detection with IoU >= %.2f on a class 2 or 3 box)\n",
+      o.min_iou, o.hard_negative_iou);
+  if (code != kExitOk) return code;
+  if (InterruptRequested()) return kExitInterrupted;
+  return problems ? kExitPartial : kExitOk;
+}
+
+bool WriteSummary(const std::string& path, const nlohmann::json& summary) {
+  std::string error;
+  if (!WriteFileAtomically(path, summary.dump(2) + "\n", &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace lintel

@@ -1,0 +1,462 @@
+#include "app/cli/loop_session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/interrupt.h"
+#include "core/devices/serial_lookup.h"
+#include "core/sim/scene_json.h"
+#include "core/sources/sim_source.h"
+
+namespace lintel {
+
+namespace fs = std::filesystem;
+using loop::MonotonicS;
+
+namespace {
+
+constexpr double kReconnectS = 0.5;
+
+std::string Hex(const protocol::Packet& p) {
+  char buf[16];
+  const auto b = protocol::Encode(p);
+  std::snprintf(buf, sizeof buf, "%02X %02X %02X %02X", b[0], b[1], b[2], b[3]);
+  return buf;
+}
+
+std::unique_ptr<devices::Transport> OpenPort(const std::string& port, std::string* error) {
+  const auto path = devices::ResolveSerialPort(port, error);
+  return path ? devices::OpenSerial(*path, error) : nullptr;
+}
+
+// The packets since the last call, to the log and the recording.
+void LogPackets(LoopSession& s, const std::deque<devices::PacketLogEntry>& entries, uint64_t serial,
+                uint64_t* seen, const char* link) {
+  const uint64_t fresh = std::min<uint64_t>(serial - *seen, entries.size());
+  *seen = serial;
+  for (size_t i = entries.size() - fresh; i < entries.size(); ++i) {
+    const auto& e = entries[i];
+    nlohmann::json j = {{"t", e.time_s - s.t0},
+                        {"event", "packet"},
+                        {"link", link},
+                        {"dir", e.sent ? "sent" : "received"},
+                        {"text", e.text}};
+    if (e.problem) {
+      j["problem"] = true;
+    } else {
+      j["bytes"] = Hex(e.packet);
+    }
+    s.log.Write(j);
+    if (s.recording) s.recording->Packet(e.time_s, link, e.sent, e.packet, e.text, e.problem);
+  }
+}
+
+}  // namespace
+
+std::optional<SimFault> ParseFault(const std::string& s, std::string* error) {
+  SimFault f;
+  const auto at = s.find('@');
+  if (at == std::string::npos) {
+    *error = "--sim-fault " + s + ": expected KIND@START[+DURATION]";
+    return std::nullopt;
+  }
+  f.kind = s.substr(0, at);
+  if (f.kind != "unplug" && f.kind != "stall" && f.kind != "noise" && f.kind != "laser-dead" &&
+      f.kind != "laser-forge") {
+    *error = "--sim-fault " + s + ": KIND is unplug, stall, noise, laser-dead or laser-forge";
+    return std::nullopt;
+  }
+  const std::string rest = s.substr(at + 1);
+  const auto plus = rest.find('+');
+  // Whole strings, finite, not negative: "1x", "nan", "-2" are refused, not half-read.
+  auto seconds = [](const std::string& text, double* out) {
+    char* end = nullptr;
+    *out = std::strtod(text.c_str(), &end);
+    return !text.empty() && end && *end == '\0' && std::isfinite(*out) && *out >= 0;
+  };
+  if (!seconds(rest.substr(0, plus), &f.start) ||
+      (plus != std::string::npos && !seconds(rest.substr(plus + 1), &f.duration))) {
+    *error = "--sim-fault " + s + ": START and DURATION are seconds, finite and not negative";
+    return std::nullopt;
+  }
+  return f;
+}
+
+int SetUpLoop(const Config& given, LoopSession& s) {
+  const CliOptions& o = s.o;
+  s.config = given;  // the pan limit may be narrowed to the controller's below
+  for (const auto& spec : o.sim_faults) {
+    auto f = ParseFault(spec, &s.error);
+    if (!f) {
+      std::cerr << "lintel: " << s.error << "\n";
+      return kExitUsage;
+    }
+    s.faults.push_back(*f);
+  }
+  s.simulated = o.source.rfind("sim:", 0) == 0;
+  if (!o.sim.sim_link.empty()) {
+    std::cerr
+        << "lintel: loop --sim-link: the loop starts its own simulated devices for a sim: source "
+           "and uses the config's devices otherwise; --sim-link is for the detect runner\n";
+    return kExitUsage;
+  }
+  if (!s.simulated && !s.faults.empty()) {
+    std::cerr << "lintel: --sim-fault needs the simulated devices (a sim: source)\n";
+    return kExitUsage;
+  }
+
+  // The laser model: the config's calibration, or (simulated world only) the synthetic one.
+  if (!s.config.calibration && !s.simulated) {
+    std::cerr << "lintel: the config has no laser calibration; calibrate first (lintel --no-gui "
+                 "calibrate ... --save-calibration CONFIG)\n";
+    return kExitUsage;
+  }
+  const auto calibration = ConfigOrSimCalibration(s.config);
+  if (!calibration) return kExitCheckFailed;
+  s.cal = *calibration;
+
+  // Devices: the simulated ones on ptys, or the chair's from the config. Their folder goes
+  // when the run ends (declared first, so it is removed after the server has closed).
+  s.options = o.sim;
+  if (s.simulated) {
+    const sim::SceneLoad scene = sim::ResolveScene(o.source.substr(4));
+    if (!scene.scene) {
+      std::cerr << "lintel: "
+                << (scene.errors.empty() ? o.source + ": no such scene" : scene.errors.front())
+                << "\n";
+      return kExitCannotOpen;
+    }
+    const std::string dir =
+        (fs::temp_directory_path() / ("lintel-loop-" + std::to_string(::getpid()))).string();
+    fs::remove_all(dir);
+    s.sim_dir.dir = dir;
+    s.server = sim::DeviceServer::Start({dir, *scene.scene, {}, ""}, &s.error);
+    if (!s.server) {
+      std::cerr << "lintel: simulated devices: " << s.error << "\n";
+      return kExitCannotOpen;
+    }
+    s.controller_port = s.server->controller_path();
+    s.glove_port = s.server->glove_path();
+    s.options.sim_link = dir;
+  } else {
+    if (!s.config.devices.controller || !s.config.devices.glove) {
+      std::cerr << "lintel: the loop on real devices needs devices.controller and devices.glove in "
+                   "the config\n";
+      return kExitUsage;
+    }
+    s.controller_port = s.config.devices.controller->port;
+    s.glove_port = s.config.devices.glove->port;
+  }
+  s.source = OpenSourceSaying(o.source, s.options, s.config);
+  if (!s.source) return kExitCannotOpen;
+  s.controller = std::make_unique<devices::Controller>(OpenPort(s.controller_port, &s.error),
+                                                       s.config.devices.safety);
+  if (!s.controller->link_ok())
+    std::cerr << "lintel: controller " << s.controller_port << ": " << s.error << " (retrying)\n";
+  s.glove = std::make_unique<devices::Glove>(OpenPort(s.glove_port, &s.error));
+  if (!s.glove->link_ok())
+    std::cerr << "lintel: glove " << s.glove_port << ": " << s.error << " (retrying)\n";
+
+  if (!s.log.Open(o.log_file, &s.error)) {
+    std::cerr << "lintel: " << s.error << "\n";
+    return kExitCannotOpen;
+  }
+  if (!o.record_file.empty()) {
+    s.recording = loop::RecordingWriter::Open(o.record_file, &s.error);
+    if (!s.recording) {
+      std::cerr << "lintel: " << s.error << "\n";
+      return kExitCannotOpen;
+    }
+  }
+
+  // Centring never asks for more than the controller's safety limits allow (it would wait for
+  // a position the controller refuses to reach).
+  {
+    const devices::SafetyLimits& lim = s.controller->limits();
+    const double room = std::max(0, std::min(180 - lim.pan_min, lim.pan_max - 180));
+    if (s.config.detector.loop.pan_limit_deg > room) {
+      std::fprintf(stderr,
+                   "lintel: loop.pan_limit_deg %.0f is beyond the controller's pan limits %d..%d: "
+                   "%.0f used\n",
+                   s.config.detector.loop.pan_limit_deg, lim.pan_min, lim.pan_max, room);
+      s.config.detector.loop.pan_limit_deg = room;
+    }
+  }
+  s.machine = std::make_unique<loop::DoorwayLoop>(s.config.detector, s.cal.model);
+  s.scorer = std::make_unique<LoopScorer>(s.config.detector.verify.min_width,
+                                          s.config.detector.verify.max_width);
+  s.grabber = std::make_unique<loop::FrameGrabber>(s.source.get(), o.sim_repeat);
+  InstallInterruptHandlers();
+  s.t0 = MonotonicS();
+  if (s.recording) {
+    Config used = s.config;
+    used.calibration = s.cal;  // replay needs the model this run used
+    s.recording->Header({ConfigToJson(used), s.t0, s.source->Description()});
+  }
+  s.grabber->Start();
+  std::printf("lintel loop: %s, controller %s, glove %s%s\n", s.source->Description().c_str(),
+              s.controller_port.c_str(), s.glove_port.c_str(), s.simulated ? " (simulated)" : "");
+  std::fflush(stdout);
+  s.last_report_s = s.last_reconnect_s = s.t0;
+  s.laser = std::make_unique<loop::LaserAccount>(s.t0, s.config.devices.safety.laser_lease_s,
+                                                 s.config.detector.loop.duty_window_s);
+  return kExitOk;
+}
+
+bool TickLoop(LoopSession& s) {
+  const CliOptions& o = s.o;
+  const double now_before = MonotonicS();
+  if (o.duration_s > 0 && now_before - s.t0 >= o.duration_s) return false;
+  std::optional<loop::Grabbed> g = s.grabber->Take(5);
+  const double now = MonotonicS();
+  if (!g && s.grabber->ended()) return false;
+  const std::string ce = s.grabber->error();
+  if (ce != s.camera_error && !ce.empty()) std::cerr << "lintel: camera: " << ce << "\n";
+  s.camera_error = ce;
+
+  // The simulated devices' scheduled faults.
+  for (SimFault& f : s.faults) {
+    const double t = now - s.t0;
+    if (!f.begun && t >= f.start) {
+      f.begun = true;
+      s.log.Write({{"t", t}, {"event", "injected"}, {"fault", f.kind}, {"duration_s", f.duration}});
+      if (f.kind == "unplug") s.server->Unplug();
+      if (f.kind == "stall") s.grabber->StallUntil(now + f.duration);
+      if (f.kind == "noise")
+        s.server->InjectTowardsHost({0x00, 0xFF, 0x81, 0x99, 0x13, 0x81, 0x05, 0x00, 0x07, 0x42});
+      if (f.kind == "laser-dead") s.server->SetLaserDead(true);
+      if (f.kind == "laser-forge") {  // 81 05 00 01 arriving at the controller, not sent by us
+        const auto b = protocol::Encode(protocol::Laser(true));
+        s.server->InjectTowardsController({b.begin(), b.end()});
+      }
+    }
+    if (f.begun && !f.ended && t >= f.start + f.duration) {
+      f.ended = true;
+      if (f.kind == "unplug") s.server->Replug(&s.error);
+      if (f.kind == "laser-dead") s.server->SetLaserDead(false);
+    }
+  }
+
+  s.controller->Tick(now, 0);
+  s.glove->Tick(now, 0);
+  // A link that went away is opened again as soon as its device is back.
+  if (now - s.last_reconnect_s >= kReconnectS) {
+    s.last_reconnect_s = now;
+    if (!s.controller->link_ok())
+      if (auto t = OpenPort(s.controller_port, &s.error)) {
+        s.controller->Attach(std::move(t), now);
+        s.log.Write({{"t", now - s.t0}, {"event", "reconnected"}, {"link", "controller"}});
+      }
+    if (!s.glove->link_ok())
+      if (auto t = OpenPort(s.glove_port, &s.error)) {
+        s.glove->Attach(std::move(t), now);
+        s.log.Write({{"t", now - s.t0}, {"event", "reconnected"}, {"link", "glove"}});
+      }
+  }
+  const auto& cs = s.controller->state();
+  if (cs.packets != s.last_packets) {
+    s.last_packets = cs.packets;
+    s.last_report_s = now;
+  }
+  // Laser as reported (the controller's word, not our command).
+  s.laser->Observe(now, s.controller->link_ok(), cs.laser);
+  if (cs.uncommanded_laser != s.uncommanded_seen) {
+    s.uncommanded_seen = cs.uncommanded_laser;
+    s.tally.OnFault("laser on without a command");
+    s.log.Write(
+        {{"t", now - s.t0},
+         {"event", "fault"},
+         {"what",
+          "laser: reported on without a command (a forged or corrupted packet?); switched off"}});
+    std::fprintf(stderr,
+                 "lintel: %.2f s  fault: the controller reported the laser on without a command; "
+                 "switched off\n",
+                 now - s.t0);
+  }
+
+  loop::StepInput in;
+  in.now_s = now;
+  in.devices.controller_ok = s.controller->link_ok();
+  in.devices.glove_ok = s.glove->link_ok();
+  in.devices.laser_on = s.controller->link_ok() ? cs.laser : std::nullopt;
+  in.devices.last_report_s = s.last_report_s;
+  in.devices.pan = cs.pan.value_or(180);
+  if (g) {
+    in.frame = g->frame;
+    s.tally.OnFrame();
+    if (g->truth) s.scorer->OnFrame(*g->truth);
+  }
+  if (s.recording) s.recording->Step(in);
+  const loop::StepOutput out = s.machine->Step(in);
+
+  for (const loop::Command& c : out.commands) {
+    if (c.kind == loop::Command::Kind::kLaser) s.controller->SetLaser(c.laser_on, MonotonicS());
+    if (c.kind == loop::Command::Kind::kPan) s.controller->SetPan(c.pan);
+  }
+  for (const loop::LoopEvent& e : out.events) {
+    nlohmann::json j = e.ToJson();
+    j["t"] = e.time_s - s.t0;
+    s.log.Write(j);
+    s.tally.OnEvent(e);
+    if (const auto* f = e.As<loop::FaultEvent>()) {
+      std::fprintf(stderr, "lintel: %.2f s  fault: %s (laser off, waiting)\n", now - s.t0,
+                   f->what.c_str());
+    }
+    if (const auto* st = e.As<loop::StateEvent>(); st && st->why == loop::StateWhy::kDevicesBack)
+      std::fprintf(stderr, "lintel: %.2f s  resumed: devices back\n", now - s.t0);
+  }
+  for (const loop::Command& c : out.commands) {
+    if (c.kind != loop::Command::Kind::kGlove) continue;
+    std::string why;
+    const bool sent = s.glove->Play(c.pattern, MonotonicS(), &why);
+    const double at = MonotonicS();
+    const loop::Announcement& a = *out.announcement;
+    const double latency = 1000 * (at - a.trigger_time_s - a.waited_s);
+    if (!sent) {
+      s.log.Write({{"t", at - s.t0}, {"event", "fault"}, {"what", "glove: " + why}});
+      continue;
+    }
+    s.tally.OnAnnounced(a, latency);
+    s.scorer->OnAnnouncement(a);
+    s.log.Write({{"t", at - s.t0},
+                 {"event", "glove"},
+                 {"doorway", a.doorway},
+                 {"latency_ms", latency},
+                 {"centred", a.centred},
+                 {"glove_wait_ms", 1000 * a.waited_s}});
+    std::printf(
+        "%7.2f s  %s  [%s; %.0f ms from frame %d to glove%s%s]%s\n", at - s.t0, a.Text().c_str(),
+        a.distance_class.c_str(), latency, a.trigger_frame, a.centred ? ", centred" : "",
+        a.waited_s > 0
+            ? (", after " + std::to_string(int(1000 * a.waited_s)) + " ms for the glove").c_str()
+            : "",
+        s.simulated ? ("  truth: " + s.scorer->Describe(a)).c_str() : "");
+    std::fflush(stdout);
+  }
+  LogPackets(s, s.controller->log(), s.controller->log_serial(), &s.ctl_seen, "controller");
+  LogPackets(s, s.glove->log(), s.glove->log_serial(), &s.glv_seen, "glove");
+  return true;
+}
+
+int FinishLoop(LoopSession& s) {
+  const CliOptions& o = s.o;
+  // Whatever stopped the loop: the laser goes off first, and the controller confirms it (its
+  // laser switches 30 ms after the command; a link that is down cannot confirm anything).
+  s.controller->SetLaser(false, MonotonicS());
+  for (const double until = MonotonicS() + 0.5; MonotonicS() < until;) {
+    s.controller->Tick(MonotonicS(), 10);
+    s.laser->Observe(MonotonicS(), s.controller->link_ok(), s.controller->state().laser);
+    if (s.laser->known_off()) break;
+  }
+  const double end = MonotonicS();
+  s.laser->Finish(end);
+  LogPackets(s, s.controller->log(), s.controller->log_serial(), &s.ctl_seen, "controller");
+  const bool interrupted = InterruptRequested();
+  const bool laser_off_at_end = s.laser->known_off();
+
+  const double window = s.config.detector.loop.duty_window_s;
+  const double max_duty = s.laser->duty_max(), on_total = s.laser->on_total_s(),
+               laser_max_span_s = s.laser->longest_on_s();
+  nlohmann::json summary = {
+      {"source", s.source->Description()},
+      {"seconds", end - s.t0},
+      {"frames", s.tally.frames},
+      {"frames_dropped", s.grabber->dropped()},
+      {"verifications", s.tally.verifications},
+      {"verified", s.tally.verified},
+      {"announcements", s.tally.announcements},
+      {"faults", s.tally.faults},
+      {"latency_ms", loop::LatencyStats::Of(s.tally.latencies_ms).ToJson()},
+      {"latency_centred_ms", loop::LatencyStats::Of(s.tally.centred_ms).ToJson()},
+      {"glove_wait_ms", loop::LatencyStats::Of(s.tally.glove_wait_ms).ToJson()},
+      {"laser",
+       {{"duty_max", max_duty},
+        {"duty_limit", s.config.detector.loop.laser_duty_max},
+        {"on_share", (end > s.t0) ? on_total / (end - s.t0) : 0},
+        {"longest_on_s", laser_max_span_s},
+        {"off_at_end", laser_off_at_end},
+        {"uncommanded_on", s.controller->state().uncommanded_laser}}},
+      {"garbage_bytes", s.controller->state().garbage_bytes},
+      {"bad_packets", s.controller->state().bad_packets},
+      {"interrupted", interrupted},
+  };
+  for (const auto& [k, n] : s.tally.fault_kinds) summary["fault_kinds"][k] = n;
+  std::printf("%.1f s, %d frames (%zu dropped), %d verifications (%d verified), %d announcements\n",
+              end - s.t0, s.tally.frames, s.grabber->dropped(), s.tally.verifications,
+              s.tally.verified, s.tally.announcements);
+  std::printf(
+      "latency from frame to glove: median %.0f ms, p95 %.0f ms (%zu announcements); centred "
+      "first: "
+      "median %.0f ms, p95 %.0f ms (%zu)\n",
+      loop::Percentile(s.tally.latencies_ms, 0.5), loop::Percentile(s.tally.latencies_ms, 0.95),
+      s.tally.latencies_ms.size(), loop::Percentile(s.tally.centred_ms, 0.5),
+      loop::Percentile(s.tally.centred_ms, 0.95), s.tally.centred_ms.size());
+  if (!s.tally.glove_wait_ms.empty())
+    std::printf(
+        "announcements that waited for the glove's previous pattern: %zu, median %.0f ms, max %.0f "
+        "ms\n",
+        s.tally.glove_wait_ms.size(), loop::Percentile(s.tally.glove_wait_ms, 0.5),
+        loop::Percentile(s.tally.glove_wait_ms, 1.0));
+  std::printf(
+      "laser duty cycle: at most %.1f%% over any %.0f s (limit %.0f%%), on %.1f%% of the run, "
+      "longest %.2f s\n",
+      100 * max_duty, window, 100 * s.config.detector.loop.laser_duty_max,
+      100 * summary["laser"]["on_share"].get<double>(), laser_max_span_s);
+  if (s.simulated) {
+    const LoopScore score = s.scorer->Finish();
+    summary["score"] = {{"doors_passed", score.doors_passed},
+                        {"doors_announced", score.doors_announced},
+                        {"recall", score.Recall()},
+                        {"wrong_side", score.wrong_side},
+                        {"trap_announcements", score.trap_announcements},
+                        {"false_announcements", score.false_announcements},
+                        {"duplicate_announcements", score.duplicate_announcements},
+                        {"repeat_announcements", score.repeat_announcements},
+                        {"doors_other_width", score.doors_other_width},
+                        {"missed", score.missed}};
+    std::printf(
+        "doorways passed within 3 m: %d, announced %d (%.1f%%), wrong side %d, duplicates %d, "
+        "re-announced after a class change %d\n",
+        score.doors_passed, score.doors_announced, 100 * score.Recall(), score.wrong_side,
+        score.duplicate_announcements, score.repeat_announcements);
+    std::printf("announcements of traps %d, of nothing %d%s\n", score.trap_announcements,
+                score.false_announcements,
+                score.doors_other_width
+                    ? (" (" + std::to_string(score.doors_other_width) +
+                       " doorways wider or narrower than verification accepts left out)")
+                          .c_str()
+                    : "");
+    for (const auto& m : score.missed) std::printf("  missed: %s\n", m.c_str());
+  }
+  if (!laser_off_at_end)
+    std::fprintf(
+        stderr,
+        "lintel: the controller did not confirm the laser off at the end (%s); its own lease "
+        "switches it off %.0f ms after the last renewal if its firmware honours it\n",
+        s.controller->link_ok() ? "no report" : "link down",
+        1000 * s.config.devices.safety.laser_lease_s);
+  s.log.Write({{"t", end - s.t0}, {"event", "summary"}, {"summary", summary}});
+  // Every output is checked: a failed write exits 2 and names the file; the old one stays.
+  bool written = true;
+  std::string e;
+  if (!s.log.Close(&e)) {
+    std::cerr << "lintel: " << e << "\n";
+    written = false;
+  }
+  if (s.recording && !s.recording->Close(&e)) {
+    std::cerr << "lintel: " << e << "\n";
+    written = false;
+  }
+  if (!o.summary_file.empty() && !WriteFileAtomically(o.summary_file, summary.dump(2) + "\n", &e)) {
+    std::cerr << "lintel: " << e << "\n";
+    written = false;
+  }
+  if (!written) return kExitCannotOpen;
+  if (!laser_off_at_end) return kExitCheckFailed;
+  return interrupted ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace lintel

@@ -1,0 +1,114 @@
+// `lintel --no-gui tune`: CMA-ES parameter search with k-fold cross-validation, on YOLO
+// images (--images, --labels) or a sim: scene (--source sim:SCENE).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
+#include "app/cli/progress.h"
+#include "core/params/param_table.h"
+#include "core/tune/tune_report.h"
+#include "core/util/atomic_file.h"
+
+namespace lintel {
+namespace fs = std::filesystem;
+
+int RunTune(const CliOptions& o, const Config& config) {
+  InstallInterruptHandlers();
+  tune::TuneOptions t;
+  t.folds = o.tune_folds;
+  t.evaluations = o.tune_budget;
+  t.seconds = o.tune_seconds;
+  t.seed = o.tune_seed;
+  t.rules = {o.min_iou, o.hard_negative_iou};
+  t.keys = o.tune_keys;
+  t.tune_threshold = o.tune_threshold;
+  // Keys are checked before the set is loaded: a typo should not cost the load.
+  for (const std::string& k : t.keys) {
+    const ParamSpec* spec = FindParam(k);
+    if (!spec || spec->type == ParamType::kEnum || spec->type == ParamType::kBool) {
+      std::cerr << "lintel: --tune-keys: '" << k << "' is not a numeric parameter"
+                << (spec ? "" : " (did you mean " + SuggestKey(k) + "?)") << "\n";
+      return kExitUsage;
+    }
+  }
+  std::string error;
+  std::optional<LabelledSet> set;
+  {
+    Progress loading(0, !o.quiet, o.images_dir.empty() ? "frames loaded" : "images loaded");
+    WorkControl control;
+    control.progress = [&](int done, int) { loading.Update(done); };
+    std::error_code ec;
+    if (o.images_dir.empty() && !o.labels_dir.empty() &&
+        std::filesystem::is_regular_file(o.labels_dir, ec))
+      set = LoadVideoSet(o.source, o.labels_dir, o.frame_fit, o.frames_first, o.frames_last,
+                         control, &error);
+    else if (o.images_dir.empty())
+      set = LoadSimSet(o.source, o.sim, o.max_frames, o.tune_stride, control, &error);
+    else
+      set = LoadImageSet(o.images_dir, o.labels_dir, o.frame_fit, control, &error);
+  }
+  if (!set) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  for (const std::string& p : set->problems) std::cerr << "lintel: " << p << "\n";
+  const int searches = (t.folds >= 2 ? t.folds : 0) + 1;
+  std::fprintf(stderr, "lintel: tuning on %s; %d searches of %d evaluations\n",
+               set->Description().c_str(), searches, t.evaluations);
+  Progress progress(searches * t.evaluations, !o.quiet, "evaluations");
+  std::atomic<bool> cancel{false};
+  const tune::TuneResult r = tune::Tune(
+      *set, config.detector, t,
+      [&](const tune::TuneProgress& p) {
+        if (InterruptRequested()) cancel = true;
+        char note[96];
+        std::snprintf(note, sizeof(note), "%s %d/%d, best %.3f",
+                      p.search + 1 < p.searches ? "fold" : "final", p.search + 1, p.searches,
+                      p.best);
+        progress.SetNote(note);
+        progress.Update(p.search * t.evaluations + p.evaluations);
+      },
+      &cancel);
+  progress.Finish(static_cast<int>(r.history.size()));
+  if (r.cancelled) {
+    std::cerr << "lintel: tuning interrupted; nothing written\n";
+    return kExitInterrupted;
+  }
+
+  const fs::path dir = o.report_dir;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  Config tuned = config;
+  tuned.detector = r.tuned;
+  const std::string report = tune::ReportMarkdown(r, config.detector, set->Description(), t);
+  nlohmann::json history = nlohmann::json::array();
+  for (const tune::Evaluation& e : r.history) {
+    history.push_back({{"search", e.search},
+                       {"index", e.index},
+                       {"objective", e.objective},
+                       {"threshold", e.threshold}});
+  }
+  std::string history_text;
+  for (const auto& h : history) history_text += h.dump() + "\n";
+  std::vector<uchar> png;
+  cv::imencode(".png", tune::PlotSearch(r), png);
+  const std::string config_path = (dir / "tuned.json").string();
+  if (!SaveConfigFile(config_path, tuned, &error) ||
+      !WriteFileAtomically((dir / "report.md").string(), report, &error) ||
+      !WriteFileAtomically((dir / "search.jsonl").string(), history_text, &error) ||
+      !WriteFileAtomically((dir / "search.png").string(),
+                           std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+                           &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::fputs(report.c_str(), stdout);
+  std::printf("\nWrote %s, %s/report.md, %s/search.png and %s/search.jsonl\n", config_path.c_str(),
+              dir.c_str(), dir.c_str(), dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace lintel

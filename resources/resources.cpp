@@ -1,0 +1,12 @@
+#include "resources/resources.h"
+
+#include <QtCore/qglobal.h>
+
+// Q_INIT_RESOURCE declares a function of the global namespace: called from here, outside ours.
+static void InitLintelQrc() { Q_INIT_RESOURCE(lintel); }
+
+namespace lintel {
+
+void InitResources() { InitLintelQrc(); }
+
+}  // namespace lintel

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The code checks CI runs: every C++ file as .clang-format says (clang-format --dry-run
+# -Werror), and the Qt-free code (core/, calibration/, app/cli/) clean under .clang-tidy
+# (bugprone, performance, a few readability checks, all as errors).
+#   scripts/lint.sh [BUILD_DIR]      (a configured build: its compile_commands.json)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build}"
+jobs="$(nproc)"
+
+mapfile -t files < <(git ls-files '*.cpp' '*.h' '*.cc')
+echo "lint: clang-format on ${#files[@]} files" >&2
+clang-format --dry-run -Werror "${files[@]}"
+
+if [ ! -f "$build/compile_commands.json" ]; then
+  echo "lint: $build/compile_commands.json missing; configure first (make configure)" >&2
+  exit 2
+fi
+mapfile -t sources < <(git ls-files 'core/*.cpp' 'calibration/*.cpp' 'app/cli/*.cpp')
+echo "lint: clang-tidy on ${#sources[@]} files, $jobs at a time" >&2
+printf '%s\n' "${sources[@]}" |
+  xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet 2>/dev/null |
+  tee "$build/clang-tidy.log" | grep -E "(warning|error):" && {
+  echo "lint: clang-tidy found the above (full output in $build/clang-tidy.log)" >&2
+  exit 1
+}
+echo "lint: clean" >&2
