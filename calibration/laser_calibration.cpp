@@ -1,5 +1,4 @@
 #include "calibration/laser_calibration.h"
-#include "core/util/angles.h"
 
 #include <ceres/ceres.h>
 
@@ -9,9 +8,10 @@
 #include <ctime>
 #include <sstream>
 
+#include "core/util/angles.h"
+
 namespace lintel::calibration {
 namespace {
-
 
 // v = cy + fy tan(atan(b / Z) - theta); parameters (fy, cy, theta).
 struct RowResidual {

@@ -1,10 +1,11 @@
 #include "widgets/sonar_ring.h"
-#include "core/util/angles.h"
 
 #include <QPainter>
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
+
+#include "core/util/angles.h"
 
 namespace lintel {
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/util/angles.h"
 #include "core/params/param_table.h"
+#include "core/util/angles.h"
 #include "core/util/atomic_file.h"
 #include "core/util/json_read.h"
 
@@ -52,7 +52,6 @@ std::optional<double> ReadValue(const ParamSpec& spec, const json& value, std::s
   }
   return std::nullopt;
 }
-
 
 }  // namespace
 

@@ -1,12 +1,13 @@
 // Chain tracing with Douglas-Peucker splitting and least-squares end points.
 #include "core/detect/chain_segments.h"
-#include "core/util/angles.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
+
+#include "core/util/angles.h"
 
 namespace lintel {
 namespace {

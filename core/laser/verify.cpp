@@ -1,5 +1,4 @@
 #include "core/laser/verify.h"
-#include "core/util/angles.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -7,9 +6,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/util/angles.h"
+
 namespace lintel {
 namespace {
-
 
 std::string Fmt(const char* f, double a, double b = 0) {
   char buf[160];
@@ -135,15 +135,24 @@ std::vector<WallSegment> SplitAndMerge(const RangeProfile& r, double tol, double
 
 const char* OutcomeName(VerifyOutcome outcome) {
   switch (outcome) {
-    case VerifyOutcome::kVerified: return "verified";
-    case VerifyOutcome::kFlushThrough: return "the wall runs through it";
-    case VerifyOutcome::kNoWall: return "no wall beside it";
-    case VerifyOutcome::kNotOneWall: return "the sides are not one wall";
-    case VerifyOutcome::kTooFar: return "too far to verify";
-    case VerifyOutcome::kWidth: return "width outside the limits";
-    case VerifyOutcome::kFewReturns: return "too few laser returns inside";
-    case VerifyOutcome::kInFront: return "a surface in front of the wall";
-    case VerifyOutcome::kFlush: return "flush with the wall";
+    case VerifyOutcome::kVerified:
+      return "verified";
+    case VerifyOutcome::kFlushThrough:
+      return "the wall runs through it";
+    case VerifyOutcome::kNoWall:
+      return "no wall beside it";
+    case VerifyOutcome::kNotOneWall:
+      return "the sides are not one wall";
+    case VerifyOutcome::kTooFar:
+      return "too far to verify";
+    case VerifyOutcome::kWidth:
+      return "width outside the limits";
+    case VerifyOutcome::kFewReturns:
+      return "too few laser returns inside";
+    case VerifyOutcome::kInFront:
+      return "a surface in front of the wall";
+    case VerifyOutcome::kFlush:
+      return "flush with the wall";
   }
   return "?";
 }
@@ -185,8 +194,7 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
   double angle = 1e9, offset = 1e9, best = 1e9;
   for (const WallSegment* l : lefts) {
     for (const WallSegment* r2 : rights) {
-      const double a_deg =
-          RadToDeg(std::acos(std::clamp(l->a * r2->a + l->b * r2->b, -1.0, 1.0)));
+      const double a_deg = RadToDeg(std::acos(std::clamp(l->a * r2->a + l->b * r2->b, -1.0, 1.0)));
       // Offset where it matters, at the opening: each side's inner end against the other's line.
       const double off = std::max(std::abs(Distance(*l, r2->p0.x, r2->p0.y)),
                                   std::abs(Distance(*r2, l->p1.x, l->p1.y)));

@@ -44,15 +44,15 @@ std::vector<WallSegment> SplitAndMerge(const RangeProfile& range, double toleran
 
 // Why a candidate was or was not verified, as a value (the reason's text says it to a person).
 enum class VerifyOutcome {
-  kVerified,       // an opening in the plane of a wall
-  kFlushThrough,   // the wall runs straight through it (painted door, stripe, board)
-  kNoWall,         // no wall on one side or both (a door on display, open space, glass)
-  kNotOneWall,     // the two sides are not one wall (angle or offset)
-  kTooFar,         // beyond verify.max_range
-  kWidth,          // the opening's width is outside verify.min_width..max_width
-  kFewReturns,     // too few laser returns inside the opening (glass, reflection)
-  kInFront,        // a surface stands in front of the wall (furniture such as a cabinet)
-  kFlush,          // the leaf is flush with the wall (no opening)
+  kVerified,      // an opening in the plane of a wall
+  kFlushThrough,  // the wall runs straight through it (painted door, stripe, board)
+  kNoWall,        // no wall on one side or both (a door on display, open space, glass)
+  kNotOneWall,    // the two sides are not one wall (angle or offset)
+  kTooFar,        // beyond verify.max_range
+  kWidth,         // the opening's width is outside verify.min_width..max_width
+  kFewReturns,    // too few laser returns inside the opening (glass, reflection)
+  kInFront,       // a surface stands in front of the wall (furniture such as a cabinet)
+  kFlush,         // the leaf is flush with the wall (no opening)
 };
 const char* OutcomeName(VerifyOutcome outcome);  // "verified", "no wall", "not one wall", ...
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/util/angles.h"
 #include "core/detect/pipeline.h"
 #include "core/detect/result_json.h"
 #include "core/loop/pair_measure.h"
 #include "core/loop/pan_geometry.h"
+#include "core/util/angles.h"
 
 namespace lintel::loop {
 

@@ -1,8 +1,9 @@
 #include "core/loop/doorway_memory.h"
-#include "core/util/angles.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include "core/util/angles.h"
 
 namespace lintel::loop {
 

@@ -1,7 +1,8 @@
 #include "core/loop/loop_score.h"
-#include "core/util/angles.h"
 
 #include <cmath>
+
+#include "core/util/angles.h"
 
 namespace lintel {
 
@@ -36,7 +37,8 @@ LoopScorer::Match LoopScorer::Find(const loop::Announcement& a) const {
   for (const auto& o : t.objects) {
     if (o.kind != sim::ObjectKind::kDoor && o.kind != sim::ObjectKind::kTrap) continue;
     const double b = o.bearing_deg + t.rig.pan_deg;  // camera frame to the chair's
-    const double ox = o.distance_m * std::sin(DegToRad(b)), oz = o.distance_m * std::cos(DegToRad(b));
+    const double ox = o.distance_m * std::sin(DegToRad(b)),
+                 oz = o.distance_m * std::cos(DegToRad(b));
     const double d = std::hypot(ax - ox, az - oz);
     if (d < best) {
       best = d;

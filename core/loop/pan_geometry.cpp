@@ -1,13 +1,13 @@
 #include "core/loop/pan_geometry.h"
-#include "core/util/angles.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "core/util/angles.h"
+
 namespace lintel::loop {
 
-namespace {
-}
+namespace {}
 
 double ColumnBearing(const LaserModel& model, double u) {
   return RadToDeg(std::atan2(model.cx - u, model.fx));

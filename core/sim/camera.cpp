@@ -1,11 +1,11 @@
 #include "core/sim/camera.h"
-#include "core/util/angles.h"
 
 #include <cmath>
 
+#include "core/util/angles.h"
+
 namespace lintel::sim {
 namespace {
-
 
 // Rotation by `angle` (rad) about unit `axis` (Rodrigues).
 cv::Matx33d Rotation(const cv::Vec3d& a, double angle) {

@@ -1,8 +1,9 @@
 #include "core/sim/controller_sim.h"
-#include "core/util/angles.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include "core/util/angles.h"
 
 namespace lintel::sim {
 

@@ -3,7 +3,6 @@
 // laser stripe where the laser sheet meets a surface seen by both laser and camera, then
 // apply the sensor model.
 #include "core/sim/renderer.h"
-#include "core/util/angles.h"
 
 #include <algorithm>
 #include <array>
@@ -12,6 +11,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
+
+#include "core/util/angles.h"
 
 namespace lintel::sim {
 namespace {

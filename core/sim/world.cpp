@@ -1,15 +1,15 @@
 // Scene -> quads. Walls are cut around their openings; each doorway gets a moulding, reveals
 // (the recess in the wall's thickness), a leaf and, when open, a room behind it.
 #include "core/sim/world.h"
-#include "core/util/angles.h"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "core/util/angles.h"
+
 namespace lintel::sim {
 namespace {
-
 
 cv::Vec3f Albedo(const Rgb& c) {
   return {float(c[2]) / 255.f, float(c[1]) / 255.f, float(c[0]) / 255.f};

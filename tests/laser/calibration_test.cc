@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "calibration/laser_calibration.h"
-#include "core/util/angles.h"
 #include "core/laser/laser_frame.h"
 #include "core/loop/sim_capture.h"
 #include "core/params/param_table.h"
+#include "core/util/angles.h"
 
 namespace lintel {
 namespace {

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "core/laser/laser_frame.h"
-#include "core/util/angles.h"
 #include "core/loop/doorway_loop.h"
 #include "core/loop/doorway_memory.h"
 #include "core/loop/loop_score.h"
@@ -16,6 +15,7 @@
 #include "core/params/params.h"
 #include "core/sim/scene_json.h"
 #include "core/sources/sim_source.h"
+#include "core/util/angles.h"
 
 namespace lintel::loop {
 namespace {

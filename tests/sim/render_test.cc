@@ -6,10 +6,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/sim/renderer.h"
-#include "core/util/angles.h"
 #include "core/sim/scene_json.h"
 #include "core/sim/world.h"
 #include "core/sources/sim_source.h"
+#include "core/util/angles.h"
 
 namespace lintel::sim {
 namespace {
