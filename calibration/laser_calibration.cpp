@@ -246,7 +246,8 @@ Report Calibrate(const std::vector<Sample>& samples, const Options& o) {
       std::array<double, 9> m = info;
       const auto j = grad(z);
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) m[size_t(a * 3 + b)] += j[size_t(a)] * j[size_t(b)] / s2;
+        for (int b = 0; b < 3; ++b)
+          m[size_t(a) * 3 + size_t(b)] += j[size_t(a)] * j[size_t(b)] / s2;
       LaserCalibration trial = c;
       if (!inv3(m, &trial.covariance)) continue;
       double worst = 0;

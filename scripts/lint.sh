@@ -7,6 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
 jobs="$(nproc)"
+for tool in clang-format clang-tidy; do
+  command -v "$tool" >/dev/null || { echo "lint: $tool not installed (scripts/install-deps.sh)" >&2; exit 2; }
+done
 
 mapfile -t files < <(git ls-files '*.cpp' '*.h' '*.cc')
 echo "lint: clang-format on ${#files[@]} files" >&2
@@ -18,10 +21,11 @@ if [ ! -f "$build/compile_commands.json" ]; then
 fi
 mapfile -t sources < <(git ls-files 'core/*.cpp' 'calibration/*.cpp' 'app/cli/*.cpp')
 echo "lint: clang-tidy on ${#sources[@]} files, $jobs at a time" >&2
+log="$build/clang-tidy.log"
 printf '%s\n' "${sources[@]}" |
-  xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet 2>/dev/null |
-  tee "$build/clang-tidy.log" | grep -E "(warning|error):" && {
-  echo "lint: clang-tidy found the above (full output in $build/clang-tidy.log)" >&2
+  xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet >"$log" 2>/dev/null || true
+if grep -E "(warning|error):" "$log"; then
+  echo "lint: clang-tidy found the above (full output in $log)" >&2
   exit 1
-}
+fi
 echo "lint: clean" >&2

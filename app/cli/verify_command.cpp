@@ -27,7 +27,7 @@ int RunVerify(const CliOptions& o, const Config& config) {
   }
   const auto calibration = ConfigOrSimCalibration(config);
   if (!calibration) return kExitCheckFailed;
-  const LaserCalibration cal = *calibration;
+  const LaserCalibration& cal = *calibration;
   if (!config.calibration)
     std::printf(
         "no calibration in the config: calibrated on the synthetic target (RMS %.3f px, LOO %.1f "

@@ -78,7 +78,7 @@ bool DeviceCaps(int fd, DeviceInfo* info) {
 
 std::string NegotiatedFormat::Text() const {
   std::string s = FourCCText(fourcc) + " " + std::to_string(width) + "x" + std::to_string(height);
-  if (fps > 0) s += " @ " + std::to_string(int(fps + 0.5)) + " fps";
+  if (fps > 0) s += " @ " + std::to_string(std::lround(fps)) + " fps";
   return s;
 }
 
@@ -196,7 +196,7 @@ bool V4l2Camera::Negotiate() {
     if (format_.fps > 0 && std::abs(format_.fps - request_.fps) > 0.01)
       format_.adjusted += (format_.adjusted.empty() ? "" : "; ") + std::string("asked ") +
                           std::to_string(request_.fps) + " fps, the driver gives " +
-                          std::to_string(int(format_.fps + 0.5)) + " fps at this size";
+                          std::to_string(std::lround(format_.fps)) + " fps at this size";
     return true;
   }
   std::string list;

@@ -49,7 +49,7 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& p) {
   cv::Mat working = Preprocess(frame);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return DetectInWorking(std::move(working), frame.size(), p, ms);
+  return DetectInWorking(working, frame.size(), p, ms);
 }
 
 namespace {
@@ -96,7 +96,7 @@ void AddLeaves(FrameResult& r, const DetectorParams& p) {
 
 }  // namespace
 
-FrameResult DetectInWorking(cv::Mat working, cv::Size frame_size, const DetectorParams& p,
+FrameResult DetectInWorking(const cv::Mat& working, cv::Size frame_size, const DetectorParams& p,
                             double preprocess_ms) {
   FrameResult r;
   r.frame_size = frame_size;

@@ -34,8 +34,8 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& params);
 
 // The same from a working image already made by Preprocess (labelled sets cache these);
 // `preprocess_ms` is recorded as that stage's time.
-FrameResult DetectInWorking(cv::Mat working, cv::Size frame_size, const DetectorParams& params,
-                            double preprocess_ms = 0);
+FrameResult DetectInWorking(const cv::Mat& working, cv::Size frame_size,
+                            const DetectorParams& params, double preprocess_ms = 0);
 
 // The stage names, in order, as they appear in FrameResult::timings.
 const std::vector<const char*>& StageNames();

@@ -18,7 +18,8 @@ class Reader {
   void Known(std::initializer_list<const char*> keys) {
     if (!j_.is_object()) return;
     for (const auto& item : j_.items()) {
-      const std::string k = item.key();  // not a structured binding: clang 14 cannot capture those
+      // A copy, not a structured binding: clang 14 cannot capture those.
+      const std::string k = item.key();  // NOLINT(performance-unnecessary-copy-initialization)
       if (std::none_of(keys.begin(), keys.end(), [&](const char* n) { return k == n; }))
         Problem(k, "unknown key");
     }

@@ -32,7 +32,7 @@ double LaserCalibration::SigmaZ(double z) const {
   const double dv[3] = {std::tan(alpha), 1.0, -m.fy * sec2};  // d v / d(fy, cy, theta)
   double var = 0;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) var += dv[i] * covariance[size_t(i * 3 + j)] * dv[j];
+    for (int j = 0; j < 3; ++j) var += dv[i] * covariance[size_t(i) * 3 + size_t(j)] * dv[j];
   return std::sqrt(std::max(0.0, var)) / std::abs(dv_dz);
 }
 

@@ -68,9 +68,9 @@ class Builder {
 
   // A rectangle from p0 along e1 (length l1) and e2 (length l2), turned so that its lit side
   // faces `facing`.
-  void Rect(cv::Vec3d p0, cv::Vec3d e1, double l1, cv::Vec3d e2, double l2, cv::Vec3d facing,
-            int material, int object, Shade shade = Shade::kLit, double tu0 = 0, double tv0 = 0,
-            bool two_sided = false, bool glass = false) {
+  void Rect(const cv::Vec3d& p0, cv::Vec3d e1, double l1, cv::Vec3d e2, double l2,
+            const cv::Vec3d& facing, int material, int object, Shade shade = Shade::kLit,
+            double tu0 = 0, double tv0 = 0, bool two_sided = false, bool glass = false) {
     if (l1 <= 1e-6 || l2 <= 1e-6) return;
     e1 = cv::normalize(e1);
     e2 = cv::normalize(e2);

@@ -62,8 +62,8 @@ class ImageListSource : public FrameSource {
 
 class VideoSource : public FrameSource {
  public:
-  VideoSource(std::string path, cv::VideoCapture capture)
-      : path_(std::move(path)), capture_(std::move(capture)) {
+  VideoSource(std::string path, const cv::VideoCapture& capture)
+      : path_(std::move(path)), capture_(capture) {
     const double n = capture_.get(cv::CAP_PROP_FRAME_COUNT);
     frame_count_ = n > 0 ? static_cast<int>(n) : -1;
   }

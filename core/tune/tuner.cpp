@@ -250,7 +250,8 @@ TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOp
   };
   std::vector<DetectorParams> fold_winners;
   for (int f = 0; f < static_cast<int>(folds.size()); ++f) {
-    std::vector<int> train, test = folds[static_cast<size_t>(f)];
+    std::vector<int> train;
+    const std::vector<int>& test = folds[static_cast<size_t>(f)];
     for (int g = 0; g < static_cast<int>(folds.size()); ++g) {
       if (g != f)
         train.insert(train.end(), folds[static_cast<size_t>(g)].begin(),
