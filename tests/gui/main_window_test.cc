@@ -355,6 +355,27 @@ class MainWindowTest : public QObject {
             w.run_window()->minimumSizeHint().height() <= 700);
   }
 
+  // The window keeps its size while the user works: no widening by a few pixels per change
+  // (a label or a value growing must not push the window out).
+  void theWindowKeepsItsSizeThroughChangesAndSteps() {
+    MainWindow w(Options());
+    w.resize(1024, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.OpenSource("sim:corridor");
+    QVERIFY(WaitShown(w, 0));
+    const QSize size = w.size();
+    for (int i = 1; i <= 12; ++i) {
+      w.SetParam("vertical.edge_threshold", 12 + (i % 2 ? 25 : 0));  // a changed label, bold
+      w.GoToFrame(i * 30);
+      QVERIFY(WaitShown(w, i * 30));
+      QCOMPARE(w.size(), size);
+    }
+    w.undo_stack()->undo();
+    QVERIFY(WaitShown(w, 360));
+    QCOMPARE(w.size(), size);
+  }
+
   void theParameterPanelFiltersAndShiftDragsInFineSteps() {
     MainWindow w(Options());
     ParamPanel* panel = w.param_panel();
