@@ -7,6 +7,9 @@ static void InitLintelQrc() { Q_INIT_RESOURCE(lintel); }
 
 namespace lintel {
 
-void InitResources() { InitLintelQrc(); }
+void InitResources() {
+  static const bool done = (InitLintelQrc(), true);  // once, from whichever window comes first
+  (void)done;
+}
 
 }  // namespace lintel

@@ -68,7 +68,7 @@ mount --bind /dev/pts "$root/dev/pts"
 # What a user clones: the committed HEAD, nothing of this checkout's build or ../shared.
 git clone -q --no-hardlinks "$repo" "$root/home/user/lintel"
 in_root() { chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin \
-  LANG=C.UTF-8 /bin/bash -c "cd /home/user/lintel && $1"; }
+  LANG=C.UTF-8 /bin/bash -o pipefail -c "cd /home/user/lintel && $1"; }
 
 step "headless: install-deps.sh --headless" in_root "./scripts/install-deps.sh --headless"
 step "headless: no Qt package installed" in_root "! dpkg -l | grep -E '^ii +(libqt|qt)[0-9]'"
@@ -76,10 +76,10 @@ step "headless: configure, build (GUI OFF)" in_root \
   "cmake -S . -B build-headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DLINTEL_BUILD_GUI=OFF \
    -DLINTEL_BUILD_BENCHMARKS=OFF >/dev/null && cmake --build build-headless -j \$(nproc)"
 step "headless: ctest" in_root "ctest --test-dir build-headless -j \$(nproc) --output-on-failure \
-   | tail -n 4"
+   | grep -E 'tests passed|tests failed|Failed|Skipped'"
 step "headless: lintel links no Qt" in_root "! ldd build-headless/app/lintel | grep -i qt"
 step "headless: make-run equivalent (loop on sim:corridor)" in_root \
   "build-headless/app/lintel --no-gui loop --summary /tmp/summary.json | tail -n 3"
 step "README: make run" in_root "make run 2>&1 | tail -n 5"
-step "README: make test" in_root "make test 2>&1 | tail -n 5"
+step "README: make test" in_root "make test 2>&1 | grep -E 'tests passed|tests failed|Failed|Skipped'"
 echo "fresh-check: all steps passed; $report" >&2

@@ -60,6 +60,7 @@
 #include "core/params/param_table.h"
 #include "core/record/recording.h"
 #include "core/sim/scene_json.h"
+#include "resources/resources.h"
 #include "widgets/colours.h"
 #include "widgets/icons.h"
 #include "widgets/image_view.h"
@@ -134,6 +135,7 @@ double Median(std::vector<double> v) {
 
 MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
+  InitResources();  // the icons, also for windows made without RunGui (the QtTests)
   config_.detector = MakePreset(Preset::kDefault);
   setAcceptDrops(true);
   resize(1400, 900);

@@ -7,7 +7,11 @@ namespace lintel::loop {
 std::vector<LaserPair> RecordedPairs(RecordingReader& reader, double settle_ms, double max_gap_s,
                                      std::string* error) {
   std::vector<LaserPair> pairs;
-  const double settle_s = settle_ms / 1000;
+  // The bench asks for the laser-on frame exactly settle_ms after the report, so the two times
+  // can differ from settle_ms by a rounding of the clock: a microsecond of slack keeps such a
+  // pair (the taker kept it) without accepting any frame that was exposed too early.
+  constexpr double kClockSlackS = 1e-6;
+  const double settle_s = settle_ms / 1000 - kClockSlackS;
   bool on = false, used = false;
   double on_since = -1e9, last_on = -1e9;
   std::optional<CameraFrame> off;
