@@ -6,6 +6,21 @@
 
 namespace lintel {
 
+namespace {
+
+// A result for `request`, before its frame is read: what it asked for and when.
+std::shared_ptr<WorkResult> ResultFor(const WorkRequest& request) {
+  auto out = std::make_shared<WorkResult>();
+  out->serial = request.serial;
+  out->frame = request.frame;
+  out->params = request.params;
+  out->requested = request.requested;
+  if (request.pair) out->pair_serial = request.pair->serial;
+  return out;
+}
+
+}  // namespace
+
 PipelineWorker::PipelineWorker(std::function<void(std::shared_ptr<WorkResult>)> on_result,
                                std::function<void(OpenResult)> on_open)
     : on_result_(std::move(on_result)), on_open_(std::move(on_open)) {
@@ -90,12 +105,7 @@ void PipelineWorker::Loop() {
             on_open_(r);
             return;
           }
-          auto out = std::make_shared<WorkResult>();
-          out->serial = request->serial;
-          out->frame = request->frame;
-          out->params = request->params;
-          out->requested = request->requested;
-          if (request->pair) out->pair_serial = request->pair->serial;
+          auto out = ResultFor(*request);
           out->read.status = FrameRead::Status::kError;
           out->read.error = message;
           out->done = std::chrono::steady_clock::now();
@@ -126,11 +136,7 @@ void PipelineWorker::Process(const std::optional<std::pair<std::string, SourceOp
     on_open_(r);
     return;
   }
-  auto out = std::make_shared<WorkResult>();
-  out->serial = request->serial;
-  out->frame = request->frame;
-  out->params = request->params;
-  out->requested = request->requested;
+  auto out = ResultFor(*request);
   if (request->pair) {
     // A laser pair from the rig: the off frame is searched, the pair verifies.
     const loop::LaserPair& pair = *request->pair;
