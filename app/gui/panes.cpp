@@ -9,6 +9,7 @@
 #include "app/gui/label_mode.h"
 #include "app/gui/main_window.h"
 #include "core/detect/result_json.h"
+#include "core/detect/vanishing_point.h"
 #include "widgets/image_view.h"
 #include "widgets/qt_image.h"
 #include "widgets/range_plot.h"
@@ -148,6 +149,15 @@ void MainWindow::UpdatePanes() {
     if (merged) {
       DrawSegments(p, fr.merged_vertical, k, 2.5, &colour);
       DrawSegments(p, fr.merged_horizontal, k, 2.5, &colour);
+      // The corridor's vanishing point, as the loop finds it (it follows the camera's turns).
+      if (const auto vp = FindVanishingPoint(fr.merged_horizontal, fr.working.size())) {
+        const QPointF c(vp->point.x * k, vp->point.y * k);
+        p.setPen(QPen(Qt::white, 1.5));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(c, 7, 7);
+        p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
+        p.drawLine(c - QPointF(0, 12), c + QPointF(0, 12));
+      }
     }
   });
   // Doors: candidates over the original.

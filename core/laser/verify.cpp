@@ -203,6 +203,7 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
       if (score < best) best = score, left = l, right = r2, angle = a_deg, offset = off;
     }
   }
+  v.walls_angle_deg = angle;
   if (angle > p.max_angle_deg || offset > p.max_offset) {
     v.outcome = VerifyOutcome::kNotOneWall;
     v.reason = Fmt("the walls left and right are not one wall (%.1f deg apart, %.2f m offset)",

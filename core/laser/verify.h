@@ -62,6 +62,9 @@ struct Verification {
   std::string reason;  // why, for a person (also when verified: "opening 0.91 m, leaf ...")
   double width_m = 0, distance_m = 0, bearing_deg = 0;
   double behind_m = 0;  // median depth of the opening's returns behind the wall line
+  // Between the two sides' wall lines, degrees (0: one wall; near 180: facing walls, the
+  // candidate spans a corridor). Set when both sides had a wall.
+  double walls_angle_deg = 0;
 };
 
 // Verifies the candidate seen between frame columns [u0, u1].

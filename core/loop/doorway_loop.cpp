@@ -5,8 +5,10 @@
 
 #include "core/detect/pipeline.h"
 #include "core/detect/result_json.h"
+#include "core/detect/vanishing_point.h"
 #include "core/loop/pair_measure.h"
 #include "core/loop/pan_geometry.h"
+#include "core/loop/retry_policy.h"
 #include "core/util/angles.h"
 
 namespace lintel::loop {
@@ -198,14 +200,29 @@ bool DoorwayLoop::NeedsCentring(const cv::Rect2f& box) const {
   return params_.loop.centre_pan && OuterBearing(model_, box) > params_.loop.centre_beyond_deg;
 }
 
-void DoorwayLoop::Turned(int from_pan, int to_pan) {
-  const double turn = to_pan - from_pan;
+void DoorwayLoop::Turned(double turn) {
   for (Track& t : tracker_.mutable_tracks()) {
     t.box = TurnedBox(model_, t.box, turn);
     t.seen = TurnedBox(model_, t.seen, turn);
   }
-  for (Failed& f : failed_) f.box = TurnedBox(model_, f.box, turn);
+  for (Failed& f : failed_) {
+    f.box = TurnedBox(model_, f.box, turn);
+    if (f.vp_u) f.vp_u = TurnedColumn(model_, *f.vp_u, turn);
+  }
   verify_box_ = TurnedBox(model_, verify_box_, turn);
+}
+
+cv::Rect2f DoorwayLoop::FailedBoxNow(const Failed& x) const {
+  cv::Rect2f box = x.box;  // shifted by the camera's own turn since (the pan's is in already)
+  if (x.vp_u && off_vp_u_) box.x += float(*off_vp_u_ - *x.vp_u);
+  return box;
+}
+
+bool DoorwayLoop::InCorridor(const Track& t) const {
+  for (const Failed& x : failed_)
+    if (x.across && t.last_try_s < x.time_s && ColumnsInside(t.seen, FailedBoxNow(x)) > 0.5f)
+      return true;  // (a track tried since that refusal keeps its own wait)
+  return false;
 }
 
 void DoorwayLoop::StartLaser(const CameraFrame& f, StepOutput* out) {
@@ -217,11 +234,25 @@ void DoorwayLoop::StartLaser(const CameraFrame& f, StepOutput* out) {
 void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   const CameraFrame& f = *in.frame;
   last_off_ = f;
+  const FrameResult result = DetectDoorways(f.image, params_);
+  std::optional<double> vp_u;
+  if (const auto vp = FindVanishingPoint(result.merged_horizontal, result.working.size()))
+    vp_u = vp->point.x * result.working_to_frame;
   if (in.devices.pan != tracker_pan_) {
-    Turned(tracker_pan_, in.devices.pan);
+    double turn = in.devices.pan - tracker_pan_;
+    // The camera also turns by itself while the pan unit moves (a sway of the camera, a turn
+    // of the chair): the vanishing point, seen before and after, says by how much. More than
+    // a turn the chair makes in an aim is taken for a wrong vanishing point and left out.
+    constexpr double kMaxOwnTurnDeg = 10;
+    if (vp_u && off_vp_u_) {
+      const double own = ColumnBearing(model_, TurnedColumn(model_, *off_vp_u_, turn)) -
+                         ColumnBearing(model_, *vp_u);
+      if (std::abs(own) <= kMaxOwnTurnDeg) turn += own;
+    }
+    Turned(turn);
     tracker_pan_ = in.devices.pan;
   }
-  const FrameResult result = DetectDoorways(f.image, params_);
+  off_vp_u_ = vp_u;
   std::vector<float> scores;
   for (const DoorCandidate& d : result.doors) scores.push_back(d.score);
   off_boxes_ = DoorBoxesInSource(result, {});
@@ -230,15 +261,22 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
     failed_.pop_front();
   for (Track& t : tracker_.mutable_tracks()) {
     if (t.hits != 1) continue;  // a new track
-    for (const Failed& x : failed_)
-      if (IoU(t.box, x.box) > 0.5) {
+    for (const Failed& x : failed_) {
+      const cv::Rect2f was = FailedBoxNow(x);
+      if (!x.across && IoU(t.box, was) > 0.5) {
         t.failures = std::max(t.failures, x.failures);
         t.last_try_s = std::max(t.last_try_s, x.time_s);
       }
+    }
   }
   memory_.Forget(f.time_s, params_.loop);
   if (state_ == LoopState::kVerify && aiming_) {  // centred: this frame is the laser-off frame
     aiming_ = false;
+    // The turn is known, the chair's own travel during it is not: a near doorway's bearing
+    // moves by degrees in an aim, and the tracker may lose it. Then the detection nearest the
+    // turned box, over the same rows, is the one measured.
+    if (Track* t = tracker_.Find(verify_track_); t && t->missed > 0)
+      if (const auto near = NearestOverSameRows(t->box, off_boxes_)) t->seen = *near, t->missed = 0;
     out->events.push_back({f.time_s, AimedEvent{verify_track_, in.devices.pan, f.index,
                                                 std::round((f.time_s - aim_start_s_) * 1000)}});
     StartLaser(f, out);
@@ -246,23 +284,29 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   }
   if (state_ != LoopState::kSearch) return;
 
-  // The candidate most worth a verification: persistent, seen now, not tried lately. Never
-  // tried comes first, then verified ones (their distance class may change), then ones that
-  // failed, each failure after the first doubling its wait (the first may be the view's
-  // fault: the retry is centred): the laser's duty cycle goes to real doorways.
+  // The candidate most worth a verification: persistent, seen now, not tried lately (the
+  // waits are in retry_policy.h), not over a place that spanned the corridor. Never tried
+  // comes first, then verified ones (their distance class may change), then ones that
+  // failed: the laser's duty cycle goes to real doorways. Once half of
+  // it is spent, only candidates tracked loop.reserve_persist_frames are measured: a doorway
+  // the chair approaches is seen for many frames, a chance pairing of jambs for a few.
   const LoopParams& p = params_.loop;
+  const double budget = p.laser_duty_max - p.verify_timeout_ms / 1000 / p.duty_window_s;
+  const int persist = Duty(f.time_s) > budget / 2
+                          ? std::max(p.persist_frames, p.reserve_persist_frames)
+                          : p.persist_frames;
   const Track* pick = nullptr;
   auto rank = [](const Track& t) { return t.last_try_s < -1e8 ? 0 : t.verified ? 1 : 2; };
   for (const Track& t : tracker_.tracks()) {
-    const double wait = p.reverify_s * double(1 << std::clamp(t.failures - 1, 0, 5));
-    if (t.hits < p.persist_frames || t.missed > 0 || f.time_s - t.last_try_s < wait) continue;
+    if (t.hits < persist || t.missed > 0 || f.time_s - t.last_try_s < RetryWait(t, p) ||
+        InCorridor(t))
+      continue;
     if (!pick || rank(t) < rank(*pick) ||
         (rank(t) == rank(*pick) && (t.last_try_s < pick->last_try_s ||
                                     (t.last_try_s == pick->last_try_s && t.hits > pick->hits))))
       pick = &t;
   }
   if (!pick) return;
-  const double budget = p.laser_duty_max - p.verify_timeout_ms / 1000 / p.duty_window_s;
   if (Duty(f.time_s) > budget) {
     if (!duty_blocked_)
       out->events.push_back({f.time_s, SkipEvent{SkipWhy::kDutyLimit, {}, Duty(f.time_s)}});
@@ -369,16 +413,17 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
     VerifyEvent& logged = std::get<VerifyEvent>(out->events.back().data);
     if (!v.verified) {  // never announced
       if (track) {
-        ++track->failures;
+        NoteRefusal(track, v, p);
         // Its doorway failed now: any news of it still waiting for the glove is dropped.
         std::erase_if(pending_, [&](const Pending& x) { return x.news.doorway == track->doorway; });
       }
-      failed_.push_back({box, in.now_s, track ? track->failures : 1});
+      failed_.push_back({box, in.now_s, track ? track->failures : 1, off_vp_u_, SpansCorridor(v)});
       continue;
     }
     if (track) {
       track->verified = true;
       track->failures = 0;
+      track->weak_m = 0;
     }
     Doorway& d = memory_.Observe(v.distance_m, bearing, in.now_s, p);
     if (track) track->doorway = d.id;

@@ -3,7 +3,10 @@
 // No I/O and no clock of its own, so a recorded session replays to the same decisions.
 //
 //   Search  - candidate search on every laser-off frame; candidates tracked; one that has
-//             persisted loop.persist_frames is verified (if the laser's duty cycle allows).
+//             persisted loop.persist_frames is verified (if the laser's duty cycle allows;
+//             once half of it is spent, loop.reserve_persist_frames). The corridor's vanishing
+//             point follows the camera's own turns: the tracks through a centring, and the
+//             places refused before (retry_policy.h says when one is measured again).
 //   Verify  - a candidate near the edge of the view is centred first (pan, wait until the unit
 //             is steady: that frame is the laser-off frame); laser on; the first frame that
 //             starts loop.settle_ms after the controller reports it on is the laser-on frame;
@@ -90,7 +93,7 @@ class DoorwayLoop {
   bool PanSteady(const StepInput& in) const;
   void SetPan(int pan, StepOutput* out);
   void PanHome(StepOutput* out);
-  void Turned(int from_pan, int to_pan);            // the tracks' boxes follow a turn of the camera
+  void Turned(double turn_deg);  // the tracks' boxes follow a turn of the camera (+ left)
   bool NeedsCentring(const cv::Rect2f& box) const;  // its outer jamb near the edge of the view
   void StartLaser(const CameraFrame& f, StepOutput* out);
   void AnnouncePending(const StepInput& in, StepOutput* out);
@@ -135,8 +138,19 @@ class DoorwayLoop {
     cv::Rect2f box;
     double time_s;
     int failures;
+    std::optional<double> vp_u;  // the vanishing point's column then (turned with the pan)
+    // Its sides were on facing walls: the box spanned the corridor itself. A candidate mostly
+    // inside its columns (the corridor's far part, seen again as other jambs) waits while it
+    // stays there; a door coming nearer leaves it towards its own wall.
+    bool across = false;
   };
   std::deque<Failed> failed_;
+  cv::Rect2f FailedBoxNow(const Failed& x) const;  // where its box would be in this frame
+  bool InCorridor(const Track& t) const;           // inside a box that spanned the corridor
+  // The corridor's vanishing point's column in the last off frame (px; none when not found).
+  // It moves with the camera's yaw (a turn of the chair, a sway of the camera) as the boxes
+  // do, so a failed box kept relative to it is found again over the same place.
+  std::optional<double> off_vp_u_;
   double glove_busy_until_s_ = -1e9;  // the pattern last sent ends then
   // Verified doorways whose news waits for the glove (one pattern at a time, nearest first).
   struct Pending {

@@ -23,6 +23,9 @@ struct Track {
   double last_try_s = -1e9;
   bool verified = false;
   int failures = 0;  // verifications that failed in a row (each doubles the wait)
+  // The last one was a weak measurement at this distance (m; 0 if none): far off, or too
+  // few laser returns. Worth measuring again once the chair is nearer.
+  double weak_m = 0;
   int doorway = -1;  // the remembered doorway it was matched to (-1 none)
 };
 

@@ -218,6 +218,10 @@ const std::vector<ParamSpec>& Table() {
                    "Candidates farther than this are not verified"),
       LINTEL_PARAM("loop.persist_frames", kInt, loop.persist_frames, 3, 3, 1, 30, 1, "frames",
                    "A candidate tracked in this many frames is worth a laser verification"),
+      LINTEL_PARAM("loop.reserve_persist_frames", kInt, loop.reserve_persist_frames, 6, 6, 1, 60, 1,
+                   "frames",
+                   "Once half the laser's duty budget is spent, only candidates tracked this many "
+                   "frames are verified (the rest is kept for doorways the chair approaches)"),
       LINTEL_PARAM("loop.track_iou", kDouble, loop.track_iou, 0.3, 0.3, 0.05, 0.95, 0.05, "IoU",
                    "A detection overlapping a track this much continues it"),
       LINTEL_PARAM("loop.track_max_missed", kInt, loop.track_max_missed, 4, 4, 0, 30, 1, "frames",
@@ -238,6 +242,11 @@ const std::vector<ParamSpec>& Table() {
       LINTEL_PARAM(
           "loop.reverify_s", kDouble, loop.reverify_s, 1.5, 1.5, 0.2, 30, 0.1, "s",
           "A tracked candidate is verified again after this (its distance class may change)"),
+      LINTEL_PARAM("loop.retry_nearer", kDouble, loop.retry_nearer, 0.2, 0.2, 0, 0.9, 0.05,
+                   "fraction",
+                   "A failure measured far off (beyond loop.far_m) or with too few laser returns "
+                   "is tried again once the chair has come this share of its distance nearer "
+                   "(0: after loop.reverify_s)"),
       LINTEL_PARAM("loop.camera_timeout_ms", kDouble, loop.camera_timeout_ms, 1000, 1000, 100,
                    10000, 100, "ms", "Watchdog: a camera silent this long is stalled"),
       LINTEL_PARAM("loop.controller_timeout_ms", kDouble, loop.controller_timeout_ms, 500, 500, 100,

@@ -134,6 +134,7 @@ struct VerifyParams {
 // The closed loop (Search, Verify, Notify) on the chair.
 struct LoopParams {
   int persist_frames = 3;          // a candidate tracked this many frames is worth verifying
+  int reserve_persist_frames = 6;  // ...this many once half the laser's duty budget is spent
   double track_iou = 0.3;          // a detection overlapping a track this much continues it
   int track_max_missed = 4;        // frames a track survives without a detection
   double smoothing = 0.5;          // of a track's box: 0 follows each detection, 0.9 is heavy
@@ -141,7 +142,8 @@ struct LoopParams {
   double verify_timeout_ms = 600;  // from laser on to a verdict
   double laser_duty_max = 0.2;     // laser on-time share over duty_window_s
   double duty_window_s = 10;
-  double reverify_s = 1.5;             // a track is verified again after this (distance updates)
+  double reverify_s = 1.5;    // a track is verified again after this (distance updates)
+  double retry_nearer = 0.2;  // a weak failure is tried again this share of its distance nearer
   double camera_timeout_ms = 1000;     // watchdog: a camera silent this long is stalled
   double controller_timeout_ms = 500;  // and a controller whose reports stop
   double near_m = 1.5;                 // distance classes: near < near_m <= mid < far_m <= far

@@ -1,5 +1,6 @@
 lintel_add_test(lintel_loop_tests
-  SOURCES loop_test.cc loop_score_test.cc recording_test.cc pair_taker_test.cc session_tally_test.cc
+  SOURCES loop_test.cc loop_score_test.cc recording_test.cc pair_taker_test.cc retry_policy_test.cc
+          session_tally_test.cc
   DEPS lintel_core)
 
 # Real time over ptys: each run lasts as long as the scene's path (15-30 s).

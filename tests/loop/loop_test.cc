@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 
 #include "core/laser/laser_frame.h"
 #include "core/loop/doorway_loop.h"
@@ -397,6 +399,36 @@ TEST(DoorwayLoop, TheDutyCycleLimitHoldsWhateverTheCandidates) {
   EXPECT_TRUE(HasEvent(outs, "skip", "duty cycle"));
 }
 
+// Once half the duty budget is spent, only long-tracked candidates get the laser: every
+// verification decided above half is of a track seen loop.reserve_persist_frames frames.
+TEST(DoorwayLoop, TheLastHalfOfTheDutyBudgetGoesToLongTrackedCandidates) {
+  DetectorParams p;
+  p.loop.reserve_persist_frames = 12;
+  const double budget =
+      p.loop.laser_duty_max - p.loop.verify_timeout_ms / 1000 / p.loop.duty_window_s;
+  Bench bench("glossy_corridor", p);
+  int above = 0, below = 0;
+  while (!bench.done()) {
+    const double duty = bench.machine().Duty(bench.now());
+    for (const StepOutput& o : bench.Frame())
+      for (const LoopEvent& e : o.events) {
+        const auto* s = e.As<StateEvent>();
+        if (!s || s->to != LoopState::kVerify) continue;
+        int track = 0, hits = 0;
+        ASSERT_EQ(std::sscanf(s->text.c_str(), "track %d persisted %d", &track, &hits), 2);
+        // (The duty only falls while the loop searches: it was at most `duty` then.)
+        if (bench.machine().Duty(e.time_s) > budget / 2) {
+          ++above;
+          EXPECT_GE(hits, 12) << s->text << " at duty " << duty;
+        } else {
+          ++below;
+        }
+      }
+  }
+  EXPECT_GT(above, 0);  // the scene does spend over half (else this shows nothing)
+  EXPECT_GT(below, 0);
+}
+
 // Every built-in scene through the loop in simulated time (no clock), scored against the
 // ground truth by the loop's own scorer: every doorway the chair passes within 3 m is
 // announced, and no trap, nothing, duplicate or wrong side is.
@@ -421,19 +453,59 @@ TEST_P(EveryScene, AnnouncesEveryDoorwayPassedWithin3mAndNothingElse) {
   for (const auto& m : s.missed) missed += m + "; ";
   std::printf("%s: %d of %d doorways announced, %d announcements\n", GetParam().c_str(),
               s.doors_announced, s.doors_passed, announcements);
-  // The proxy of the real corridor (white walls, dark doors, a mirroring floor) is there for
-  // the candidate search; its doors return little of the laser and the loop's verification
-  // refuses some of them (measured: 6 to 9 of 10 announced, README). That is a shortfall in
-  // recall, stated, not a safety one: nothing false is announced there either.
-  if (GetParam() == "glossy_corridor") {
-    EXPECT_GE(s.doors_announced, s.doors_passed / 2) << "missed: " << missed;
-  } else {
-    EXPECT_EQ(s.doors_announced, s.doors_passed) << "missed: " << missed;
-  }
+  EXPECT_EQ(s.doors_announced, s.doors_passed) << "missed: " << missed;
   EXPECT_EQ(s.trap_announcements, 0);
   EXPECT_EQ(s.false_announcements, 0);
   EXPECT_EQ(s.duplicate_announcements, 0);
   EXPECT_EQ(s.wrong_side, 0);
+}
+
+// How far the result above rests on the default values: every scene again with one loop
+// parameter moved a little each way. A measurement, not a check (about 7 minutes on two
+// cores), so it runs only when asked: LINTEL_LOOP_SWEEP=1. It prints one line per run.
+TEST(LoopSweep, EverySceneWithEachLoopParameterMoved) {
+  if (!std::getenv("LINTEL_LOOP_SWEEP")) GTEST_SKIP() << "set LINTEL_LOOP_SWEEP=1 to measure";
+  using Change = std::function<void(LoopParams&)>;
+  const std::vector<std::pair<std::string, Change>> changes = {
+      {"default", [](LoopParams&) {}},
+      {"reverify_s 1.2", [](LoopParams& p) { p.reverify_s = 1.2; }},
+      {"reverify_s 1.8", [](LoopParams& p) { p.reverify_s = 1.8; }},
+      {"persist_frames 2", [](LoopParams& p) { p.persist_frames = 2; }},
+      {"persist_frames 4", [](LoopParams& p) { p.persist_frames = 4; }},
+      {"settle_ms 20", [](LoopParams& p) { p.settle_ms = 20; }},
+      {"pan_settle_ms 90", [](LoopParams& p) { p.pan_settle_ms = 90; }},
+      {"laser_duty_max 0.18", [](LoopParams& p) { p.laser_duty_max = 0.18; }},
+      {"smoothing 0.4", [](LoopParams& p) { p.smoothing = 0.4; }},
+      {"retry_nearer 0", [](LoopParams& p) { p.retry_nearer = 0; }},
+      {"reserve_persist_frames 1", [](LoopParams& p) { p.reserve_persist_frames = 1; }},
+      {"reserve_persist_frames 9", [](LoopParams& p) { p.reserve_persist_frames = 9; }},
+  };
+  int passed = 0, announced = 0, unsafe = 0;
+  for (const auto& [name, change] : changes)
+    for (const std::string& scene : sim::BuiltinSceneNames()) {
+      DetectorParams params;
+      change(params.loop);
+      Bench bench(scene, params);
+      LoopScorer scorer(params.verify.min_width, params.verify.max_width);
+      while (!bench.done()) {
+        const std::vector<StepOutput> outs = bench.Frame();
+        scorer.OnFrame(bench.last_truth());
+        for (const StepOutput& o : outs)
+          if (o.announcement) scorer.OnAnnouncement(*o.announcement);
+      }
+      const LoopScore s = scorer.Finish();
+      std::string missed;
+      for (const auto& m : s.missed) missed += " " + m + ";";
+      std::printf("%-26s %-16s %2d of %2d, traps %d, nothing %d, duplicates %d%s\n", name.c_str(),
+                  scene.c_str(), s.doors_announced, s.doors_passed, s.trap_announcements,
+                  s.false_announcements, s.duplicate_announcements, missed.c_str());
+      passed += s.doors_passed;
+      announced += s.doors_announced;
+      unsafe += s.trap_announcements + s.false_announcements + s.duplicate_announcements;
+    }
+  std::printf("all runs: %d of %d doorways announced, %d traps, nothing or duplicates\n", announced,
+              passed, unsafe);
+  EXPECT_EQ(unsafe, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, EveryScene, ::testing::ValuesIn(sim::BuiltinSceneNames()),
