@@ -91,6 +91,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   progress_->setValue(0);
   layout->addWidget(progress_);
   status_ = new QLabel(this);
+  status_->setWordWrap(true);  // a video set's summary is long: it must not widen the dock
   layout->addWidget(status_);
 
   auto* grid = new QGridLayout;
