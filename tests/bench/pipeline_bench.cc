@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/detect/pipeline.h"
+#include "core/detect/vanishing_point.h"
 #include "core/params/param_table.h"
 #include "core/sources/camera_frame.h"
 #include "core/sources/frame_source.h"
@@ -85,6 +86,20 @@ void BM_PerFrameMedian(benchmark::State& state, Preset preset) {
 }
 BENCHMARK_CAPTURE(BM_PerFrameMedian, thesis, Preset::kThesis)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PerFrameMedian, default, Preset::kDefault)->Unit(benchmark::kMillisecond);
+
+// The loop's vanishing point, from one frame's lintel-stage segments (the search itself is not
+// timed here): per frame of the same set.
+void BM_VanishingPoint(benchmark::State& state) {
+  const DetectorParams params = MakePreset(Preset::kDefault);
+  std::vector<FrameResult> results;
+  for (const cv::Mat& f : Frames()) results.push_back(DetectDoorways(f, params));
+  size_t i = 0;
+  for (auto _ : state) {
+    const FrameResult& r = results[i++ % results.size()];
+    benchmark::DoNotOptimize(FindVanishingPoint(r.merged_horizontal, r.working.size()));
+  }
+}
+BENCHMARK(BM_VanishingPoint)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace lintel

@@ -164,8 +164,9 @@ class MetricsPanelTest : public QObject {
     QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
     QCOMPARE(panel->current()->metrics.items, 3);  // frames 1, 3 and 5
     // A video set's summary is a long line: it wraps, and the dock keeps its width.
-    QVERIFY2(panel->minimumSizeHint().width() <= narrowest,
-             qPrintable(QString("%1 > %2 px").arg(panel->minimumSizeHint().width()).arg(narrowest)));
+    QVERIFY2(
+        panel->minimumSizeHint().width() <= narrowest,
+        qPrintable(QString("%1 > %2 px").arg(panel->minimumSizeHint().width()).arg(narrowest)));
     QCOMPARE(QString::fromStdString(panel->set()->Description()),
              QString("doors.avi: 3 frames, 3 near, fully visible doors"));
     const QJsonObject j = RunEvalSummary({"--source", video, "--labels", labels, "--frames", "0-5"},
