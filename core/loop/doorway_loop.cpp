@@ -287,9 +287,9 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   // The candidate most worth a verification: persistent, seen now, not tried lately (the
   // waits are in retry_policy.h), not over a place that spanned the corridor. Never tried
   // comes first, then verified ones (their distance class may change), then ones that
-  // failed: the laser's duty cycle goes to real doorways. Once half of
-  // it is spent, only candidates tracked loop.reserve_persist_frames are measured: a doorway
-  // the chair approaches is seen for many frames, a chance pairing of jambs for a few.
+  // failed: the laser's duty cycle goes to real doorways. Once half of it is spent, only
+  // candidates tracked loop.reserve_persist_frames are measured: a doorway the chair
+  // approaches is seen for many frames, a chance pairing of jambs for a few.
   const LoopParams& p = params_.loop;
   const double budget = p.laser_duty_max - p.verify_timeout_ms / 1000 / p.duty_window_s;
   const int persist = Duty(f.time_s) > budget / 2
