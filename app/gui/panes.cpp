@@ -135,7 +135,9 @@ void MainWindow::UpdatePanes() {
   panes_[2]->SetImage(ToQImage(dim), k);
   const bool raw = show_raw_->isChecked(), merged = show_merged_->isChecked(),
              region = show_region_->isChecked();
-  panes_[2]->SetOverlay([result, k, raw, merged, region](QPainter& p) {
+  // Found once per result, not on every repaint of the pane.
+  const auto vp = merged ? FindVanishingPoint(r.merged_horizontal, r.working.size()) : std::nullopt;
+  panes_[2]->SetOverlay([result, k, raw, merged, region, vp](QPainter& p) {
     const FrameResult& fr = result->result;
     if (region && fr.horizontal_rows > 0) {
       p.fillRect(QRectF(0, 0, fr.working.cols * k, fr.horizontal_rows * k),
@@ -150,7 +152,7 @@ void MainWindow::UpdatePanes() {
       DrawSegments(p, fr.merged_vertical, k, 2.5, &colour);
       DrawSegments(p, fr.merged_horizontal, k, 2.5, &colour);
       // The corridor's vanishing point, as the loop finds it (it follows the camera's turns).
-      if (const auto vp = FindVanishingPoint(fr.merged_horizontal, fr.working.size())) {
+      if (vp) {
         const QPointF c(vp->point.x * k, vp->point.y * k);
         p.setPen(QPen(Qt::white, 1.5));
         p.setBrush(Qt::NoBrush);

@@ -261,13 +261,11 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
     failed_.pop_front();
   for (Track& t : tracker_.mutable_tracks()) {
     if (t.hits != 1) continue;  // a new track
-    for (const Failed& x : failed_) {
-      const cv::Rect2f was = FailedBoxNow(x);
-      if (!x.across && IoU(t.box, was) > 0.5) {
+    for (const Failed& x : failed_)
+      if (!x.across && IoU(t.box, FailedBoxNow(x)) > 0.5) {
         t.failures = std::max(t.failures, x.failures);
         t.last_try_s = std::max(t.last_try_s, x.time_s);
       }
-    }
   }
   memory_.Forget(f.time_s, params_.loop);
   if (state_ == LoopState::kVerify && aiming_) {  // centred: this frame is the laser-off frame
@@ -292,9 +290,9 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   // approaches is seen for many frames, a chance pairing of jambs for a few.
   const LoopParams& p = params_.loop;
   const double budget = p.laser_duty_max - p.verify_timeout_ms / 1000 / p.duty_window_s;
-  const int persist = Duty(f.time_s) > budget / 2
-                          ? std::max(p.persist_frames, p.reserve_persist_frames)
-                          : p.persist_frames;
+  const double duty = Duty(f.time_s);
+  const int persist =
+      duty > budget / 2 ? std::max(p.persist_frames, p.reserve_persist_frames) : p.persist_frames;
   const Track* pick = nullptr;
   auto rank = [](const Track& t) { return t.last_try_s < -1e8 ? 0 : t.verified ? 1 : 2; };
   for (const Track& t : tracker_.tracks()) {
@@ -307,9 +305,8 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
       pick = &t;
   }
   if (!pick) return;
-  if (Duty(f.time_s) > budget) {
-    if (!duty_blocked_)
-      out->events.push_back({f.time_s, SkipEvent{SkipWhy::kDutyLimit, {}, Duty(f.time_s)}});
+  if (duty > budget) {
+    if (!duty_blocked_) out->events.push_back({f.time_s, SkipEvent{SkipWhy::kDutyLimit, {}, duty}});
     duty_blocked_ = true;
     return;
   }
