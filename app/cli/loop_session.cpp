@@ -18,8 +18,6 @@ using loop::MonotonicS;
 
 namespace {
 
-constexpr double kReconnectS = 0.5;
-
 std::string Hex(const protocol::Packet& p) {
   char buf[16];
   const auto b = protocol::Encode(p);
@@ -153,7 +151,7 @@ int SetUpLoop(const Config& given, LoopSession& s) {
   s.source = OpenSourceSaying(o.source, s.options, s.config);
   if (!s.source) return kExitCannotOpen;
   s.controller = std::make_unique<devices::Controller>(OpenPort(s.controller_port, &s.error),
-                                                       s.config.devices.safety);
+                                                       s.config.devices.safety, MonotonicS());
   if (!s.controller->link_ok())
     std::cerr << "lintel: controller " << s.controller_port << ": " << s.error << " (retrying)\n";
   s.glove = std::make_unique<devices::Glove>(OpenPort(s.glove_port, &s.error));
@@ -185,7 +183,6 @@ int SetUpLoop(const Config& given, LoopSession& s) {
       s.config.detector.loop.pan_limit_deg = room;
     }
   }
-  s.machine = std::make_unique<loop::DoorwayLoop>(s.config.detector, s.cal.model);
   s.scorer = std::make_unique<LoopScorer>(s.config.detector.verify.min_width,
                                           s.config.detector.verify.max_width);
   s.grabber = std::make_unique<loop::FrameGrabber>(s.source.get(), o.sim_repeat);
@@ -196,13 +193,14 @@ int SetUpLoop(const Config& given, LoopSession& s) {
     used.calibration = s.cal;  // replay needs the model this run used
     s.recording->Header({ConfigToJson(used), s.t0, s.source->Description()});
   }
+  s.host = std::make_unique<loop::LoopHost>(
+      s.config.detector, s.cal.model, s.config.devices.safety, s.t0, MonotonicS,
+      [&s] { return OpenPort(s.controller_port, &s.error); },
+      [&s] { return OpenPort(s.glove_port, &s.error); });
   s.grabber->Start();
   std::printf("lintel loop: %s, controller %s, glove %s%s\n", s.source->Description().c_str(),
               s.controller_port.c_str(), s.glove_port.c_str(), s.simulated ? " (simulated)" : "");
   std::fflush(stdout);
-  s.last_report_s = s.last_reconnect_s = s.t0;
-  s.laser = std::make_unique<loop::LaserAccount>(s.t0, s.config.devices.safety.laser_lease_s,
-                                                 s.config.detector.loop.duty_window_s);
   return kExitOk;
 }
 
@@ -240,96 +238,51 @@ bool TickLoop(LoopSession& s) {
     }
   }
 
-  s.controller->Tick(now, 0);
-  s.glove->Tick(now, 0);
-  // A link that went away is opened again as soon as its device is back.
-  if (now - s.last_reconnect_s >= kReconnectS) {
-    s.last_reconnect_s = now;
-    if (!s.controller->link_ok())
-      if (auto t = OpenPort(s.controller_port, &s.error)) {
-        s.controller->Attach(std::move(t), now);
-        s.log.Write({{"t", now - s.t0}, {"event", "reconnected"}, {"link", "controller"}});
-      }
-    if (!s.glove->link_ok())
-      if (auto t = OpenPort(s.glove_port, &s.error)) {
-        s.glove->Attach(std::move(t), now);
-        s.log.Write({{"t", now - s.t0}, {"event", "reconnected"}, {"link", "glove"}});
-      }
-  }
-  const auto& cs = s.controller->state();
-  if (cs.packets != s.last_packets) {
-    s.last_packets = cs.packets;
-    s.last_report_s = now;
-  }
-  // Laser as reported (the controller's word, not our command).
-  s.laser->Observe(now, s.controller->link_ok(), cs.laser);
-  if (cs.uncommanded_laser != s.uncommanded_seen) {
-    s.uncommanded_seen = cs.uncommanded_laser;
-    s.tally.OnFault("laser on without a command");
-    s.log.Write(
-        {{"t", now - s.t0},
-         {"event", "fault"},
-         {"what",
-          "laser: reported on without a command (a forged or corrupted packet?); switched off"}});
-    std::fprintf(stderr,
-                 "lintel: %.2f s  fault: the controller reported the laser on without a command; "
-                 "switched off\n",
-                 now - s.t0);
-  }
-
-  loop::StepInput in;
-  in.now_s = now;
-  in.devices.controller_ok = s.controller->link_ok();
-  in.devices.glove_ok = s.glove->link_ok();
-  in.devices.laser_on = s.controller->link_ok() ? cs.laser : std::nullopt;
-  in.devices.last_report_s = s.last_report_s;
-  in.devices.pan = cs.pan.value_or(180);
+  std::optional<loop::CameraFrame> frame;
   if (g) {
-    in.frame = g->frame;
-    s.tally.OnFrame();
+    frame = g->frame;
     if (g->truth) s.scorer->OnFrame(*g->truth);
   }
-  if (s.recording) s.recording->Step(in);
-  const loop::StepOutput out = s.machine->Step(in);
+  const loop::HostTick t = s.host->Tick(now, std::move(frame), *s.controller, *s.glove);
+  if (s.recording) s.recording->Step(t.input);
+  for (const std::string& link : t.reconnected)
+    s.log.Write({{"t", now - s.t0}, {"event", "reconnected"}, {"link", link}});
 
-  for (const loop::Command& c : out.commands) {
-    if (c.kind == loop::Command::Kind::kLaser) s.controller->SetLaser(c.laser_on, MonotonicS());
-    if (c.kind == loop::Command::Kind::kPan) s.controller->SetPan(c.pan);
-  }
-  for (const loop::LoopEvent& e : out.events) {
+  for (const loop::LoopEvent& e : t.output.events) {
     nlohmann::json j = e.ToJson();
     j["t"] = e.time_s - s.t0;
     s.log.Write(j);
-    s.tally.OnEvent(e);
     if (const auto* f = e.As<loop::FaultEvent>()) {
-      std::fprintf(stderr, "lintel: %.2f s  fault: %s (laser off, waiting)\n", now - s.t0,
-                   f->what.c_str());
+      // The loop has commanded the laser off; only the controller's report says it is off,
+      // and a silent or lost controller cannot: its lease switches it off by itself.
+      std::fprintf(
+          stderr, "lintel: %.2f s  fault: %s (laser commanded off; %s)\n", now - s.t0,
+          f->what.c_str(),
+          s.host->laser().known_off()
+              ? "the controller reports it off"
+              : ("the controller's lease switches it off within " +
+                 std::to_string(int(std::lround(1000 * s.config.devices.safety.laser_lease_s))) +
+                 " ms of the last renewal")
+                    .c_str());
     }
     if (const auto* st = e.As<loop::StateEvent>(); st && st->why == loop::StateWhy::kDevicesBack)
       std::fprintf(stderr, "lintel: %.2f s  resumed: devices back\n", now - s.t0);
   }
-  for (const loop::Command& c : out.commands) {
-    if (c.kind != loop::Command::Kind::kGlove) continue;
-    std::string why;
-    const bool sent = s.glove->Play(c.pattern, MonotonicS(), &why);
-    const double at = MonotonicS();
-    const loop::Announcement& a = *out.announcement;
-    const double latency = 1000 * (at - a.trigger_time_s - a.waited_s);
-    if (!sent) {
-      s.log.Write({{"t", at - s.t0}, {"event", "fault"}, {"what", "glove: " + why}});
-      continue;
-    }
-    s.tally.OnAnnounced(a, latency);
+  for (const std::string& why : t.glove_errors)
+    s.log.Write({{"t", now - s.t0}, {"event", "fault"}, {"what", "glove: " + why}});
+  for (const loop::GloveNews& news : t.told) {
+    const loop::Announcement& a = news.announcement;
     s.scorer->OnAnnouncement(a);
-    s.log.Write({{"t", at - s.t0},
+    s.log.Write({{"t", news.time_s - s.t0},
                  {"event", "glove"},
                  {"doorway", a.doorway},
-                 {"latency_ms", latency},
+                 {"latency_ms", news.latency_ms},
                  {"centred", a.centred},
                  {"glove_wait_ms", 1000 * a.waited_s}});
     std::printf(
-        "%7.2f s  %s  [%s; %.0f ms from frame %d to glove%s%s]%s\n", at - s.t0, a.Text().c_str(),
-        a.distance_class.c_str(), latency, a.trigger_frame, a.centred ? ", centred" : "",
+        "%7.2f s  %s  [%s; %.0f ms from frame %d to glove%s%s]%s\n", news.time_s - s.t0,
+        a.Text().c_str(), a.distance_class.c_str(), news.latency_ms, a.trigger_frame,
+        a.centred ? ", centred" : "",
         a.waited_s > 0
             ? (", after " + std::to_string(int(1000 * a.waited_s)) + " ms for the glove").c_str()
             : "",
@@ -343,35 +296,29 @@ bool TickLoop(LoopSession& s) {
 
 int FinishLoop(LoopSession& s) {
   const CliOptions& o = s.o;
-  // Whatever stopped the loop: the laser goes off first, and the controller confirms it (its
-  // laser switches 30 ms after the command; a link that is down cannot confirm anything).
-  s.controller->SetLaser(false, MonotonicS());
-  for (const double until = MonotonicS() + 0.5; MonotonicS() < until;) {
-    s.controller->Tick(MonotonicS(), 10);
-    s.laser->Observe(MonotonicS(), s.controller->link_ok(), s.controller->state().laser);
-    if (s.laser->known_off()) break;
-  }
+  // Whatever stopped the loop: the laser goes off first, and the controller confirms it.
+  const bool laser_off_at_end = s.host->SwitchOffAndConfirm(*s.controller, 0.5, MonotonicS);
   const double end = MonotonicS();
-  s.laser->Finish(end);
   LogPackets(s, s.controller->log(), s.controller->log_serial(), &s.ctl_seen, "controller");
   const bool interrupted = InterruptRequested();
-  const bool laser_off_at_end = s.laser->known_off();
+  const loop::LaserAccount& laser = s.host->laser();
+  const loop::SessionTally& tally = s.host->tally();
 
   const double window = s.config.detector.loop.duty_window_s;
-  const double max_duty = s.laser->duty_max(), on_total = s.laser->on_total_s(),
-               laser_max_span_s = s.laser->longest_on_s();
+  const double max_duty = laser.duty_max(), on_total = laser.on_total_s(),
+               laser_max_span_s = laser.longest_on_s();
   nlohmann::json summary = {
       {"source", s.source->Description()},
       {"seconds", end - s.t0},
-      {"frames", s.tally.frames},
+      {"frames", tally.frames},
       {"frames_dropped", s.grabber->dropped()},
-      {"verifications", s.tally.verifications},
-      {"verified", s.tally.verified},
-      {"announcements", s.tally.announcements},
-      {"faults", s.tally.faults},
-      {"latency_ms", loop::LatencyStats::Of(s.tally.latencies_ms).ToJson()},
-      {"latency_centred_ms", loop::LatencyStats::Of(s.tally.centred_ms).ToJson()},
-      {"glove_wait_ms", loop::LatencyStats::Of(s.tally.glove_wait_ms).ToJson()},
+      {"verifications", tally.verifications},
+      {"verified", tally.verified},
+      {"announcements", tally.announcements},
+      {"faults", tally.faults},
+      {"latency_ms", loop::LatencyStats::Of(tally.latencies_ms).ToJson()},
+      {"latency_centred_ms", loop::LatencyStats::Of(tally.centred_ms).ToJson()},
+      {"glove_wait_ms", loop::LatencyStats::Of(tally.glove_wait_ms).ToJson()},
       {"laser",
        {{"duty_max", max_duty},
         {"duty_limit", s.config.detector.loop.laser_duty_max},
@@ -383,23 +330,23 @@ int FinishLoop(LoopSession& s) {
       {"bad_packets", s.controller->state().bad_packets},
       {"interrupted", interrupted},
   };
-  for (const auto& [k, n] : s.tally.fault_kinds) summary["fault_kinds"][k] = n;
+  for (const auto& [k, n] : tally.fault_kinds) summary["fault_kinds"][k] = n;
   std::printf("%.1f s, %d frames (%zu dropped), %d verifications (%d verified), %d announcements\n",
-              end - s.t0, s.tally.frames, s.grabber->dropped(), s.tally.verifications,
-              s.tally.verified, s.tally.announcements);
+              end - s.t0, tally.frames, s.grabber->dropped(), tally.verifications, tally.verified,
+              tally.announcements);
   std::printf(
       "latency from frame to glove: median %.0f ms, p95 %.0f ms (%zu announcements); centred "
       "first: "
       "median %.0f ms, p95 %.0f ms (%zu)\n",
-      loop::Percentile(s.tally.latencies_ms, 0.5), loop::Percentile(s.tally.latencies_ms, 0.95),
-      s.tally.latencies_ms.size(), loop::Percentile(s.tally.centred_ms, 0.5),
-      loop::Percentile(s.tally.centred_ms, 0.95), s.tally.centred_ms.size());
-  if (!s.tally.glove_wait_ms.empty())
+      loop::Percentile(tally.latencies_ms, 0.5), loop::Percentile(tally.latencies_ms, 0.95),
+      tally.latencies_ms.size(), loop::Percentile(tally.centred_ms, 0.5),
+      loop::Percentile(tally.centred_ms, 0.95), tally.centred_ms.size());
+  if (!tally.glove_wait_ms.empty())
     std::printf(
         "announcements that waited for the glove's previous pattern: %zu, median %.0f ms, max %.0f "
         "ms\n",
-        s.tally.glove_wait_ms.size(), loop::Percentile(s.tally.glove_wait_ms, 0.5),
-        loop::Percentile(s.tally.glove_wait_ms, 1.0));
+        tally.glove_wait_ms.size(), loop::Percentile(tally.glove_wait_ms, 0.5),
+        loop::Percentile(tally.glove_wait_ms, 1.0));
   std::printf(
       "laser duty cycle: at most %.1f%% over any %.0f s (limit %.0f%%), on %.1f%% of the run, "
       "longest %.2f s\n",

@@ -17,6 +17,7 @@
 #include "core/loop/doorway_loop.h"
 #include "core/loop/frame_grabber.h"
 #include "core/loop/laser_account.h"
+#include "core/loop/loop_host.h"
 #include "core/loop/loop_score.h"
 #include "core/loop/session_tally.h"
 #include "core/record/recording.h"
@@ -70,19 +71,14 @@ struct LoopSession {
   std::unique_ptr<devices::Glove> glove;
   JsonLog log;
   std::unique_ptr<loop::RecordingWriter> recording;
-  std::unique_ptr<loop::DoorwayLoop> machine;
+  // The loop, the laser's account from the controller's reports and the session's counts.
+  std::unique_ptr<loop::LoopHost> host;
   std::unique_ptr<LoopScorer> scorer;
   std::unique_ptr<loop::FrameGrabber> grabber;
   double t0 = 0;
 
   // What the ticks keep between them.
   uint64_t ctl_seen = 0, glv_seen = 0;
-  size_t last_packets = 0;
-  double last_report_s = 0, last_reconnect_s = 0;
-  loop::SessionTally tally;
-  // The laser's on-time from the controller's reports, for the duty cycle and the total.
-  std::unique_ptr<loop::LaserAccount> laser;
-  size_t uncommanded_seen = 0;
   std::string camera_error;
 };
 

@@ -80,10 +80,9 @@ std::unique_ptr<Transport> OpenSerial(const std::string& path, std::string* erro
   return std::make_unique<PosixSerial>(fd);
 }
 
-Controller::Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits)
-    : link_(std::move(link)), limits_(limits) {
-  if (link_ && link_->IsOpen())
-    Send(protocol::LaserLease(int(std::lround(limits_.laser_lease_s * 1000))), 0);
+Controller::Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits, double now_s)
+    : link_(std::move(link)), limits_(limits), now_s_(now_s) {
+  if (link_ && link_->IsOpen()) Send(protocol::LaserLease(lease_ms()), now_s);
 }
 
 Controller::~Controller() {
@@ -114,11 +113,13 @@ void Controller::Attach(std::unique_ptr<Transport> link, double now_s) {
   state_ = {};
   state_.uncommanded_laser = uncommanded;
   stray_on_ = false;
+  lease_confirmed_ = false;
+  state_.lease_faults = 0;
   state_.garbage_bytes = garbage_before_;
   state_.bad_packets = bad_before_;
   state_.packets = packets_before_;
   laser_on_ = false;
-  Send(protocol::LaserLease(int(std::lround(limits_.laser_lease_s * 1000))), now_s);
+  Send(protocol::LaserLease(lease_ms()), now_s);
   Send(protocol::Laser(false), now_s);
   laser_off_sent_s_ = now_s;
 }
@@ -164,6 +165,14 @@ void Controller::SetTilt(int degrees) {
 void Controller::SetLaser(bool on, double now_s) {
   if (on && stopped_) {
     error_ = "emergency stop: the laser stays off until Reset";
+    return;
+  }
+  if (on && !lease_confirmed_) {
+    error_ = state_.lease_ms
+                 ? "the controller holds a laser lease of " + std::to_string(*state_.lease_ms) +
+                       " ms, not the " + std::to_string(lease_ms()) + " ms set: the laser stays off"
+                 : "the controller has not confirmed the laser lease yet: the laser "
+                   "stays off";
     return;
   }
   if (on && !laser_on_) laser_since_s_ = now_s;
@@ -234,6 +243,7 @@ void Controller::Tick(double now_s, int read_timeout_ms) {
       state_.tilt = p.payload;
     else if (type == PacketType::kLaser) {
       state_.laser = p.payload == 1;
+      state_.laser_reported_s = now_s;
       // On, though the host said off (a forged or corrupted command, a firmware fault): off
       // again now, and counted. The grace covers an "on" report sent before our off arrived.
       if (p.payload == 1 && !laser_on_ && now_s - laser_off_sent_s_ > kReportGraceS) {
@@ -247,9 +257,26 @@ void Controller::Tick(double now_s, int read_timeout_ms) {
         Send(protocol::Laser(false), now_s);
       }
       if (p.payload == 0) stray_on_ = false;
-    } else if (type == PacketType::kLaserLease)
+    } else if (type == PacketType::kLaserLease) {
       state_.lease_ms = p.payload;
-    else if (type == PacketType::kGyroscope)
+      lease_confirmed_ = p.payload == lease_ms();
+      if (!lease_confirmed_) {
+        // Not the lease the host set (a forged or corrupted lease packet reached the
+        // controller, or it was reset): a fault; the laser goes off and stays off until the
+        // controller confirms the host's lease again, which is sent at once.
+        ++state_.lease_faults;
+        log_.push_back({now_s, false, p,
+                        "fault: the controller holds a laser lease of " +
+                            std::to_string(p.payload) + " ms, not " + std::to_string(lease_ms()) +
+                            "; laser off, lease sent again",
+                        true, 0});
+        ++log_serial_;
+        if (log_.size() > 2000) log_.pop_front();
+        laser_on_ = false;
+        Send(protocol::Laser(false), now_s);
+        Send(protocol::LaserLease(lease_ms()), now_s);
+      }
+    } else if (type == PacketType::kGyroscope)
       state_.gyro_deg_s = protocol::Signed(p.payload) / 100.0;
     else if (type == PacketType::kAccelerometer)
       state_.accel_mm_s2 = protocol::Signed(p.payload);

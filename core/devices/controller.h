@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -49,8 +50,10 @@ struct ControllerState {
   std::array<std::optional<int>, protocol::kSonarCount> sonar_cm;
   std::optional<double> gyro_deg_s, accel_mm_s2;
   size_t garbage_bytes = 0, bad_packets = 0, packets = 0;  // over every link this controller had
-  std::optional<int> lease_ms;   // the lease the controller says is in force
-  size_t uncommanded_laser = 0;  // reports of a laser on that the host had not commanded
+  std::optional<int> lease_ms;     // the lease the controller says is in force
+  size_t uncommanded_laser = 0;    // reports of a laser on that the host had not commanded
+  size_t lease_faults = 0;         // replies of a lease other than the host's
+  double laser_reported_s = -1e9;  // when the controller last reported its laser's state
 };
 
 struct PacketLogEntry {
@@ -64,7 +67,8 @@ struct PacketLogEntry {
 
 class Controller {
  public:
-  Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits);
+  // now_s: the host's clock when the link is first used (the lease is sent then).
+  Controller(std::unique_ptr<Transport> link, const SafetyLimits& limits, double now_s = 0);
   ~Controller();  // the laser goes off before the link closes
 
   // After a reconnect: the new link starts safe (laser off, no stale servo command).
@@ -73,6 +77,10 @@ class Controller {
 
   void SetPan(int degrees);  // clamped; sent at the next allowed Tick
   void SetTilt(int degrees);
+  // A laser-on is refused (last_error() says why) while the emergency stop is latched and
+  // until the controller has confirmed the lease the host set: a controller that holds
+  // another lease (a forged or corrupted lease packet, a reset) would keep the laser on
+  // longer than the host believes if the host hangs.
   void SetLaser(bool on, double now_s);
   // Laser off and servos held where they are, and latched: until ResetStop() the laser cannot
   // be switched on and the servos do not move (a refused command says so in last_error()).
@@ -84,6 +92,11 @@ class Controller {
 
   const ControllerState& state() const { return state_; }
   bool laser_commanded() const { return laser_on_; }
+  // The controller replied with exactly the lease the host set (since this link was attached).
+  bool lease_confirmed() const { return lease_confirmed_; }
+  int lease_ms() const { return int(std::lround(limits_.laser_lease_s * 1000)); }
+  // The last "Laser 1" written (each renews the controller's lease).
+  double last_renewal_s() const { return laser_renewed_s_; }
   double laser_remaining_s(double now_s) const;
   const std::deque<PacketLogEntry>& log() const { return log_; }
   uint64_t log_serial() const { return log_serial_; }  // entries ever logged (for consumers)
@@ -111,6 +124,7 @@ class Controller {
   double laser_renewed_s_ = -1e9;   // the last "Laser 1" written (renews the lease)
   double laser_off_sent_s_ = -1e9;  // the last time the host commanded off
   bool stray_on_ = false;           // an uncommanded laser-on is being switched off
+  bool lease_confirmed_ = false;
   bool failed_ = false;
   bool stopped_ = false;  // emergency stop latched
   std::string error_;

@@ -6,6 +6,7 @@
 #include "core/detect/pipeline.h"
 #include "core/detect/result_json.h"
 #include "core/detect/vanishing_point.h"
+#include "core/devices/controller.h"
 #include "core/loop/pair_measure.h"
 #include "core/loop/pan_geometry.h"
 #include "core/loop/retry_policy.h"
@@ -76,20 +77,24 @@ void DoorwayLoop::SetLaser(bool on, double now_s, StepOutput* out) {
 }
 
 void DoorwayLoop::Fault(const FaultEvent& fault, double now_s, StepOutput* out) {
-  if (state_ == LoopState::kVerify) {
+  if (hand_) {
     VerifyEvent v;
-    v.track = verify_track_;
+    v.track = hand_->track;
     v.end = VerifyEnd::kAbandoned;
     v.reason = "abandoned: " + fault.what;
     out->events.push_back({now_s, v});
+    hand_.reset();
   }
-  if (state_ != LoopState::kSafe) out->events.push_back({now_s, fault});
-  SetLaser(false, now_s, out);
-  aiming_ = false;
+  // Off, and said once more when the loop goes safe (a controller that missed it hears it
+  // again), not on every step while it stays safe.
+  if (state_ != LoopState::kSafe || laser_commanded_) SetLaser(false, now_s, out);
+  // Each fault once, however many steps it lasts; another kind while safe is said too.
+  if (state_ != LoopState::kSafe || fault.kind != safe_kind_) out->events.push_back({now_s, fault});
+  safe_kind_ = fault.kind;
   Enter(LoopState::kSafe, now_s, StateWhy::kFault, fault.what, out);
 }
 
-std::optional<FaultEvent> DoorwayLoop::DeviceProblem(const StepInput& in) const {
+std::optional<FaultEvent> DoorwayLoop::DeviceProblem(const StepInput& in, bool stray) const {
   const LoopParams& p = params_.loop;
   if ((in.now_s - last_frame_s_) * 1000 > p.camera_timeout_ms)
     return FaultEvent{
@@ -101,6 +106,14 @@ std::optional<FaultEvent> DoorwayLoop::DeviceProblem(const StepInput& in) const 
     return FaultEvent{FaultKind::kControllerStalled,
                       "controller stalled: no report for " +
                           Fixed((in.now_s - in.devices.last_report_s) * 1000, 0) + " ms"};
+  // Light the loop did not ask for (a forged or corrupted packet, a stray report), caught by
+  // the controller's link or seen here: whatever is in hand ends, and nothing is searched or
+  // measured until the controller reports it off. The grace covers an "on" report sent before
+  // the loop's "off" arrived.
+  if (stray || (in.devices.laser_on == std::optional<bool>(true) && !laser_commanded_ &&
+                in.now_s - laser_off_s_ > devices::Controller::kReportGraceS))
+    return FaultEvent{FaultKind::kLaserUncommanded,
+                      "laser reported on without a command (a forged or corrupted packet?)"};
   return std::nullopt;
 }
 
@@ -122,12 +135,18 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
   last_step_s_ = in.now_s;
 
   // The watchdogs first: whatever state the loop is in, a device problem makes it safe.
-  if (auto problem = DeviceProblem(in)) {
+  const bool stray = in.devices.uncommanded_laser != uncommanded_seen_;
+  uncommanded_seen_ = in.devices.uncommanded_laser;
+  if (auto problem = DeviceProblem(in, stray)) {
     Fault(*problem, in.now_s, &out);
     return out;
   }
   if (state_ == LoopState::kSafe) {
     Enter(LoopState::kSearch, in.now_s, StateWhy::kDevicesBack, "devices back", &out);
+    // Home, sent again: a command given before the fault may have been lost with the link
+    // (a reconnected controller starts with no servo command), and a pan that never arrives
+    // would leave every frame unsearched.
+    pan_target_ = -1;
     PanHome(&out);
   }
   if (in.devices.pan != seen_pan_) {
@@ -135,20 +154,20 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
     pan_changed_s_ = in.now_s;
   }
 
-  if (state_ == LoopState::kVerify && aiming_) {
-    if ((in.now_s - aim_start_s_) * 1000 > params_.loop.aim_timeout_ms) {
-      aiming_ = false;
+  if (hand_ && hand_->aiming) {
+    if ((in.now_s - hand_->aim_start_s) * 1000 > params_.loop.aim_timeout_ms) {
       TimedOut("the pan unit did not reach " + std::to_string(pan_target_) + " deg",
                StateWhy::kCentringTimedOut, "centring timed out", in.now_s, &out);
       return out;
     }
-  } else if (state_ == LoopState::kVerify) {
-    if (in.devices.laser_on == std::optional<bool>(true) && !laser_seen_on_s_)
-      laser_seen_on_s_ = in.now_s;
-    if ((in.now_s - verify_start_s_) * 1000 > params_.loop.verify_timeout_ms) {
-      const std::string why = laser_seen_on_s_ ? "no laser-on frame in time"
-                                               : "the controller did not report the laser on";
-      SetLaser(false, in.now_s, &out);
+  } else if (hand_) {
+    // Only a report after this pair's own command says its light is on.
+    if (in.devices.laser_on == std::optional<bool>(true) && laser_commanded_ &&
+        !hand_->laser_seen_on_s)
+      hand_->laser_seen_on_s = in.now_s;
+    if ((in.now_s - hand_->laser_start_s) * 1000 > params_.loop.verify_timeout_ms) {
+      const std::string why = hand_->laser_seen_on_s ? "no laser-on frame in time"
+                                                     : "the controller did not report the laser on";
       TimedOut(why, StateWhy::kVerificationTimedOut, "verification timed out", in.now_s, &out);
       return out;
     }
@@ -173,13 +192,20 @@ StepOutput DoorwayLoop::Step(const StepInput& in) {
 void DoorwayLoop::TimedOut(const std::string& why, StateWhy state_why,
                            const std::string& state_text, double now_s, StepOutput* out) {
   VerifyEvent v;
-  v.track = verify_track_;
+  v.track = hand_->track;
   v.end = VerifyEnd::kTimedOut;
   v.reason = "timed out: " + why;
   out->events.push_back({now_s, v});
   // A device that did not answer says nothing about the candidate: no failure counted.
-  if (Track* t = tracker_.Find(verify_track_)) t->last_try_s = now_s;
-  Enter(LoopState::kSearch, now_s, state_why, state_text, out);
+  if (Track* t = tracker_.Find(hand_->track)) t->last_try_s = now_s;
+  EndVerification(state_why, state_text, now_s, out);
+}
+
+void DoorwayLoop::EndVerification(StateWhy why, const std::string& text, double now_s,
+                                  StepOutput* out) {
+  SetLaser(false, now_s, out);
+  hand_.reset();
+  Enter(LoopState::kSearch, now_s, why, text, out);
   PanHome(out);
 }
 
@@ -209,7 +235,7 @@ void DoorwayLoop::Turned(double turn) {
     f.box = TurnedBox(model_, f.box, turn);
     if (f.vp_u) f.vp_u = TurnedColumn(model_, *f.vp_u, turn);
   }
-  verify_box_ = TurnedBox(model_, verify_box_, turn);
+  if (hand_) hand_->box = TurnedBox(model_, hand_->box, turn);
 }
 
 cv::Rect2f DoorwayLoop::FailedBoxNow(const Failed& x) const {
@@ -226,14 +252,17 @@ bool DoorwayLoop::InCorridor(const Track& t) const {
 }
 
 void DoorwayLoop::StartLaser(const CameraFrame& f, StepOutput* out) {
-  verify_start_s_ = f.time_s;
-  laser_seen_on_s_.reset();
+  hand_->aiming = false;
+  hand_->laser_start_s = f.time_s;
+  hand_->laser_seen_on_s.reset();
   SetLaser(true, f.time_s, out);
 }
 
 void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   const CameraFrame& f = *in.frame;
   last_off_ = f;
+  ++frames_searched_;
+  last_search_s_ = f.time_s;
   const FrameResult result = DetectDoorways(f.image, params_);
   std::optional<double> vp_u;
   if (const auto vp = FindVanishingPoint(result.merged_horizontal, result.working.size()))
@@ -268,15 +297,15 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
       }
   }
   memory_.Forget(f.time_s, params_.loop);
-  if (state_ == LoopState::kVerify && aiming_) {  // centred: this frame is the laser-off frame
-    aiming_ = false;
+  if (hand_ && hand_->aiming) {  // centred: this frame is the laser-off frame
     // The turn is known, the chair's own travel during it is not: a near doorway's bearing
     // moves by degrees in an aim, and the tracker may lose it. Then the detection nearest the
     // turned box, over the same rows, is the one measured.
-    if (Track* t = tracker_.Find(verify_track_); t && t->missed > 0)
+    if (Track* t = tracker_.Find(hand_->track); t && t->missed > 0)
       if (const auto near = NearestOverSameRows(t->box, off_boxes_)) t->seen = *near, t->missed = 0;
-    out->events.push_back({f.time_s, AimedEvent{verify_track_, in.devices.pan, f.index,
-                                                std::round((f.time_s - aim_start_s_) * 1000)}});
+    out->events.push_back(
+        {f.time_s, AimedEvent{hand_->track, in.devices.pan, f.index,
+                              std::round((f.time_s - hand_->aim_start_s) * 1000)}});
     StartLaser(f, out);
     return;
   }
@@ -285,14 +314,16 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   // The candidate most worth a verification: persistent, seen now, not tried lately (the
   // waits are in retry_policy.h), not over a place that spanned the corridor. Never tried
   // comes first, then verified ones (their distance class may change), then ones that
-  // failed: the laser's duty cycle goes to real doorways. Once half of it is spent, only
-  // candidates tracked loop.reserve_persist_frames are measured: a doorway the chair
-  // approaches is seen for many frames, a chance pairing of jambs for a few.
+  // failed: the laser's duty cycle goes to real doorways. Once loop.reserve_from of the limit
+  // is spent, only candidates tracked loop.reserve_persist_frames are measured: a doorway the
+  // chair approaches is seen for many frames, a chance pairing of jambs for a few. A pair
+  // holds the laser on at most loop.verify_timeout_ms: one is started only with that much room.
   const LoopParams& p = params_.loop;
   const double budget = p.laser_duty_max - p.verify_timeout_ms / 1000 / p.duty_window_s;
   const double duty = Duty(f.time_s);
-  const int persist =
-      duty > budget / 2 ? std::max(p.persist_frames, p.reserve_persist_frames) : p.persist_frames;
+  const int persist = duty > p.reserve_from * p.laser_duty_max
+                          ? std::max(p.persist_frames, p.reserve_persist_frames)
+                          : p.persist_frames;
   const Track* pick = nullptr;
   auto rank = [](const Track& t) { return t.last_try_s < -1e8 ? 0 : t.verified ? 1 : 2; };
   for (const Track& t : tracker_.tracks()) {
@@ -311,10 +342,12 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
     return;
   }
   duty_blocked_ = false;
-  verify_track_ = pick->id;
-  verify_box_ = pick->box;
-  trigger_frame_ = f.index;
-  trigger_time_s_ = f.time_s;
+  hand_ = InHand{};
+  InHand& hand = *hand_;
+  hand.track = pick->id;
+  hand.box = pick->box;
+  hand.trigger_frame = f.index;
+  hand.trigger_time_s = f.time_s;
   // A candidate near the edge of the view is measured centred: the laser must see the wall on
   // both sides of it, and the outer side may be out of view.
   const double bearing = ColumnBearing(model_, pick->box.x + pick->box.width / 2);  // camera frame
@@ -323,7 +356,7 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   // One that failed before is measured centred whatever its place: its wall may have been out of
   // view, and the centred view is the best measurement there is.
   const bool retry = pick->failures > 0 && p.centre_pan && std::abs(bearing) > p.centre_retry_deg;
-  centred_ = (NeedsCentring(pick->box) || retry) && std::abs(aim - in.devices.pan) > 2;
+  hand.centred = (NeedsCentring(pick->box) || retry) && std::abs(aim - in.devices.pan) > 2;
   StateEvent* e = Enter(
       LoopState::kVerify, f.time_s, StateWhy::kPersisted,
       "track " + std::to_string(pick->id) + " persisted " + std::to_string(pick->hits) + " frames",
@@ -333,10 +366,10 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
   e->score = std::round(pick->score * 100) / 100;
   e->persistence = std::round(Persistence(*pick, p) * 100) / 100;
   e->confidence = std::round(Confidence(*pick, p) * 100) / 100;
-  if (centred_) {
+  if (hand.centred) {
     e->centre_pan = aim;
-    aiming_ = true;
-    aim_start_s_ = f.time_s;
+    hand.aiming = true;
+    hand.aim_start_s = f.time_s;
     SetPan(aim, out);
     return;
   }
@@ -344,18 +377,18 @@ void DoorwayLoop::OnCleanFrame(const StepInput& in, StepOutput* out) {
 }
 
 void DoorwayLoop::OnLaserFrame(const StepInput& in, StepOutput* out) {
-  if (state_ != LoopState::kVerify || !laser_seen_on_s_) return;
+  // Only this pair's own light: commanded on by the loop and reported on since.
+  if (!hand_ || hand_->aiming || !laser_commanded_ || !hand_->laser_seen_on_s) return;
   // The exposure must start after the laser was reported on, plus the settle time.
-  if ((in.frame->time_s - *laser_seen_on_s_) * 1000 < params_.loop.settle_ms) return;
-  SetLaser(false, in.now_s, out);  // as soon as the pair is in hand: the laser's on-time is short
-  Verify(*in.frame, in, out);
-  Enter(LoopState::kSearch, in.now_s, StateWhy::kVerificationDone, "verification done", out);
-  PanHome(out);
+  if ((in.frame->time_s - *hand_->laser_seen_on_s) * 1000 < params_.loop.settle_ms) return;
+  Verify(*in.frame, in, out);  // (the laser goes off with this step's commands)
+  EndVerification(StateWhy::kVerificationDone, "verification done", in.now_s, out);
 }
 
 void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput* out) {
+  const InHand& hand = *hand_;
   if (!last_off_) {  // nothing to pair with (cannot happen once a search frame was seen)
-    if (Track* track = tracker_.Find(verify_track_)) track->last_try_s = in.now_s;
+    if (Track* track = tracker_.Find(hand.track)) track->last_try_s = in.now_s;
     return;
   }
   const CameraFrame& off = *last_off_;
@@ -369,20 +402,19 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
   std::vector<Target> targets;
   // Each is measured where the off frame's own detection put it (the smoothed box lags).
   {
-    const Track* t = tracker_.Find(verify_track_);
-    targets.push_back({verify_track_, t ? (t->missed == 0 ? t->seen : t->box) : verify_box_});
+    const Track* t = tracker_.Find(hand.track);
+    targets.push_back({hand.track, t ? (t->missed == 0 ? t->seen : t->box) : hand.box});
   }
   // (One near the edge of the view is left for its own, centred, measurement.)
   for (const Track& t : tracker_.tracks())
-    if (t.id != verify_track_ && t.missed == 0 && t.hits >= p.persist_frames &&
-        !NeedsCentring(t.seen))
+    if (t.id != hand.track && t.missed == 0 && t.hits >= p.persist_frames && !NeedsCentring(t.seen))
       targets.push_back({t.id, t.seen});
 
   PairMeasurement pair(on.image, off.image, model_, params_);
   bool news = false;
   for (const Target& target : targets) {
     Track* track = tracker_.Find(target.track);
-    const bool primary = target.track == verify_track_;
+    const bool primary = target.track == hand.track;
     const BoxMeasurement m = pair.Measure(target.box, off_boxes_);
     const Verification& v = m.verification;
     const cv::Rect2f& box = m.box;
@@ -405,7 +437,7 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
     ve.distance_m = v.distance_m;
     ve.bearing_deg = bearing;
     ve.width_m = v.width_m;
-    if (!primary) ve.with_track = verify_track_;
+    if (!primary) ve.with_track = hand.track;
     out->events.push_back({in.now_s, ve});
     VerifyEvent& logged = std::get<VerifyEvent>(out->events.back().data);
     if (!v.verified) {  // never announced
@@ -441,9 +473,9 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
     a.doorway = d.id;
     a.width_m = v.width_m;
     // Latency runs from the frame the verification was decided on (before any centring).
-    a.trigger_frame = trigger_frame_;
-    a.trigger_time_s = trigger_time_s_;
-    a.centred = centred_;
+    a.trigger_frame = hand.trigger_frame;
+    a.trigger_time_s = hand.trigger_time_s;
+    a.centred = hand.centred;
     a.measured_frame = off.index;
     a.measured_distance_m = v.distance_m;
     a.measured_bearing_deg = bearing;

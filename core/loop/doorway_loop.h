@@ -4,7 +4,7 @@
 //
 //   Search  - candidate search on every laser-off frame; candidates tracked; one that has
 //             persisted loop.persist_frames is verified (if the laser's duty cycle allows;
-//             once half of it is spent, loop.reserve_persist_frames). The corridor's vanishing
+//             once loop.reserve_from of it is spent, loop.reserve_persist_frames). The vanishing
 //             point follows the camera's own turns: the tracks through a centring, and the
 //             places refused before (retry_policy.h says when one is measured again).
 //   Verify  - a candidate near the edge of the view is centred first (pan, wait until the unit
@@ -75,6 +75,10 @@ class DoorwayLoop {
   LoopState state() const { return state_; }
   const std::vector<Track>& tracks() const { return tracker_.tracks(); }
   bool laser_commanded() const { return laser_commanded_; }
+  // Frames the candidate search ran on, and when it last did: a loop that goes on receiving
+  // frames and never searches (nor verifies) is blind, whatever its state says.
+  int frames_searched() const { return frames_searched_; }
+  double last_search_s() const { return last_search_s_; }
   // Laser on-time share over the last window (as commanded; the controller lags by ms).
   double Duty(double now_s) const;
   const std::optional<LaserFrame>& last_laser() const { return last_laser_; }
@@ -89,7 +93,7 @@ class DoorwayLoop {
   void OnCleanFrame(const StepInput& in, StepOutput* out);
   void OnLaserFrame(const StepInput& in, StepOutput* out);
   void Verify(const CameraFrame& on, const StepInput& in, StepOutput* out);
-  std::optional<FaultEvent> DeviceProblem(const StepInput& in) const;
+  std::optional<FaultEvent> DeviceProblem(const StepInput& in, bool stray) const;
   bool PanSteady(const StepInput& in) const;
   void SetPan(int pan, StepOutput* out);
   void PanHome(StepOutput* out);
@@ -97,9 +101,13 @@ class DoorwayLoop {
   bool NeedsCentring(const cv::Rect2f& box) const;  // its outer jamb near the edge of the view
   void StartLaser(const CameraFrame& f, StepOutput* out);
   void AnnouncePending(const StepInput& in, StepOutput* out);
-  // A verification the devices did not let finish: said why, back to Search, no failure counted.
+  // A verification the devices did not let finish: said why, no failure counted; then as
+  // EndVerification.
   void TimedOut(const std::string& why, StateWhy state_why, const std::string& state_text,
                 double now_s, StepOutput* out);
+  // The one way back from Verify to Search: laser off, the verification in hand dropped, the
+  // pan unit home.
+  void EndVerification(StateWhy why, const std::string& text, double now_s, StepOutput* out);
 
   DetectorParams params_;
   LaserModel model_;
@@ -117,16 +125,26 @@ class DoorwayLoop {
   std::deque<std::pair<double, double>> stray_spans_;  // reported on while not commanded
   double last_step_s_ = -1;
   bool duty_blocked_ = false;
-  // The verification in hand.
-  int verify_track_ = 0;
-  cv::Rect2f verify_box_;
-  double verify_start_s_ = 0;
-  std::optional<double> laser_seen_on_s_;
-  int trigger_frame_ = 0;
-  double trigger_time_s_ = 0;
-  bool centred_ = false;  // the pan unit turns to the candidate first
-  bool aiming_ = false;   // ...and has not arrived yet
-  double aim_start_s_ = 0;
+  // The verification in hand: there is one exactly while the state is Verify, and every way
+  // out of it (measured, timed out, abandoned by a fault) goes through EndVerification or
+  // Fault, which switch the laser off and drop it, so nothing of one verification (the time
+  // its laser was seen on, an aim in progress) can leak into the next.
+  struct InHand {
+    int track = 0;
+    cv::Rect2f box;
+    int trigger_frame = 0;
+    double trigger_time_s = 0;
+    bool centred = false;  // the pan unit turns to the candidate first
+    bool aiming = false;   // ...and has not arrived yet
+    double aim_start_s = 0;
+    double laser_start_s = -1;              // the laser commanded on for this pair (< 0: not yet)
+    std::optional<double> laser_seen_on_s;  // reported on after that command
+  };
+  std::optional<InHand> hand_;
+  size_t uncommanded_seen_ = 0;  // the controller link's count of stray laser-on reports
+  FaultKind safe_kind_ = FaultKind::kCameraStalled;  // what made the loop safe
+  int frames_searched_ = 0;
+  double last_search_s_ = -1e9;
   // The pan unit, protocol degrees: where it was sent, as last reported (and since when), and
   // where it pointed for the tracks' boxes.
   int pan_target_ = 180, seen_pan_ = 180, tracker_pan_ = 180;

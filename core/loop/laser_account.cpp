@@ -8,26 +8,29 @@ namespace lintel::loop {
 LaserAccount::LaserAccount(double start_s, double lease_s, double window_s)
     : lease_s_(lease_s), window_s_(window_s), end_s_(start_s) {}
 
-void LaserAccount::Observe(double now_s, bool link_ok, std::optional<bool> reported_on) {
+LaserAccount::Evidence LaserAccount::EvidenceOf(const devices::Controller& c) {
+  return {c.link_ok(), c.link_ok() ? c.state().laser : std::nullopt, c.state().laser_reported_s,
+          c.last_renewal_s()};
+}
+
+void LaserAccount::Observe(double now_s, const Evidence& e) {
   end_s_ = std::max(end_s_, now_s);
-  bool on_now;
-  if (link_ok && reported_on) {
-    last_known_on_ = *reported_on;
-    unknown_since_s_ = -1;
-    on_now = *reported_on;
-    known_off_ = !*reported_on;
-  } else {
-    // Not known: on until the lease has run out since we last knew, if it was on then.
-    if (unknown_since_s_ < 0) unknown_since_s_ = now_s;
-    on_now = last_known_on_ && now_s - unknown_since_s_ < lease_s_;
-    known_off_ = false;
+  // The lease's bound on what was known before this observation: a laser last seen on was
+  // off by then at the latest.
+  const double bound = std::max(reported_s_, e.renewed_s) + lease_s_;
+  const bool fresh = e.link_ok && e.reported_on && e.reported_s > reported_s_;
+  if (fresh) {
+    last_known_on_ = *e.reported_on;
+    reported_s_ = e.reported_s;
   }
-  if (on_now && on_since_s_ < 0) on_since_s_ = now_s;
+  known_off_ = e.link_ok && e.reported_on == std::optional<bool>(false);
+  const bool on_now = last_known_on_ && now_s < std::max(reported_s_, e.renewed_s) + lease_s_;
+  if (on_now && on_since_s_ < 0) on_since_s_ = fresh ? e.reported_s : now_s;
   if (!on_now && on_since_s_ >= 0) {
-    // A lease that ran out while unknown ends exactly at its expiry, not at this tick.
-    const double until =
-        unknown_since_s_ >= 0 ? std::min(now_s, unknown_since_s_ + lease_s_) : now_s;
-    spans_.push_back({on_since_s_, std::max(on_since_s_, until)});
+    // Off by the report that says so, and by the lease's expiry at the latest: a gap in the
+    // evidence (the reports stopped, the host itself was stopped) counts no longer than that.
+    const double off = fresh ? std::min(now_s, e.reported_s) : now_s;
+    spans_.push_back({on_since_s_, std::max(on_since_s_, std::min(off, bound))});
     on_since_s_ = -1;
   }
 }

@@ -24,6 +24,8 @@ const char* FaultKindName(FaultKind kind) {
       return "controller link lost";
     case FaultKind::kControllerStalled:
       return "controller stalled";
+    case FaultKind::kLaserUncommanded:
+      return "laser on without a command";
   }
   return "?";
 }

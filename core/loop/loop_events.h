@@ -28,7 +28,12 @@ enum class StateWhy {
 };
 
 // A device problem that sends the loop to Safe.
-enum class FaultKind { kCameraStalled, kControllerLost, kControllerStalled };
+enum class FaultKind {
+  kCameraStalled,
+  kControllerLost,
+  kControllerStalled,
+  kLaserUncommanded,  // the controller reported the laser on, and the loop had not commanded it
+};
 const char* FaultKindName(FaultKind kind);  // "camera stalled", "controller link lost", ...
 
 // How a verification ended.

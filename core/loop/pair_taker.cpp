@@ -112,9 +112,10 @@ PairTick PairTaker::Step(double now_s, const std::optional<CameraFrame>& frame,
   }
   // kWantOn
   if (devices.laser_on == std::optional<bool>(true) && !confirmed_s_) confirmed_s_ = now_s;
-  if (!confirmed_s_ && (now_s - on_command_s_) * 1000 > options_.confirm_timeout_ms) {
-    Fail("the controller did not confirm the laser on within " +
-             ms(options_.confirm_timeout_ms / 1000) +
+  // (The pair's laser is on at most frame_timeout_ms, so the report must come by then too.)
+  const double confirm_ms = std::min(options_.confirm_timeout_ms, options_.frame_timeout_ms);
+  if (!confirmed_s_ && (now_s - on_command_s_) * 1000 > confirm_ms) {
+    Fail("the controller did not confirm the laser on within " + ms(confirm_ms / 1000) +
              " ms: laser off, no pair (is the laser driver powered?)",
          now_s, &out);
     return out;

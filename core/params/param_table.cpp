@@ -220,8 +220,13 @@ const std::vector<ParamSpec>& Table() {
                    "A candidate tracked in this many frames is worth a laser verification"),
       LINTEL_PARAM("loop.reserve_persist_frames", kInt, loop.reserve_persist_frames, 6, 6, 1, 60, 1,
                    "frames",
-                   "Once half the laser's duty budget is spent, only candidates tracked this many "
-                   "frames are verified (the rest is kept for doorways the chair approaches)"),
+                   "Once loop.reserve_from of the laser's duty limit is spent, only candidates "
+                   "tracked this many frames are verified (the rest is kept for doorways the "
+                   "chair approaches)"),
+      LINTEL_PARAM("loop.reserve_from", kDouble, loop.reserve_from, 0.35, 0.35, 0, 1, 0.05,
+                   "fraction",
+                   "Share of loop.laser_duty_max spent from which only long-tracked candidates "
+                   "(loop.reserve_persist_frames) get the laser"),
       LINTEL_PARAM("loop.track_iou", kDouble, loop.track_iou, 0.3, 0.3, 0.05, 0.95, 0.05, "IoU",
                    "A detection overlapping a track this much continues it"),
       LINTEL_PARAM("loop.track_max_missed", kInt, loop.track_max_missed, 4, 4, 0, 30, 1, "frames",
@@ -231,9 +236,11 @@ const std::vector<ParamSpec>& Table() {
       LINTEL_PARAM("loop.settle_ms", kDouble, loop.settle_ms, 10, 10, 0, 500, 5, "ms",
                    "Margin between the laser reported on (or off) and the start of an exposure "
                    "that counts as laser-on (clean)"),
-      LINTEL_PARAM("loop.verify_timeout_ms", kDouble, loop.verify_timeout_ms, 600, 600, 100, 5000,
+      LINTEL_PARAM("loop.verify_timeout_ms", kDouble, loop.verify_timeout_ms, 250, 600, 100, 5000,
                    50, "ms",
-                   "A verification without a verdict this long after laser on is abandoned"),
+                   "The laser is on at most this long for one pair: without its laser-on frame "
+                   "by then, the verification is abandoned and the laser switched off (a pair "
+                   "takes about 80 ms at 15 frames/s)"),
       LINTEL_PARAM("loop.laser_duty_max", kDouble, loop.laser_duty_max, 0.2, 0.2, 0.01, 1, 0.01,
                    "fraction",
                    "Largest share of time the laser may be on, over loop.duty_window_s"),

@@ -134,12 +134,13 @@ struct VerifyParams {
 // The closed loop (Search, Verify, Notify) on the chair.
 struct LoopParams {
   int persist_frames = 3;          // a candidate tracked this many frames is worth verifying
-  int reserve_persist_frames = 6;  // ...this many once half the laser's duty budget is spent
+  int reserve_persist_frames = 6;  // ...this many once reserve_from of the duty limit is spent
+  double reserve_from = 0.35;      // share of laser_duty_max
   double track_iou = 0.3;          // a detection overlapping a track this much continues it
   int track_max_missed = 4;        // frames a track survives without a detection
   double smoothing = 0.5;          // of a track's box: 0 follows each detection, 0.9 is heavy
   double settle_ms = 10;           // between the laser's reported switch and an exposure's start
-  double verify_timeout_ms = 600;  // from laser on to a verdict
+  double verify_timeout_ms = 250;  // from laser on to a verdict: the longest a pair holds it on
   double laser_duty_max = 0.2;     // laser on-time share over duty_window_s
   double duty_window_s = 10;
   double reverify_s = 1.5;    // a track is verified again after this (distance updates)

@@ -56,6 +56,7 @@ json DevicesToJson(const DeviceView& d) {
             {"last_report_s", d.last_report_s},
             {"pan", d.pan}};
   j["laser_on"] = d.laser_on ? json(*d.laser_on) : json(nullptr);
+  if (d.uncommanded_laser) j["uncommanded_laser"] = d.uncommanded_laser;
   return j;
 }
 DeviceView DevicesFromJson(const json& j) {
@@ -65,6 +66,8 @@ DeviceView DevicesFromJson(const json& j) {
   d.last_report_s = j.at("last_report_s").get<double>();
   d.pan = j.at("pan").get<int>();
   if (!j.at("laser_on").is_null()) d.laser_on = j.at("laser_on").get<bool>();
+  if (j.contains("uncommanded_laser"))
+    d.uncommanded_laser = j.at("uncommanded_laser").get<size_t>();
   return d;
 }
 }  // namespace

@@ -13,6 +13,9 @@ struct DeviceView {
   std::optional<bool> laser_on;  // as the controller last reported it
   double last_report_s = -1e9;   // when the controller last reported anything
   int pan = 180;                 // protocol degrees, as reported (180 ahead)
+  // Laser-on reports the host's controller link caught without a command (it switched each
+  // off): a count, so one the loop's view missed (overwritten in the same read) still counts.
+  size_t uncommanded_laser = 0;
   bool operator==(const DeviceView&) const = default;
 };
 

@@ -43,18 +43,31 @@ void ControllerSim::Apply(const Packet& p, double now_s) {
       tilt_target_ = tilt_target_ + s;
       break;
     case PacketType::kLaserLease:
-      if (!protocol::RangeProblem(p)) lease_s_ = p.payload / 1000.0;
+      // A lease in range is taken, but while the laser is lit only a shorter one: a longer one
+      // (forged, corrupted) waits for the next "off", so it never stretches a light now on.
+      if (!protocol::RangeProblem(p)) {
+        const double lease = p.payload / 1000.0;
+        if (laser_ && lease > lease_s_)
+          pending_lease_s_ = lease;
+        else
+          lease_s_ = lease, pending_lease_s_ = -1;
+      }
       {
-        const auto b = protocol::Encode(protocol::LaserLease(int(std::lround(lease_s_ * 1000))));
+        // The reply names the lease it now holds to (the waiting one, if any): the host can
+        // tell it is not its own.
+        const double told = pending_lease_s_ > 0 ? pending_lease_s_ : lease_s_;
+        const auto b = protocol::Encode(protocol::LaserLease(int(std::lround(told * 1000))));
         replies_.insert(replies_.end(), b.begin(), b.end());
       }
       return;
     case PacketType::kLaser:
       if (p.payload == 1) last_on_packet_s_ = now_s;  // renews the lease
       if (laser_dead_) break;
-      if ((p.payload == 1) != laser_target_ || laser_switch_at_ >= 0) {
+      // A change of target switches after the driver's delay; the same command again (the
+      // host repeats "off", renews "on") changes nothing and delays nothing.
+      if ((p.payload == 1) != laser_target_) {
         laser_target_ = p.payload == 1;
-        laser_switch_at_ = now_s + params_.laser_delay_s;
+        laser_switch_at_ = laser_target_ == laser_ ? -1 : now_s + params_.laser_delay_s;
       }
       break;
     default:
@@ -66,9 +79,44 @@ void ControllerSim::Apply(const Packet& p, double now_s) {
   tilt_target_ = std::clamp(tilt_target_, params_.tilt_min, params_.tilt_max);
 }
 
+bool ControllerSim::LaserLit(double now_s) const {
+  return laser_ && (last_ < 0 || now_s - last_ <= params_.watchdog_s);
+}
+
+double ControllerSim::LitUntil() const {
+  return laser_ ? (last_ < 0 ? 1e300 : last_ + params_.watchdog_s) : -1e300;
+}
+
+void ControllerSim::SetLit(bool on, double at_s) {
+  if (on && (lit_spans_.empty() || lit_spans_.back().second >= 0)) lit_spans_.push_back({at_s, -1});
+  if (!on && !lit_spans_.empty() && lit_spans_.back().second < 0)
+    lit_spans_.back().second = std::max(at_s, lit_spans_.back().first);
+  if (!on && pending_lease_s_ > 0) lease_s_ = pending_lease_s_, pending_lease_s_ = -1;
+}
+
 std::vector<uint8_t> ControllerSim::Advance(double now_s) {
   std::vector<uint8_t> out;
-  out.swap(replies_);
+  if (last_ >= 0 && now_s - last_ > params_.watchdog_s) {
+    // The main loop stopped for longer than the watchdog allows: the microcontroller was reset
+    // then. Its laser driver went dark at that moment; what it had been told is forgotten,
+    // the lease is back to its default, and it says so as it starts again.
+    const double reset_at = last_ + params_.watchdog_s;
+    if (laser_) SetLit(false, reset_at);
+    laser_ = laser_target_ = false;
+    laser_switch_at_ = -1;
+    last_on_packet_s_ = -1e9;
+    lease_s_ = protocol::kLeaseDefaultMs / 1000.0;
+    pending_lease_s_ = -1;
+    ++watchdog_resets_;
+    replies_.clear();
+    for (const auto& p :
+         {protocol::Laser(false), protocol::LaserLease(protocol::kLeaseDefaultMs)}) {
+      const auto b = protocol::Encode(p);
+      out.insert(out.end(), b.begin(), b.end());
+    }
+  }
+  out.insert(out.end(), replies_.begin(), replies_.end());
+  replies_.clear();
   if (last_ < 0) {
     last_ = now_s;
     next_report_ = now_s;
@@ -81,8 +129,9 @@ std::vector<uint8_t> ControllerSim::Advance(double now_s) {
   tilt_ += std::clamp(tilt_target_ - tilt_, -step, step);
   pan_rate_ = dt > 0 ? (pan_ - before) / dt : 0;
   // The lease: without a renewal for lease_s the laser loses power now (no switching delay).
-  if (!laser_dead_ && (laser_ || laser_target_) && now_s - last_on_packet_s_ > lease_s_) {
+  if ((laser_ || laser_target_) && now_s - last_on_packet_s_ > lease_s_) {
     const bool was_on = laser_;
+    if (was_on) SetLit(false, std::max(last_on_packet_s_ + lease_s_, now_s - dt));
     laser_ = laser_target_ = false;
     laser_switch_at_ = -1;
     ++lease_expiries_;
@@ -92,6 +141,7 @@ std::vector<uint8_t> ControllerSim::Advance(double now_s) {
     }
   }
   if (laser_switch_at_ >= 0 && now_s >= laser_switch_at_) {
+    if (laser_ != laser_target_) SetLit(laser_target_, laser_switch_at_);
     laser_ = laser_target_;
     laser_switch_at_ = -1;
     const auto b = protocol::Encode(protocol::Laser(laser_));  // reported the moment it switches
@@ -105,9 +155,20 @@ std::vector<uint8_t> ControllerSim::Advance(double now_s) {
   return out;
 }
 
+void ControllerSim::set_laser_dead(bool dead, double now_s) {
+  laser_dead_ = dead;
+  if (dead && laser_) {
+    SetLit(false, now_s);
+    laser_ = false;
+    const auto b = protocol::Encode(protocol::Laser(false));
+    replies_.insert(replies_.end(), b.begin(), b.end());
+  }
+  laser_target_ = laser_;
+  laser_switch_at_ = -1;
+}
+
 void ControllerSim::HostGone(double now_s) {
-  (void)now_s;
-  if (laser_dead_) return;
+  if (laser_) SetLit(false, now_s);
   laser_ = laser_target_ = false;
   laser_switch_at_ = -1;
   last_on_packet_s_ = -1e9;

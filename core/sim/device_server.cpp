@@ -19,9 +19,7 @@
 namespace lintel::sim {
 namespace {
 
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double Now() { return SteadyNowS(); }
 
 void WriteAll(int fd, const std::vector<uint8_t>& bytes) {
   size_t done = 0;
@@ -89,7 +87,7 @@ std::unique_ptr<DeviceServer> DeviceServer::Start(const DeviceServerOptions& opt
     *error = std::string("pipe: ") + std::strerror(errno);
     return nullptr;
   }
-  s->link_->PublishRig(s->controller_.Rig());
+  s->PublishRig();
   s->t0_ = Now();
   s->thread_ = GuardedThread(
       "simulated devices", [p = s.get()] { p->Loop(); },
@@ -128,7 +126,7 @@ void DeviceServer::Unplug() {
   std::error_code ec;
   std::filesystem::remove(controller_link_, ec);
   controller_.HostGone(Now() - t0_);  // the controller loses its host: the laser goes off
-  link_->PublishRig(controller_.Rig());
+  PublishRig();
   const char c = 'u';
   (void)!::write(wake_[1], &c, 1);
 }
@@ -155,7 +153,12 @@ void DeviceServer::InjectTowardsController(const std::vector<uint8_t>& bytes) {
 
 void DeviceServer::SetLaserDead(bool dead) {
   std::lock_guard<std::mutex> lock(mu_);
-  controller_.set_laser_dead(dead);
+  controller_.set_laser_dead(dead, Now() - t0_);
+}
+
+double DeviceServer::LeaseS() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return controller_.lease_s();
 }
 
 std::vector<ReceivedPattern> DeviceServer::Patterns() const {
@@ -171,7 +174,17 @@ void DeviceServer::SetScene(const Scene& scene) {
 
 std::vector<std::pair<double, double>> DeviceServer::LaserSpans() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return laser_spans_;
+  auto spans = controller_.lit_spans();
+  // A span still open is lit only until the watchdog's deadline if the loop has stopped since.
+  if (!spans.empty() && spans.back().second < 0 && !controller_.LaserLit(Now() - t0_))
+    spans.back().second = controller_.LitUntil();
+  return spans;
+}
+
+void DeviceServer::PublishRig() {
+  LinkRig rig = controller_.Rig();
+  rig.laser_until_s = t0_ + controller_.LitUntil();  // the camera's clock (steady, absolute)
+  link_->PublishRig(rig);
 }
 
 LinkRig DeviceServer::Rig() const {
@@ -251,12 +264,8 @@ void DeviceServer::Loop() {
     }
     controller_.SetChair(link_->Chair());
     const std::vector<uint8_t> out = controller_.Advance(now);
-    if (controller_.laser_on() && (laser_spans_.empty() || laser_spans_.back().second >= 0))
-      laser_spans_.push_back({now, -1});
-    if (!controller_.laser_on() && !laser_spans_.empty() && laser_spans_.back().second < 0)
-      laser_spans_.back().second = now;
     if (ctl_.master >= 0 && !out.empty()) WriteAll(ctl_.master, out);
-    link_->PublishRig(controller_.Rig());
+    PublishRig();
   }
 }
 

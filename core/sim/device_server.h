@@ -56,12 +56,14 @@ class DeviceServer {
   // The world the sonars see from now on (a calibration target placed at the typed distance).
   void SetScene(const Scene& scene);
   const Scene& scene() const { return options_.scene; }
-  // A laser driver that stops obeying (for verification timeouts); false restores it.
+  // A laser that gives no light (for verification timeouts); false restores it.
   void SetLaserDead(bool dead);
+  double LeaseS() const;  // the lease the simulated controller holds
 
   std::vector<ReceivedPattern> Patterns() const;
   LinkRig Rig() const;
-  // When the simulated laser was actually lit (server seconds, on..off; off < 0 while on).
+  // When the simulated laser was actually lit (server seconds, on..off; off < 0 while on), to
+  // the switch, the lease's expiry or the watchdog's reset.
   std::vector<std::pair<double, double>> LaserSpans() const;
   size_t garbage_bytes() const;
   // What stopped the server's thread ("" while it runs): after it the devices are silent, as
@@ -71,6 +73,7 @@ class DeviceServer {
  private:
   explicit DeviceServer(const DeviceServerOptions& options);
   void Loop();
+  void PublishRig();  // (mu_ held)
 
   struct Pty {
     int master = -1, held_slave = -1;
@@ -86,7 +89,6 @@ class DeviceServer {
   ControllerSim controller_;
   protocol::GloveDecoder glove_;
   std::vector<ReceivedPattern> patterns_;
-  std::vector<std::pair<double, double>> laser_spans_;
   Pty ctl_, glv_;
   std::string controller_link_, glove_link_, controller_pty_, glove_pty_;
   int wake_[2] = {-1, -1};

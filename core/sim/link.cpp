@@ -8,6 +8,7 @@
 #include <atomic>
 #include <bit>
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -15,7 +16,7 @@
 namespace lintel::sim {
 namespace {
 
-constexpr uint32_t kMagic = 0x4c4e4b31;  // "LNK1"
+constexpr uint32_t kMagic = 0x4c4e4b32;  // "LNK2"
 
 // Each field is its own lock-free atomic, so readers never see a torn value; the two
 // writers (devices, camera) own disjoint fields.
@@ -28,10 +29,15 @@ static_assert(std::atomic<uint64_t>::is_always_lock_free);
 
 }  // namespace
 
+double SteadyNowS() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 struct Link::Shared {
   std::atomic<uint32_t> magic;
   Field pan, tilt, pan_rate, laser;
   Field chair_x, chair_z, chair_yaw, chair_time, frame;
+  Field laser_until;
 };
 
 std::unique_ptr<Link> Link::Open(const std::string& dir, bool create, std::string* error) {
@@ -67,6 +73,7 @@ std::unique_ptr<Link> Link::Open(const std::string& dir, bool create, std::strin
       return nullptr;
     }
     link->shared_->frame.Set(-1);
+    link->shared_->laser_until.Set(1e300);
     link->shared_->magic.store(kMagic);
   }
   return link;
@@ -81,11 +88,12 @@ void Link::PublishRig(const LinkRig& r) {
   shared_->tilt.Set(r.tilt_deg);
   shared_->pan_rate.Set(r.pan_rate_deg_s);
   shared_->laser.Set(r.laser_on ? 1 : 0);
+  shared_->laser_until.Set(r.laser_until_s);
 }
 
 LinkRig Link::Rig() const {
   return {shared_->pan.Get(), shared_->tilt.Get(), shared_->pan_rate.Get(),
-          shared_->laser.Get() != 0};
+          shared_->laser.Get() != 0, shared_->laser_until.Get()};
 }
 
 void Link::PublishChair(const LinkChair& c) {

@@ -8,10 +8,17 @@
 
 namespace lintel::sim {
 
+// The clock both sides of the link read (std::chrono::steady_clock, CLOCK_MONOTONIC), seconds.
+double SteadyNowS();
+
 struct LinkRig {
   double pan_deg = 0, tilt_deg = 0;  // relative to the chair: left and up positive
   double pan_rate_deg_s = 0;         // while the servo slews (motion blur)
   bool laser_on = false;
+  // The laser's light ends then (steady-clock seconds) unless published again: the controller's
+  // watchdog cuts it when its firmware stops, and a camera must not see a stripe after that.
+  double laser_until_s = 1e300;
+  bool LaserLitAt(double steady_s) const { return laser_on && steady_s <= laser_until_s; }
 };
 
 struct LinkChair {

@@ -54,7 +54,7 @@ cv::Mat SimSource::RenderFrame(int index, bool laser_on, sim::FrameTruth* truth)
     const sim::LinkRig r = link_->Rig();
     req.rig.pan_deg = r.pan_deg;
     req.rig.tilt_deg = r.tilt_deg;
-    req.rig.laser_on = r.laser_on;
+    req.rig.laser_on = r.LaserLitAt(sim::SteadyNowS());
     req.pan_rate_deg_s = r.pan_rate_deg_s;
     link_->PublishChair({req.chair.x, req.chair.z, req.chair.yaw_deg, req.chair.time_s, index});
   }

@@ -73,6 +73,7 @@ TEST_F(DeviceHubTest, TheLaserTurnsItselfOffAtTheLimitWithoutBeingTold) {
   limits.laser_max_on_s = 0.4;
   DeviceHub hub(limits);
   hub.ConnectController(Controller());
+  ASSERT_TRUE(Until([&] { return hub.controller().lease_confirmed(); }, 3));
   const double start = hub.now_s();
   hub.controller().SetLaser(true, start);
   ASSERT_TRUE(Until([&] { return server_->Rig().laser_on; }, 3));
@@ -86,6 +87,7 @@ TEST_F(DeviceHubTest, AnUnpluggedControllerIsNoticedAndReconnectsByItself) {
   DeviceHub hub({});
   hub.ConnectController(Controller());
   ASSERT_EQ(hub.controller_link().status, LinkStatus::kConnected);
+  ASSERT_TRUE(Until([&] { return hub.controller().lease_confirmed(); }, 3));
   hub.controller().SetLaser(true, hub.now_s());
   ASSERT_TRUE(Until([&] { return server_->Rig().laser_on; }, 3));
   server_->Unplug();

@@ -479,8 +479,10 @@ class MainWindowTest : public QObject {
     QTest::mouseClick(reset, Qt::LeftButton);
     QVERIFY(!w.stop_banner_shown());
     QVERIFY(!hub->stopped());
+    // Unlatched: a laser-on is no longer refused for the stop (with no controller connected it
+    // is refused for want of a confirmed lease, as it must be).
     hub->controller().SetLaser(true, hub->now_s());
-    QVERIFY(hub->controller().laser_commanded());
+    QVERIFY(!QString::fromStdString(hub->controller().last_error()).contains("emergency stop"));
     hub->controller().SetLaser(false, hub->now_s());
   }
 

@@ -8,3 +8,8 @@ lintel_add_test(lintel_loop_e2e_tests SERIAL
   SOURCES loop_e2e_test.cc
   DEPS lintel_test_support)
 add_dependencies(lintel_loop_e2e_tests lintel)
+
+# Faults in simulated time against the simulated controller (tests/support/sim_time_rig.h).
+lintel_add_test(lintel_loop_fault_tests
+  SOURCES loop_faults_test.cc
+  DEPS lintel_core lintel_test_simtime)

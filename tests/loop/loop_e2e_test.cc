@@ -245,7 +245,7 @@ TEST_F(LoopRun, AForgedLaserOnIsSwitchedOffLoggedAndCounted) {
   // The lease (250 ms) + 100 ms bounds it even if the host had not looked.
   EXPECT_LT(s["laser"]["longest_on_s"].get<double>(), 0.35);
   EXPECT_TRUE(s["laser"]["off_at_end"].get<bool>());
-  EXPECT_NE(Err().find("reported the laser on without a command"), std::string::npos) << Err();
+  EXPECT_NE(Err().find("laser reported on without a command"), std::string::npos) << Err();
 }
 
 // The controller is gone at the end: nobody can confirm the laser is off, so the run says so

@@ -107,56 +107,83 @@ TEST(LoopScore, ANewLapIsANewApproach) {
   EXPECT_EQ(score.missed[0], "door 0 (pass 2)");
 }
 
+// What the runner passes each tick: a report at `t` (the host renewing while it is on).
+loop::LaserAccount::Evidence Report(bool on, double t, double renewed = -1e9) {
+  return {true, on, t, on ? t : renewed};
+}
+
 TEST(LaserAccount, ShortRunsAreDividedByTheWindowNotShownAsZero) {
   loop::LaserAccount a(0, 0.25, 10);
-  a.Observe(0.0, true, false);
-  a.Observe(1.0, true, true);
-  a.Observe(1.5, true, false);
+  a.Observe(0.0, Report(false, 0.0));
+  for (double t = 1.0; t < 1.5 - 1e-9; t += 0.05) a.Observe(t, Report(true, t));
+  a.Observe(1.5, Report(false, 1.5, 1.45));
   a.Finish(3.0);
-  EXPECT_DOUBLE_EQ(a.on_total_s(), 0.5);
-  EXPECT_DOUBLE_EQ(a.longest_on_s(), 0.5);
-  EXPECT_DOUBLE_EQ(a.duty_max(), 0.05);  // 0.5 s in any 10 s window holding the 3 s run
+  EXPECT_NEAR(a.on_total_s(), 0.5, 1e-9);
+  EXPECT_NEAR(a.longest_on_s(), 0.5, 1e-9);
+  EXPECT_NEAR(a.duty_max(), 0.05, 1e-9);  // 0.5 s in any 10 s window holding the 3 s run
   EXPECT_TRUE(a.known_off());
 }
 
 TEST(LaserAccount, TheWorstWindowIsFound) {
   loop::LaserAccount a(0, 0.25, 10);
+  auto on = [&](double from, double to) {
+    for (double t = from; t < to - 1e-9; t += 0.05) a.Observe(t, Report(true, t));
+    a.Observe(to, Report(false, to, to - 0.05));
+  };
   // 1 s on every 5 s, then 4 s on at 20 s: the worst window holds 4 s and one 1 s pulse.
-  for (int k = 0; k < 4; ++k) {
-    a.Observe(5.0 * k, true, true);
-    a.Observe(5.0 * k + 1, true, false);
-  }
-  a.Observe(20, true, true);
-  a.Observe(24, true, false);
+  for (int k = 0; k < 4; ++k) on(5.0 * k, 5.0 * k + 1);
+  on(20, 24);
   a.Finish(30);
-  EXPECT_DOUBLE_EQ(a.on_total_s(), 8.0);
-  EXPECT_DOUBLE_EQ(a.longest_on_s(), 4.0);
-  EXPECT_NEAR(a.duty_max(), 0.5, 1e-9);  // [15, 25): 1 s + 4 s
+  EXPECT_NEAR(a.on_total_s(), 8.0, 1e-6);
+  EXPECT_NEAR(a.longest_on_s(), 4.0, 1e-6);
+  EXPECT_NEAR(a.duty_max(), 0.5, 1e-6);  // [15, 25): 1 s + 4 s
 }
 
 TEST(LaserAccount, ALinkDownCountsTheLaserOnUntilTheLeaseRunsOut) {
   loop::LaserAccount a(0, 0.25, 10);
-  a.Observe(1.0, true, true);
-  a.Observe(2.0, false, true);  // link lost: the last report said on
+  a.Observe(1.0, Report(true, 1.0));
+  a.Observe(2.0, Report(true, 2.0));
+  a.Observe(2.0, {false, std::nullopt, 2.0, 2.0});  // link lost: the last report said on
   EXPECT_TRUE(a.on());
   EXPECT_FALSE(a.known_off());
-  a.Observe(2.2, false, true);
+  a.Observe(2.2, {false, std::nullopt, 2.0, 2.0});
   EXPECT_TRUE(a.on());
-  a.Observe(2.3, false, true);  // the lease (from 2.0) has run out
+  a.Observe(2.3, {false, std::nullopt, 2.0, 2.0});  // the lease (from 2.0) has run out
   EXPECT_FALSE(a.on());
   EXPECT_FALSE(a.known_off()) << "expired is not confirmed";
   ASSERT_EQ(a.spans().size(), 1u);
   EXPECT_DOUBLE_EQ(a.spans()[0].second, 2.25);
   // Back, with nothing reported yet on the new link: still unknown.
-  a.Observe(3.0, true, std::nullopt);
+  a.Observe(3.0, {true, std::nullopt, 2.0, 2.0});
   EXPECT_FALSE(a.known_off());
-  a.Observe(3.1, true, false);
+  a.Observe(3.1, Report(false, 3.1));
   EXPECT_TRUE(a.known_off());
   // A link lost while off stays off.
-  a.Observe(4.0, false, false);
+  a.Observe(4.0, {false, std::nullopt, 3.1, 2.0});
   EXPECT_FALSE(a.on());
   a.Finish(5);
   EXPECT_DOUBLE_EQ(a.on_total_s(), 1.25);
+}
+
+// Issue 29: a host stopped for 3 s with the laser on (SIGSTOP) finds the report "off" when it
+// runs again. The lease held the real laser to its last renewal + 250 ms; the account says so
+// rather than counting the whole gap.
+TEST(LaserAccount, AGapInTheEvidenceCountsNoLongerThanTheLease) {
+  loop::LaserAccount a(0, 0.25, 10);
+  a.Observe(1.0, Report(true, 1.0));
+  a.Observe(1.01, Report(true, 1.01));  // the last tick before the host stopped
+  a.Observe(4.0, Report(false, 4.0, 1.01));
+  ASSERT_EQ(a.spans().size(), 1u);
+  EXPECT_DOUBLE_EQ(a.spans()[0].first, 1.0);
+  EXPECT_DOUBLE_EQ(a.spans()[0].second, 1.26);
+  // The reports stop (a frozen controller) while the host renews until its watchdog gives up
+  // at 5.5 s: on until the last renewal + lease, not while the stale report says on.
+  a.Observe(5.0, Report(true, 5.0));
+  for (double t = 5.0; t < 7.0; t += 0.005) a.Observe(t, {true, true, 5.0, std::min(t, 5.5)});
+  EXPECT_FALSE(a.on());
+  EXPECT_FALSE(a.known_off());
+  ASSERT_EQ(a.spans().size(), 2u);
+  EXPECT_NEAR(a.spans()[1].second, 5.75, 1e-9);
 }
 
 }  // namespace

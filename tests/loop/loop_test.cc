@@ -399,13 +399,12 @@ TEST(DoorwayLoop, TheDutyCycleLimitHoldsWhateverTheCandidates) {
   EXPECT_TRUE(HasEvent(outs, "skip", "duty cycle"));
 }
 
-// Once half the duty budget is spent, only long-tracked candidates get the laser: every
-// verification decided above half is of a track seen loop.reserve_persist_frames frames.
-TEST(DoorwayLoop, TheLastHalfOfTheDutyBudgetGoesToLongTrackedCandidates) {
+// Once loop.reserve_from of the duty limit is spent, only long-tracked candidates get the
+// laser: every verification decided above it is of a track seen loop.reserve_persist_frames.
+TEST(DoorwayLoop, TheRestOfTheDutyBudgetGoesToLongTrackedCandidates) {
   DetectorParams p;
   p.loop.reserve_persist_frames = 12;
-  const double budget =
-      p.loop.laser_duty_max - p.loop.verify_timeout_ms / 1000 / p.loop.duty_window_s;
+  const double reserve = p.loop.reserve_from * p.loop.laser_duty_max;
   Bench bench("glossy_corridor", p);
   int above = 0, below = 0;
   while (!bench.done()) {
@@ -417,7 +416,7 @@ TEST(DoorwayLoop, TheLastHalfOfTheDutyBudgetGoesToLongTrackedCandidates) {
         int track = 0, hits = 0;
         ASSERT_EQ(std::sscanf(s->text.c_str(), "track %d persisted %d", &track, &hits), 2);
         // (The duty only falls while the loop searches: it was at most `duty` then.)
-        if (bench.machine().Duty(e.time_s) > budget / 2) {
+        if (bench.machine().Duty(e.time_s) > reserve) {
           ++above;
           EXPECT_GE(hits, 12) << s->text << " at duty " << duty;
         } else {
@@ -425,7 +424,7 @@ TEST(DoorwayLoop, TheLastHalfOfTheDutyBudgetGoesToLongTrackedCandidates) {
         }
       }
   }
-  EXPECT_GT(above, 0);  // the scene does spend over half (else this shows nothing)
+  EXPECT_GT(above, 0);  // the scene does spend that much (else this shows nothing)
   EXPECT_GT(below, 0);
 }
 

@@ -250,12 +250,88 @@ bool TickUntil(devices::Controller& c, F done, double deadline_s) {
   return false;
 }
 
+// The lease the controller holds must be the host's (issue 29, item 2): over the pty, with
+// the host's real Controller against the simulated controller.
+TEST_F(DeviceServerTest, TheLaserStaysOffUntilTheControllerConfirmsTheHostsLease) {
+  std::string error;
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {}, Seconds());
+  ASSERT_TRUE(c.link_ok()) << error;
+  EXPECT_FALSE(c.lease_confirmed());
+  c.SetLaser(true, Seconds());  // before the reply: refused, and said why
+  EXPECT_FALSE(c.laser_commanded());
+  EXPECT_NE(c.last_error().find("not confirmed the laser lease"), std::string::npos);
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.lease_confirmed(); }, 3));
+  c.SetLaser(true, Seconds());
+  EXPECT_TRUE(c.laser_commanded());
+  c.SetLaser(false, Seconds());
+}
+
+TEST_F(DeviceServerTest, AForgedLeaseIsAFaultTheLaserGoesOffAndTheHostsLeaseIsRestored) {
+  std::string error;
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {}, Seconds());
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.lease_confirmed(); }, 3));
+  c.SetLaser(true, Seconds());
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().laser == std::optional<bool>(true); }, 3));
+  // printf '\x81\x11\x07\xd0' > DIR/controller: a lease of 2000 ms reaches the controller.
+  const auto forged = protocol::Encode({uint8_t(protocol::PacketType::kLaserLease), 2000});
+  server_->InjectTowardsController({forged.begin(), forged.end()});
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().lease_faults > 0; }, 3));
+  EXPECT_FALSE(c.laser_commanded()) << "a lease that is not the host's switches the laser off";
+  bool logged = false;
+  for (const auto& e : c.log())
+    logged |= e.problem && e.text.find("lease of 2000 ms, not 250") != std::string::npos;
+  EXPECT_TRUE(logged);
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.lease_confirmed(); }, 3))
+      << "250 ms sent again";
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().laser == std::optional<bool>(false); }, 3));
+  EXPECT_DOUBLE_EQ(server_->LeaseS(), 0.25);
+}
+
+// The forged lease arrives while the laser is lit and the host stops at once (SIGSTOP 10 ms
+// later, before it could read the reply): the light still ends one lease after the last
+// renewal, because a longer lease never stretches a light that is on. Timed by the simulated
+// controller's own clock: its span, not the test's.
+TEST_F(DeviceServerTest, AForgedLongerLeaseNeverStretchesALightAlreadyOn) {
+  std::string error;
+  devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {}, Seconds());
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.lease_confirmed(); }, 3));
+  c.SetLaser(true, Seconds());
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.state().laser == std::optional<bool>(true); }, 3));
+  const auto forged = protocol::Encode({uint8_t(protocol::PacketType::kLaserLease), 2000});
+  server_->InjectTowardsController({forged.begin(), forged.end()});
+  // The host is stopped: no tick, no renewal. Wait (on the device's own state) for the dark.
+  const auto lit = [&] {
+    const auto spans = server_->LaserSpans();
+    return !spans.empty() && spans.back().second < 0;
+  };
+  for (const double end = Seconds() + 5; lit() && Seconds() < end;) {
+    pollfd none{-1, 0, 0};
+    ::poll(&none, 0, 5);
+  }
+  const auto spans = server_->LaserSpans();
+  ASSERT_EQ(spans.size(), 1u);
+  ASSERT_GE(spans[0].second, 0) << "still lit";
+  // One lease after the last renewal the host wrote (every third of a lease): under 0.35 s
+  // from the light's start; 2 s if the forged lease had held.
+  EXPECT_LT(spans[0].second - spans[0].first, 0.25 + 0.25 / 3 + 0.02);
+}
+
 TEST_F(DeviceServerTest, TheLaserTurnsItselfOffAtItsLimitWithoutBeingTold) {
   std::string error;
   devices::SafetyLimits limits;
   limits.laser_max_on_s = 0.3;
   devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), limits);
   ASSERT_TRUE(c.link_ok()) << error;
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.lease_confirmed(); }, 3));
   const double start = Seconds();
   c.SetLaser(true, start);
   ASSERT_TRUE(TickUntil(
@@ -294,6 +370,8 @@ TEST_F(DeviceServerTest, QuittingAndUnpluggingLeaveTheLaserOff) {
   std::string error;
   {
     devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {});
+    ASSERT_TRUE(TickUntil(
+        c, [&] { return c.lease_confirmed(); }, 3));
     c.SetLaser(true, Seconds());
     ASSERT_TRUE(TickUntil(
         c, [&] { return c.state().laser == std::optional<bool>(true); }, 3));
@@ -363,6 +441,8 @@ TEST_F(DeviceServerTest, GarbageOnTheLineIsSkippedAndCountedAndReportsKeepComing
 TEST_F(DeviceServerTest, AReattachedLinkStartsWithTheLaserOff) {
   std::string error;
   devices::Controller c(devices::OpenSerial(server_->controller_path(), &error), {});
+  ASSERT_TRUE(TickUntil(
+      c, [&] { return c.lease_confirmed(); }, 3));
   c.SetLaser(true, Seconds());
   ASSERT_TRUE(TickUntil(
       c, [&] { return c.state().laser == std::optional<bool>(true); }, 3));

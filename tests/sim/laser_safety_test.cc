@@ -51,7 +51,7 @@ class Rig {
       if (wire_->open) wire_->to_host.insert(wire_->to_host.end(), reports.begin(), reports.end());
       if (host_ticks) {
         host->Tick(now, 0);
-        account.Observe(now, host->link_ok(), host->state().laser);
+        account.Observe(now, loop::LaserAccount::EvidenceOf(*host));
       }
       if (controller.laser_on() && lit_at < 0) lit_at = now;
       if (!controller.laser_on() && lit_at >= 0 && dark_at < 0) dark_at = now;
@@ -194,10 +194,15 @@ TEST(LaserInterlock, UnpluggingTurnsTheControllersLaserOffAndPacketsForADeadLink
     if (e.sent && e.time_s > down) ++sent_after;
   EXPECT_EQ(sent_after, 0u) << "nothing reached the controller, so nothing is logged as sent";
   EXPECT_GE(rig.host->log_serial(), logged);
-  // The host's account cannot see the laser: it counts it on until the lease ran out.
+  // The host's account cannot see the laser: it counts it on until the lease ran out, one
+  // lease after the last thing that renewed it (its last report or the host's last renewal
+  // before the cable went).
   EXPECT_FALSE(rig.account.known_off());
   ASSERT_FALSE(rig.account.spans().empty());
-  EXPECT_NEAR(rig.account.spans().back().second, down + 0.005 + 0.25, 0.011);
+  const double renewed = std::max(rig.host->state().laser_reported_s, rig.host->last_renewal_s());
+  EXPECT_LE(renewed, down + 1e-9);
+  EXPECT_GT(renewed, down - 0.25 / 3 - 0.01);  // renewed every third of a lease until then
+  EXPECT_NEAR(rig.account.spans().back().second, renewed + 0.25, 1e-9);
 }
 
 }  // namespace

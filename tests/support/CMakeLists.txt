@@ -8,3 +8,10 @@ lintel_set_common(lintel_test_support)
 if(LINTEL_BUILD_GUI)
   add_subdirectory(qt)
 endif()
+
+# The chair in simulated time (sim_time_rig.h): the runner's LoopHost with the simulated
+# controller and glove on lines in memory.
+add_library(lintel_test_simtime STATIC sim_time_rig.cc)
+target_include_directories(lintel_test_simtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lintel_test_simtime PUBLIC lintel_loop GTest::gtest)
+lintel_set_common(lintel_test_simtime)
