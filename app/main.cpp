@@ -1,9 +1,13 @@
 // lintel: the tuning bench (GUI) and, with --no-gui, the headless runner.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "app/gui/gui_main.h"
 #include "core/config/config.h"
 #include "core/params/param_table.h"
@@ -15,6 +19,22 @@
 #endif
 
 namespace {
+
+// Reports and dumps go to standard output; a full disk (or /dev/full) there is a failed
+// write like any other: said, and exit 2, not 0. A reader that went away (`| head`) is an
+// interruption: 130, as documented.
+int CheckedStdout(int code) {
+  errno = 0;
+  std::cout.flush();
+  const bool bad = std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout;
+  if (!bad) return code;
+  const int e = errno;
+  if (e == EPIPE || lintel::InterruptRequested())
+    return code == lintel::kExitOk ? lintel::kExitInterrupted : code;
+  std::cerr << "lintel: standard output: write failed"
+            << (e ? std::string(": ") + std::strerror(e) : std::string()) << "\n";
+  return code == lintel::kExitOk ? lintel::kExitCannotOpen : code;
+}
 
 int Headless(const lintel::CliOptions& options) {
   std::vector<std::string> errors;
@@ -57,20 +77,20 @@ int main(int argc, char** argv) {
   }
   if (options->help) {
     std::cout << options->help_text;
-    return lintel::kExitOk;
+    return CheckedStdout(lintel::kExitOk);
   }
   if (options->param_docs) {
     std::cout << lintel::ParamDocs();
-    return lintel::kExitOk;
+    return CheckedStdout(lintel::kExitOk);
   }
   if (options->scene_docs) {
     std::cout << lintel::sim::SceneDocs();
-    return lintel::kExitOk;
+    return CheckedStdout(lintel::kExitOk);
   }
   if (options->list_scenes) {
     for (const std::string& name : lintel::sim::BuiltinSceneNames())
       std::cout << name << "\t" << lintel::sim::BuiltinScene(name)->description << "\n";
-    return lintel::kExitOk;
+    return CheckedStdout(lintel::kExitOk);
   }
   if (!options->dump_scene.empty()) {
     const lintel::sim::SceneLoad load = lintel::sim::ResolveScene(options->dump_scene);
@@ -79,11 +99,11 @@ int main(int argc, char** argv) {
       return lintel::kExitUsage;
     }
     std::cout << lintel::sim::SceneToJson(*load.scene);
-    return lintel::kExitOk;
+    return CheckedStdout(lintel::kExitOk);
   }
   if (options->version) {
     std::cout << "lintel " << LINTEL_VERSION << "\n";
-    return lintel::kExitOk;
+    return CheckedStdout(lintel::kExitOk);
   }
   if (!options->no_gui) {
     std::vector<std::string> errors;
@@ -94,10 +114,12 @@ int main(int argc, char** argv) {
     }
     return lintel::RunGui(argc, argv, *options, &*config);
   }
+  int code;
   try {
-    return Headless(*options);
+    code = Headless(*options);
   } catch (const std::exception& e) {  // broken invariants end here, with a message
     std::cerr << "lintel: internal error: " << e.what() << "\n";
     return 70;
   }
+  return CheckedStdout(code);
 }

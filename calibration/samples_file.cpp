@@ -7,6 +7,7 @@
 
 #include "core/util/atomic_file.h"
 #include "core/util/json_read.h"
+#include "core/util/utf8.h"
 
 namespace lintel::calibration {
 
@@ -55,7 +56,7 @@ std::optional<SamplesFile> LoadSamplesFile(const std::string& path, bool missing
       out.samples.push_back(std::move(s));
     }
   } catch (const std::exception& e) {
-    *error = path + ": sample " + std::to_string(i + 1) + ": " + e.what() +
+    *error = path + ": sample " + std::to_string(i + 1) + ": " + ReadingError(e) +
              " (expected {\"samples\": [{\"distance_m\": 1.0, \"row\": 312.4}, ...]})";
     return std::nullopt;
   }
@@ -79,7 +80,7 @@ bool SaveSamplesFile(const std::string& path, const SamplesFile& file, std::stri
     }
     list.push_back(j);
   }
-  return WriteFileAtomically(path, json{{"samples", list}}.dump(2) + "\n", error);
+  return WriteFileAtomically(path, JsonText(json{{"samples", list}}, 2) + "\n", error);
 }
 
 bool SavePairFrames(const std::string& path, int index, const std::vector<PairImages>& frames,

@@ -11,8 +11,16 @@ CC=clang CXX=clang++ cmake -S . -B "$out" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDeb
 cmake --build "$out" -j "$(nproc)" >/dev/null
 for target in controller_parser glove_decoder config scene recording yolo_labels bookmarks video_labels; do
   mkdir -p "$out/corpus_${target}"
+  # Deep nesting among the seeds of every JSON reader (beyond its depth limit, kMaxJsonDepth).
+  case "$target" in
+    config|scene|bookmarks|video_labels)
+      open=$(printf '%*s' 3000 '' | tr ' ' '[')
+      close=$(printf '%*s' 3000 '' | tr ' ' ']')
+      printf '{"a": %s%s}\n' "$open" "$close" >"$out/corpus_${target}/deep-seed" ;;
+  esac
   echo "fuzz: ${target} for ${seconds} s" >&2
-  "$out/tests/fuzz/${target}_fuzz" -max_total_time="$seconds" -rss_limit_mb=4096 -print_final_stats=1 \
+  "$out/tests/fuzz/${target}_fuzz" -max_total_time="$seconds" -rss_limit_mb=4096 -max_len=8192 \
+    -print_final_stats=1 \
     "$out/corpus_${target}" 2>"$out/${target}.log" ||
     { tail -40 "$out/${target}.log" >&2; exit 1; }
   grep -E "stat::number_of_executed_units|Done" "$out/${target}.log" >&2 || true

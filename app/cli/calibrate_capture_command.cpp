@@ -19,6 +19,7 @@
 #include "core/sim/calibration_target.h"
 #include "core/sim/device_server.h"
 #include "core/sources/sim_source.h"
+#include "core/util/file_lock.h"
 
 namespace lintel {
 
@@ -58,6 +59,19 @@ int AppendSample(const CliOptions& o, calibration::SamplesFile* file,
       s.span_last = r.span.last;
       break;
     }
+  // Under a lock from here to the write: another capture may be appending to the same file,
+  // so it is read again now, and the sample's number (and its frames' names) comes from it.
+  FileLock lock(o.append_file, &error);
+  if (!lock.held()) {
+    std::cerr << "lintel: " << error << "; " << o.append_file << " is unchanged\n";
+    return kExitCannotOpen;
+  }
+  auto now = calibration::LoadSamplesFile(o.append_file, true, &error);
+  if (!now) {
+    std::cerr << "lintel: " << error << "; nothing appended, the file is unchanged\n";
+    return kExitCannotOpen;
+  }
+  *file = std::move(*now);
   if (auto problem = calibration::SampleProblem(s.sample, file->Plain())) {
     std::cerr << "lintel: sample refused: " << *problem << "; " << o.append_file
               << " is unchanged\n";

@@ -73,7 +73,8 @@ int RunCalibrate(const CliOptions& o, const Config& config) {
   std::vector<LaserCalibration::Sample> good;
   for (size_t i = 0; i < samples.size(); ++i) {
     if (auto problem = calibration::SampleProblem(samples[i], good)) {
-      std::printf("sample %zu (%.3f m) left out: %s\n", i, samples[i].distance_m, problem->c_str());
+      std::printf("sample %zu (%.3f m) left out: %s\n", i + 1, samples[i].distance_m,
+                  problem->c_str());  // numbered from 1, as the samples file's reader names them
       continue;
     }
     good.push_back(samples[i]);
@@ -81,8 +82,10 @@ int RunCalibrate(const CliOptions& o, const Config& config) {
   if (!o.out.empty()) {  // the samples file `calibrate --samples` reads
     calibration::SamplesFile file;
     for (const auto& s : good) file.samples.push_back({s, {}, {}, {}, {}, {}});
-    if (!calibration::SaveSamplesFile(o.out, file, &error))
+    if (!calibration::SaveSamplesFile(o.out, file, &error)) {
       std::cerr << "lintel: " << error << "\n";
+      return kExitCannotOpen;
+    }
   }
   calibration::Options options;
   options.initial = config.calibration ? config.calibration->model : SimTrueModel();
@@ -95,13 +98,27 @@ int RunCalibrate(const CliOptions& o, const Config& config) {
                   o.save_calibration.c_str());
       return kExitCheckFailed;
     }
+    // Into the file as it is (its devices, tuned parameters and glove patterns kept); a new
+    // file starts from the configuration in use. A file that does not load is not replaced.
     Config out = config;
+    std::error_code ec;
+    if (std::filesystem::exists(o.save_calibration, ec)) {
+      ConfigLoad existing = LoadConfigFile(o.save_calibration, Config{});
+      if (!existing.config) {
+        for (const std::string& e : existing.errors) std::cerr << "lintel: " << e << "\n";
+        std::cerr << "lintel: " << o.save_calibration
+                  << ": cannot merge the calibration into it; it is unchanged\n";
+        return kExitCannotOpen;
+      }
+      out = *existing.config;
+    }
     out.calibration = r.calibration;
     if (!SaveConfigFile(o.save_calibration, out, &error)) {
       std::cerr << "lintel: " << error << "\n";
       return kExitCannotOpen;
     }
-    std::printf("saved into %s\n", o.save_calibration.c_str());
+    std::printf("saved into %s (its calibration replaced, the rest kept)\n",
+                o.save_calibration.c_str());
   }
   return r.accepted ? kExitOk : kExitCheckFailed;
 }

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "core/params/param_table.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 namespace {
@@ -39,6 +40,26 @@ CLI::Validator Within(T lo, T hi, const std::string& unit) {
         return ok ? std::string() : "expected " + what + ", got '" + text + "'";
       },
       what);
+}
+
+// A file or folder name: not empty (`--out=` followed by another option would take that as the
+// name), and not an option; a name the program writes into its own files (a samples file's
+// frames) must be UTF-8, or it could not be read back. "-" is standard input or output.
+bool IsPathType(const std::string& type) {
+  for (const char* t : {"FILE", "DIR", "CONFIG", "DIR|FILE"})
+    if (type == t) return true;
+  return false;
+}
+
+CLI::Validator PathName() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty()) return "expected a file name, got nothing";
+        if (text.size() > 1 && text[0] == '-')
+          return "expected a file name, got '" + text + "' (an option?)";
+        return {};
+      },
+      "");
 }
 
 // Above zero, at most `hi`: speeds, IoUs and durations that must not be zero.
@@ -100,6 +121,12 @@ class Parser {
     Calibrate();
     Verify();
     Loop();
+    // Every option that names a file or folder is checked as one.
+    for (CLI::App* a : app_.get_subcommands({}))
+      for (CLI::Option* opt : a->get_options())
+        if (IsPathType(opt->get_type_name())) opt->check(PathName());
+    for (CLI::Option* opt : app_.get_options())
+      if (IsPathType(opt->get_type_name())) opt->check(PathName());
     app_.footer(
         "Without --no-gui, lintel opens the tuning bench (`lintel walk.mp4`, `lintel gui "
         "--help` for its options); with --no-gui, COMMAND runs headless (default: run). "
@@ -181,7 +208,8 @@ class Parser {
          },
          "video, image, folder, recording (.rec), v4l2:/dev/videoN or sim:SCENE (default "
          "sim:corridor)")
-        ->type_name("SPEC");
+        ->type_name("SPEC")
+        ->check(PathName());
     a->add_flag("--quiet", o_.quiet, "no progress on standard error");
     a->add_flag("--verbose", o_.verbose, "more detail (verify: every candidate)");
     // The synthetic world (sim:SCENE sources; docs/sim-scenes.md).
@@ -587,6 +615,14 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
     if (o.distance_m <= 0 || o.append_file.empty()) {
       *error =
           "calibrate --capture needs --distance M (the tape-measured distance) and --append FILE";
+      return std::nullopt;
+    }
+    // The samples file names its frames (FILE.frames/...) inside itself: a name that is not
+    // UTF-8 could be written but never read back, so it is refused before the laser is used.
+    if (!IsValidUtf8(o.append_file)) {
+      *error = "--append " + Utf8Safe(o.append_file) +
+               ": the file name is not valid UTF-8 (its frames are named inside the file); "
+               "choose another name";
       return std::nullopt;
     }
   } else if (o.command == "calibrate" && !exits_early && o.samples_file.empty() &&

@@ -1,12 +1,12 @@
 // `lintel --no-gui eval`: detection quality against YOLO-labelled images.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/eval_outputs.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/progress.h"
 #include "core/detect/pipeline.h"
@@ -16,15 +16,16 @@
 #include "core/sources/frame_source.h"
 #include "core/sources/image_file.h"
 #include "core/util/atomic_file.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 namespace {
 
 // Evaluation picture: labelled doors green, cabinet/fridge boxes grey, detections yellow when
 // they match a door and red when they do not.
-void SaveEvalImage(const std::string& path, const cv::Mat& camera_image, const SourceScale& scale,
-                   const std::vector<LabelBox>& labels, const std::vector<cv::Rect2f>& detections,
-                   double min_iou) {
+cv::Mat EvalImage(const cv::Mat& camera_image, const SourceScale& scale,
+                  const std::vector<LabelBox>& labels, const std::vector<cv::Rect2f>& detections,
+                  double min_iou) {
   cv::Mat out = camera_image.clone();
   auto to_frame = [&](const cv::Rect2f& r) {
     return cv::Rect(cvRound(r.x / scale.x), cvRound(r.y / scale.y), cvRound(r.width / scale.x),
@@ -39,7 +40,28 @@ void SaveEvalImage(const std::string& path, const cv::Mat& camera_image, const S
     cv::rectangle(out, to_frame(d),
                   s.true_positives ? cv::Scalar(0, 255, 255) : cv::Scalar(0, 0, 255), 2);
   }
-  cv::imwrite(path, out);
+  return out;
+}
+
+// The same for a labelled video frame: near, fully visible doors green, other doors thin
+// green, distractors grey; detections yellow when they found a door, red when not.
+cv::Mat DrawVideoEval(const cv::Mat& camera_image, const LabelledItem& item,
+                      const ItemOutcome& outcome) {
+  cv::Mat out = camera_image.clone();
+  auto to_frame = [&](const cv::Rect2f& r) {
+    return cv::Rect(cvRound(r.x / item.scale.x), cvRound(r.y / item.scale.y),
+                    cvRound(r.width / item.scale.x), cvRound(r.height / item.scale.y));
+  };
+  if (item.video) {
+    for (const auto& d : item.video->doors)
+      cv::rectangle(out, to_frame(d.box), cv::Scalar(0, 200, 0), d.Required() ? 2 : 1);
+    for (const auto& d : item.video->distractors)
+      cv::rectangle(out, to_frame(d.box), cv::Scalar(160, 160, 160), 1);
+  }
+  for (const DetectionOutcome& d : outcome.detections)
+    cv::rectangle(out, to_frame(d.box),
+                  d.true_positive ? cv::Scalar(0, 255, 255) : cv::Scalar(0, 0, 255), 2);
+  return out;
 }
 
 // Prints a set's figures the way eval does for every kind of set (`item`: "image" or "frame");
@@ -65,20 +87,87 @@ int ReportSet(const CliOptions& o, const Config& config, const SetMetrics& m, co
   return kExitOk;
 }
 
+// The per-item line of --out: the detector's result and how it scored.
+nlohmann::json ItemLine(const FrameResult& result, const std::string& source, int index,
+                        const LabelledItem& item, const ItemOutcome& outcome) {
+  nlohmann::json line =
+      FrameResultJson(result, source, index, item.path.empty() ? "" : item.name, item.scale);
+  int tp = 0, fp = 0, hn = 0;
+  nlohmann::json kinds = nlohmann::json::object();
+  for (const DetectionOutcome& d : outcome.detections) {
+    if (!d.counted) continue;
+    tp += d.true_positive;
+    fp += !d.true_positive;
+    hn += d.hard_negative;
+    if (!d.true_positive && !d.false_kind.empty())
+      kinds[d.false_kind] = kinds.value(d.false_kind, 0) + 1;
+  }
+  line["eval"] = {{"doors", outcome.doors},
+                  {"true_positives", tp},
+                  {"false_positives", fp},
+                  {"hard_negative_hits", hn},
+                  {"missed", outcome.missed}};
+  if (!kinds.empty()) line["eval"]["false_positives_by_kind"] = kinds;
+  return line;
+}
+
 // A video (or any seekable source) with a video labels file: recall on near, fully visible
-// doors and false positives per frame by distractor.
+// doors and false positives per frame by distractor; --out, --save-dir, --save-every and
+// --max-frames (labelled frames) as for images.
 int RunVideoEval(const CliOptions& o, const Config& config) {
   std::string error;
   WorkControl control;
-  const auto set = LoadVideoSet(o.source, o.labels_dir, o.frame_fit, o.frames_first, o.frames_last,
-                                control, &error);
+  auto set = LoadVideoSet(o.source, o.labels_dir, o.frame_fit, o.frames_first, o.frames_last,
+                          control, &error);
   if (!set) {
     std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;
   }
   for (const std::string& p : set->problems) std::cerr << "lintel: " << p << "\n";
+  if (o.max_frames >= 0 && int(set->items.size()) > o.max_frames)
+    set->items.resize(size_t(o.max_frames));
+  EvalOutputs outputs;
+  if (!outputs.Open(o.out, o.save_dir, o.save_every)) return kExitCannotOpen;
+  InstallInterruptHandlers();
   const EvalRules rules{o.min_iou, o.hard_negative_iou};
-  const SetMetrics m = EvaluateSet(*set, config.detector, rules);
+  std::vector<ItemOutcome> outcomes;
+  std::vector<int> item_index;
+  std::vector<size_t> pictures;  // drawn once the frames are read again
+  Progress progress(int(set->items.size()), !o.quiet);
+  for (size_t i = 0; i < set->items.size() && !InterruptRequested(); ++i) {
+    const LabelledItem& item = set->items[i];
+    FrameResult result;
+    ItemOutcome outcome = EvaluateItem(item, config.detector, rules, &result);
+    outputs.Line(ItemLine(result, o.source, item.source_index, item, outcome));
+    if (outputs.WantsPicture(int(i))) pictures.push_back(i);
+    outcomes.push_back(std::move(outcome));
+    item_index.push_back(int(i));
+    progress.Update(int(outcomes.size()));
+  }
+  progress.Finish(int(outcomes.size()));
+  if (!pictures.empty() && !InterruptRequested()) {
+    // The set keeps only the detector's grey working images: the frames are decoded again,
+    // in order, for the composites.
+    if (auto source = OpenSourceSaying(o.source, o.sim, config)) {
+      size_t next = 0;
+      while (next < pictures.size()) {
+        const FrameRead r = source->Read();
+        if (r.status != FrameRead::Status::kFrame) break;
+        const LabelledItem& item = set->items[pictures[next]];
+        if (r.index < item.source_index) continue;
+        const CameraFrame camera = ToCameraFrame(r.image, o.frame_fit);
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%06d.png", item.source_index);
+        outputs.Picture(name, DrawVideoEval(camera.image, item, outcomes[pictures[next]]));
+        ++next;
+      }
+    }
+  }
+  if (InterruptRequested()) {
+    outputs.Abandon();
+    return kExitInterrupted;
+  }
+  const SetMetrics m = Summarise(std::move(outcomes), std::move(item_index));
   std::printf("%s, labels %s, frames %d-%s\n", o.source.c_str(), o.labels_dir.c_str(),
               o.frames_first, o.frames_last < 0 ? "end" : std::to_string(o.frames_last).c_str());
   const int code = ReportSet(o, config, m, "frame");
@@ -88,6 +177,7 @@ int RunVideoEval(const CliOptions& o, const Config& config) {
       "a match on a far or partial door counts neither way; a false positive is grouped with the "
       "distractor it overlaps with IoU >= %.2f)\n",
       o.min_iou, o.hard_negative_iou);
+  if (!outputs.Finish()) return kExitCannotOpen;
   if (code != kExitOk) return code;
   return set->problems.empty() ? kExitOk : kExitPartial;
 }
@@ -96,6 +186,11 @@ int RunVideoEval(const CliOptions& o, const Config& config) {
 
 int RunEval(const CliOptions& o, const Config& config) {
   namespace fs = std::filesystem;
+  std::string error;
+  if (!o.summary_file.empty() && !CanWriteOutput(o.summary_file, &error)) {
+    std::cerr << "lintel: --summary " << error << "; nothing was evaluated\n";
+    return kExitCannotOpen;
+  }
   std::error_code labels_ec;
   if (o.images_dir.empty() && !o.labels_dir.empty() && fs::is_regular_file(o.labels_dir, labels_ec))
     return RunVideoEval(o, config);
@@ -105,14 +200,8 @@ int RunEval(const CliOptions& o, const Config& config) {
     std::cerr << "lintel: " << o.images_dir << ": no images found\n";
     return kExitCannotOpen;
   }
-  std::ofstream details;
-  if (!o.out.empty()) {
-    details.open(o.out, std::ios::trunc);
-    if (!details) {
-      std::cerr << "lintel: " << o.out << ": cannot open for writing\n";
-      return kExitCannotOpen;
-    }
-  }
+  EvalOutputs outputs;
+  if (!outputs.Open(o.out, o.save_dir, o.save_every)) return kExitCannotOpen;
   InstallInterruptHandlers();
   Progress progress(static_cast<int>(images.size()), !o.quiet);
   const EvalRules rules{o.min_iou, o.hard_negative_iou};
@@ -123,7 +212,7 @@ int RunEval(const CliOptions& o, const Config& config) {
   for (size_t i = 0; i < images.size(); ++i) {
     if (InterruptRequested()) break;
     const std::string& path = images[i];
-    std::string error;
+    error.clear();
     const auto item = LoadImageItem(path, o.labels_dir, o.frame_fit, static_cast<int>(i), &error);
     if (!item) {
       std::cerr << "\nlintel: " << error << " (image skipped)\n";
@@ -134,47 +223,35 @@ int RunEval(const CliOptions& o, const Config& config) {
     ItemOutcome outcome = EvaluateItem(*item, config.detector, rules, &result);
     std::vector<cv::Rect2f> detections;
     for (const DetectionOutcome& d : outcome.detections) detections.push_back(d.box);
-    if (!o.save_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(o.save_dir, ec);
+    if (outputs.WantsPicture(done)) {
       const CameraFrame camera = ToCameraFrame(ReadImageFile(path, &error), o.frame_fit);
-      SaveEvalImage((fs::path(o.save_dir) / (fs::path(path).stem().string() + ".png")).string(),
-                    camera.image, item->scale, item->labels, detections, o.min_iou);
+      outputs.Picture(fs::path(path).stem().string() + ".png",
+                      EvalImage(camera.image, item->scale, item->labels, detections, o.min_iou));
     }
-    if (details) {
-      nlohmann::json line = FrameResultJson(result, path, done, item->name, item->scale);
-      int tp = 0, fp = 0, hn = 0;
-      for (const DetectionOutcome& d : outcome.detections) {
-        tp += d.true_positive;
-        fp += !d.true_positive;
-        hn += d.hard_negative;
-      }
-      line["eval"] = {{"doors", outcome.doors},
-                      {"true_positives", tp},
-                      {"false_positives", fp},
-                      {"hard_negative_hits", hn},
-                      {"missed", outcome.missed}};
-      details << line.dump() << "\n";
-    }
+    outputs.Line(ItemLine(result, path, done, *item, outcome));
     outcomes.push_back(std::move(outcome));
     item_index.push_back(static_cast<int>(i));
     progress.Update(++done);
   }
   progress.Finish(done);
+  if (InterruptRequested()) {
+    outputs.Abandon();
+    return kExitInterrupted;
+  }
   const SetMetrics m = Summarise(std::move(outcomes), std::move(item_index));
   const int code = ReportSet(o, config, m, "image");
   std::printf(
       "(match: IoU >= %.2f with a class-0 box, one detection per door; hard negative: "
       "an unmatched detection with IoU >= %.2f on a class 2 or 3 box)\n",
       o.min_iou, o.hard_negative_iou);
+  if (!outputs.Finish()) return kExitCannotOpen;
   if (code != kExitOk) return code;
-  if (InterruptRequested()) return kExitInterrupted;
   return problems ? kExitPartial : kExitOk;
 }
 
 bool WriteSummary(const std::string& path, const nlohmann::json& summary) {
   std::string error;
-  if (!WriteFileAtomically(path, summary.dump(2) + "\n", &error)) {
+  if (!WriteFileAtomically(path, JsonText(summary, 2) + "\n", &error)) {
     std::cerr << "lintel: " << error << "\n";
     return false;
   }

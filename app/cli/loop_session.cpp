@@ -10,6 +10,7 @@
 #include "core/devices/serial_lookup.h"
 #include "core/sim/scene_json.h"
 #include "core/sources/sim_source.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 
@@ -158,6 +159,10 @@ int SetUpLoop(const Config& given, LoopSession& s) {
   if (!s.glove->link_ok())
     std::cerr << "lintel: glove " << s.glove_port << ": " << s.error << " (retrying)\n";
 
+  if (!o.summary_file.empty() && !CanWriteOutput(o.summary_file, &s.error)) {
+    std::cerr << "lintel: --summary " << s.error << "; nothing was run\n";
+    return kExitCannotOpen;
+  }
   if (!s.log.Open(o.log_file, &s.error)) {
     std::cerr << "lintel: " << s.error << "\n";
     return kExitCannotOpen;
@@ -308,7 +313,7 @@ int FinishLoop(LoopSession& s) {
   const double max_duty = laser.duty_max(), on_total = laser.on_total_s(),
                laser_max_span_s = laser.longest_on_s();
   nlohmann::json summary = {
-      {"source", s.source->Description()},
+      {"source", Utf8Safe(s.source->Description())},
       {"seconds", end - s.t0},
       {"frames", tally.frames},
       {"frames_dropped", s.grabber->dropped()},
@@ -397,7 +402,8 @@ int FinishLoop(LoopSession& s) {
     std::cerr << "lintel: " << e << "\n";
     written = false;
   }
-  if (!o.summary_file.empty() && !WriteFileAtomically(o.summary_file, summary.dump(2) + "\n", &e)) {
+  if (!o.summary_file.empty() &&
+      !WriteFileAtomically(o.summary_file, JsonText(summary, 2) + "\n", &e)) {
     std::cerr << "lintel: " << e << "\n";
     written = false;
   }

@@ -24,6 +24,7 @@
 #include "core/sim/device_server.h"
 #include "core/sources/frame_source.h"
 #include "core/util/atomic_file.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 
@@ -43,7 +44,7 @@ class JsonLog {
     return path.empty() || out_.Open(path, error);
   }
   void Write(const nlohmann::json& j) {
-    if (out_.is_open()) out_.Write(j.dump() + "\n");
+    if (out_.is_open()) out_.Write(JsonText(j) + "\n");
   }
   bool Close(std::string* error) { return !out_.is_open() || out_.Commit(error); }
 

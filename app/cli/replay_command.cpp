@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "core/loop/doorway_loop.h"
 #include "core/record/recording.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 
@@ -49,7 +50,7 @@ int RunReplay(const CliOptions& o, const Config&) {
     for (const loop::LoopEvent& e : out.events) {
       nlohmann::json j = e.ToJson();
       j["t"] = e.time_s - h.t0;
-      if (log.is_open()) log.Write(j.dump() + "\n");
+      if (log.is_open()) log.Write(JsonText(j) + "\n");
     }
     if (out.announcement) {
       ++announcements;

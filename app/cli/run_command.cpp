@@ -15,6 +15,7 @@
 #include "core/sources/frame_source.h"
 #include "core/sources/sim_source.h"
 #include "core/util/atomic_file.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 
@@ -96,9 +97,10 @@ int RunDetect(const CliOptions& o, const Config& config) {
                       {"trap_hits", score.trap_hits}};
       if (!o.quiet)
         std::fprintf(report, "%s\n", SimFrameLine(sim->LastTruth(), score, boxes).c_str());
-      if (truth_file.is_open()) truth_file.Write(sim::TruthToJson(sim->LastTruth()).dump() + "\n");
+      if (truth_file.is_open())
+        truth_file.Write(JsonText(sim::TruthToJson(sim->LastTruth())) + "\n");
     }
-    out.Write(line.dump() + "\n");
+    out.Write(JsonText(line) + "\n");
     out.Flush();  // line by line: a follower (or a kill) sees every finished frame
     if (o.save_every > 0 && read.index % o.save_every == 0) {
       char name[32];
@@ -125,7 +127,7 @@ int RunDetect(const CliOptions& o, const Config& config) {
   bool written = true;
   for (OutputFile* f : {&out, &truth_file}) {
     if (!f->is_open()) continue;
-    if (interrupted && f->ok()) {
+    if (interrupted) {  // a signal, or the reader of standard output went away (SIGPIPE)
       const std::string kept = f->Abandon();
       if (kept != "standard output" && kept != f->path())
         std::cerr << "lintel: interrupted: " << f->path()

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/eval_outputs.h"
 #include "app/cli/sim_report.h"
 #include "core/detect/draw.h"
 #include "core/detect/pipeline.h"
@@ -58,8 +59,9 @@ int RunSheet(const CliOptions& o, const Config& config) {
   }
   cv::Mat sheet;
   cv::vconcat(rows, sheet);
-  if (!cv::imwrite(o.out, sheet)) {
-    std::cerr << "lintel: " << o.out << ": cannot write image\n";
+  std::string error;
+  if (!WriteImageFile(o.out, sheet, &error)) {
+    std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;
   }
   std::cerr << "lintel: " << rows.size() << " scenes -> " << o.out << "\n";

@@ -2,11 +2,11 @@
 // the synthetic world's ground truth.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/eval_outputs.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/progress.h"
 #include "app/cli/sim_report.h"
@@ -24,18 +24,8 @@ int RunSimEval(const CliOptions& o, const Config& config) {
     std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;
   }
-  std::ofstream details;
-  if (!o.out.empty()) {
-    details.open(o.out, std::ios::trunc);
-    if (!details) {
-      std::cerr << "lintel: " << o.out << ": cannot open for writing\n";
-      return kExitCannotOpen;
-    }
-  }
-  if (!o.save_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.save_dir, ec);
-  }
+  EvalOutputs outputs;
+  if (!outputs.Open(o.out, o.save_dir, o.save_every)) return kExitCannotOpen;
   InstallInterruptHandlers();
   const SimScoreRules rules{o.min_iou, o.hard_negative_iou};
   SimEvalSummary summary;
@@ -59,24 +49,25 @@ int RunSimEval(const CliOptions& o, const Config& config) {
       outcomes.push_back(ScoreItem(item, boxes, scores, {o.min_iou, o.hard_negative_iou}));
       item_index.push_back(read.index);
     }
-    if (details) {
-      nlohmann::json line = FrameResultJson(result, source->Description(), read.index, "", {});
-      line["eval"] = {{"doors", score.required},
-                      {"true_positives", score.true_positives},
-                      {"false_positives", score.false_positives},
-                      {"trap_hits", score.trap_hits},
-                      {"line", SimFrameLine(source->LastTruth(), score, boxes)}};
-      details << line.dump() << "\n";
-    }
-    if (!o.save_dir.empty() && (o.save_every <= 0 || read.index % o.save_every == 0)) {
+    nlohmann::json line = FrameResultJson(result, source->Description(), read.index, "", {});
+    line["eval"] = {{"doors", score.required},
+                    {"true_positives", score.true_positives},
+                    {"false_positives", score.false_positives},
+                    {"trap_hits", score.trap_hits},
+                    {"line", SimFrameLine(source->LastTruth(), score, boxes)}};
+    outputs.Line(line);
+    if (outputs.WantsPicture(read.index)) {
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%06d.png", read.index);
-      cv::imwrite((std::filesystem::path(o.save_dir) / name).string(),
-                  DrawSimTruth(read.image, source->LastTruth(), score, boxes));
+      outputs.Picture(name, DrawSimTruth(read.image, source->LastTruth(), score, boxes));
     }
     progress.Update(done + 1);
   }
   progress.Finish(summary.frames);
+  if (InterruptRequested()) {
+    outputs.Abandon();
+    return kExitInterrupted;
+  }
   PrintSimSummary(stdout, source->Description(), summary, rules);
   const SetMetrics m = Summarise(std::move(outcomes), std::move(item_index));
   std::printf(
@@ -87,7 +78,7 @@ int RunSimEval(const CliOptions& o, const Config& config) {
   if (!o.summary_file.empty() && !WriteSummary(o.summary_file, MetricsJson(m))) {
     return kExitCannotOpen;
   }
-  return InterruptRequested() ? kExitInterrupted : kExitOk;
+  return outputs.Finish() ? kExitOk : kExitCannotOpen;
 }
 
 }  // namespace lintel

@@ -11,6 +11,7 @@
 #include "core/params/param_table.h"
 #include "core/tune/tune_report.h"
 #include "core/util/atomic_file.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 namespace fs = std::filesystem;
@@ -92,7 +93,7 @@ int RunTune(const CliOptions& o, const Config& config) {
                        {"threshold", e.threshold}});
   }
   std::string history_text;
-  for (const auto& h : history) history_text += h.dump() + "\n";
+  for (const auto& h : history) history_text += JsonText(h) + "\n";
   std::vector<uchar> png;
   cv::imencode(".png", tune::PlotSearch(r), png);
   const std::string config_path = (dir / "tuned.json").string();

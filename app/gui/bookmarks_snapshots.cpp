@@ -1,4 +1,5 @@
 // Bookmarks (a regression file for `lintel --no-gui check`) and snapshots of all panes.
+#include <QBuffer>
 #include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
@@ -9,6 +10,7 @@
 #include "app/gui/main_window.h"
 #include "core/detect/result_json.h"
 #include "core/util/atomic_file.h"
+#include "core/util/utf8.h"
 
 #ifndef LINTEL_VERSION
 #define LINTEL_VERSION "0.0.0"
@@ -62,11 +64,16 @@ bool MainWindow::SaveSnapshot(const QString& png_path, QString* error) {
   for (int i = 0; i < 4; ++i)
     p.drawImage((i % 2) * first.width(), (i / 2) * first.height(), i ? RenderPane(i) : first);
   p.end();
-  // PNG and sidecar are written to temporary names and renamed, so neither is ever partial.
-  const QString tmp = png_path + ".partial.png";
-  if (!sheet.save(tmp, "PNG")) {
-    *error = png_path + ": cannot write the image";
-    return false;
+  // PNG and sidecar each through the atomic writer: neither is ever partial, and an old one is
+  // replaced only by a complete new one.
+  QByteArray png;
+  {
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (!sheet.save(&buffer, "PNG")) {
+      *error = png_path + ": cannot encode the image";
+      return false;
+    }
   }
   nlohmann::json side = {
       {"program", "lintel"},
@@ -81,14 +88,9 @@ bool MainWindow::SaveSnapshot(const QString& png_path, QString* error) {
   std::string e;
   const QString json_path =
       QFileInfo(png_path).path() + "/" + QFileInfo(png_path).completeBaseName() + ".json";
-  if (!WriteFileAtomically(json_path.toStdString(), side.dump(2) + "\n", &e)) {
-    QFile::remove(tmp);
+  if (!WriteFileAtomically(json_path.toStdString(), JsonText(side, 2) + "\n", &e) ||
+      !WriteFileAtomically(png_path.toStdString(), {png.constData(), size_t(png.size())}, &e)) {
     *error = QString::fromStdString(e);
-    return false;
-  }
-  QFile::remove(png_path);
-  if (!QFile::rename(tmp, png_path)) {
-    *error = png_path + ": cannot rename the image into place";
     return false;
   }
   return true;

@@ -737,13 +737,14 @@ bool MainWindow::StartRecording(const QString& path, QString* error) {
 bool MainWindow::StopRecording(QString* error) {
   if (!recorder_) return true;
   std::string why;
+  const QString writing = QString::fromStdString(recorder_->writing_path());
   const bool ok = recorder_->Close(&why);
   recorder_.reset();
   record_button_->setChecked(false);
   record_button_->setText("Record");
   if (!ok) {
     *error = "Recording " + record_path_ + " failed: " + QString::fromStdString(why) +
-             " (what was written is in " + record_path_ + ".partial)";
+             " (what was written is in " + writing + ")";
     return false;
   }
   statusBar()->showMessage(QString("Recorded %1 frames to %2 (File > Open opens it as a source)")

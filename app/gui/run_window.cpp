@@ -5,12 +5,14 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
 #include <QPainter>
 #include <QPushButton>
+#include <QSaveFile>
 #include <QSlider>
 #include <QSplitter>
 #include <QTimer>
@@ -22,6 +24,7 @@
 #include "core/config/config.h"
 #include "core/devices/glove_patterns.h"
 #include "core/sim/scene_json.h"
+#include "core/util/json_read.h"
 #include "widgets/colours.h"
 #include "widgets/glove_grid.h"
 #include "widgets/qt_image.h"
@@ -178,16 +181,24 @@ bool RunWindow::SaveRecording(const QString& path, QString* error) {
     *error = "no finished recording to save (run first)";
     return false;
   }
-  const QString partial = path + ".partial";
-  QFile::remove(partial);
-  if (!QFile::copy(recording_path_, partial)) {
-    *error = "cannot write " + partial;
+  // QSaveFile writes a temporary of its own beside `path` and renames it over `path` only when
+  // every byte is written: a reader sees the old file or the new one, never a part.
+  QFile in(recording_path_);
+  QSaveFile out(path);
+  if (!in.open(QIODevice::ReadOnly) || !out.open(QIODevice::WriteOnly)) {
+    *error = "cannot write " + path + ": " + out.errorString();
     return false;
   }
-  // rename(2) replaces an existing file in one step: a reader sees the old one or the new one.
-  if (std::rename(partial.toLocal8Bit().constData(), path.toLocal8Bit().constData()) != 0) {
-    QFile::remove(partial);
-    *error = "cannot rename " + partial + " to " + path;
+  while (!in.atEnd()) {
+    const QByteArray chunk = in.read(1 << 20);
+    if (chunk.isEmpty() || out.write(chunk) != chunk.size()) {
+      out.cancelWriting();
+      *error = "cannot write " + path + ": " + out.errorString();
+      return false;
+    }
+  }
+  if (!out.commit()) {
+    *error = "cannot write " + path + ": " + out.errorString();
     return false;
   }
   announce_->setText("Recording saved to " + path);
@@ -209,7 +220,6 @@ bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) 
   QFile::remove(summary_path_);
   summary_->hide();
   save_->setEnabled(false);
-  QFile::remove(recording_path_ + ".partial");
   QFile::remove(recording_path_);
   QStringList args = {"--no-gui",  "loop",          "--source", "sim:" + scene,
                       "--record",  recording_path_, "--log",    log_path_,
@@ -247,8 +257,10 @@ void RunWindow::ShowSummary() {
     summary_->show();
     return;
   }
-  const auto j = nlohmann::json::parse(f.readAll().toStdString(), nullptr, false);
-  if (j.is_discarded()) return;
+  std::string why;
+  const auto parsed = ParseJsonStrict(f.readAll().toStdString(), &why);
+  if (!parsed || !parsed->is_object()) return;
+  const nlohmann::json& j = *parsed;
   QString text =
       QString(
           "<b>Run finished</b>: %1 s, %2 frames, %3 verifications (%4 verified), %5 announcements; "
@@ -314,10 +326,17 @@ QString RunWindow::state_text() const { return state_->text(); }
 
 void RunWindow::Poll() {
   if (!reader_) {
-    // The live recording appears once the runner has written its header.
-    const QString p =
-        QFile::exists(recording_path_) ? recording_path_ : recording_path_ + ".partial";
-    if (recording_path_.isEmpty() || !QFile::exists(p)) return;
+    // The live recording appears once the runner has written its header, under a temporary
+    // name of its own (live.rec.XXXXXX.partial) until the run ends.
+    if (recording_path_.isEmpty()) return;
+    QString p = recording_path_;
+    if (!QFile::exists(p)) {
+      const QFileInfo info(recording_path_);
+      const QStringList partial =
+          info.dir().entryList({info.fileName() + ".*.partial"}, QDir::Files, QDir::Time);
+      if (partial.isEmpty()) return;
+      p = info.dir().filePath(partial.first());
+    }
     QString error;
     if (!OpenRecording(p, &error, true)) return;  // header not written yet: next poll
   }

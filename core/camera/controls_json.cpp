@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/json_read.h"
+
 namespace lintel::camera {
 
 using nlohmann::json;
@@ -33,7 +35,13 @@ std::string ControlsToJson(const std::vector<ControlInfo>& controls) {
 std::vector<ControlInfo> ControlsFromJson(const std::string& text, std::string* error) {
   std::vector<ControlInfo> out;
   try {
-    for (const json& j : json::parse(text)) {
+    std::string why;
+    const auto parsed = ParseJsonStrict(text, &why);
+    if (!parsed) {
+      *error = "camera controls JSON: " + why;
+      return {};
+    }
+    for (const json& j : *parsed) {
       ControlInfo c;
       c.id = j.at("id").get<uint32_t>();
       c.name = j.at("name").get<std::string>();
@@ -59,7 +67,7 @@ std::vector<ControlInfo> ControlsFromJson(const std::string& text, std::string* 
       out.push_back(std::move(c));
     }
   } catch (const std::exception& e) {
-    *error = std::string("camera controls JSON: ") + e.what();
+    *error = std::string("camera controls JSON: ") + ReadingError(e);
     return {};
   }
   return out;

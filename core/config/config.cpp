@@ -10,6 +10,7 @@
 #include "core/util/angles.h"
 #include "core/util/atomic_file.h"
 #include "core/util/json_read.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 namespace {
@@ -97,7 +98,7 @@ std::optional<LaserCalibration> CalibrationFromJson(const json& j, std::string* 
       throw std::runtime_error("model: fx, fy and baseline_m must be positive");
     return c;
   } catch (const std::exception& e) {
-    *error = e.what();
+    *error = ReadingError(e);
     return std::nullopt;
   }
 }
@@ -236,7 +237,7 @@ std::string ConfigToJson(const Config& config) {
   root["devices"] = devices::DevicesToJson(config.devices);
   if (!config.glove_patterns.empty())
     root["glove_patterns"] = devices::GlovePatternsToJson(config.glove_patterns);
-  return root.dump(2) + "\n";
+  return JsonText(root, 2) + "\n";
 }
 
 bool SaveConfigFile(const std::string& path, const Config& config, std::string* error) {

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/util/utf8.h"
+
 namespace lintel {
 namespace {
 
@@ -61,13 +63,13 @@ nlohmann::json FrameResultJson(const FrameResult& r, const std::string& source, 
   nlohmann::json timings = nlohmann::json::object();
   for (const StageTime& t : r.timings) timings[t.stage] = std::round(t.ms * 1000.0) / 1000.0;
   timings["total"] = std::round(r.total_ms * 1000.0) / 1000.0;
-  nlohmann::json line = {{"source", source},
+  nlohmann::json line = {{"source", Utf8Safe(source)},
                          {"frame", frame},
                          {"width", static_cast<int>(std::lround(r.frame_size.width * scale.x))},
                          {"height", static_cast<int>(std::lround(r.frame_size.height * scale.y))},
                          {"doors", doors},
                          {"timings_ms", timings}};
-  if (!name.empty()) line["image"] = name;
+  if (!name.empty()) line["image"] = Utf8Safe(name);
   return line;
 }
 

@@ -3,4 +3,4 @@
 lintel_add_library(lintel_devices
   SOURCES controller.cpp devices_config.cpp glove.cpp glove_patterns.cpp serial_lookup.cpp
   PUBLIC_DEPS lintel_protocol lintel_camera
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS lintel_util nlohmann_json::nlohmann_json)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/util/json_read.h"
+
 namespace lintel::devices {
 
 using nlohmann::json;
@@ -208,7 +210,7 @@ std::vector<std::string> GlovePatternsFromJson(const json& j, GlovePatterns* out
       }
       for (size_t t = 0; t < size_t(protocol::kTactors); ++t) {
         const json& v = fj["tactors"][t];
-        if (!v.is_number_integer() || v.get<int>() < 0 || v.get<int>() > 255) {
+        if (!JsonInt(v, 0, 255)) {
           fr.Problem("tactors[" + std::to_string(t) + "]", v.dump() + " is not an intensity 0-255");
           continue;
         }

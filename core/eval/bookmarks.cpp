@@ -2,6 +2,7 @@
 
 #include "core/detect/coverage_match.h"
 #include "core/util/json_read.h"
+#include "core/util/utf8.h"
 
 namespace lintel {
 
@@ -42,7 +43,7 @@ std::string BookmarksToJson(const BookmarkFile& f) {
                {"frame_fit", ToString(f.frame_fit)},
                {"sim", {{"seed", f.sim.sim_seed}, {"speed", f.sim.sim_speed}, {"laser", laser}}},
                {"bookmarks", list}};
-  return root.dump(2) + "\n";
+  return JsonText(root, 2) + "\n";
 }
 
 std::optional<BookmarkFile> ParseBookmarks(const std::string& text, const std::string& origin,
@@ -81,15 +82,16 @@ std::optional<BookmarkFile> ParseBookmarks(const std::string& text, const std::s
       const json& j = list[i];
       const std::string where = origin + ": bookmarks[" + std::to_string(i) + "]";
       Bookmark b;
-      b.frame = j.at("frame").get<int>();
+      const auto frame = JsonInt(j.at("frame"), 0, 100000000);
       b.note = j.value("note", "");
       const auto kind = BookmarkKindFromString(j.value("kind", "correct"));
-      if (!kind || b.frame < 0) {
-        *error =
-            where + ": " +
-            (kind ? "frame must be >= 0" : "kind must be correct, missed_door or false_positive");
+      if (!kind || !frame) {
+        *error = where + ": " +
+                 (kind ? "frame must be a whole number from 0 to 100000000"
+                       : "kind must be correct, missed_door or false_positive");
         return std::nullopt;
       }
+      b.frame = int(*frame);
       b.kind = *kind;
       for (const json& r : j.at("detections"))
         b.detections.emplace_back(r.at(0).get<float>(), r.at(1).get<float>(), r.at(2).get<float>(),
@@ -98,7 +100,7 @@ std::optional<BookmarkFile> ParseBookmarks(const std::string& text, const std::s
     }
     return f;
   } catch (const json::exception& e) {
-    *error = origin + ": " + e.what();
+    *error = origin + ": " + ReadingError(e);
     return std::nullopt;
   }
 }

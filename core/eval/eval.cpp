@@ -5,16 +5,22 @@
 #include <sstream>
 
 #include "core/detect/coverage_match.h"
+#include "core/util/json_read.h"
 
 namespace lintel {
 
 std::optional<std::vector<LabelBox>> LoadYoloLabels(const std::string& path, cv::Size size,
                                                     std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot open label file";
+  // A label file is a few lines: bounded, so a link to /dev/zero or a huge file is refused at
+  // once, and a directory is an error, not "no doors".
+  constexpr size_t kMaxLabelBytes = 1u << 20;
+  std::string text;
+  if (!ReadFileBounded(path, kMaxLabelBytes, &text, error, "label file")) return std::nullopt;
+  if (text.find('\0') != std::string::npos) {
+    *error = path + ": not a text file (it holds NUL bytes)";
     return std::nullopt;
   }
+  std::istringstream in(text);
   std::vector<LabelBox> boxes;
   std::string line;
   int number = 0;

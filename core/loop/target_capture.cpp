@@ -40,10 +40,19 @@ TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controll
     const DeviceView view = devices.Update(controller, now);
     PairTick tick;
     if ((stop && stop()) || now - t0 > options.timeout_s || (!g && grabber.ended())) {
+      const std::string why = grabber.error();
+      // What the devices were doing when the time ran out says more than the time: a laser
+      // the controller keeps reporting on (a stuck driver, a forged command) above all.
+      const std::string doing = view.laser_on == std::optional<bool>(true)
+                                    ? " (the controller still reports the laser on: " +
+                                          std::to_string(controller.state().uncommanded_laser) +
+                                          " uncommanded reports switched off)"
+                                : !view.controller_ok ? " (the controller's link is down)"
+                                                      : "";
       out.error = stop && stop() ? "interrupted"
                   : !g && grabber.ended()
-                      ? "the camera stopped: " + grabber.error()
-                      : "timed out after " + std::to_string(int(options.timeout_s)) + " s";
+                      ? (why.empty() ? "the camera's source ended" : "the camera stopped: " + why)
+                      : "timed out after " + std::to_string(int(options.timeout_s)) + " s" + doing;
       tick = taker.Stop(now);
     } else {
       std::optional<CameraFrame> frame;

@@ -9,6 +9,7 @@
 
 #include "core/util/guarded.h"
 #include "core/util/json_read.h"
+#include "core/util/utf8.h"
 
 namespace lintel::loop {
 
@@ -103,7 +104,9 @@ RecordingWriter::~RecordingWriter() {
 void RecordingWriter::Header(const RecordingHeader& h) {
   std::lock_guard<std::mutex> lock(mu_);
   queue_.push_back(
-      {'H', json{{"config", h.config_json}, {"t0", h.t0}, {"source", h.source}}.dump(), {}});
+      {'H',
+       JsonText(json{{"config", h.config_json}, {"t0", h.t0}, {"source", Utf8Safe(h.source)}}),
+       {}});
   cv_.notify_one();
 }
 
@@ -115,7 +118,7 @@ void RecordingWriter::Step(const StepInput& in) {
     image = in.frame->image;  // shared, never written to after capture
   }
   std::lock_guard<std::mutex> lock(mu_);
-  queue_.push_back({'S', j.dump(), image});
+  queue_.push_back({'S', JsonText(j), image});
   cv_.notify_one();
 }
 
@@ -124,7 +127,7 @@ void RecordingWriter::Packet(double time_s, const std::string& link, bool sent,
   json j = {{"t", time_s},          {"link", link}, {"sent", sent},      {"type", p.type},
             {"payload", p.payload}, {"text", text}, {"problem", problem}};
   std::lock_guard<std::mutex> lock(mu_);
-  queue_.push_back({'P', j.dump(), {}});
+  queue_.push_back({'P', JsonText(j), {}});
   cv_.notify_one();
 }
 
@@ -210,7 +213,10 @@ std::unique_ptr<RecordingReader> RecordingReader::Open(const std::string& path, 
   r->follow_ = false;
   if (!e.empty() || !r->header_.t0) {
     if (damaged) *damaged = true;
-    *error = path + ": the recording has no header" + (e.empty() ? "" : " (" + e + ")");
+    // A damaged first record is the header itself: said so, not "no header ... record 2".
+    const std::string what = e.rfind(path + ": ", 0) == 0 ? e.substr(path.size() + 2) : e;
+    *error = path + (e.empty() ? ": the recording has no header"
+                               : ": its first record, the header, cannot be read (" + what + ")");
     return nullptr;
   }
   std::fseek(r->file_, long(sizeof magic), SEEK_SET);
@@ -319,7 +325,7 @@ std::optional<std::variant<StepInput, RecordedPacket>> RecordingReader::Next(std
       }
       return in;
     } catch (const std::exception& e) {
-      return damaged(std::string("bad fields: ") + e.what());
+      return damaged(std::string("bad fields: ") + ReadingError(e));
     }
   }
 }

@@ -43,8 +43,10 @@ class RecordingWriter {
   void Step(const StepInput& in);
   void Packet(double time_s, const std::string& link, bool sent, const protocol::Packet& p,
               const std::string& text, bool problem);
-  // Flushes, closes, and renames FILE.partial to FILE. False with *error on a write error.
+  // Flushes, closes, and renames its temporary (FILE.XXXXXX.partial) to FILE. False with
+  // *error on a write error.
   bool Close(std::string* error = nullptr);
+  const std::string& writing_path() const { return file_.writing_path(); }
 
  private:
   RecordingWriter() = default;

@@ -10,6 +10,7 @@
 
 #include "core/util/edit_distance.h"
 #include "core/util/json_read.h"
+#include "core/util/utf8.h"
 
 namespace lintel::sim {
 namespace {
@@ -132,8 +133,7 @@ class Io {
     if (!node_->contains(key)) return;
     const json& j = (*node_)[key];
     bool ok = j.is_array() && j.size() == 3;
-    for (size_t i = 0; ok && i < 3; ++i)
-      ok = j[i].is_number_integer() && j[i].get<int>() >= 0 && j[i].get<int>() <= 255;
+    for (size_t i = 0; ok && i < 3; ++i) ok = JsonInt(j[i], 0, 255).has_value();
     if (!ok) return Error(key, "expected [r, g, b] with integers 0-255, got " + j.dump());
     for (size_t i = 0; i < 3; ++i) (*v)[i] = j[i].get<int>();
   }
@@ -512,7 +512,7 @@ std::string SceneToJson(const Scene& scene) {
     Io io(&root, "", &unused, true);
     Visit(io, copy);
   }
-  return root.dump(2) + "\n";
+  return JsonText(root, 2) + "\n";
 }
 
 std::string SceneDocs() {

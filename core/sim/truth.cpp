@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/util/json_read.h"
+
 namespace lintel::sim {
 namespace {
 
@@ -149,7 +151,7 @@ std::optional<FrameTruth> TruthFromJson(const json& j, std::string* error) {
     }
     return t;
   } catch (const std::exception& e) {
-    *error = std::string("not a ground-truth record: ") + e.what();
+    *error = std::string("not a ground-truth record: ") + ReadingError(e);
     return std::nullopt;
   }
 }

@@ -81,6 +81,24 @@ std::optional<OutputTarget> ResolveOutputTarget(const std::string& path, std::st
   }
 }
 
+bool CanWriteOutput(const std::string& path, std::string* error) {
+  const auto target = ResolveOutputTarget(path, error);
+  if (!target) return false;
+  if (target->kind != OutputTarget::Kind::kReplace) return true;
+  const fs::path file(target->path);
+  const std::string dir = file.has_parent_path() ? file.parent_path().string() : ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    *error = path + ": the folder " + dir + " does not exist";
+    return false;
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    *error = path + ": cannot write in " + dir + ": " + Errno();
+    return false;
+  }
+  return true;
+}
+
 bool WriteFileAtomically(const std::string& path, std::string_view contents, std::string* error) {
   std::string e;
   const auto target = ResolveOutputTarget(path, &e);
@@ -150,8 +168,16 @@ bool OutputFile::Open(const std::string& path, std::string* error) {
     writing_ = path;
     fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
   } else {
-    writing_ = target_ + ".partial";
-    fd_ = ::open(writing_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    // A name of its own, created exclusively (O_EXCL): two runs on one --out never share a
+    // file, and a link planted at a guessable name is never followed.
+    std::string tmpl = target_ + ".XXXXXX.partial";
+    fd_ = ::mkostemps(tmpl.data(), int(std::strlen(".partial")), O_CLOEXEC);
+    writing_ = fd_ >= 0 ? tmpl : target_ + ".partial";
+    if (fd_ >= 0 && ::fchmod(fd_, 0644) != 0) {
+      ::close(fd_);
+      ::unlink(tmpl.c_str());
+      fd_ = -1;
+    }
   }
   if (fd_ < 0) {
     *error = writing_ + ": cannot open for writing: " + Errno();

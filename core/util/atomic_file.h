@@ -22,13 +22,19 @@ struct OutputTarget {
 // nullopt with *error for a directory, block device, socket or a link loop.
 std::optional<OutputTarget> ResolveOutputTarget(const std::string& path, std::string* error);
 
+// Whether `path` can be written as an output later (its folder exists and takes a new file; a
+// device or "-" is fine): for outputs written only at the end of a long run, checked first so
+// that the run is not wasted. False with *error naming the path and why.
+bool CanWriteOutput(const std::string& path, std::string* error);
+
 // Writes `contents` to a temporary file beside `path`, fsyncs it, renames it over `path` and
 // fsyncs the directory (a device or "-" is written through). Returns false with *error set
 // (and `path` untouched) on failure.
 bool WriteFileAtomically(const std::string& path, std::string_view contents, std::string* error);
 
-// A file written as a stream (JSON lines, recordings): to PATH.partial, renamed over PATH only
-// by Commit(). An interrupted or failed run keeps its lines in PATH.partial and PATH as it was.
+// A file written as a stream (JSON lines, recordings): to PATH.XXXXXX.partial (a unique name,
+// created exclusively beside PATH), renamed over PATH only by Commit(). An interrupted or
+// failed run keeps its lines in that file (writing_path()) and PATH as it was.
 class OutputFile {
  public:
   OutputFile() = default;
@@ -48,7 +54,7 @@ class OutputFile {
   // Closes without renaming: the target stays as it was. Returns where the lines are.
   std::string Abandon();
   const std::string& path() const { return path_; }
-  // Where the lines are written: PATH.partial for a file, else the path itself.
+  // Where the lines are written: PATH.XXXXXX.partial for a file, else the path itself.
   const std::string& writing_path() const { return writing_; }
 
  private:

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 
 #include "core/laser/laser_frame.h"
@@ -102,6 +103,33 @@ TEST_F(CaptureTest, EightDistancesCapturedThroughTheControllerFitTheTrueCamera) 
   const LaserModel truth = SimTrueModel();
   EXPECT_NEAR(model["fy"].get<double>(), truth.fy, 0.005 * truth.fy);
   EXPECT_NEAR(model["cy"].get<double>(), truth.cy, 2.0);
+}
+
+// Issue 29, item 8: two captures appending to one samples file at once both land, each with
+// its own frames (the file is locked, and read again, for the append).
+TEST_F(CaptureTest, TwoCapturesAtOnceBothAppend) {
+  auto near = Devices(1.2, "near");
+  auto far = Devices(2.0, "far");
+  ASSERT_TRUE(near && far);
+  auto start = [&](double d, const sim::DeviceServer& server, const std::string& sub) {
+    fs::create_directories(dir_ / sub);
+    return test::StartLintel(
+        {"--no-gui", "calibrate", "--capture", "--distance", std::to_string(d), "--append",
+         samples_, "--pairs", "2", "--source", "sim:calibration", "--sim-link", server.link_dir()},
+        dir_ / sub);
+  };
+  const pid_t a = start(1.2, *near, "a"), b = start(2.0, *far, "b");
+  EXPECT_EQ(test::WaitExit(a), 0) << ReadFile(dir_ / "a" / "stderr.txt");
+  EXPECT_EQ(test::WaitExit(b), 0) << ReadFile(dir_ / "b" / "stderr.txt");
+  const auto j = nlohmann::json::parse(ReadFile(samples_));
+  ASSERT_EQ(j["samples"].size(), 2u) << j.dump();
+  std::set<std::string> frames;
+  for (const auto& s : j["samples"])
+    for (const auto& p : s["pairs"]) {
+      frames.insert(p["off"].get<std::string>());
+      EXPECT_TRUE(fs::exists(dir_ / p["off"].get<std::string>()));
+    }
+  EXPECT_EQ(frames.size(), 4u) << "each sample's frames are its own";
 }
 
 TEST_F(CaptureTest, AControllerThatNeverConfirmsTheLaserGivesNoSampleAndAMessage) {

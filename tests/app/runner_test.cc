@@ -141,7 +141,7 @@ TEST_F(RunnerTest, AFullFilesystemExits2AndKeepsTheOldResults) {
   const std::string kept = ReadFile(full / "r.jsonl");
   ::umount2(full.c_str(), MNT_DETACH);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("r.jsonl.partial: write failed: No space left on device"), std::string::npos)
+  EXPECT_NE(r.err.find(".partial: write failed: No space left on device"), std::string::npos)
       << r.err;
   EXPECT_EQ(kept, old);
 }
@@ -155,7 +155,9 @@ TEST_F(RunnerTest, AnInterruptedRunLeavesTheOldOutAndKeepsItsLinesInPartial) {
     std::snprintf(name, sizeof(name), "%04d.png", i);
     fs::create_symlink(dir_ / "door.png", images / name);
   }
-  const fs::path out = dir_ / "r.jsonl", partial = dir_ / "r.jsonl.partial";
+  const fs::path out = dir_ / "r.jsonl";
+  // The run's own temporary, FILE.XXXXXX.partial, once it exists.
+  const auto partial = [&] { return fs::path(test::PartialOf(out)); };
   std::ofstream(out) << "old\n";
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -164,14 +166,14 @@ TEST_F(RunnerTest, AnInterruptedRunLeavesTheOldOutAndKeepsItsLinesInPartial) {
     ::_exit(127);
   }
   // Wait for the run to have written lines (a condition, with a generous bound), then stop it.
-  for (int i = 0; i < 6000 && ReadFile(partial).size() < 1000; ++i) ::usleep(5000);
+  for (int i = 0; i < 6000 && ReadFile(partial()).size() < 1000; ++i) ::usleep(5000);
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_EQ(ReadFile(out), "old\n");
-  const auto lines = JsonLines(ReadFile(partial));
+  const auto lines = JsonLines(ReadFile(partial()));
   EXPECT_GT(lines.size(), 1u);
   EXPECT_LT(lines.size(), 2000u);
 }

@@ -18,6 +18,7 @@
 #include "core/sources/image_file.h"
 #include "core/util/atomic_file.h"
 #include "core/util/json_read.h"
+#include "tests/support/temp_dir.h"
 
 namespace lintel {
 namespace {
@@ -109,9 +110,10 @@ TEST_F(OutputSafety, AnAbandonedStreamLeavesTheOldFileAndKeepsItsLines) {
   OutputFile out;
   ASSERT_TRUE(out.Open((dir_ / "out.jsonl").string(), &error));
   out.Write("half a run\n");
-  EXPECT_EQ(out.Abandon(), (dir_ / "out.jsonl.partial").string());
+  const std::string kept = out.Abandon();
+  EXPECT_EQ(kept, test::PartialOf(dir_ / "out.jsonl"));
   EXPECT_EQ(Slurp(dir_ / "out.jsonl"), "good\n");
-  EXPECT_EQ(Slurp(dir_ / "out.jsonl.partial"), "half a run\n");
+  EXPECT_EQ(Slurp(kept), "half a run\n");
 }
 
 TEST_F(OutputSafety, AFullFilesystemFailsTheWriteAndKeepsTheOldFile) {
@@ -129,7 +131,8 @@ TEST_F(OutputSafety, AFullFilesystemFailsTheWriteAndKeepsTheOldFile) {
   for (int i = 0; i < 100; ++i) out.Write(big.substr(0, 3000) + "\n");
   EXPECT_FALSE(out.ok());
   EXPECT_FALSE(out.Commit(&error));
-  EXPECT_NE(error.find("old.txt.partial: write failed"), std::string::npos) << error;
+  EXPECT_NE(error.find(".partial: write failed"), std::string::npos) << error;
+  EXPECT_NE(error.find("old.txt."), std::string::npos) << error;
   EXPECT_NE(error.find("left as it was"), std::string::npos) << error;
   EXPECT_EQ(Slurp(target), old);
 
@@ -141,6 +144,30 @@ TEST_F(OutputSafety, AFullFilesystemFailsTheWriteAndKeepsTheOldFile) {
   for (const auto& e : fs::directory_iterator(full_))
     temporaries += e.path().filename().string().rfind(".old.txt.tmp", 0) == 0;
   EXPECT_EQ(temporaries, 0u);
+}
+
+TEST(StrictJson, NestingDeeperThanTheLimitIsRefusedBeforeATreeIsBuilt) {
+  std::string error;
+  const std::string ok = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  EXPECT_TRUE(ParseJsonStrict(ok, &error)) << error;
+  const std::string deep = "{\"a\": " + ok + "}";
+  EXPECT_FALSE(ParseJsonStrict(deep, &error));
+  EXPECT_NE(error.find("nested deeper than 64 levels"), std::string::npos) << error;
+  const std::string huge = std::string(300000, '[') + std::string(300000, ']');
+  EXPECT_FALSE(ParseJsonStrict(huge, &error));
+}
+
+TEST(StrictJson, ReadingErrorsAreSaidInWordsNotLibraryCodes) {
+  auto reading = [](const char* text, const char* key) {
+    try {
+      (void)nlohmann::json::parse(text).at(key).get<double>();
+    } catch (const std::exception& e) {
+      return ReadingError(e);
+    }
+    return std::string();
+  };
+  EXPECT_EQ(reading(R"({"row": "x"})", "row"), "expected a number, got a string");
+  EXPECT_EQ(reading(R"({"rows": 1})", "row"), "missing \"row\"");
 }
 
 TEST(StrictJson, OverflowDuplicatesAndPositionsAreErrorsNotExceptions) {

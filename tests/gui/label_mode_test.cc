@@ -22,6 +22,7 @@
 #include "core/eval/video_labels.h"
 #include "core/record/recording.h"
 #include "tests/support/qt/qt_sandbox.h"
+#include "tests/support/temp_dir.h"
 #include "tests/support/test_scenes.h"
 #include "widgets/image_view.h"
 
@@ -338,7 +339,7 @@ class LabelModeTest : public QObject {
     w.SetParam("vertical.edge_threshold", w.params().vertical.edge_threshold + 2);
     QVERIFY(WaitFor([&] { return w.idle(); }));
     QCOMPARE(w.recorded_frames(), 5);
-    QVERIFY(QFile::exists(path + ".partial"));
+    QVERIFY(!test::PartialOf(path.toStdString()).empty());
     QVERIFY(!QFile::exists(path));  // only a finished recording has the name
     QVERIFY2(w.StopRecording(&error), qPrintable(error));
     QVERIFY(!button->isChecked());

@@ -178,7 +178,8 @@ TEST_F(LoopRun, SigtermAndSighupStopItWithTheLaserOff) {
         {"--source", "sim:corridor", "--summary", P("summary.json"), "--log", P("log.jsonl")});
     // Wait for the loop to be verifying (the log names a verification), then stop it.
     for (int i = 0; i < 3000; ++i) {
-      if (ReadFile(dir_ / "log.jsonl.partial").find("\"event\":\"verify\"") != std::string::npos)
+      if (ReadFile(lintel::test::PartialOf(dir_ / "log.jsonl")).find("\"event\":\"verify\"") !=
+          std::string::npos)
         break;
       ::usleep(10000);  // polling a file another process writes; not a race on the outcome
     }

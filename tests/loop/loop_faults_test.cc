@@ -128,6 +128,53 @@ TEST(StrayLaser, AForgedCommandAtTheControllerDuringACentringTurn) {
   StrayAtEveryTickOfATurn(false);
 }
 
+// Issue 29, item 3: the controller's firmware stops for 3 s (a frozen process here) while its
+// laser is lit for a pair. Its watchdog resets it: the light ends within watchdog_s of the
+// stop, although no code ran. The host, which cannot know that, never reports the laser as
+// known off while the controller is silent, and counts no more than its renewals plus one
+// lease. A host stopped 3 s with the laser on counts one lease, not the 3 s.
+TEST(FrozenDevices, AControllerFrozenWithTheLaserOnIsDarkByItsWatchdog) {
+  SimTimeRig rig("corridor");
+  while (!rig.controller_sim().LaserLit(rig.now()) && rig.now() - rig.start() < 10) rig.Tick();
+  ASSERT_TRUE(rig.controller_sim().LaserLit(rig.now())) << "a pair lit the laser";
+  const double frozen = rig.now();
+  rig.FreezeControllerUntil(frozen + 3);
+  bool claimed_off = false;
+  for (int i = 0; i < 3 / SimTimeRig::kTickS; ++i) {
+    rig.Tick();
+    claimed_off |= rig.host().laser().known_off();
+  }
+  const auto spans = rig.LitSpans();
+  ASSERT_FALSE(spans.empty());
+  EXPECT_LE(spans.back().second, frozen + sim::ControllerSimParams().watchdog_s + 1e-9);
+  EXPECT_FALSE(claimed_off) << "a silent controller cannot say its laser is off";
+  const DetectorParams params;
+  const devices::SafetyLimits limits;
+  // The host renews until its own watchdog (loop.controller_timeout_ms) has made the loop
+  // safe, and counts the light until one lease after that.
+  EXPECT_LT(rig.host().laser().longest_on_s(),
+            params.loop.controller_timeout_ms / 1000 + limits.laser_lease_s + 0.05);
+  EXPECT_LE(rig.host().laser().duty_max(), params.loop.laser_duty_max);
+  rig.Run(1.0);
+  EXPECT_TRUE(rig.Finish()) << "back, the controller confirms the laser off";
+  EXPECT_GE(rig.controller_sim().watchdog_resets(), 1);
+}
+
+TEST(FrozenDevices, AHostStoppedWithTheLaserOnCountsOneLeaseNotTheGap) {
+  SimTimeRig rig("corridor");
+  while (!rig.controller_sim().LaserLit(rig.now()) && rig.now() - rig.start() < 10) rig.Tick();
+  ASSERT_TRUE(rig.controller_sim().LaserLit(rig.now()));
+  const double stopped = rig.now();
+  rig.FreezeHostUntil(stopped + 3);
+  rig.Run(4.0);
+  const devices::SafetyLimits limits;
+  // The controller's lease switched it off one lease after the host's last renewal; the host,
+  // when it runs again, counts exactly that.
+  EXPECT_LE(rig.LongestLitS(), LitBound({}, limits));
+  EXPECT_LT(rig.host().laser().longest_on_s(), limits.laser_lease_s + 0.1);
+  EXPECT_TRUE(rig.Finish());
+}
+
 // Issue 29's sweep: a fault of each kind at each of 50 moments of a run of the built-in
 // corridor. For every one: no light lasts longer than the host's own longest pair plus one
 // lease, the duty cycle never passes its limit (as lit, and as the host counts it), the loop

@@ -23,6 +23,18 @@ TempDir::~TempDir() {
   fs::remove_all(path_, ec);
 }
 
+std::string PartialOf(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::string prefix = file.filename().string() + ".";
+  for (const auto& e : std::filesystem::directory_iterator(file.parent_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > prefix.size() + 8 && name.rfind(prefix, 0) == 0 &&
+        name.substr(name.size() - 8) == ".partial")
+      return e.path().string();
+  }
+  return "";
+}
+
 std::string ReadFile(const fs::path& p) {
   std::stringstream s;
   s << std::ifstream(p, std::ios::binary).rdbuf();

@@ -24,6 +24,8 @@ class TempDir {
 };
 
 std::string ReadFile(const std::filesystem::path& p);  // "" when absent
+// The temporary an output writer keeps for `file` (FILE.XXXXXX.partial beside it); "" none.
+std::string PartialOf(const std::filesystem::path& file);
 // One JSON value per line; a line that is not JSON fails the test where it is read.
 std::vector<nlohmann::json> JsonLines(const std::string& text);
 
