@@ -284,6 +284,15 @@ class Parser {
          },
          "score only frames A to B of a video's labels")
         ->type_name("A-B");
+    a->add_option("--stills", o_.stills_file,
+                  "a stills labels file (resources/buildings/README.md); its images in --images")
+        ->type_name("FILE");
+    a->add_option("--suite", o_.suite_file,
+                  "several buildings' labelled sets, scored building by building")
+        ->type_name("FILE");
+    a->add_option("--leave-out", o_.leave_out,
+                  "(--suite) the building left out of whatever is trained, and scored")
+        ->type_name("BUILDING");
   }
   void Summary(CLI::App* a, const char* help) {
     a->add_option("--summary", o_.summary_file, help)->type_name("FILE");
@@ -595,11 +604,17 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
   const bool video_eval =
       o.images_dir.empty() && !o.labels_dir.empty() && o.source_given && !sim_eval;
   const bool exits_early = o.dump_config || !o.save_config.empty();
-  if (o.command == "eval" && !exits_early && !sim_eval && !video_eval &&
+  const bool suite_or_stills =
+      !o.suite_file.empty() || (!o.stills_file.empty() && !o.images_dir.empty());
+  if (o.command == "eval" && !exits_early && !sim_eval && !video_eval && !suite_or_stills &&
       (o.images_dir.empty() || o.labels_dir.empty())) {
     *error =
-        "eval needs --images DIR and --labels DIR, --source VIDEO and --labels FILE.jsonl, or "
-        "--source sim:SCENE";
+        "eval needs --images DIR and --labels DIR, --source VIDEO and --labels FILE.jsonl, "
+        "--stills FILE and --images DIR, --suite FILE, or --source sim:SCENE";
+    return std::nullopt;
+  }
+  if (!o.leave_out.empty() && o.suite_file.empty()) {
+    *error = "--leave-out names a building of a --suite";
     return std::nullopt;
   }
   if (o.command == "tune" && !exits_early && !sim_eval &&

@@ -87,6 +87,9 @@ struct CliOptions {
   // eval
   std::string images_dir;
   std::string labels_dir;                  // YOLO folder, or a video labels file (JSON lines)
+  std::string stills_file;                 // a stills labels file (its images in images_dir)
+  std::string suite_file;                  // several buildings' sets
+  std::string leave_out;                   // --suite: the building left out
   int frames_first = 0, frames_last = -1;  // --frames A-B: the labelled frames scored
   double min_iou = 0.3;
   double hard_negative_iou = 0.1;

@@ -12,7 +12,9 @@
 #include "core/detect/pipeline.h"
 #include "core/detect/result_json.h"
 #include "core/eval/eval.h"
+#include "core/eval/stills_labels.h"
 #include "core/metrics/set_metrics.h"
+#include "core/metrics/suite.h"
 #include "core/sources/frame_source.h"
 #include "core/sources/image_file.h"
 #include "core/util/atomic_file.h"
@@ -20,6 +22,8 @@
 
 namespace lintel {
 namespace {
+
+namespace fs = std::filesystem;
 
 // Evaluation picture: labelled doors green, cabinet/fridge boxes grey, detections yellow when
 // they match a door and red when they do not.
@@ -182,15 +186,124 @@ int RunVideoEval(const CliOptions& o, const Config& config) {
   return set->problems.empty() ? kExitOk : kExitPartial;
 }
 
+// Stills (a stills labels file with its images folder): scored as video frames are.
+int RunStillsEval(const CliOptions& o, const Config& config) {
+  std::string error;
+  WorkControl control;
+  auto set = LoadStillsSet(o.stills_file, o.images_dir, o.frame_fit, control, &error);
+  if (!set) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  for (const std::string& p : set->problems) std::cerr << "lintel: " << p << "\n";
+  if (o.max_frames >= 0 && int(set->items.size()) > o.max_frames)
+    set->items.resize(size_t(o.max_frames));
+  EvalOutputs outputs;
+  if (!outputs.Open(o.out, o.save_dir, o.save_every)) return kExitCannotOpen;
+  InstallInterruptHandlers();
+  const EvalRules rules{o.min_iou, o.hard_negative_iou};
+  std::vector<ItemOutcome> outcomes;
+  std::vector<int> item_index;
+  Progress progress(int(set->items.size()), !o.quiet);
+  for (size_t i = 0; i < set->items.size() && !InterruptRequested(); ++i) {
+    const LabelledItem& item = set->items[i];
+    FrameResult result;
+    ItemOutcome outcome = EvaluateItem(item, config.detector, rules, &result);
+    outputs.Line(ItemLine(result, item.path, int(i), item, outcome));
+    if (outputs.WantsPicture(int(i))) {
+      // The upright image the labels are drawn on, at camera size.
+      const auto stills = LoadStillsLabels(o.stills_file, &error);
+      const cv::Mat stored = ReadImageFile(item.path, &error);
+      if (stills && !stored.empty()) {
+        const CameraFrame camera =
+            ToCameraFrame(UprightStill(stored, (*stills)[size_t(item.source_index)]), o.frame_fit);
+        outputs.Picture(fs::path(item.name).stem().string() + ".png",
+                        DrawVideoEval(camera.image, item, outcome));
+      }
+    }
+    outcomes.push_back(std::move(outcome));
+    item_index.push_back(int(i));
+    progress.Update(int(outcomes.size()));
+  }
+  progress.Finish(int(outcomes.size()));
+  if (InterruptRequested()) {
+    outputs.Abandon();
+    return kExitInterrupted;
+  }
+  const SetMetrics m = Summarise(std::move(outcomes), std::move(item_index));
+  std::printf("%s, images %s\n", o.stills_file.c_str(), o.images_dir.c_str());
+  const int code = ReportSet(o, config, m, "image");
+  std::printf(
+      "(doors: near and fully visible; match: IoU >= %.2f with a labelled door, one detection per "
+      "door, a match on a far or partial door counts neither way)\n",
+      o.min_iou);
+  if (!outputs.Finish()) return kExitCannotOpen;
+  if (code != kExitOk) return code;
+  return set->problems.empty() ? kExitOk : kExitPartial;
+}
+
+// A suite: one row per building, the worst building and the pooled figures.
+int RunSuiteEval(const CliOptions& o, const Config& config) {
+  std::string error;
+  const auto suite = LoadSuite(o.suite_file, &error);
+  if (!suite) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  if (!o.leave_out.empty()) {
+    const auto b = suite->Buildings();
+    if (std::find(b.begin(), b.end(), o.leave_out) == b.end()) {
+      std::string list;
+      for (const std::string& x : b) list += (list.empty() ? "" : ", ") + x;
+      std::cerr << "lintel: --leave-out " << o.leave_out << ": not a building of " << o.suite_file
+                << " (" << list << ")\n";
+      return kExitUsage;
+    }
+  }
+  const SuiteData data = LoadSuiteData(*suite, o.frame_fit, {});
+  for (const std::string& s : data.skipped) std::fprintf(stderr, "lintel: %s\n", s.c_str());
+  for (const std::string& p : data.problems) std::fprintf(stderr, "lintel: %s\n", p.c_str());
+  if (data.sets.empty()) {
+    std::cerr << "lintel: " << o.suite_file << ": no set could be loaded here\n";
+    return kExitCannotOpen;
+  }
+  const EvalRules rules{o.min_iou, o.hard_negative_iou};
+  std::vector<std::string> only;
+  if (!o.leave_out.empty()) only.push_back(o.leave_out);
+  const SuiteMetrics m = EvaluateSuite(data, config.detector, rules, only);
+  std::printf("%-16s %6s %6s %8s %9s %8s %10s\n", "building", "items", "doors", "recall",
+              "precision", "FP/item", "best F1");
+  auto row = [](const std::string& name, const SetMetrics& s) {
+    std::printf("%-16s %6d %6d %8.3f %9.3f %8.3f %10.3f\n", name.c_str(), s.items, s.doors,
+                s.Recall(), s.Precision(), s.FalsePositivesPerItem(), s.best.f1);
+  };
+  nlohmann::json summary = {{"suite", o.suite_file}, {"buildings", nlohmann::json::object()}};
+  for (const auto& [b, s] : m.buildings) {
+    row(b, s);
+    summary["buildings"][b] = MetricsJson(s);
+  }
+  if (m.buildings.size() > 1) row("pooled", m.pooled);
+  std::printf("worst building: %s by recall, %s by false positives per item\n",
+              m.worst_recall.c_str(), m.worst_false_positives.c_str());
+  for (const std::string& s : data.skipped) std::printf("%s\n", s.c_str());
+  summary["pooled"] = MetricsJson(m.pooled);
+  summary["worst_recall"] = m.worst_recall;
+  summary["worst_false_positives"] = m.worst_false_positives;
+  summary["skipped"] = data.skipped;
+  if (!o.summary_file.empty() && !WriteSummary(o.summary_file, summary)) return kExitCannotOpen;
+  return data.skipped.empty() ? kExitOk : kExitPartial;
+}
+
 }  // namespace
 
 int RunEval(const CliOptions& o, const Config& config) {
-  namespace fs = std::filesystem;
   std::string error;
   if (!o.summary_file.empty() && !CanWriteOutput(o.summary_file, &error)) {
     std::cerr << "lintel: --summary " << error << "; nothing was evaluated\n";
     return kExitCannotOpen;
   }
+  if (!o.suite_file.empty()) return RunSuiteEval(o, config);
+  if (!o.stills_file.empty()) return RunStillsEval(o, config);
   std::error_code labels_ec;
   if (o.images_dir.empty() && !o.labels_dir.empty() && fs::is_regular_file(o.labels_dir, labels_ec))
     return RunVideoEval(o, config);

@@ -64,10 +64,18 @@ std::optional<VideoFrameLabels> ReadLine(const json& j, std::string* why) {
     return std::nullopt;
   }
   f.frame = j["frame"].get<int>();
+  if (!ReadDoorLabels(j, kNearMinHeightPx, &f, why)) return std::nullopt;
+  return f;
+}
+
+}  // namespace
+
+bool ReadDoorLabels(const json& j, float near_min_height, VideoFrameLabels* out, std::string* why) {
+  VideoFrameLabels& f = *out;
   for (const char* list : {"doors", "distractors"})
     if (j.contains(list) && !j[list].is_array()) {
       *why = std::string("\"") + list + "\" must be a list";
-      return std::nullopt;
+      return false;
     }
   if (j.contains("doors"))
     for (size_t i = 0; i < j["doors"].size(); ++i) {
@@ -78,14 +86,14 @@ std::optional<VideoFrameLabels> ReadLine(const json& j, std::string* why) {
       if (!d.is_object() || !OnlyKeys(d, {"bbox", "visible", "near"}, &w) ||
           !ReadBox(d.value("bbox", json()), &door.box, &w)) {
         *why = at + (w.empty() ? "expected {\"bbox\", \"visible\", \"near\"}" : w);
-        return std::nullopt;
+        return false;
       }
       const std::string visible = d.value("visible", std::string("full"));
       const std::string near = d.value(
-          "near", door.box.height >= kNearMinHeightPx ? std::string("yes") : std::string("no"));
+          "near", door.box.height >= near_min_height ? std::string("yes") : std::string("no"));
       if ((visible != "full" && visible != "partial") || (near != "yes" && near != "no")) {
         *why = at + "\"visible\" is full or partial, \"near\" is yes or no";
-        return std::nullopt;
+        return false;
       }
       door.full = visible == "full";
       door.near = near == "yes";
@@ -101,20 +109,29 @@ std::optional<VideoFrameLabels> ReadLine(const json& j, std::string* why) {
           !d["type"].is_string() || d["type"].get<std::string>().empty()) {
         *why = "distractors[" + std::to_string(i) +
                "]: " + (w.empty() ? "expected {\"bbox\", \"type\": \"...\"}" : w);
-        return std::nullopt;
+        return false;
       }
       x.type = d["type"].get<std::string>();
       f.distractors.push_back(x);
     }
-  return f;
+  return true;
 }
 
-json BoxJson(const cv::Rect2f& r) {
+static json BoxJson(const cv::Rect2f& r) {
   return json::array({int(std::lround(r.x)), int(std::lround(r.y)),
                       int(std::lround(r.x + r.width - 1)), int(std::lround(r.y + r.height - 1))});
 }
 
-}  // namespace
+json DoorLabelsJson(const VideoFrameLabels& f) {
+  json doors = json::array(), distractors = json::array();
+  for (const VideoDoorLabel& d : f.doors)
+    doors.push_back({{"bbox", BoxJson(d.box)},
+                     {"visible", d.full ? "full" : "partial"},
+                     {"near", d.near ? "yes" : "no"}});
+  for (const VideoDistractor& d : f.distractors)
+    distractors.push_back({{"bbox", BoxJson(d.box)}, {"type", d.type}});
+  return {{"doors", doors}, {"distractors", distractors}};
+}
 
 std::optional<std::vector<VideoFrameLabels>> ParseVideoLabels(std::string_view text,
                                                               const std::string& origin,
@@ -155,14 +172,11 @@ std::optional<std::vector<VideoFrameLabels>> LoadVideoLabels(const std::string& 
 std::string VideoLabelsToJsonl(const std::vector<VideoFrameLabels>& labels) {
   std::string out;
   for (const VideoFrameLabels& f : labels) {
-    json doors = json::array(), distractors = json::array();
-    for (const VideoDoorLabel& d : f.doors)
-      doors.push_back({{"bbox", BoxJson(d.box)},
-                       {"visible", d.full ? "full" : "partial"},
-                       {"near", d.near ? "yes" : "no"}});
-    for (const VideoDistractor& d : f.distractors)
-      distractors.push_back({{"bbox", BoxJson(d.box)}, {"type", d.type}});
-    out += json{{"frame", f.frame}, {"doors", doors}, {"distractors", distractors}}.dump() + "\n";
+    const json boxes = DoorLabelsJson(f);
+    out +=
+        json{{"frame", f.frame}, {"doors", boxes["doors"]}, {"distractors", boxes["distractors"]}}
+            .dump() +
+        "\n";
   }
   return out;
 }

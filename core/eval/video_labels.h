@@ -7,6 +7,7 @@
 // other detection is a false positive, grouped by the distractor it overlaps.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -43,8 +44,17 @@ std::optional<std::vector<VideoFrameLabels>> LoadVideoLabels(const std::string& 
 // The file's text for `labels` (sorted by frame), as ParseVideoLabels reads it back.
 std::string VideoLabelsToJsonl(const std::vector<VideoFrameLabels>& labels);
 
-// "near" is proposed from the box's height, as the labels define it.
+// "near" is proposed from the box's height, as the labels define it: 150 px of a 480-row
+// frame, and the same share of any other image's height (stills).
 inline constexpr float kNearMinHeightPx = 150;
+inline constexpr float kNearMinHeightShare = kNearMinHeightPx / 480;
+
+// The "doors" and "distractors" of one labelled image (a video frame, a still) from `j`:
+// false with *why ("doors[2]: bbox ...") at the first bad one. A door's "near" defaults to a
+// box at least near_min_height px tall.
+bool ReadDoorLabels(const nlohmann::json& j, float near_min_height, VideoFrameLabels* out,
+                    std::string* why);
+nlohmann::json DoorLabelsJson(const VideoFrameLabels& f);  // {"doors": [...], "distractors": [...]}
 
 struct VideoFrameScore {
   int required = 0;                 // near, fully visible doors in the frame

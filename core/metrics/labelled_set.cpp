@@ -6,6 +6,7 @@
 
 #include "core/detect/preprocess.h"
 #include "core/eval/sim_eval.h"
+#include "core/eval/stills_labels.h"
 #include "core/sources/image_file.h"
 #include "core/sources/sim_source.h"
 
@@ -25,12 +26,12 @@ std::string LabelledSet::Description() const {
   }
   std::string name = kind == Kind::kSim ? source : fs::path(source).filename().string();
   if (name.empty()) name = source;
-  const bool frames = kind != Kind::kImages;
+  const bool frames = kind == Kind::kSim || kind == Kind::kVideo;
   return name + ": " + std::to_string(items.size()) + (frames ? " frames, " : " images, ") +
          std::to_string(doors) +
-         (kind == Kind::kSim     ? " doorways to find"
-          : kind == Kind::kVideo ? " near, fully visible doors"
-                                 : " doors");
+         (kind == Kind::kSim                              ? " doorways to find"
+          : kind == Kind::kVideo || kind == Kind::kStills ? " near, fully visible doors"
+                                                          : " doors");
 }
 
 std::optional<LabelledItem> LoadImageItem(const std::string& image_path,
@@ -180,6 +181,49 @@ std::optional<LabelledSet> LoadVideoSet(const std::string& source_spec,
                            " is past the end of " + source_spec + " (skipped)");
   if (set.items.empty()) {
     *error = source_spec + ": none of the labelled frames could be read";
+    return std::nullopt;
+  }
+  return set;
+}
+
+std::optional<LabelledSet> LoadStillsSet(const std::string& labels_file,
+                                         const std::string& images_dir, FrameFit fit,
+                                         const WorkControl& control, std::string* error) {
+  auto stills = LoadStillsLabels(labels_file, error);
+  if (!stills) return std::nullopt;
+  LabelledSet set;
+  set.kind = LabelledSet::Kind::kStills;
+  set.source = images_dir;
+  set.labels_dir = labels_file;
+  set.fit = fit;
+  for (size_t i = 0; i < stills->size(); ++i) {
+    if (control.Cancelled()) {
+      *error = "cancelled";
+      return std::nullopt;
+    }
+    StillLabels& s = (*stills)[i];
+    const std::string path = (fs::path(images_dir) / s.image).string();
+    std::string why;
+    const cv::Mat stored = ReadImageFile(path, &why);
+    if (stored.empty()) {
+      set.problems.push_back(why + " (skipped)");
+      continue;
+    }
+    const CameraFrame camera = ToCameraFrame(UprightStill(stored, s), fit);
+    LabelledItem item;
+    item.name = s.image;
+    item.path = path;
+    item.source_index = int(i);
+    item.working = Preprocess(camera.image);
+    item.frame_size = camera.image.size();
+    item.scale = {camera.to_source_x, camera.to_source_y};
+    item.video = std::move(s.labels);
+    set.items.push_back(std::move(item));
+    if (control.progress) control.progress(int(i + 1), int(stills->size()));
+  }
+  if (set.items.empty()) {
+    *error = labels_file + ": none of its images could be read from " + images_dir +
+             (set.problems.empty() ? std::string() : " (first: " + set.problems[0] + ")");
     return std::nullopt;
   }
   return set;

@@ -32,10 +32,10 @@ struct LabelledItem {
 };
 
 struct LabelledSet {
-  enum class Kind { kImages, kSim, kVideo };
+  enum class Kind { kImages, kSim, kVideo, kStills };
   Kind kind = Kind::kImages;
   std::string source;      // what the GUI opens to show the items: the image folder or sim:SCENE
-  std::string labels_dir;  // images: the YOLO folder; video: the labels file
+  std::string labels_dir;  // images: the YOLO folder; video and stills: the labels file
   FrameFit fit = FrameFit::kFit;
   std::vector<LabelledItem> items;
   std::vector<std::string> problems;  // items skipped, each "file: why"
@@ -69,6 +69,13 @@ std::optional<LabelledSet> LoadSimSet(const std::string& spec, const SourceOptio
 std::optional<LabelledSet> LoadVideoSet(const std::string& source, const std::string& labels_file,
                                         FrameFit fit, int first, int last,
                                         const WorkControl& control, std::string* error);
+
+// The labelled images of a stills labels file (core/eval/stills_labels.h), their files in
+// `images_dir`, each made upright as its line says. An image that cannot be read is skipped
+// and named in problems; nullopt with *error for a bad labels file or no image at all.
+std::optional<LabelledSet> LoadStillsSet(const std::string& labels_file,
+                                         const std::string& images_dir, FrameFit fit,
+                                         const WorkControl& control, std::string* error);
 
 // One labelled image as the set holds it (shared by eval, which streams them one by one).
 std::optional<LabelledItem> LoadImageItem(const std::string& image_path,

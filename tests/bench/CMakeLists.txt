@@ -21,3 +21,8 @@ target_link_libraries(lintel_metrics_bench PRIVATE lintel_tune benchmark::benchm
 target_compile_definitions(lintel_metrics_bench PRIVATE
   LINTEL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 lintel_set_common(lintel_metrics_bench)
+
+# A measurement, not a benchmark: where each building's doors are lost, stage by stage.
+add_executable(lintel_candidate_recall candidate_recall.cc)
+target_link_libraries(lintel_candidate_recall PRIVATE lintel_core)
+lintel_set_common(lintel_candidate_recall)
