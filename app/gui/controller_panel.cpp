@@ -190,7 +190,12 @@ void ControllerPanel::Refresh() {
     laser_->setChecked(c.laser_commanded());
     laser_->setText(c.laser_commanded() ? "Laser off" : "Laser on");
   }
-  laser_->setEnabled(up);
+  // The controller refuses laser-on until it has confirmed its lease (its own watchdog), so
+  // the button waits for that too; switching off is always allowed.
+  laser_->setEnabled(c.laser_commanded() || (up && c.lease_confirmed()));
+  laser_->setToolTip(up && !c.lease_confirmed()
+                         ? "Waiting for the controller to confirm its laser lease"
+                         : "The laser switches itself off after the configured maximum on-time");
   laser_time_->setRange(0, int(max_on * 1000));
   laser_time_->setValue(int(left * 1000));
   laser_time_->setFormat(
