@@ -58,6 +58,7 @@ int Headless(const lintel::CliOptions& options) {
   }
   if (options.command == "eval") return lintel::RunEval(options, *config);
   if (options.command == "tune") return lintel::RunTune(options, *config);
+  if (options.command == "train") return lintel::RunTrain(options, *config);
   if (options.command == "sheet") return lintel::RunSheet(options, *config);
   if (options.command == "check") return lintel::RunCheck(options, *config);
   if (options.command == "calibrate") return lintel::RunCalibrate(options, *config);

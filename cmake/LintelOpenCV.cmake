@@ -2,7 +2,7 @@
 # which depends on every module, highgui among them and with it Qt 5 Widgets. The chair's
 # headless build (scripts/install-deps.sh --headless) installs only the modules' own -dev
 # packages; there the imported targets are made here from their headers and libraries.
-set(LINTEL_OPENCV_MODULES core imgproc imgcodecs videoio video)
+set(LINTEL_OPENCV_MODULES core imgproc imgcodecs videoio video ml)
 find_package(OpenCV 4.6 QUIET COMPONENTS ${LINTEL_OPENCV_MODULES})
 if(NOT OpenCV_FOUND)
   find_path(LINTEL_OPENCV_INCLUDE_DIR opencv2/core/version.hpp PATH_SUFFIXES opencv4)

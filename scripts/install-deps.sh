@@ -8,7 +8,7 @@ set -euo pipefail
 headless=(
   build-essential cmake ninja-build pkg-config git
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
-  libopencv-video-dev nlohmann-json3-dev libeigen3-dev libceres-dev libcli11-dev
+  libopencv-video-dev libopencv-ml-dev nlohmann-json3-dev libeigen3-dev libceres-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 packages=("${headless[@]}")

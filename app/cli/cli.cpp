@@ -16,7 +16,7 @@ namespace lintel {
 namespace {
 
 // The headless commands; `run` is the default, `gui` (the bench) is implied without --no-gui.
-const char* const kCommands[] = {"run",   "eval",      "tune",   "sheet",
+const char* const kCommands[] = {"run",   "eval",      "tune",   "train", "sheet",
                                  "check", "calibrate", "verify", "loop"};
 
 template <typename T>
@@ -116,6 +116,7 @@ class Parser {
     Run();
     Eval();
     Tune();
+    Train();
     Sheet();
     Check();
     Calibrate();
@@ -421,6 +422,47 @@ class Parser {
         ->type_name("A,B,...");
     t->add_option("--report-dir", o_.report_dir, "where the results go (default ./tune)")
         ->type_name("DIR");
+    Split(t);
+  }
+
+  // Judging on items the search or the training never saw: the first part of a building's
+  // frames tunes, the rest judges (a user's own building), before and after.
+  void Split(CLI::App* a) {
+    a->add_option("--split", o_.split,
+                  "use the first F of each building's labelled items, judge on the rest "
+                  "(before and after)")
+        ->type_name("F")
+        ->check(Within(0.05, 0.95, "a fraction"));
+    a->add_option("--building", o_.own_building,
+                  "(--suite with --split) split only this building; the others are all used")
+        ->type_name("BUILDING");
+  }
+
+  void Train() {
+    CLI::App* t = Sub("train",
+                      "train the candidate scorer (boosted trees over every jamb pair's "
+                      "measurements) on a labelled set; writes a config that carries it");
+    Labels(t);
+    Iou(t);
+    MaxFrames(t);
+    t->add_option("--stride", o_.tune_stride, "every N-th frame of a sim: scene")
+        ->type_name("N")
+        ->check(Within(1, 100000, "frames"));
+    t->add_option("--trees", o_.train_trees, "boosting rounds (default 100)")
+        ->type_name("N")
+        ->check(Within(1, 2000, "trees"));
+    t->add_option("--depth", o_.train_depth, "depth of each tree (default 3)")
+        ->type_name("D")
+        ->check(Within(1, 8, "levels"));
+    t->add_option_function<unsigned>(
+         "--seed", [this](unsigned v) { o_.tune_seed = v; },
+         "random seed of the background sample (default 1)")
+        ->type_name("N")
+        ->check(Within<unsigned>(1, 4000000000u, "a seed"));
+    t->add_option("--report-dir", o_.report_dir,
+                  "where the model, its config and the report go (default ./train)")
+        ->type_name("DIR");
+    Split(t);
   }
 
   void Sheet() {
@@ -617,11 +659,22 @@ std::optional<CliOptions> ParseCli(int argc, char** argv, std::string* error) {
     *error = "--leave-out names a building of a --suite";
     return std::nullopt;
   }
-  if (o.command == "tune" && !exits_early && !sim_eval &&
-      (o.images_dir.empty() || o.labels_dir.empty())) {
-    *error = "tune needs --images DIR and --labels DIR, or --source sim:SCENE";
+  if ((o.command == "tune" || o.command == "train") && !exits_early && !sim_eval && !video_eval &&
+      !suite_or_stills && (o.images_dir.empty() || o.labels_dir.empty())) {
+    *error = o.command +
+             " needs --images DIR and --labels DIR, --source VIDEO and --labels FILE.jsonl, "
+             "--stills FILE and --images DIR, --suite FILE, or --source sim:SCENE";
     return std::nullopt;
   }
+  if (!o.own_building.empty() && (o.suite_file.empty() || o.split <= 0)) {
+    *error = "--building names the building of a --suite that --split splits";
+    return std::nullopt;
+  }
+  if (o.split > 0 && !o.leave_out.empty()) {
+    *error = "--split and --leave-out are two ways to judge: choose one";
+    return std::nullopt;
+  }
+  if (o.command == "train" && o.report_dir == "tune") o.report_dir = "train";
   if (o.command == "check" && !exits_early && o.bookmarks_file.empty()) {
     *error = "check needs --bookmarks FILE";
     return std::nullopt;

@@ -101,7 +101,13 @@ struct CliOptions {
   bool tune_threshold = false;         // --tune-threshold
   int tune_stride = 1;                 // --stride N: every N-th frame of a sim: scene
   std::vector<std::string> tune_keys;  // --tune-keys a,b,c (default: what the methods use)
-  std::string report_dir = "tune";     // --report-dir DIR
+  std::string report_dir = "tune";     // --report-dir DIR ("train" for train)
+  // tune and train: judge on items never searched or trained on
+  double split = 0;          // --split F: the first F of each building's items train
+  std::string own_building;  // --building B: (--suite, --split) only B is split, the rest train
+  // train
+  int train_trees = 100;  // --trees N: boosting rounds
+  int train_depth = 3;    // --depth D: of each tree
 };
 
 // Parses argv; nullopt with *error set on a bad command line.

@@ -22,6 +22,8 @@ bool WriteSummary(const std::string& path, const nlohmann::json& summary);
 // `tune`: parameter search with k-fold cross-validation on labelled images or a sim: scene;
 // writes the tuned config, a report and a plot of the search into --report-dir.
 int RunTune(const CliOptions& options, const Config& config);
+// `train`: the candidate scorer on a labelled set (train_command.cpp).
+int RunTrain(const CliOptions& options, const Config& config);
 
 // Scores the detector on a sim: source against its ground truth, per trap type.
 int RunSimEval(const CliOptions& options, const Config& config);

@@ -1,5 +1,6 @@
-// `lintel --no-gui tune`: CMA-ES parameter search with k-fold cross-validation, on YOLO
-// images (--images, --labels) or a sim: scene (--source sim:SCENE).
+// `lintel --no-gui tune`: CMA-ES parameter search with k-fold cross-validation (folds by
+// building on a suite) on any labelled set; with --split or --leave-out, judged before and
+// after on items the search never saw.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -7,6 +8,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
+#include "app/cli/labelled_input.h"
 #include "app/cli/progress.h"
 #include "core/params/param_table.h"
 #include "core/tune/tune_report.h"
@@ -36,27 +38,19 @@ int RunTune(const CliOptions& o, const Config& config) {
     }
   }
   std::string error;
-  std::optional<LabelledSet> set;
-  {
-    Progress loading(0, !o.quiet, o.images_dir.empty() ? "frames loaded" : "images loaded");
-    WorkControl control;
-    control.progress = [&](int done, int) { loading.Update(done); };
-    std::error_code ec;
-    if (o.images_dir.empty() && !o.labels_dir.empty() &&
-        std::filesystem::is_regular_file(o.labels_dir, ec))
-      set = LoadVideoSet(o.source, o.labels_dir, o.frame_fit, o.frames_first, o.frames_last,
-                         control, &error);
-    else if (o.images_dir.empty())
-      set = LoadSimSet(o.source, o.sim, o.max_frames, o.tune_stride, control, &error);
-    else
-      set = LoadImageSet(o.images_dir, o.labels_dir, o.frame_fit, control, &error);
-  }
-  if (!set) {
+  const std::optional<LabelledSet> all = LoadLabelledInput(o, &error);
+  const auto chosen = all ? ChooseItems(o, *all, &error) : std::nullopt;
+  if (!all || !chosen) {
     std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;
   }
+  // With --split or --leave-out the search sees only the items it may use.
+  const std::optional<LabelledSet> set = chosen->judge.empty() ? all : SubSet(*all, chosen->train);
   for (const std::string& p : set->problems) std::cerr << "lintel: " << p << "\n";
-  const int searches = (t.folds >= 2 ? t.folds : 0) + 1;
+  const int searches = (set->groups.size() >= 2 ? int(set->groups.size())
+                        : t.folds >= 2          ? t.folds
+                                                : 0) +
+                       1;
   std::fprintf(stderr, "lintel: tuning on %s; %d searches of %d evaluations\n",
                set->Description().c_str(), searches, t.evaluations);
   Progress progress(searches * t.evaluations, !o.quiet, "evaluations");
@@ -84,7 +78,9 @@ int RunTune(const CliOptions& o, const Config& config) {
   fs::create_directories(dir, ec);
   Config tuned = config;
   tuned.detector = r.tuned;
-  const std::string report = tune::ReportMarkdown(r, config.detector, set->Description(), t);
+  std::string report = tune::ReportMarkdown(r, config.detector, set->Description(), t);
+  if (!chosen->judge.empty())
+    report += JudgedTable(*all, chosen->judge, config.detector, r.tuned, t.rules);
   nlohmann::json history = nlohmann::json::array();
   for (const tune::Evaluation& e : r.history) {
     history.push_back({{"search", e.search},

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/detect/door_model.h"
 #include "core/params/param_table.h"
 #include "core/util/angles.h"
 #include "core/util/atomic_file.h"
@@ -142,7 +143,7 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
   }
   for (const auto& [key, value] : root.items()) {
     if (key == "lintel_config_version" || key == "preset" || key == "params" ||
-        key == "calibration" || key == "devices" || key == "glove_patterns")
+        key == "calibration" || key == "devices" || key == "glove_patterns" || key == "door_model")
       continue;
     problem(key, "unknown key" + (key == "param" ? std::string(" (did you mean 'params'?)") : ""));
   }
@@ -178,6 +179,15 @@ ConfigLoad ParseConfig(const std::string& text, const std::string& origin, const
         }
       }
     }
+  }
+  if (root.contains("door_model")) {
+    // The trained candidate scorer, carried inside the config so the chair gets one file.
+    std::string error;
+    auto m = DoorModel::FromJsonValue(root["door_model"], &error);
+    if (!m)
+      problem("door_model", error);
+    else
+      config.detector.score.model = std::make_shared<const DoorModel>(std::move(*m));
   }
   if (root.contains("calibration")) {
     std::string error;
@@ -234,6 +244,7 @@ std::string ConfigToJson(const Config& config) {
   }
   json root = {{"lintel_config_version", kConfigVersion}, {"params", params}};
   if (config.calibration) root["calibration"] = CalibrationToJson(*config.calibration);
+  if (config.detector.score.model) root["door_model"] = config.detector.score.model->ToJsonValue();
   root["devices"] = devices::DevicesToJson(config.devices);
   if (!config.glove_patterns.empty())
     root["glove_patterns"] = devices::GlovePatternsToJson(config.glove_patterns);

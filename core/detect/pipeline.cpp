@@ -10,10 +10,13 @@
 #include "core/detect/chain_segments.h"
 #include "core/detect/collinear_merge.h"
 #include "core/detect/coverage_match.h"
+#include "core/detect/door_features.h"
+#include "core/detect/door_model.h"
 #include "core/detect/edges.h"
 #include "core/detect/leaf_match.h"
 #include "core/detect/preprocess.h"
 #include "core/detect/thesis_stages.h"
+#include "core/detect/vanishing_point.h"
 
 namespace lintel {
 namespace {
@@ -94,7 +97,57 @@ void AddLeaves(FrameResult& r, const DetectorParams& p) {
   }
 }
 
+// The trained scorer's way: every plausible jamb pair, measured and scored by the model, the
+// overlapping ones suppressed (the best kept), the unlikely ones dropped.
+void ScoreByModel(FrameResult& r, const DetectorParams& p) {
+  const DoorModel& model = *p.score.model;
+  MeasuredCandidates c = ModelCandidates(r, p);
+  DoorCandidates scored;
+  for (size_t i = 0; i < c.doors.size(); ++i) {
+    const float s = model.Score(c.features[i]);
+    if (s < model.threshold || s < p.score.min) continue;
+    c.doors[i].score = s;
+    scored.push_back(c.doors[i]);
+  }
+  r.doors = SuppressModelOverlaps(std::move(scored));
+}
+
 }  // namespace
+
+MeasuredCandidates ModelCandidates(const FrameResult& r, const DetectorParams& p) {
+  const auto vp = FindVanishingPoint(r.merged_horizontal, r.working.size());
+  return MeasureCandidates(r.working, r.vertical_edges, r.horizontal_edges, r.merged_vertical,
+                           r.merged_horizontal, vp ? vp->point.y : -1,
+                           ModelPairOptions(p, r.working.rows));
+}
+
+PairOptions ModelPairOptions(const DetectorParams& p, int rows) {
+  PairOptions o;
+  o.min_height = ScaledPx(p.geometry, 30, rows);
+  o.min_width = ScaledPx(p.geometry, 4, rows);
+  return o;
+}
+
+DoorCandidates SuppressModelOverlaps(DoorCandidates doors) {
+  std::stable_sort(doors.begin(), doors.end(), [](const DoorCandidate& a, const DoorCandidate& b) {
+    return a.score > b.score;
+  });
+  DoorCandidates kept;
+  for (const DoorCandidate& d : doors) {
+    bool covered = false;
+    for (const DoorCandidate& k : kept) {
+      const float inter = (d.bbox & k.bbox).area();
+      // The same doorway twice (its leaf and its casing, or half of it): overlapping, or
+      // mostly inside the better one.
+      if (IoU(d.bbox, k.bbox) > 0.3f || inter > 0.7f * std::min(d.bbox.area(), k.bbox.area())) {
+        covered = true;
+        break;
+      }
+    }
+    if (!covered) kept.push_back(d);
+  }
+  return kept;
+}
 
 FrameResult DetectInWorking(const cv::Mat& working, cv::Size frame_size, const DetectorParams& p,
                             double preprocess_ms) {
@@ -174,9 +227,10 @@ FrameResult DetectInWorking(const cv::Mat& working, cv::Size frame_size, const D
       r.horizontal_rows = r.lowest_top + ipx(p.horizontal.roi_margin) + 1;
     }
     r.horizontal_rows = std::clamp(r.horizontal_rows, 0, rows);
-    // One row beyond the search region so non-maximum suppression sees its neighbours.
+    // One row beyond the search region so non-maximum suppression sees its neighbours; the
+    // trained scorer also reads the floor line, so it takes the whole frame.
     r.horizontal_edges = HorizontalEdges(r.working, need_gradients ? &gradients : nullptr,
-                                         p.horizontal, r.horizontal_rows + 1);
+                                         p.horizontal, p.score.model ? -1 : r.horizontal_rows + 1);
     timer.Lap("horizontal_edges");
 
     if (p.horizontal.extractor == Extractor::kHough) {
@@ -200,6 +254,11 @@ FrameResult DetectInWorking(const cv::Mat& working, cv::Size frame_size, const D
             : MergeHorizontalCollinear(r.raw_horizontal, px(p.hmerge.hgap), px(p.hmerge.vgap));
     timer.Lap("horizontal_merge");
 
+    if (p.score.model) {
+      ScoreByModel(r, p);
+      timer.Lap("match");
+      return r;
+    }
     if (p.match.method == MatchMethod::kThesis) {
       r.doors = ThesisMatch(r.merged_vertical, r.merged_horizontal, px(p.match.corner_distance),
                             px(p.match.min_jamb_separation));

@@ -37,6 +37,16 @@ FrameResult DetectDoorways(const cv::Mat& frame, const DetectorParams& params);
 FrameResult DetectInWorking(const cv::Mat& working, cv::Size frame_size,
                             const DetectorParams& params, double preprocess_ms = 0);
 
+// The trained scorer's candidate gates at `rows` working rows, and its suppression of a
+// doorway found twice (shared with its training, core/tune/door_model_train.h).
+struct PairOptions;
+struct MeasuredCandidates;
+PairOptions ModelPairOptions(const DetectorParams& params, int rows);
+DoorCandidates SuppressModelOverlaps(DoorCandidates doors);
+// The trained scorer's candidates of a result the pipeline made with a model set (any model:
+// MeasureOnlyModel() for training), with their measurements.
+MeasuredCandidates ModelCandidates(const FrameResult& result, const DetectorParams& params);
+
 // The stage names, in order, as they appear in FrameResult::timings.
 const std::vector<const char*>& StageNames();
 

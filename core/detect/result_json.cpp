@@ -58,7 +58,9 @@ nlohmann::json FrameResultJson(const FrameResult& r, const std::string& source, 
          {"lintel", SegmentJson(d.lintel, kx, ky)},
          {"score", Round2(d.score)},
          {"score_parts", ScorePartsJson(d.parts)},
-         {"cue", d.cue == DoorCandidate::Cue::kLeaf ? "leaf" : "lintel"}});
+         {"cue", d.cue == DoorCandidate::Cue::kLeaf   ? "leaf"
+                 : d.cue == DoorCandidate::Cue::kPair ? "pair"
+                                                      : "lintel"}});
   }
   nlohmann::json timings = nlohmann::json::object();
   for (const StageTime& t : r.timings) timings[t.stage] = std::round(t.ms * 1000.0) / 1000.0;

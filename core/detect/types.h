@@ -39,7 +39,7 @@ struct DoorCandidate {
   ScoreParts parts;
   // Which cue proposed it: jambs joined by a lintel edge, or a dark leaf between two jambs
   // (leaf_match.h). Shown to the user so a false doorway can be traced to its cue.
-  enum class Cue { kLintel, kLeaf } cue = Cue::kLintel;
+  enum class Cue { kLintel, kLeaf, kPair } cue = Cue::kLintel;
 };
 using DoorCandidates = std::vector<DoorCandidate>;
 

@@ -1,6 +1,8 @@
 // Loading labelled images and sim frames into memory.
 #include "core/metrics/labelled_set.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
@@ -23,6 +25,13 @@ std::string LabelledSet::Description() const {
     } else {
       for (const LabelBox& l : item.labels) doors += l.cls == 0;
     }
+  }
+  if (groups.size() >= 2) {
+    std::string names;
+    for (const std::string& g : groups) names += (names.empty() ? "" : ", ") + g;
+    return std::to_string(groups.size()) + " buildings (" + names +
+           "): " + std::to_string(items.size()) + " images, " + std::to_string(doors) +
+           " near, fully visible doors";
   }
   std::string name = kind == Kind::kSim ? source : fs::path(source).filename().string();
   if (name.empty()) name = source;
@@ -236,6 +245,33 @@ std::string GuessLabelsDir(const std::string& images_dir) {
   std::error_code ec;
   if (fs::is_directory(beside, ec)) return beside.string();
   return images_dir;
+}
+
+ItemSplit SplitItems(const LabelledSet& set, double fraction, int only_group) {
+  const size_t groups = std::max<size_t>(1, set.groups.size());
+  std::vector<std::vector<int>> of_group(groups);
+  for (size_t i = 0; i < set.items.size(); ++i)
+    of_group[size_t(std::clamp(set.items[i].group, 0, int(groups) - 1))].push_back(int(i));
+  ItemSplit split;
+  for (size_t g = 0; g < groups; ++g) {
+    const std::vector<int>& mine = of_group[g];
+    const bool split_this = only_group < 0 || int(g) == only_group;
+    const size_t first =
+        split_this ? std::max<size_t>(1, size_t(std::lround(fraction * double(mine.size()))))
+                   : mine.size();
+    for (size_t k = 0; k < mine.size(); ++k)
+      (k < first ? split.train : split.judge).push_back(mine[k]);
+  }
+  std::sort(split.train.begin(), split.train.end());
+  std::sort(split.judge.begin(), split.judge.end());
+  return split;
+}
+
+LabelledSet SubSet(const LabelledSet& set, const std::vector<int>& items) {
+  LabelledSet out = set;
+  out.items.clear();
+  for (int i : items) out.items.push_back(set.items[size_t(i)]);
+  return out;
 }
 
 }  // namespace lintel

@@ -29,6 +29,7 @@ struct LabelledItem {
   std::vector<LabelBox> labels;           // image sets
   std::optional<sim::FrameTruth> truth;   // sim sets
   std::optional<VideoFrameLabels> video;  // video sets (labels in source px)
+  int group = 0;                          // its building, in a set made from a suite
 };
 
 struct LabelledSet {
@@ -39,8 +40,23 @@ struct LabelledSet {
   FrameFit fit = FrameFit::kFit;
   std::vector<LabelledItem> items;
   std::vector<std::string> problems;  // items skipped, each "file: why"
-  std::string Description() const;    // "doors/images: 133 images, 105 doors"
+  // The buildings of a set made from a suite (LabelledItem::group indexes them); empty for a
+  // set of one source.
+  std::vector<std::string> groups;
+  std::vector<Kind> group_kinds;    // each group's own kind (its frames may be a video's)
+  std::string Description() const;  // "doors/images: 133 images, 105 doors"
 };
+
+// A set split for "tune on part of a building, judge on the rest": of each group (or of the
+// one set), the first `fraction` of its items in the set's order (a video's frames in time,
+// a stills file's lines) train and the rest judge; a group of one item trains. With
+// `only_group` >= 0 only that group is split and every item of the others trains.
+struct ItemSplit {
+  std::vector<int> train, judge;  // item indices, ascending
+};
+ItemSplit SplitItems(const LabelledSet& set, double fraction, int only_group = -1);
+// A copy of the set holding only `items` (images are shared, not copied), groups kept.
+LabelledSet SubSet(const LabelledSet& set, const std::vector<int>& items);
 
 // Progress (items done, total) and cancellation for the slow operations. The callback may
 // be called from worker threads.

@@ -174,6 +174,22 @@ SetMetrics EvaluateSet(const LabelledSet& set, const DetectorParams& params, con
   return m;
 }
 
+std::vector<SetMetrics> GroupMetrics(const LabelledSet& set, const SetMetrics& m) {
+  const size_t groups = std::max<size_t>(1, set.groups.size());
+  std::vector<std::vector<ItemOutcome>> outcomes(groups);
+  std::vector<std::vector<int>> index(groups);
+  for (size_t i = 0; i < m.outcomes.size(); ++i) {
+    const int item = m.item_index[i];
+    const size_t g = std::min(groups - 1, size_t(std::max(0, set.items[size_t(item)].group)));
+    outcomes[g].push_back(m.outcomes[i]);
+    index[g].push_back(item);
+  }
+  std::vector<SetMetrics> out;
+  for (size_t g = 0; g < groups; ++g)
+    out.push_back(Summarise(std::move(outcomes[g]), std::move(index[g])));
+  return out;
+}
+
 nlohmann::json MetricsJson(const SetMetrics& m) {
   nlohmann::json curve = nlohmann::json::array();
   for (const PrPoint& p : m.curve) curve.push_back({p.threshold, p.recall, p.precision});

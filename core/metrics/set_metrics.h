@@ -70,6 +70,10 @@ SetMetrics Summarise(std::vector<ItemOutcome> outcomes, std::vector<int> item_in
 SetMetrics EvaluateSet(const LabelledSet& set, const DetectorParams& params, const EvalRules& rules,
                        const std::vector<int>* subset = nullptr, const WorkControl& control = {});
 
+// The metrics of each group (building) of a set made from a suite, from those of the whole
+// set; one entry per group, in the set's order.
+std::vector<SetMetrics> GroupMetrics(const LabelledSet& set, const SetMetrics& metrics);
+
 // {"items", "doors", "detections", "true_positives", "false_positives", "hard_negative_hits",
 //  "optional_matches", "recall", "precision", "f1", "false_positives_per_item",
 //  "best": {"threshold", "recall", "precision", "f1"}, "curve": [[threshold, recall,

@@ -92,7 +92,7 @@ std::optional<Suite> LoadSuite(const std::string& path, std::string* error) {
     for (const auto& item : j.items())
       if (item.key() != "building" && item.key() != "video" && item.key() != "images" &&
           item.key() != "stills" && item.key() != "yolo" && item.key() != "labels" &&
-          item.key() != "frames")
+          item.key() != "frames" && item.key() != "every")
         return fail(at + "unknown key \"" + item.key() + "\"");
     SuiteSet s;
     if (!j.contains("building") || !j["building"].is_string() ||
@@ -131,6 +131,11 @@ std::optional<Suite> LoadSuite(const std::string& path, std::string* error) {
       return fail(at +
                   "a set is a \"video\" with \"labels\", \"stills\" with \"images\", or "
                   "\"images\" with \"yolo\" labels");
+    }
+    if (j.contains("every")) {
+      const auto every = JsonInt(j["every"], 1, 1000);
+      if (!every) return fail(at + "\"every\" is a whole number from 1 (every N-th image)");
+      s.every = int(*every);
     }
     if (!source || !labels)
       return fail(at + (why.empty()
@@ -206,10 +211,36 @@ SuiteData LoadSuiteData(const Suite& suite, FrameFit fit, const WorkControl& con
     }
     if (s.kind == SuiteSet::Kind::kImages)
       for (LabelledItem& item : set->items) YoloToDoorLabels(&item);
+    if (s.every > 1) {
+      std::vector<LabelledItem> kept;
+      for (size_t i = 0; i < set->items.size(); i += size_t(s.every))
+        kept.push_back(std::move(set->items[i]));
+      set->items = std::move(kept);
+    }
     for (const std::string& p : set->problems) data.problems.push_back(s.building + ": " + p);
     data.sets.push_back({s.building, std::move(*set)});
   }
   return data;
+}
+
+LabelledSet MergeSuite(const SuiteData& data) {
+  LabelledSet out;
+  out.kind = LabelledSet::Kind::kStills;
+  out.groups = data.Buildings();
+  out.group_kinds.assign(out.groups.size(), LabelledSet::Kind::kStills);
+  for (const SuiteData::Set& s : data.sets) {
+    const int group =
+        int(std::find(out.groups.begin(), out.groups.end(), s.building) - out.groups.begin());
+    out.group_kinds[size_t(group)] = s.set.kind;
+    for (LabelledItem item : s.set.items) {
+      item.group = group;
+      item.name = s.building + ": " + item.name;
+      out.items.push_back(std::move(item));
+    }
+    if (out.source.empty()) out.source = s.set.source;
+  }
+  out.problems = data.problems;
+  return out;
 }
 
 SuiteMetrics EvaluateSuite(const SuiteData& data, const DetectorParams& params,

@@ -9,7 +9,7 @@
 //      {"building": "DoorDetect", "images": "${LINTEL_SHARED_DATA}/doors/images",
 //       "yolo": "${LINTEL_SHARED_DATA}/doors/labels"},
 //      {"building": "UC Santa Cruz", "stills": "ucsc.stills.jsonl",
-//       "images": "${LINTEL_BUILDINGS}/ucsc"}]}
+//       "images": "${LINTEL_BUILDINGS}/ucsc", "every": 1}]}
 //
 // ${NAME} is the environment's NAME, else the suite's default for it; a relative path is
 // relative to the suite file. Every kind is scored alike: near (at least 150 of 480 rows of
@@ -36,6 +36,7 @@ struct SuiteSet {
   std::string source;        // the video, or the images folder
   std::string labels;        // video or stills labels file, or the YOLO folder
   int first = 0, last = -1;  // video frames scored
+  int every = 1;             // every N-th image only (a large photo collection, for speed)
 };
 
 struct Suite {
@@ -62,6 +63,10 @@ struct SuiteData {
 };
 
 SuiteData LoadSuiteData(const Suite& suite, FrameFit fit, const WorkControl& control);
+
+// One set of every item, each item's group its building (LabelledSet::groups): what the tuner
+// and the metrics panel take, scored building by building.
+LabelledSet MergeSuite(const SuiteData& data);
 
 // Per building, worst and pooled.
 struct SuiteMetrics {

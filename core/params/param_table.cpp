@@ -411,6 +411,12 @@ std::vector<std::string> Validate(const DetectorParams& params) {
   if (params.match.min_aspect > params.match.max_aspect) {
     problems.push_back("match.min_aspect: must not exceed match.max_aspect");
   }
+  if (params.leaf.min_aspect > params.leaf.max_aspect) {
+    problems.push_back("leaf.min_aspect: must not exceed leaf.max_aspect");
+  }
+  if (params.leaf.min_width > params.leaf.max_width) {
+    problems.push_back("leaf.min_width: must not exceed leaf.max_width");
+  }
   return problems;
 }
 

@@ -2,6 +2,7 @@
 // table in param_table.h declares every field once (key, range, unit, help, thesis value).
 #pragma once
 
+#include <memory>
 #include <string>
 
 namespace lintel {
@@ -95,8 +96,14 @@ struct LeafParams {
 
 // The candidate score: a weighted mean of its evidence (ScoreParts), so detections can be
 // ranked and one threshold trades recall for precision. Weights are relative.
+struct DoorModel;  // core/detect/door_model.h
+
 struct ScoreParams {
   double min = 0;  // candidates scoring below this are dropped, [0, 1]
+  // A trained scorer (a config's "model" file): when set, the candidates are every plausible
+  // jamb pair, scored by it (its own threshold drops the unlikely ones before score.min does);
+  // the hand-weighted parts below then only describe each candidate. Not a slider.
+  std::shared_ptr<const DoorModel> model;
   double w_jamb_length = 1;
   double w_straightness = 1;
   double w_coverage = 1;

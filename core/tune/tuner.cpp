@@ -26,6 +26,11 @@ bool Used(std::string_view key, const DetectorParams& p) {
                              "match.min_jamb_ratio", "match.min_height"}) {
     if (key == k) return coverage;
   }
+  if (key.rfind("leaf.", 0) == 0) {
+    if (key == "leaf.horizon_margin") return p.leaf.enabled && p.leaf.spans_horizon;
+    return p.leaf.enabled;
+  }
+  if (key == "geometry.max_gain") return p.geometry.gain_to_mean > 0;
   return true;
 }
 
@@ -54,13 +59,28 @@ struct Scored {
   double objective = 0, threshold = 0;
 };
 
+// F1 of evaluated items; for a set of several buildings, the mean of each building's F1 (of
+// those with items here), so that a building of a thousand photos does not drown one of
+// eighty corridor frames.
+double SetF1(const LabelledSet& set, const SetMetrics& m) {
+  if (set.groups.size() < 2) return m.F1();
+  double sum = 0;
+  int n = 0;
+  for (const SetMetrics& g : GroupMetrics(set, m)) {
+    if (g.items == 0 || g.doors == 0) continue;
+    sum += g.F1();
+    ++n;
+  }
+  return n ? sum / n : 0;
+}
+
 // F1 of `params` on `items`: at the best score threshold (score.min lifted so the whole
 // curve is seen), or at the params' own threshold.
 Scored Objective(const LabelledSet& set, DetectorParams params, const std::vector<int>& items,
                  const TuneOptions& o) {
-  if (!o.tune_threshold) {
+  if (!o.tune_threshold || set.groups.size() >= 2) {
     const SetMetrics m = EvaluateSet(set, params, o.rules, &items);
-    return {m.F1(), params.score.min};
+    return {SetF1(set, m), params.score.min};
   }
   params.score.min = 0;
   const SetMetrics m = EvaluateSet(set, params, o.rules, &items);
@@ -79,6 +99,22 @@ struct SearchOutcome {
 // Quarter 0 is held back from the search; all four judge what the search found.
 std::vector<std::vector<int>> Quarters(const LabelledSet& set, const std::vector<int>& items,
                                        unsigned seed) {
+  if (set.groups.size() >= 2) {
+    // Each building dealt into the four quarters on its own, so every quarter holds some of
+    // every building the search sees.
+    std::vector<std::vector<int>> quarters(4);
+    for (size_t g = 0; g < set.groups.size(); ++g) {
+      std::vector<int> mine;
+      for (int i : items)
+        if (set.items[size_t(i)].group == int(g)) mine.push_back(i);
+      if (mine.empty()) continue;
+      const auto parts = MakeFolds(set.group_kinds[g], int(mine.size()), 4, seed);
+      for (size_t q = 0; q < 4; ++q)
+        for (int i : parts[q]) quarters[q].push_back(mine[size_t(i)]);
+    }
+    for (auto& q : quarters) std::sort(q.begin(), q.end());
+    return quarters;
+  }
   std::vector<std::vector<int>> quarters;
   for (const auto& q : MakeFolds(set.kind, static_cast<int>(items.size()), 4, seed)) {
     std::vector<int> block;
@@ -102,6 +138,7 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
     part.insert(part.end(), quarters[q].begin(), quarters[q].end());
   std::sort(part.begin(), part.end());
   SearchOutcome out;
+  if (o.on_evaluate) o.on_evaluate(base);
   const Scored base_part = Objective(set, base, part, o);
   Scored best = base_part;
   std::vector<std::pair<DetectorParams, Scored>> improvements;  // best-so-far on the part
@@ -122,9 +159,19 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
     for (const Eigen::VectorXd& y : points) {
       if (stop()) break;
       const DetectorParams p = space.Apply(base, y);
-      const Scored s = Objective(set, p, part, o);
       // Out of range is evaluated at the nearest bound, and pushed back by a penalty.
       const double outside = (y - y.cwiseMax(0.0).cwiseMin(1.0)).squaredNorm();
+      // A configuration the config loader would refuse (crossed limits) is never evaluated,
+      // nor ever chosen: it only tells the search to look elsewhere.
+      if (!Validate(p).empty()) {
+        values.push_back(1.0 + outside);
+        history->push_back({search, count, 0, p.score.min, true});
+        ++count;
+        report();
+        continue;
+      }
+      if (o.on_evaluate) o.on_evaluate(p);
+      const Scored s = Objective(set, p, part, o);
       values.push_back(-s.objective + outside);
       history->push_back({search, count, s.objective, s.threshold});
       ++count;
@@ -172,7 +219,7 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
 double F1At(const LabelledSet& set, const DetectorParams& p, const std::vector<int>& items,
             const EvalRules& rules, SetMetrics* metrics) {
   SetMetrics m = EvaluateSet(set, p, rules, &items);
-  const double f1 = m.F1();
+  const double f1 = SetF1(set, m);
   if (metrics) *metrics = std::move(m);
   return f1;
 }
@@ -183,8 +230,8 @@ std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score
   std::vector<std::string> keys;
   for (const ParamSpec& s : ParamTable()) {
     const std::string_view g = s.Group();
-    if (g != "vertical" && g != "vmerge" && g != "horizontal" && g != "hmerge" && g != "match" &&
-        (g != "score" || !with_score)) {
+    if (g != "geometry" && g != "vertical" && g != "vmerge" && g != "horizontal" && g != "hmerge" &&
+        g != "match" && g != "leaf" && (g != "score" || !with_score)) {
       continue;
     }
     if (s.type == ParamType::kEnum || s.type == ParamType::kBool || s.key == "score.min") continue;
@@ -195,6 +242,13 @@ std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score
 }
 
 std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsigned seed) {
+  if (set.groups.size() >= 2) {  // leave one building out: a fold per building
+    std::vector<std::vector<int>> out(set.groups.size());
+    for (size_t i = 0; i < set.items.size(); ++i)
+      out[size_t(std::clamp(set.items[i].group, 0, int(set.groups.size()) - 1))].push_back(int(i));
+    std::erase_if(out, [](const std::vector<int>& f) { return f.empty(); });
+    return out;
+  }
   return MakeFolds(set.kind, static_cast<int>(set.items.size()), folds, seed);
 }
 
@@ -238,7 +292,7 @@ TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOp
   for (const std::string& k : r.keys) {
     if (const ParamSpec* s = FindParam(k)) space.specs.push_back(s);
   }
-  const int k = o.folds >= 2 ? o.folds : 1;
+  const int k = set.groups.size() >= 2 ? int(set.groups.size()) : o.folds >= 2 ? o.folds : 1;
   const std::vector<std::vector<int>> folds =
       k >= 2 ? MakeFolds(set, k, o.seed) : std::vector<std::vector<int>>{};
   const int searches = static_cast<int>(folds.size()) + 1;

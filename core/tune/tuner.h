@@ -5,6 +5,7 @@
 // fold's search starts from the base params; the final config is searched on all items.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,13 +28,17 @@ struct TuneOptions {
   // more than min_gain in sum. On a hundred images any loss allowed here shows up as a
   // worse held-out fold.
   double max_quarter_loss = 0;
+  // Called with every configuration just before it is evaluated (from the searching thread).
+  std::function<void(const DetectorParams&)> on_evaluate;
   double min_gain = 0.02;
   EvalRules rules;
 };
 
 // Numeric detector parameters that the base's methods actually use (no enums, no bools, no
-// laser or loop parameters). The score's weights only rank candidates, so they are searched
-// only `with_score` (with the threshold); score.min itself is set from the curve.
+// laser or loop parameters): the image geometry, the edge, segment, merge and match stages,
+// and the doorway-leaf cue when it is on. The score's weights only rank candidates, so they
+// are searched only `with_score` (with the threshold); score.min itself is set from the
+// curve. Every configuration the search evaluates or returns passes Validate().
 std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score = false);
 
 // Item indices of each fold: images shuffled by seed and dealt round robin; sim frames in
@@ -48,6 +53,7 @@ struct Evaluation {
   int index = 0;         // within its search
   double objective = 0;  // best F1 on the search's items
   double threshold = 0;
+  bool refused = false;  // the configuration broke a cross-parameter rule: not evaluated
 };
 
 struct FoldResult {

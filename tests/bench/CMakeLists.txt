@@ -23,6 +23,6 @@ target_compile_definitions(lintel_metrics_bench PRIVATE
 lintel_set_common(lintel_metrics_bench)
 
 # A measurement, not a benchmark: where each building's doors are lost, stage by stage.
-add_executable(lintel_candidate_recall candidate_recall.cc)
-target_link_libraries(lintel_candidate_recall PRIVATE lintel_core)
-lintel_set_common(lintel_candidate_recall)
+add_executable(lintel_bench_candidate_recall candidate_recall.cc)
+target_link_libraries(lintel_bench_candidate_recall PRIVATE lintel_core)
+lintel_set_common(lintel_bench_candidate_recall)

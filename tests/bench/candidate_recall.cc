@@ -1,7 +1,7 @@
 // Where each building's doors are lost, stage by stage: for every near, fully visible door of
 // a suite, is there a merged vertical segment at each of its sides (the jambs), a jamb pair
 // whose box matches it, a candidate before suppression, and a final detection?
-//   lintel_candidate_recall SUITE.json
+//   lintel_bench_candidate_recall SUITE.json
 #include <cstdio>
 #include <map>
 
@@ -94,7 +94,7 @@ int Run(const std::string& path) {
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::fprintf(stderr, "usage: lintel_candidate_recall SUITE.json\n");
+    std::fprintf(stderr, "usage: lintel_bench_candidate_recall SUITE.json\n");
     return 1;
   }
   return lintel::Run(argv[1]);

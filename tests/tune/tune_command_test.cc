@@ -7,11 +7,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "core/config/config.h"
 #include "core/metrics/set_metrics.h"
 #include "core/params/param_table.h"
+#include "tests/support/test_scenes.h"
 
 namespace lintel {
 namespace {
@@ -95,6 +97,70 @@ TEST(TuneCommand, EvalSummaryIsTheSetMetrics) {
   EXPECT_DOUBLE_EQ(j["best"]["f1"].get<double>(), m.best.f1);
   EXPECT_EQ(j["curve"].size(), m.curve.size());
   fs::remove(summary);
+}
+
+// A video through FFmpeg of a door walking right, labelled on every frame.
+fs::path DoorVideoWithLabels(const fs::path& dir, int frames) {
+  fs::create_directories(dir);
+  cv::VideoWriter w((dir / "walk.avi").string(), cv::CAP_FFMPEG,
+                    cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15, cv::Size(640, 480));
+  std::ofstream labels(dir / "labels.jsonl");
+  for (int i = 0; i < frames; ++i) {
+    const int x0 = 120 + 12 * i, x1 = x0 + 190;
+    w.write(test::DrawDoor(x0, x1).frame);
+    labels << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << x0 << ", 90, " << x1
+           << ", 440], \"visible\": \"full\", \"near\": \"yes\"}]}\n";
+  }
+  return dir / "labels.jsonl";
+}
+
+TEST(TuneCommand, OnAVideoLabelsFileItTunesJudgesTheRestAndItsConfigLoads) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("lintel_tune_video_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path labels = DoorVideoWithLabels(dir, 12);
+  const Outcome r =
+      Lintel("tune --source " + (dir / "walk.avi").string() + " --labels " + labels.string() +
+             " --frames 0-11 --split 0.5 --folds 2 --budget 6 "
+             "--quiet --report-dir " +
+             (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("tuning on"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("walk.avi: 6 frames"), std::string::npos) << r.out;  // the first half
+  EXPECT_NE(r.out.find("## Judged on 6 items never searched or trained on"), std::string::npos)
+      << r.out;
+  const Outcome dump =
+      Lintel("--config " + (dir / "out" / "tuned.json").string() + " --dump-config");
+  EXPECT_EQ(dump.code, 0) << dump.out;
+  fs::remove_all(dir);
+}
+
+TEST(TrainCommand, TrainsAScorerOnASimSceneWhoseConfigTheRunnerUses) {
+  const fs::path dir = fs::temp_directory_path() / ("lintel_train_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  Outcome r = Lintel(
+      "train --source sim:corridor --stride 5 --split 0.5 --trees 30 --quiet "
+      "--report-dir " +
+      dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto judged = nlohmann::json::parse(Read(dir / "judged.json"));
+  ASSERT_EQ(judged.size(), 1u);
+  EXPECT_GT(judged[0]["after"]["recall"].get<double>(), 0.6) << judged.dump();
+  const ConfigLoad load = LoadConfigFile((dir / "trained.json").string(), Config{});
+  ASSERT_TRUE(load.config) << load.errors.at(0);
+  ASSERT_TRUE(load.config->detector.score.model);
+  // The runner with that config proposes the scorer's candidates.
+  r = Lintel("--config " + (dir / "trained.json").string() +
+             " --source sim:corridor --max-frames 30 --quiet");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"cue\":\"pair\""), std::string::npos) << r.out.substr(0, 2000);
+  // Nothing to judge on, or a building the set does not hold: refused, nothing written.
+  r = Lintel("train --source sim:corridor --stride 5 --leave-out nowhere --report-dir " +
+             (dir / "x").string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("--leave-out names a building of a --suite"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "x"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -147,6 +147,35 @@ TEST(Tuner, ATimeBudgetEndsTheSearch) {
   EXPECT_EQ(searches, (std::set<int>{0, 1, 2}));  // each search got its share
 }
 
+// Started on the limit where match.min_aspect meets match.max_aspect, half of the search's
+// steps cross it: none of those is evaluated, and nothing crossed is returned.
+TEST(Tuner, NeverEvaluatesOrReturnsAConfigurationTheLoaderRefuses) {
+  std::string error;
+  const auto set = LoadSimSet("sim:corridor", {}, 24, 6, {}, &error);
+  ASSERT_TRUE(set) << error;
+  DetectorParams base = MakePreset(Preset::kDefault);
+  base.match.min_aspect = 3;
+  base.match.max_aspect = 3;
+  ASSERT_TRUE(Validate(base).empty());
+  TuneOptions o;
+  o.folds = 2;
+  o.evaluations = 30;
+  o.sigma = 0.3;
+  o.keys = {"match.min_aspect", "match.max_aspect"};
+  int evaluated = 0, crossed = 0;
+  o.on_evaluate = [&](const DetectorParams& p) {
+    ++evaluated;
+    crossed += !Validate(p).empty();
+  };
+  const TuneResult r = Tune(*set, base, o);
+  int refused = 0;
+  for (const Evaluation& e : r.history) refused += e.refused;
+  EXPECT_GT(refused, 5);  // the search did step across the limit
+  EXPECT_EQ(crossed, 0);
+  EXPECT_EQ(evaluated + refused, int(r.history.size()));
+  EXPECT_TRUE(Validate(r.tuned).empty());
+}
+
 TEST(Tuner, CancelReturnsTheBase) {
   std::string error;
   const auto set = LoadSimSet("sim:corridor", {}, 30, 4, {}, &error);

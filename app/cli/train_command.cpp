@@ -1,0 +1,112 @@
+// `lintel --no-gui train`: the candidate scorer trained on a labelled set (door_model_train.h);
+// writes the model, a config that carries it (the run's config with "door_model"), and a
+// report; with --split or --leave-out, judged before and after on items it never saw.
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
+#include "app/cli/labelled_input.h"
+#include "app/cli/progress.h"
+#include "core/detect/door_model.h"
+#include "core/tune/door_model_train.h"
+#include "core/util/atomic_file.h"
+#include "core/util/utf8.h"
+
+namespace lintel {
+namespace fs = std::filesystem;
+
+int RunTrain(const CliOptions& o, const Config& config) {
+  InstallInterruptHandlers();
+  std::string error;
+  const std::optional<LabelledSet> set = LoadLabelledInput(o, &error);
+  const auto chosen = set ? ChooseItems(o, *set, &error) : std::nullopt;
+  if (!set || !chosen) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  for (const std::string& p : set->problems) std::cerr << "lintel: " << p << "\n";
+
+  tune::TrainOptions t;
+  t.trees = o.train_trees;
+  t.depth = o.train_depth;
+  t.seed = o.tune_seed;
+  t.rules = {o.min_iou, o.hard_negative_iou};
+  if (!o.own_building.empty())
+    for (size_t g = 0; g < set->groups.size(); ++g)
+      if (set->groups[g] == o.own_building) t.heavy_group = int(g);
+  std::fprintf(stderr, "lintel: training on %zu of %s\n", chosen->train.size(),
+               set->Description().c_str());
+  std::atomic<bool> cancel{false};
+  tune::TrainingSamples samples;
+  std::optional<DoorModel> model;
+  {
+    Progress progress(int(chosen->train.size()), !o.quiet, "items measured");
+    WorkControl control;
+    control.cancel = &cancel;
+    control.progress = [&](int done, int) {
+      if (InterruptRequested()) cancel = true;
+      progress.Update(done);
+    };
+    model = tune::TrainWithThreshold(*set, config.detector, chosen->train, t, &samples, &error,
+                                     control);
+    progress.Finish(int(chosen->train.size()));
+  }
+  if (cancel || InterruptRequested()) {
+    std::cerr << "lintel: training interrupted; nothing written\n";
+    return kExitInterrupted;
+  }
+  if (!model) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::fprintf(stderr, "lintel: %d door and %d background candidates (%d loose ones unused)\n",
+               samples.doors, samples.background, samples.skipped);
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof(date), "%Y-%m-%d", std::gmtime(&now));
+  model->trained = {{"set", Utf8Safe(set->Description())},
+                    {"items", chosen->train.size()},
+                    {"doors", samples.doors},
+                    {"background", samples.background},
+                    {"trees", t.trees},
+                    {"depth", t.depth},
+                    {"date", date}};
+  Config trained = config;
+  trained.detector.score.model = std::make_shared<const DoorModel>(*model);
+  trained.detector.score.min = 0;  // the model's threshold decides
+  const double threshold = model->threshold;
+
+  std::string report = "# Candidate scorer trained\n\n" + std::to_string(model->trees.size()) +
+                       " trees of depth " + std::to_string(t.depth) + " on " +
+                       std::to_string(chosen->train.size()) + " items of " + set->Description() +
+                       ": " + std::to_string(samples.doors) + " door and " +
+                       std::to_string(samples.background) + " background candidates. Threshold " +
+                       std::to_string(threshold) +
+                       " (the best F1 on scores of items a model trained without them gave).\n";
+  nlohmann::json judged;
+  if (!chosen->judge.empty())
+    report += JudgedTable(*set, chosen->judge, config.detector, trained.detector, t.rules, &judged);
+
+  const fs::path dir = o.report_dir;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const std::string config_path = (dir / "trained.json").string();
+  if (!WriteFileAtomically((dir / "door_model.json").string(),
+                           trained.detector.score.model->ToJson(), &error) ||
+      !SaveConfigFile(config_path, trained, &error) ||
+      !WriteFileAtomically((dir / "report.md").string(), report, &error) ||
+      (!judged.is_null() &&
+       !WriteFileAtomically((dir / "judged.json").string(), JsonText(judged, 2) + "\n", &error))) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::fputs(report.c_str(), stdout);
+  std::printf("\nWrote %s (--config it), %s/door_model.json and %s/report.md\n",
+              config_path.c_str(), dir.c_str(), dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace lintel
