@@ -283,6 +283,13 @@ int ParamPanel::visible_rows() const {
   return n;
 }
 
+void ParamPanel::SelectPreset(const QString& name) {
+  const int i = presets_->findText(name);
+  if (i < 0) return;
+  const QSignalBlocker block(presets_);
+  presets_->setCurrentIndex(i);
+}
+
 void ParamPanel::SetUserPresets(const QStringList& names) {
   const QSignalBlocker block(presets_);
   while (presets_->count() > 2) presets_->removeItem(2);

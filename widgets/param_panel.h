@@ -28,6 +28,8 @@ class ParamPanel : public QWidget {
   // Names in the preset list after the built-in ones.
   void SetUserPresets(const QStringList& names);
   QComboBox* preset_box() const { return presets_; }
+  // Shows `name` as the current preset (without asking for it to be loaded).
+  void SelectPreset(const QString& name);
   // Rows shown by the search box and the "changed only" filter.
   void Filter();
   int visible_rows() const;

@@ -1,5 +1,6 @@
 #include "app/gui/devices_window.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
 #include <QHBoxLayout>
@@ -19,6 +20,16 @@
 #include "core/sim/scene_json.h"
 
 namespace lintel {
+
+void EscapeStop(DeviceHub* hub) {
+  // An open drop-down or menu takes its Esc: it closes, and nothing is stopped (the user was
+  // dismissing it). Anywhere else Esc is the emergency stop.
+  if (QWidget* popup = QApplication::activePopupWidget()) {
+    popup->close();
+    return;
+  }
+  hub->EmergencyStop();
+}
 
 DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   setWindowTitle("Lintel devices");
@@ -49,7 +60,7 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   // Esc anywhere in the application: laser off, servos hold, glove stops.
   auto* stop = new QShortcut(QKeySequence(Qt::Key_Escape), this);
   stop->setContext(Qt::ApplicationShortcut);
-  connect(stop, &QShortcut::activated, hub_.get(), &DeviceHub::EmergencyStop);
+  connect(stop, &QShortcut::activated, hub_.get(), [hub = hub_.get()] { EscapeStop(hub); });
 
   connect(sim, &QPushButton::clicked, this, [this, sim] {
     if (sim_) {

@@ -17,6 +17,10 @@ class QTimer;
 
 namespace lintel {
 
+class DeviceHub;
+// What Esc does: closes an open drop-down or menu (and nothing more), else the emergency stop.
+void EscapeStop(DeviceHub* hub);
+
 namespace sim {
 class DeviceServer;
 }

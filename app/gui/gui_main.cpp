@@ -42,6 +42,11 @@ int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
   MainWindow window(options);
   if (!o.theme.empty()) ApplyTheme(QString::fromStdString(o.theme));
   if (config && (!o.config_file.empty() || !o.overrides.empty() || o.preset != "default")) {
+    // The file as File > Open config loads it (its calibration, devices, trained scorer, and
+    // its name in the title), then what --preset and --set change on top of it.
+    QString error;
+    if (!o.config_file.empty() && !window.LoadConfig(QString::fromStdString(o.config_file), &error))
+      std::cerr << "lintel: " << error.toStdString() << "\n";
     for (const ParamSpec& spec : ParamTable()) {
       const double v = spec.get(config->detector);
       if (v != spec.get(window.params()))

@@ -164,7 +164,13 @@ void MainWindow::BuildEditMenu() {
   QAction* undo = undo_group_.createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = undo_group_.createRedoAction(this, "&Redo");
-  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  // The platform's Redo keys plus the two every user tries; each once, or Qt calls the
+  // shortcut ambiguous and does nothing.
+  QList<QKeySequence> redo_keys = QKeySequence::keyBindings(QKeySequence::Redo);
+  for (const QKeySequence& k :
+       {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+    if (!redo_keys.contains(k)) redo_keys << k;
+  redo->setShortcuts(redo_keys);
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addAction("Add &bookmark...", QKeySequence(Qt::CTRL | Qt::Key_B), this,
@@ -272,13 +278,24 @@ void MainWindow::BuildDevicesMenu() {
     devices_window_->raise();
     devices_window_->activateWindow();
   });
-  devices->addAction("Start &simulated devices", this, [this] {
+  QAction* sim = devices->addAction("Start &simulated devices", this, [this] {
+    if (devices_window_->simulated_devices_running()) {
+      devices_window_->StopSimulatedDevices();
+      return;
+    }
     QString error;
     if (!devices_window_->StartSimulatedDevices("corridor", &error)) ShowError(error);
   });
+  sim->setObjectName("action-simulated-devices");
+  // The entry says what it will do: start them, or stop the ones running.
+  connect(devices, &QMenu::aboutToShow, this, [this, sim] {
+    sim->setText(devices_window_->simulated_devices_running() ? "Stop &simulated devices"
+                                                              : "Start &simulated devices");
+  });
   devices->addAction(pairs_action_);
-  QAction* estop = devices->addAction("&Emergency stop", QKeySequence(Qt::Key_Escape),
-                                      devices_window_->hub(), &DeviceHub::EmergencyStop);
+  QAction* estop =
+      devices->addAction("&Emergency stop", QKeySequence(Qt::Key_Escape), devices_window_->hub(),
+                         [hub = devices_window_->hub()] { EscapeStop(hub); });
   estop->setObjectName("action-emergency-stop");
   estop->setShortcutContext(Qt::WindowShortcut);
   devices->addSeparator();

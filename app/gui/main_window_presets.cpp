@@ -85,6 +85,7 @@ void MainWindow::LoadPreset(const QString& name) {
   const DetectorParams p = *preset;
   undo_.push(new ParamsCommand<DetectorParams>(
       "preset " + name, config_.detector, p, [this](const DetectorParams& q) { ApplyParams(q); }));
+  panel_->SelectPreset(name);
 }
 
 QString MainWindow::PresetDir() const {

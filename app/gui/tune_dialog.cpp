@@ -2,18 +2,21 @@
 #include "app/gui/tune_dialog.h"
 
 #include <QCheckBox>
-#include <QDateTime>
 #include <QDialogButtonBox>
 #include <QDir>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QTextBrowser>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "core/config/config.h"
+#include "core/params/param_table.h"
 #include "core/tune/tune_report.h"
 #include "core/util/guarded.h"
 
@@ -56,6 +59,15 @@ TuneDialog::TuneDialog(std::shared_ptr<const LabelledSet> set, const DetectorPar
   start_ = buttons->addButton("Start", QDialogButtonBox::AcceptRole);
   cancel_ = buttons->addButton("Cancel", QDialogButtonBox::RejectRole);
   cancel_->setEnabled(false);
+  apply_ = buttons->addButton("Apply", QDialogButtonBox::ApplyRole);
+  apply_->setObjectName("tune-apply");
+  apply_->setEnabled(false);
+  apply_->setToolTip("Load the tuned parameters (one undo step) and select their preset");
+  connect(apply_, &QPushButton::clicked, this, [this] {
+    if (saved_preset_.isEmpty()) return;
+    apply_->setEnabled(false);
+    emit presetReady(saved_preset_);
+  });
   auto* close = buttons->addButton(QDialogButtonBox::Close);
   connect(start_, &QPushButton::clicked, this, &TuneDialog::Start);
   connect(cancel_, &QPushButton::clicked, this, &TuneDialog::Cancel);
@@ -78,15 +90,21 @@ void TuneDialog::Start() {
   cancel_flag_ = false;
   start_->setEnabled(false);
   cancel_->setEnabled(true);
+  apply_->setEnabled(false);
+  saved_preset_.clear();
   tune::TuneOptions& o = options_;  // kept: the report describes the run as it was started
   o = {};
   o.folds = folds_->value();
   o.evaluations = budget_->value();
   o.tune_threshold = threshold_->isChecked();
-  const int searches = (o.folds >= 2 ? o.folds : 0) + 1;
+  const int searches = (set_->groups.size() >= 2 ? int(set_->groups.size())
+                        : o.folds >= 2           ? o.folds
+                                                 : 0) +
+                       1;
   progress_->setRange(0, searches * o.evaluations);
   progress_->setValue(0);
   status_->setText("Evaluating the base parameters...");
+  clock_.start();
   report_->clear();
   thread_ = GuardedThread(
       "tune",
@@ -98,14 +116,21 @@ void TuneDialog::Start() {
               QMetaObject::invokeMethod(
                   this,
                   [this, p, o] {
-                    progress_->setValue(p.search * o.evaluations + p.evaluations);
-                    status_->setText(QString("%1 %2 of %3: evaluation %4 of %5, best F1 %6")
-                                         .arg(p.search + 1 < p.searches ? "Fold" : "Final search")
-                                         .arg(p.search + 1)
-                                         .arg(p.searches)
-                                         .arg(p.evaluations)
-                                         .arg(p.budget)
-                                         .arg(p.best, 0, 'f', 3));
+                    const int done = p.search * o.evaluations + p.evaluations;
+                    progress_->setValue(done);
+                    const bool fold = p.search + 1 < p.searches;
+                    // Time left, from the pace so far (evaluations cost alike).
+                    const double elapsed = double(clock_.elapsed()) / 1000.0;
+                    const double left =
+                        done > 0 ? elapsed / done * (progress_->maximum() - done) : 0;
+                    status_->setText(
+                        (fold ? QString("Fold %1 of %2").arg(p.search + 1).arg(p.searches - 1)
+                              : QString("Final search")) +
+                        QString(": evaluation %1 of %2, best F1 %3; about %4 s left")
+                            .arg(p.evaluations)
+                            .arg(p.budget)
+                            .arg(p.best, 0, 'f', 3)
+                            .arg(std::lround(left)));
                   },
                   Qt::QueuedConnection);
             },
@@ -151,7 +176,7 @@ void TuneDialog::OnFinished(std::shared_ptr<tune::TuneResult> r) {
   report_->setMarkdown(
       QString::fromStdString(tune::ReportMarkdown(*r, base_, set_->Description(), options_)));
   result_ = *r;
-  const QString name = "tuned-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
+  const QString name = PresetNameFor(*set_);
   QDir().mkpath(preset_dir_);
   Config config;
   config.detector = r->tuned;
@@ -162,12 +187,28 @@ void TuneDialog::OnFinished(std::shared_ptr<tune::TuneResult> r) {
     return;
   }
   saved_preset_ = name;
-  status_->setText(QString("Done: held-out F1 %1 (base %2); loaded as preset %3")
-                       .arg(r->MeanTunedTest(), 0, 'f', 3)
-                       .arg(r->MeanBaseTest(), 0, 'f', 3)
-                       .arg(name));
-  emit presetReady(name);
+  bool changed = false;
+  for (const ParamSpec& spec : ParamTable())
+    changed = changed || spec.get(base_) != spec.get(r->tuned);
+  apply_->setEnabled(changed);
+  status_->setText(
+      changed
+          ? QString("Done: held-out F1 %1 (base %2); saved as preset %3: Apply to use it")
+                .arg(r->MeanTunedTest(), 0, 'f', 3)
+                .arg(r->MeanBaseTest(), 0, 'f', 3)
+                .arg(name)
+          : QString("Done: no change held up (see why below); preset %1 is the base").arg(name));
   emit done(false);
+}
+
+QString TuneDialog::PresetNameFor(const LabelledSet& set) {
+  QString source = QString::fromStdString(set.source);
+  if (source.startsWith("sim:")) source = source.mid(4);
+  QString stem = QFileInfo(source).completeBaseName();
+  if (stem.isEmpty()) stem = QFileInfo(source).fileName();
+  if (stem.isEmpty() || stem == "images") stem = QFileInfo(QFileInfo(source).path()).fileName();
+  stem.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "-");
+  return "tuned-" + (stem.isEmpty() ? QString("set") : stem.left(40));
 }
 
 }  // namespace lintel

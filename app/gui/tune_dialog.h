@@ -1,8 +1,10 @@
 // The GUI's parameter search: the same tuner as `lintel --no-gui tune`, on the metrics
-// panel's set, with progress and Cancel; the result is saved as a preset and loaded.
+// panel's set, with progress and Cancel; the result is saved as the set's preset
+// (tuned-SETNAME, one per set, replaced by the next run) and applied when the user says so.
 #pragma once
 
 #include <QDialog>
+#include <QElapsedTimer>
 #include <atomic>
 #include <memory>
 #include <thread>
@@ -33,9 +35,12 @@ class TuneDialog : public QDialog {
   QSpinBox* budget() const { return budget_; }
   const std::optional<tune::TuneResult>& result() const { return result_; }
   QString saved_preset() const { return saved_preset_; }
+  QPushButton* apply_button() const { return apply_; }
+  // The preset name for a set: "tuned-" and its source's name ("tuned-corridor", "tuned-walk").
+  static QString PresetNameFor(const LabelledSet& set);
 
  signals:
-  // The tuned config was saved as preset `name` (in the preset folder).
+  // The user applied the tuned config, saved as preset `name` (in the preset folder).
   void presetReady(QString name);
   void done(bool cancelled);
 
@@ -53,12 +58,14 @@ class TuneDialog : public QDialog {
   QTextBrowser* report_;  // the report, rendered from its Markdown
   QPushButton* start_;
   QPushButton* cancel_;
+  QPushButton* apply_;
   tune::TuneOptions options_;  // of the run started last
   std::atomic<bool> cancel_flag_{false};
   bool running_ = false;
   std::thread thread_;
   std::optional<tune::TuneResult> result_;
   QString saved_preset_;
+  QElapsedTimer clock_;  // since Start: the time-left estimate
 };
 
 }  // namespace lintel

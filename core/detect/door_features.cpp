@@ -86,14 +86,23 @@ const char* DoorFeatureName(int f) {
   return f >= 0 && f < kDoorFeatureCount ? kNames[f] : "?";
 }
 
-FrameEvidence MakeEvidence(const cv::Mat& working, const cv::Mat& vertical_edges,
-                           const cv::Mat& horizontal_edges, double horizon_row) {
-  FrameEvidence e;
+void MakeEvidence(const cv::Mat& working, const cv::Mat& vertical_edges,
+                  const cv::Mat& horizontal_edges, double horizon_row, FrameEvidence* out) {
+  FrameEvidence& e = *out;
   e.size = working.size();
   cv::integral(working, e.grey, e.grey_sq, CV_64F, CV_64F);
   cv::integral(vertical_edges, e.vertical, CV_64F);
-  if (!horizontal_edges.empty()) cv::integral(horizontal_edges, e.horizontal, CV_64F);
+  if (!horizontal_edges.empty())
+    cv::integral(horizontal_edges, e.horizontal, CV_64F);
+  else
+    e.horizontal.release();
   e.horizon_row = horizon_row >= 0 ? horizon_row : working.rows / 2.0;
+}
+
+FrameEvidence MakeEvidence(const cv::Mat& working, const cv::Mat& vertical_edges,
+                           const cv::Mat& horizontal_edges, double horizon_row) {
+  FrameEvidence e;
+  MakeEvidence(working, vertical_edges, horizontal_edges, horizon_row, &e);
   return e;
 }
 
@@ -213,7 +222,10 @@ MeasuredCandidates MeasureCandidates(const cv::Mat& working, const cv::Mat& vert
   MeasuredCandidates out;
   out.doors = PairCandidates(verticals, working.size(), options);
   if (out.doors.empty()) return out;
-  const FrameEvidence e = MakeEvidence(working, vertical_edges, horizontal_edges, horizon_row);
+  // The integral images (2.5 MB a frame at 320 x 240) are made in the same buffers frame after
+  // frame: fresh ones cost more in page faults than the sums themselves.
+  thread_local FrameEvidence e;
+  MakeEvidence(working, vertical_edges, horizontal_edges, horizon_row, &e);
   out.features.reserve(out.doors.size());
   for (const DoorCandidate& d : out.doors)
     out.features.push_back(MeasureFeatures(d, e, verticals, horizontals));

@@ -2,6 +2,7 @@
 #include "core/tune/tune_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -20,6 +21,55 @@ std::string F3(double v) {
 const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
                                {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
                                {34, 189, 188},  {207, 190, 23}};
+
+// When the search kept nothing: what it tried, how far it went, and what held it back.
+std::string WhyNothingChanged(const TuneResult& r) {
+  std::ostringstream out;
+  out << "\n## Why nothing changed\n\n";
+  if (r.cancelled) return out.str() + "The search was cancelled.\n";
+  std::string keys;
+  for (size_t i = 0; i < r.keys.size(); ++i) keys += (i ? ", " : "") + r.keys[i];
+  double reach = 0, lo = 1, hi = 0, base = 0;
+  int refused = 0, evaluated = 0, better = 0;
+  const int final_search = r.history.empty() ? 0 : r.history.back().search;
+  for (const Evaluation& e : r.history) {
+    if (e.search == final_search && e.index == 0) base = e.objective;
+  }
+  for (const Evaluation& e : r.history) {
+    if (e.refused) {
+      ++refused;
+      continue;
+    }
+    ++evaluated;
+    reach = std::max(reach, e.reach);
+    lo = std::min(lo, e.objective);
+    hi = std::max(hi, e.objective);
+    if (e.search == final_search && e.objective > base + 1e-9) ++better;
+  }
+  out << "Tried: " << r.keys.size() << " parameters (" << keys << "), " << evaluated
+      << " configurations evaluated, moving them up to " << std::lround(100 * reach)
+      << "% of their ranges from the base";
+  if (refused)
+    out << "; " << refused << " more crossed a limit between parameters and were refused";
+  out << ".\n\n";
+  if (hi - lo < 0.005) {
+    out << "- The objective was flat: every configuration tried scored F1 " << F3(lo) << " to "
+        << F3(hi) << ". These parameters do not decide what these labels show; label frames "
+        << "where the detector is wrong, or search other parameters (--tune-keys).\n";
+  } else if (better == 0) {
+    out << "- No configuration beat the base on the items searched (best " << F3(hi) << ", base "
+        << F3(base) << "): the base is where these labels put it.\n";
+  } else {
+    out << "- " << better << " configurations beat the base on the items searched (up to " << F3(hi)
+        << " against " << F3(base) << "), and none held on every quarter of them "
+        << "(a quarter held back): the gains were in some pictures and losses in others.\n";
+  }
+  if (r.doors < 40)
+    out << "- Only " << r.doors << " doors are labelled: a quarter of them is about "
+        << (r.doors + 3) / 4 << ", too few to tell a change from chance. Label more frames "
+        << "(40 doors or more).\n";
+  return out.str();
+}
 
 }  // namespace
 
@@ -70,7 +120,10 @@ std::string ReportMarkdown(const TuneResult& r, const DetectorParams& base,
     ++changed;
     out << "| " << s.key << " | " << s.Format(a) << " | " << s.Format(b) << " |\n";
   }
-  if (!changed) out << "| (none) | | |\n";
+  if (!changed) {
+    out << "| (none) | | |\n";
+    out << WhyNothingChanged(r);
+  }
   return out.str();
 }
 

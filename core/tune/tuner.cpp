@@ -148,7 +148,8 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
     if (progress) progress({search, searches, count, o.evaluations, best.objective});
   };
   report();
-  Cmaes cma(space.Normalise(base), o.sigma, o.seed + 7919u * static_cast<unsigned>(search));
+  const Eigen::VectorXd origin = space.Normalise(base);
+  Cmaes cma(origin, o.sigma, o.seed + 7919u * static_cast<unsigned>(search));
   auto stop = [&] {
     return count >= o.evaluations || (cancel && cancel->load()) ||
            (o.seconds > 0 && Clock::now() > deadline);
@@ -163,9 +164,11 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
       const double outside = (y - y.cwiseMax(0.0).cwiseMin(1.0)).squaredNorm();
       // A configuration the config loader would refuse (crossed limits) is never evaluated,
       // nor ever chosen: it only tells the search to look elsewhere.
+      const double reach =
+          y.size() ? (y.cwiseMax(0.0).cwiseMin(1.0) - origin).cwiseAbs().maxCoeff() : 0.0;
       if (!Validate(p).empty()) {
         values.push_back(1.0 + outside);
-        history->push_back({search, count, 0, p.score.min, true});
+        history->push_back({search, count, 0, p.score.min, true, reach});
         ++count;
         report();
         continue;
@@ -173,7 +176,7 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
       if (o.on_evaluate) o.on_evaluate(p);
       const Scored s = Objective(set, p, part, o);
       values.push_back(-s.objective + outside);
-      history->push_back({search, count, s.objective, s.threshold});
+      history->push_back({search, count, s.objective, s.threshold, false, reach});
       ++count;
       if (s.objective > best.objective) {
         best = s;
@@ -340,6 +343,11 @@ TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOp
       Search(set, base, space, all, o, searches - 1, searches, deadline_for(searches - 1), progress,
              cancel, &r.history, fold_winners);
   r.tuned = s.params;
+  {
+    SetMetrics m;
+    F1At(set, base, all, o.rules, &m);
+    r.doors = m.doors;
+  }
   r.base_all = s.base.objective;
   r.tuned_all = s.best.objective;
   r.cancelled = cancel && cancel->load();

@@ -54,6 +54,7 @@ struct Evaluation {
   double objective = 0;  // best F1 on the search's items
   double threshold = 0;
   bool refused = false;  // the configuration broke a cross-parameter rule: not evaluated
+  double reach = 0;      // the farthest any parameter was from the base, share of its range
 };
 
 struct FoldResult {
@@ -74,6 +75,7 @@ struct TuneProgress {
 
 struct TuneResult {
   std::vector<std::string> keys;
+  int doors = 0;  // to be found in the whole set (what a quarter of it can show)
   std::vector<FoldResult> folds;
   DetectorParams tuned;  // searched on all items, score.min set
   double base_all = 0, tuned_all = 0;

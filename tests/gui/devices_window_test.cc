@@ -169,6 +169,23 @@ class DevicesWindowTest : public QObject {
     QTRY_COMPARE(window_->hub()->controller().state().laser, std::optional<bool>(false));
   }
 
+  // Esc that closes an open drop-down only closes it; Esc on the window is the stop.
+  void EscapeClosingADropDownDoesNotStop() {
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    auto* combo = new QComboBox(window_.get());  // any drop-down of the window
+    combo->addItems({"115200", "57600"});
+    combo->show();
+    combo->showPopup();
+    QTRY_VERIFY(QApplication::activePopupWidget() != nullptr);
+    QTest::keyClick(QApplication::activePopupWidget(), Qt::Key_Escape);
+    QTRY_VERIFY(QApplication::activePopupWidget() == nullptr);
+    QVERIFY(!window_->hub()->stopped());
+    QTest::keyClick(window_.get(), Qt::Key_Escape);
+    QVERIFY(window_->hub()->stopped());
+    window_->hub()->ResetStop();
+  }
+
   void ThePacketConsoleFiltersPausesAndSaves() {
     PacketConsole* console = window_->console();
     QTRY_VERIFY(console->model()->rowCount() > 30);

@@ -127,6 +127,13 @@ class LabelModeTest : public QObject {
     QVERIFY(m->current().doors[0].full);
     QVERIFY(m->labels().Has(0));
     QVERIFY(m->dirty());
+    // The keyboard undoes and redoes a label edit (Ctrl+Shift+Z was once ambiguous).
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(int(m->current().doors.size()), 0);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(int(m->current().doors.size()), 1);
     // A short box is proposed as not near.
     Drag(doors, {400, 100}, {440, 200});
     QCOMPARE(int(m->current().doors.size()), 2);

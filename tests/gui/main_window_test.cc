@@ -137,6 +137,30 @@ class MainWindowTest : public QObject {
     QVERIFY(w.params().match.min_height > before);
   }
 
+  // Ctrl+Z and Ctrl+Shift+Z from the keyboard: each key once on its action (a key given twice
+  // is an "ambiguous shortcut" that Qt ignores).
+  void undoAndRedoWorkFromTheKeyboard() {
+    MainWindow w(Options());
+    w.show();
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QAction* redo = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z))) redo = a;
+    QVERIFY(redo);
+    const QList<QKeySequence> keys = redo->shortcuts();
+    for (const QKeySequence& k : keys) QCOMPARE(keys.count(k), 1);
+    const double before = w.params().match.min_height;
+    w.SetParam("match.min_height", before + 10);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(w.params().match.min_height, before);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(w.params().match.min_height, before + 10);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QTest::keyClick(&w, Qt::Key_Y, Qt::ControlModifier);
+    QCOMPARE(w.params().match.min_height, before + 10);
+  }
+
   void oneSliderDragIsOneUndoStep() {
     MainWindow w(Options());
     w.OpenSource(door_image_);

@@ -6,14 +6,17 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QListWidget>
 #include <QProcess>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <filesystem>
@@ -353,24 +356,63 @@ class MetricsPanelTest : public QObject {
     QVERIFY(WaitFor([&] { return !done.isEmpty(); }));
     QCOMPARE(done.takeFirst().at(0).toBool(), true);
     QVERIFY(tune->saved_preset().isEmpty());
+    QVERIFY(!tune->apply_button()->isEnabled());
     QCOMPARE(ChangedKeys(w.params()).size(), size_t{0});
+  }
 
-    tune->budget()->setValue(15);
-    QSignalSpy ready(tune, &TuneDialog::presetReady);
-    tune->Start();
-    QVERIFY(WaitFor([&] { return !done.isEmpty(); }, 120000));
-    QCOMPARE(done.takeFirst().at(0).toBool(), false);
-    QCOMPARE(ready.count(), 1);
-    const QString name = tune->saved_preset();
-    QVERIFY(name.startsWith("tuned-"));
-    QVERIFY(tune->result());
-    // The window now runs the tuned parameters, as one undo step, and the panel follows.
-    for (const ParamSpec& s : ParamTable())
-      QCOMPARE(s.get(w.params()), s.get(tune->result()->tuned));
-    QCOMPARE(w.undo_stack()->undoText(), "preset " + name);
-    QVERIFY(WaitFor([&] {
-      return panel->current() && ChangedKeys(panel->current()->params) == ChangedKeys(w.params());
-    }));
+  // On a video labels set: the result is offered, applied as the set's own preset (one undo
+  // step, selected in the Preset box), and a second run on the same set replaces that preset.
+  void tuneOnAVideoSetAppliesItsResultAsTheSetsSelectedPreset() {
+    const QString video = dir_.filePath("walk.avi");
+    const QString labels = dir_.filePath("walk.jsonl");
+    {
+      cv::VideoWriter out(video.toStdString(), cv::CAP_FFMPEG,
+                          cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15, cv::Size(640, 480));
+      std::ofstream l(labels.toStdString());
+      for (int i = 0; i < 12; ++i) {
+        out.write(test::DrawDoor(120 + 12 * i, 310 + 12 * i, 90, 440).frame);
+        l << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 120 + 12 * i << ", 90, "
+          << 310 + 12 * i << ", 440]}]}\n";
+      }
+    }
+    MainWindow w(Options());
+    w.show();
+    // A base that misses these doors (jambs shorter than asked for): the search must move it.
+    w.SetParam("vertical.min_length", 200);
+    w.AttachMetrics(video, labels);
+    MetricsPanel* panel = w.metrics_panel();
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    QCOMPARE(panel->current()->metrics.true_positives, 0);
+    for (int run = 0; run < 2; ++run) {
+      TuneDialog* tune = w.OpenTuneDialog();
+      QVERIFY(tune);
+      tune->folds()->setValue(2);
+      tune->budget()->setValue(60);
+      QSignalSpy done(tune, &TuneDialog::done);
+      QSignalSpy ready(tune, &TuneDialog::presetReady);
+      tune->Start();
+      QVERIFY(WaitFor([&] { return !done.isEmpty(); }, 120000));
+      QCOMPARE(done.takeFirst().at(0).toBool(), false);
+      QCOMPARE(ready.count(), 0);  // offered, not applied
+      QCOMPARE(tune->saved_preset(), QString("tuned-walk"));
+      QVERIFY2(tune->apply_button()->isEnabled(), qPrintable(tune->status_text()));
+      tune->apply_button()->click();
+      QCOMPARE(ready.count(), 1);
+      for (const ParamSpec& s : ParamTable())
+        QCOMPARE(s.get(w.params()), s.get(tune->result()->tuned));
+      QCOMPARE(w.undo_stack()->undoText(), QString("preset tuned-walk"));
+      QCOMPARE(w.param_panel()->preset_box()->currentText(), QString("tuned-walk"));
+      QVERIFY(WaitFor(
+          [&] { return panel->current() && panel->current()->metrics.true_positives > 0; }));
+      if (run == 0) w.SetParam("vertical.min_length", 200);  // again, for the second run
+    }
+    // One preset for the set, however often it is tuned.
+    int presets = 0;
+    for (const QFileInfo& f :
+         QDir(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + "/presets")
+             .entryInfoList({"tuned-walk*.json"}, QDir::Files))
+      presets += f.exists();
+    QCOMPARE(presets, 1);
   }
 };
 

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/params/param_table.h"
+#include "core/tune/tune_report.h"
 
 namespace lintel::tune {
 namespace {
@@ -174,6 +175,38 @@ TEST(Tuner, NeverEvaluatesOrReturnsAConfigurationTheLoaderRefuses) {
   EXPECT_EQ(crossed, 0);
   EXPECT_EQ(evaluated + refused, int(r.history.size()));
   EXPECT_TRUE(Validate(r.tuned).empty());
+}
+
+// A search that kept nothing says what it tried, how far, and what held it back.
+TEST(TuneReport, WhenNothingChangedItSaysWhatWasTriedAndWhy) {
+  TuneResult r;
+  r.keys = {"vertical.max_gap", "hmerge.hgap"};
+  r.doors = 8;
+  const DetectorParams base = MakePreset(Preset::kDefault);
+  r.tuned = base;
+  r.history = {{0, 0, 0.5, 0, false, 0},
+               {0, 1, 0.5, 0, false, 0.25},
+               {0, 2, 0, 0, true, 0.4},
+               {0, 3, 0.502, 0, false, 0.1}};
+  std::string report = ReportMarkdown(r, base, "walk.mp4: 4 frames", {});
+  EXPECT_NE(report.find("| (none) | | |"), std::string::npos) << report;
+  EXPECT_NE(report.find("Tried: 2 parameters (vertical.max_gap, hmerge.hgap), 3 configurations "
+                        "evaluated, moving them up to 25% of their ranges"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("1 more crossed a limit"), std::string::npos) << report;
+  EXPECT_NE(report.find("The objective was flat"), std::string::npos) << report;
+  EXPECT_NE(report.find("Only 8 doors are labelled"), std::string::npos) << report;
+  // A real gain that did not hold on every quarter is told apart from a flat objective.
+  r.history[3].objective = 0.6;
+  r.doors = 120;
+  report = ReportMarkdown(r, base, "walk.mp4: 4 frames", {});
+  EXPECT_NE(report.find("1 configurations beat the base on the items searched"), std::string::npos)
+      << report;
+  EXPECT_EQ(report.find("Only"), std::string::npos) << report;
+  // When something changed there is nothing to explain.
+  r.tuned.vertical.max_gap += 1;
+  EXPECT_EQ(ReportMarkdown(r, base, "x", {}).find("Why nothing changed"), std::string::npos);
 }
 
 TEST(Tuner, CancelReturnsTheBase) {
