@@ -14,8 +14,11 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "core/params/param_table.h"
@@ -25,7 +28,9 @@ namespace lintel {
 namespace {
 
 // A slider whose drag moves a tenth as fast with Shift held: a 150 px slider over 255 steps
-// otherwise cannot set one value in its range (a 1 px move is nearly 2 steps).
+// otherwise cannot set one value in its range (a 1 px move is nearly 2 steps). A press beside
+// the handle puts the handle there and drags it from there, so that press and release are one
+// change (one undo step), not a page step repeated for as long as the button is held.
 class FineSlider : public QSlider {
  public:
   using QSlider::QSlider;
@@ -34,9 +39,22 @@ class FineSlider : public QSlider {
   void mousePressEvent(QMouseEvent* e) override {
     press_x_ = e->position().x();
     press_value_ = value();
+    if (e->button() == Qt::LeftButton && !Handle().contains(e->position().toPoint())) {
+      jumped_ = true;
+      setSliderDown(true);  // sliderPressed: the change starts here
+      setSliderPosition(ValueAt(e->position().x()));
+      press_value_ = sliderPosition();
+      e->accept();
+      return;
+    }
     QSlider::mousePressEvent(e);
   }
   void mouseMoveEvent(QMouseEvent* e) override {
+    if (jumped_ && !(e->modifiers() & Qt::ShiftModifier)) {
+      setSliderPosition(ValueAt(e->position().x()));
+      e->accept();
+      return;
+    }
     if (!(e->modifiers() & Qt::ShiftModifier) || !isSliderDown() || width() <= 0) {
       QSlider::mouseMoveEvent(e);
       return;
@@ -45,10 +63,37 @@ class FineSlider : public QSlider {
     setSliderPosition(press_value_ +
                       int(std::lround((e->position().x() - press_x_) * per_px / 10)));
   }
+  void mouseReleaseEvent(QMouseEvent* e) override {
+    if (jumped_) {
+      jumped_ = false;
+      setSliderDown(false);  // sliderReleased: the whole press is committed once
+      e->accept();
+      return;
+    }
+    QSlider::mouseReleaseEvent(e);
+  }
 
  private:
+  QRect Handle() const {
+    QStyleOptionSlider o;
+    initStyleOption(&o);
+    return style()->subControlRect(QStyle::CC_Slider, &o, QStyle::SC_SliderHandle, this);
+  }
+  // The value whose handle centre is at x (px in this widget).
+  int ValueAt(double x) const {
+    QStyleOptionSlider o;
+    initStyleOption(&o);
+    const QRect groove =
+        style()->subControlRect(QStyle::CC_Slider, &o, QStyle::SC_SliderGroove, this);
+    const QRect handle = Handle();
+    const int span = std::max(1, groove.width() - handle.width());
+    const int at = int(std::lround(x)) - groove.x() - handle.width() / 2;
+    return QStyle::sliderValueFromPosition(minimum(), maximum(), std::clamp(at, 0, span), span,
+                                           o.upsideDown);
+  }
   double press_x_ = 0;
   int press_value_ = 0;
+  bool jumped_ = false;  // pressed beside the handle: this class drags it
 };
 
 QString Unit(const ParamSpec& spec) {

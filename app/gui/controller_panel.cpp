@@ -29,6 +29,36 @@ QString HexBytes(const protocol::Packet& p) {
 
 ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(parent), hub_(hub) {
   auto* top = new QVBoxLayout(this);
+  // The latched stop is shown here too: this window covers the bench's own banner.
+  stopped_ = new QWidget;
+  stopped_->setObjectName("devices-stop-banner");
+  stopped_->setStyleSheet("#devices-stop-banner { background: " + ToneColour(Tone::kStop).name() +
+                          "; border-radius: 3px; } QLabel { color: white; }");
+  auto* sb = new QHBoxLayout(stopped_);
+  sb->setContentsMargins(8, 4, 8, 4);
+  auto* stop_text = new QLabel(
+      "<b>STOPPED</b>: emergency stop latched. Laser off, servos held; commands are refused "
+      "until Reset.");
+  stop_text->setWordWrap(true);
+  sb->addWidget(stop_text, 1);
+  auto* reset = new QPushButton("Reset");
+  reset->setObjectName("devices-stop-reset");
+  reset->setFocusPolicy(Qt::NoFocus);  // a deliberate click, never a stray Space or Enter
+  sb->addWidget(reset);
+  connect(reset, &QPushButton::clicked, hub_, &DeviceHub::ResetStop);
+  stopped_->setVisible(hub_->stopped());
+  connect(hub_, &DeviceHub::stoppedChanged, this, [this](bool stopped) {
+    stopped_->setVisible(stopped);
+    if (!stopped) ShowRefusal({});
+    Refresh();
+  });
+  top->addWidget(stopped_);
+  refused_ = new QLabel;
+  refused_->setObjectName("refused");
+  refused_->setWordWrap(true);
+  refused_->setStyleSheet("color: " + ToneColour(Tone::kError).name() + ";");
+  refused_->hide();
+  top->addWidget(refused_);
   auto* link = new QGroupBox("Main controller");
   auto* link_layout = new QVBoxLayout(link);
   picker_ = new PortPicker(hub, true);
@@ -64,7 +94,11 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
   laser_row->setColumnStretch(2, 1);
   sv->addLayout(laser_row);
   connect(laser_, &QPushButton::toggled, this, [this](bool on) {
-    if (on != hub_->controller().laser_commanded()) hub_->controller().SetLaser(on, hub_->now_s());
+    devices::Controller& c = hub_->controller();
+    if (on != c.laser_commanded()) c.SetLaser(on, hub_->now_s());
+    ShowRefusal(on && !c.laser_commanded()
+                    ? "Laser not switched on: " + QString::fromStdString(c.last_error())
+                    : QString());
     Refresh();
   });
 
@@ -112,8 +146,10 @@ QWidget* ControllerPanel::MakeAxis(const QString& name, bool pan, Axis* axis) {
   // Pan grows to the left (180 ahead): the slider runs the same way as the chair sees it.
   if (pan) axis->slider->setInvertedAppearance(true);
   axis->spin = new QSpinBox;
+  axis->spin->setObjectName(pan ? "pan-spin" : "tilt-spin");
   axis->spin->setRange(lo, hi);
   axis->spin->setValue(centre);
+  axis->commanded = centre;
   axis->spin->setSuffix(" deg");
   axis->reported = new QLabel;
   axis->bytes = new QLabel;
@@ -147,16 +183,33 @@ QWidget* ControllerPanel::MakeAxis(const QString& name, bool pan, Axis* axis) {
 
 void ControllerPanel::Command(bool pan, int degrees) {
   Axis& a = pan ? pan_ : tilt_;
+  // A refused command (the stop latched) leaves the controls at what was last sent, and says
+  // why: the display never shows a position that no packet asked for.
+  const bool refused = hub_->stopped();
+  if (!refused) {
+    // The controller clamps and rate-limits; a dragged slider sends its latest value only.
+    if (pan)
+      hub_->controller().SetPan(degrees);
+    else
+      hub_->controller().SetTilt(degrees);
+    a.commanded = degrees;
+  }
   {
     const QSignalBlocker b1(a.slider), b2(a.spin);
-    a.slider->setValue(degrees);
-    a.spin->setValue(degrees);
+    a.slider->setValue(a.commanded);
+    a.spin->setValue(a.commanded);
   }
-  // The controller clamps and rate-limits; a dragged slider sends its latest value only.
-  if (pan)
-    hub_->controller().SetPan(degrees);
-  else
-    hub_->controller().SetTilt(degrees);
+  ShowRefusal(refused ? QString("%1 %2 deg not sent: %3")
+                            .arg(pan ? "Pan" : "Tilt")
+                            .arg(degrees)
+                            .arg(QString::fromStdString(
+                                "emergency stop latched: the servos are held until Reset"))
+                      : QString());
+}
+
+void ControllerPanel::ShowRefusal(const QString& why) {
+  refused_->setText(why);
+  refused_->setVisible(!why.isEmpty());
 }
 
 void ControllerPanel::Nudge(bool pan, int delta) {

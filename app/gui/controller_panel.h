@@ -32,10 +32,12 @@ class ControllerPanel : public QWidget {
     QSpinBox* spin = nullptr;
     QLabel* reported = nullptr;
     QLabel* bytes = nullptr;
+    int commanded = 0;  // deg: the last value the controller accepted
   };
   QWidget* MakeAxis(const QString& name, bool pan, Axis* axis);
   void Command(bool pan, int degrees);
   void Nudge(bool pan, int delta);
+  void ShowRefusal(const QString& why);  // "" hides it
 
   DeviceHub* hub_;
   PortPicker* picker_ = nullptr;
@@ -48,6 +50,8 @@ class ControllerPanel : public QWidget {
   QLabel* gyro_ = nullptr;
   QLabel* accel_ = nullptr;
   QLabel* counts_ = nullptr;
+  QWidget* stopped_ = nullptr;  // the latched emergency stop, with Reset
+  QLabel* refused_ = nullptr;   // why the last command was not sent
 };
 
 QString HexBytes(const protocol::Packet& p);  // "81 01 00 B4"

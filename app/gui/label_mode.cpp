@@ -18,6 +18,7 @@
 
 #include "core/metrics/labelled_set.h"
 #include "core/util/atomic_file.h"
+#include "core/util/json_read.h"
 #include "widgets/image_view.h"
 
 namespace lintel {
@@ -156,9 +157,26 @@ bool LabelMode::Save(QString* error) {
         return false;
       }
     }
-  } else if (!set_.SaveJsonl(path_.toStdString(), &why)) {
-    *error = QString::fromStdString(why);
-    return false;
+  } else {
+    const std::string file = path_.toStdString();
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(file, ec)) {
+      if (confirm_overwrite && !confirm_overwrite(path_)) {
+        *error = "Not saved: " + path_ + " was kept as it is";
+        return false;
+      }
+      // The version replaced is kept beside it, so a save over good labels loses nothing.
+      std::string previous;
+      if (!ReadFileBounded(file, kMaxJsonFileBytes, &previous, &why) ||
+          !WriteFileAtomically(file + ".bak", previous, &why)) {
+        *error = "Not saved (the backup failed): " + QString::fromStdString(why);
+        return false;
+      }
+    }
+    if (!set_.SaveJsonl(file, &why)) {
+      *error = QString::fromStdString(why);
+      return false;
+    }
   }
   dirty_ = false;
   UpdatePanel();

@@ -9,6 +9,7 @@
 #include <QObject>
 #include <QPointF>
 #include <QString>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -61,7 +62,13 @@ class LabelMode : public QObject {
   QString path() const { return path_; }
   void SetPath(const QString& path) { path_ = path; }
   bool Open(const QString& path, QString* error);
+  // Saves; an existing labels file is first kept as FILE.bak (the version replaced). When
+  // `confirm_overwrite` says no (it is asked before replacing a file), nothing is written and
+  // *error says so.
   bool Save(QString* error);
+  // Asked with the file's path before an existing labels file is replaced (the bench asks the
+  // user when it is the metrics panel's reference labels). Unset: yes.
+  std::function<bool(const QString& path)> confirm_overwrite;
   bool dirty() const { return dirty_; }
 
   const LabelSet& labels() const { return set_; }

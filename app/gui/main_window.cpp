@@ -344,6 +344,19 @@ void MainWindow::BuildDocks() {
     panes_[0]->update();
     panes_[3]->update();
   });
+  // Saving over the labels the metrics panel scores against asks first (they are the reference
+  // every figure is counted on); the replaced version is kept as FILE.bak either way.
+  label_mode_->confirm_overwrite = [this](const QString& path) {
+    const auto set = metrics_->set();
+    if (!set || QFileInfo(QString::fromStdString(set->labels_dir)) != QFileInfo(path)) return true;
+    return QMessageBox::question(
+               this, "Replace the reference labels?",
+               path +
+                   " holds the labels the metrics panel scores against. Replace them with "
+                   "these edits? (The current file is kept as " +
+                   QFileInfo(path).fileName() + ".bak.)",
+               QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel) == QMessageBox::Yes;
+  };
   connect(label_mode_, &LabelMode::jumpTo, this, &MainWindow::GoToFrame);
   connect(label_mode_, &LabelMode::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 8000); });

@@ -133,10 +133,14 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   auto* x = new QValueAxis;
   x->setRange(0, 1);
   x->setTitleText("recall");
+  // Grid lines every 0.2, so that each tick's one decimal is its exact value (at 0.25 a
+  // label "0.3" would stand on the wrong line).
+  x->setTickCount(6);
   x->setLabelFormat("%.1f");
   auto* y = new QValueAxis;
   y->setRange(0, 1);
   y->setTitleText("precision");
+  y->setTickCount(6);
   y->setLabelFormat("%.1f");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
@@ -174,6 +178,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
             current_.reset();
             seen_.clear();  // results of another set
             baseline_.clear();
+            previous_curve_->clear();
             status_->setText(
                 problems.isEmpty()
                     ? QString()
@@ -347,7 +352,10 @@ void MetricsPanel::ShowCurve() {
     series->replace(points);
   };
   fill(curve_, current_->metrics);
-  if (previous_) fill(previous_curve_, previous_->metrics);
+  if (previous_)
+    fill(previous_curve_, previous_->metrics);
+  else
+    previous_curve_->clear();  // nothing to compare with (another set's curve is not one)
   const SetMetrics& m = current_->metrics;
   at_threshold_->replace(QList<QPointF>{QPointF(m.Recall(), m.Precision())});
   best_->replace(QList<QPointF>{QPointF(m.best.recall, m.best.precision)});

@@ -51,6 +51,11 @@ std::string WhyNothingChanged(const TuneResult& r) {
       << "% of their ranges from the base";
   if (refused)
     out << "; " << refused << " more crossed a limit between parameters and were refused";
+  if (!r.switches.empty()) {
+    std::string names;
+    for (size_t i = 0; i < r.switches.size(); ++i) names += (i ? ", " : "") + r.switches[i];
+    out << "; the cue switches (" << names << ") each flipped";
+  }
   out << ".\n\n";
   if (hi - lo < 0.005) {
     out << "- The objective was flat: every configuration tried scored F1 " << F3(lo) << " to "

@@ -194,6 +194,23 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
   // The folds' winners are candidates too (each already held up on a fold it never saw).
   for (const DetectorParams& p : also_consider)
     improvements.emplace_back(p, Scored{0, p.score.min});
+  // The cue switches: each flipped on the best found (and on the base), judged by the same rule.
+  {
+    const bool found_is_base = improvements.empty();
+    const DetectorParams found = found_is_base ? base : improvements.back().first;
+    const double threshold =
+        improvements.empty() ? base.score.min : improvements.back().second.threshold;
+    for (const std::string& key : o.switches) {
+      const ParamSpec* spec = FindParam(key);
+      if (!spec || spec->type != ParamType::kBool) continue;
+      for (const DetectorParams* from : {&found, &base}) {
+        DetectorParams p = *from;
+        spec->set(p, spec->get(p) != 0 ? 0 : 1);
+        if (Validate(p).empty()) improvements.emplace_back(p, Scored{0, threshold});
+        if (found_is_base) break;
+      }
+    }
+  }
   std::vector<double> base_q;
   for (const auto& q : quarters) base_q.push_back(F1At(set, base, q, o.rules, nullptr));
   DetectorParams chosen = base;
@@ -244,6 +261,10 @@ std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score
   return keys;
 }
 
+std::vector<std::string> CueSwitches() {
+  return {"leaf.enabled", "leaf.spans_horizon", "match.border_jambs"};
+}
+
 std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsigned seed) {
   if (set.groups.size() >= 2) {  // leave one building out: a fold per building
     std::vector<std::vector<int>> out(set.groups.size());
@@ -291,6 +312,7 @@ TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOp
   const auto start = Clock::now();
   TuneResult r;
   r.keys = o.keys.empty() ? TunableKeys(base, o.tune_threshold) : o.keys;
+  r.switches = o.switches;
   Space space;
   for (const std::string& k : r.keys) {
     if (const ParamSpec* s = FindParam(k)) space.specs.push_back(s);

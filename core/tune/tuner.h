@@ -13,6 +13,10 @@
 
 namespace lintel::tune {
 
+// The booleans that switch a cue on or off: the doorway-leaf cue, its horizon rule, jambs at the
+// image border.
+std::vector<std::string> CueSwitches();
+
 struct TuneOptions {
   std::vector<std::string> keys;  // searched; empty: TunableKeys(base, tune_threshold)
   int folds = 5;                  // k (>= 2); 1 skips cross-validation
@@ -28,6 +32,9 @@ struct TuneOptions {
   // more than min_gain in sum. On a hundred images any loss allowed here shows up as a
   // worse held-out fold.
   double max_quarter_loss = 0;
+  // Booleans that switch a cue on or off (CueSwitches()), each tried flipped on the best
+  // configuration a search found and on the base, and kept under the same quarter rule.
+  std::vector<std::string> switches = CueSwitches();
   // Called with every configuration just before it is evaluated (from the searching thread).
   std::function<void(const DetectorParams&)> on_evaluate;
   double min_gain = 0.02;
@@ -75,6 +82,7 @@ struct TuneProgress {
 
 struct TuneResult {
   std::vector<std::string> keys;
+  std::vector<std::string> switches;  // cue switches tried
   int doors = 0;  // to be found in the whole set (what a quarter of it can show)
   std::vector<FoldResult> folds;
   DetectorParams tuned;  // searched on all items, score.min set

@@ -169,6 +169,46 @@ class DevicesWindowTest : public QObject {
     QTRY_COMPARE(window_->hub()->controller().state().laser, std::optional<bool>(false));
   }
 
+  // The devices window shows a latched stop itself, and a refused command says why and
+  // leaves the controls at what was sent (the bench's banner is behind this window).
+  void TheLatchedStopIsShownAndARefusedCommandSaysWhy() {
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    auto* banner = window_->findChild<QWidget*>("devices-stop-banner");
+    auto* refused = window_->findChild<QLabel*>("refused");
+    auto* left1 = window_->findChild<QToolButton*>("pan-nudge1");
+    auto* laser = window_->findChild<QPushButton*>("laser");
+    QVERIFY(banner && refused && left1 && laser);
+    QVERIFY(!banner->isVisible());
+    QTRY_VERIFY(laser->isEnabled());
+    window_->hub()->EmergencyStop();
+    QTRY_VERIFY(banner->isVisible());
+    const uint64_t sent_before = window_->hub()->controller().log_serial();
+    auto* spin = window_->findChild<QSpinBox*>("pan-spin");
+    QVERIFY(spin);
+    const int shown = spin->value();
+    left1->click();
+    QVERIFY(refused->isVisible());
+    QVERIFY2(refused->text().contains("not sent: emergency stop latched"),
+             qPrintable(refused->text()));
+    QCOMPARE(spin->value(), shown);  // not the 1 deg more that was refused
+    laser->click();
+    QVERIFY2(refused->text().contains("Laser not switched on: emergency stop"),
+             qPrintable(refused->text()));
+    QVERIFY(!window_->hub()->controller().laser_commanded());
+    const auto& log = window_->hub()->controller().log();
+    const uint64_t fresh =
+        std::min<uint64_t>(window_->hub()->controller().log_serial() - sent_before, log.size());
+    for (size_t i = log.size() - fresh; i < log.size(); ++i)
+      QVERIFY(!log[i].sent || log[i].packet.type != uint8_t(protocol::PacketType::kPanFixed));
+    auto* reset = window_->findChild<QPushButton*>("devices-stop-reset");
+    QVERIFY(reset);
+    reset->click();
+    QTRY_VERIFY(!banner->isVisible());
+    QVERIFY(!refused->isVisible());
+    QVERIFY(!window_->hub()->stopped());
+  }
+
   // Esc that closes an open drop-down only closes it; Esc on the window is the stop.
   void EscapeClosingADropDownDoesNotStop() {
     window_->show();

@@ -6,9 +6,13 @@
 #include "app/gui/label_mode.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QToolButton>
 #include <QtTest>
 #include <fstream>
@@ -90,6 +94,49 @@ class LabelModeTest : public QObject {
   void initTestCase() {
     QVERIFY(dir_.isValid());
     test::EnterQtSandbox(dir_);
+  }
+
+  // Saving over the labels the metrics panel scores against asks first; Cancel writes
+  // nothing, Yes replaces them and keeps the old file as .bak.
+  void aSaveOverTheReferenceLabelsAsksFirstAndKeepsABackup() {
+    const QString video = dir_.filePath("reference.avi");
+    WriteDoorVideo(video, 4, 150, 330, 20);
+    const QString labels = dir_.filePath("reference.jsonl");
+    {
+      std::ofstream out(labels.toStdString());
+      for (int i = 0; i < 4; ++i)
+        out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 150 + 20 * i << ", 90, "
+            << 330 + 20 * i << ", 440]}]}\n";
+    }
+    const std::string original = test::ReadFile(labels.toStdString());
+    MainWindow w(Options());
+    w.resize(1400, 900);
+    w.show();
+    w.OpenSource(video);
+    QVERIFY(ShowFrame(w, 0));
+    w.AttachMetrics(video, labels);
+    QVERIFY(WaitFor([&] { return w.metrics_panel()->current() != nullptr; }, 60000));
+    LabelMode* m = w.label_mode();
+    QString error;
+    QVERIFY2(m->Open(labels, &error), qPrintable(error));
+    w.findChild<QAction*>("action-label-mode")->trigger();
+    Drag(w.panes()[0], {400, 40}, {460, 300});  // a second door on frame 0
+    QVERIFY(m->dirty());
+    auto answer = [](QMessageBox::StandardButton b) {
+      QTimer::singleShot(0, [b] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (box) box->button(b)->click();
+      });
+    };
+    answer(QMessageBox::Cancel);
+    QVERIFY(!m->Save(&error));
+    QVERIFY2(error.contains("was kept as it is"), qPrintable(error));
+    QCOMPARE(test::ReadFile(labels.toStdString()), original);
+    QVERIFY(!QFile::exists(labels + ".bak"));
+    answer(QMessageBox::Yes);
+    QVERIFY2(m->Save(&error), qPrintable(error));
+    QVERIFY(test::ReadFile(labels.toStdString()) != original);
+    QCOMPARE(test::ReadFile((labels + ".bak").toStdString()), original);
   }
 
   void drawEditUndoSaveReloadOnAVideo() {

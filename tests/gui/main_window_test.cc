@@ -178,6 +178,35 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.params().vertical.edge_threshold, start);
   }
 
+  // A press beside the handle moves the handle there and is one change with its release, not a
+  // page step committed at once and repeated while the button is held.
+  void onePressBesideASlidersHandleIsOneUndoStep() {
+    MainWindow w(Options());
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* slider = w.param_panel()->findChild<QSlider*>("slider:vertical.edge_threshold");
+    QVERIFY(slider);
+    slider->setMinimumWidth(200);
+    QTRY_VERIFY(slider->width() >= 200);
+    const double start = w.params().vertical.edge_threshold;
+    const QPoint beside(slider->width() * 3 / 4, slider->height() / 2);
+    QTest::mousePress(slider, Qt::LeftButton, {}, beside);
+    QVERIFY(slider->isSliderDown());
+    QVERIFY(w.params().vertical.edge_threshold > start);  // live while pressed
+    QCOMPARE(w.undo_stack()->count(), 0);                 // nothing committed yet
+    QTest::mouseMove(slider, QPoint(slider->width() * 2 / 3, slider->height() / 2));
+    QTest::mouseRelease(slider, Qt::LeftButton, {},
+                        QPoint(slider->width() * 2 / 3, slider->height() / 2));
+    QCOMPARE(w.undo_stack()->count(), 1);
+    const double now = w.params().vertical.edge_threshold;
+    const ParamSpec* spec = FindParam("vertical.edge_threshold");
+    // About two thirds of the range: where the press ended, not one page from the start.
+    QVERIFY2(std::abs((now - spec->min) / (spec->max - spec->min) - 2.0 / 3) < 0.1,
+             qPrintable(QString::number(now)));
+    w.undo_stack()->undo();
+    QCOMPARE(w.params().vertical.edge_threshold, start);
+  }
+
   void steppingBackAndForthShowsExactlyTheSequentiallyDecodedFrames() {
     MainWindow w(Options());
     w.OpenSource(video_);

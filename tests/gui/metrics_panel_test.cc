@@ -3,6 +3,8 @@
 // a finding shows its frame, and a tuning run can be cancelled or loaded as a preset.
 #include "app/gui/metrics_panel.h"
 
+#include <QChart>
+#include <QChartView>
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
@@ -10,6 +12,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLineSeries>
 #include <QListWidget>
 #include <QProcess>
 #include <QPushButton>
@@ -18,6 +21,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QValueAxis>
 #include <QtTest>
 #include <filesystem>
 #include <fstream>
@@ -142,6 +146,39 @@ class MetricsPanelTest : public QObject {
 
   // A video with per-frame labels (the real corridor's format): the panel's numbers, the false
   // positives by distractor among them, are eval's.
+  // Every grid line's label is its value; a curve of another set is never shown as previous.
+  void thePrCurvesTicksAreTheGridLinesValuesAndNoOtherSetsCurveIsPrevious() {
+    MainWindow w(Options());
+    w.show();
+    MetricsPanel* panel = w.metrics_panel();
+    QChart* chart = panel->chart()->chart();
+    for (QAbstractAxis* a : chart->axes()) {
+      auto* axis = qobject_cast<QValueAxis*>(a);
+      QVERIFY(axis);
+      const int n = axis->tickCount();
+      QVERIFY(n >= 2);
+      for (int i = 0; i < n; ++i) {
+        const double v = axis->min() + i * (axis->max() - axis->min()) / (n - 1);
+        const QString label = QString::asprintf(axis->labelFormat().toLatin1().constData(), v);
+        QVERIFY2(std::abs(label.toDouble() - v) < 1e-9,
+                 qPrintable(QString("the line at %1 reads %2").arg(v).arg(label)));
+      }
+    }
+    QLineSeries* previous = nullptr;
+    for (QAbstractSeries* series : chart->series())
+      if (series->name() == "previous") previous = qobject_cast<QLineSeries*>(series);
+    QVERIFY(previous);
+    w.AttachMetrics("sim:corridor", {}, 20);
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    w.SetParam("vertical.edge_threshold", 40);  // a change: the curve before it is "previous"
+    QVERIFY(WaitFor([&] { return previous->count() > 0; }));
+    w.AttachMetrics("sim:junction", {}, 20);  // another set: nothing to compare with yet
+    QVERIFY(WaitFor([&] {
+      return panel->current() && QString::fromStdString(panel->set()->source) == "sim:junction";
+    }));
+    QCOMPARE(previous->count(), 0);
+  }
+
   void panelNumbersEqualEvalOnAVideoWithLabels() {
     const QString video = dir_.filePath("doors.avi");
     {

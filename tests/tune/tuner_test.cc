@@ -177,6 +177,24 @@ TEST(Tuner, NeverEvaluatesOrReturnsAConfigurationTheLoaderRefuses) {
   EXPECT_TRUE(Validate(r.tuned).empty());
 }
 
+// A cue switched off in the base is tried on again, and kept when it holds on every quarter;
+// without the switches the search cannot turn it on.
+TEST(Tuner, TriesTheCueSwitchesUnderTheSameRule) {
+  std::string error;
+  const auto set = LoadSimSet("sim:corridor", {}, -1, 6, {}, &error);
+  ASSERT_TRUE(set) << error;
+  DetectorParams base = MakePreset(Preset::kDefault);
+  base.leaf.enabled = false;
+  TuneOptions o;
+  o.folds = 1;
+  o.evaluations = 5;
+  o.keys = {"vertical.max_gap"};
+  const TuneResult r = Tune(*set, base, o);
+  EXPECT_TRUE(r.tuned.leaf.enabled);
+  o.switches.clear();
+  EXPECT_FALSE(Tune(*set, base, o).tuned.leaf.enabled);
+}
+
 // A search that kept nothing says what it tried, how far, and what held it back.
 TEST(TuneReport, WhenNothingChangedItSaysWhatWasTriedAndWhy) {
   TuneResult r;
