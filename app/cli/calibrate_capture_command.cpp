@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "app/cli/commands.h"
@@ -14,8 +15,10 @@
 #include "calibration/laser_calibration.h"
 #include "calibration/samples_file.h"
 #include "core/devices/serial_lookup.h"
+#include "core/loop/frame_grabber.h"
 #include "core/loop/recorded_pairs.h"
 #include "core/loop/target_capture.h"
+#include "core/protocol/controller_protocol.h"
 #include "core/sim/calibration_target.h"
 #include "core/sim/device_server.h"
 #include "core/sources/sim_source.h"
@@ -211,6 +214,30 @@ int RunCalibrateCapture(const CliOptions& o, const Config& config) {
   if (!controller.link_ok()) {
     std::cerr << "lintel: controller " << controller_port << ": " << error << "\n";
     return kExitCannotOpen;
+  }
+
+  // The pose the laser model assumes: facing ahead and level, as the controller reports it;
+  // with --centre the unit is driven there first (the user's consent), else a pose left from
+  // manual driving refuses the sample instead of spoiling the fit.
+  {
+    auto wait_for = [&](double seconds, const std::function<bool()>& done) {
+      for (const double until = loop::MonotonicS() + seconds;
+           loop::MonotonicS() < until && !done();)
+        controller.Tick(loop::MonotonicS(), 10);
+    };
+    const auto& s = controller.state();
+    wait_for(2, [&] { return s.pan && s.tilt; });
+    if (o.centre && !loop::PoseProblem(s).empty()) {
+      controller.SetPan(protocol::kPanCentre);
+      controller.SetTilt(protocol::kTiltCentre);
+      wait_for(5, [&] { return loop::PoseProblem(s).empty(); });
+    }
+    const std::string pose = loop::PoseProblem(s);
+    if (!pose.empty()) {
+      std::cerr << "lintel: no sample: " << pose << " (--centre drives it there); " << o.append_file
+                << " is unchanged\n";
+      return kExitCheckFailed;
+    }
   }
 
   loop::TargetCaptureOptions options;

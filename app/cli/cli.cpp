@@ -513,6 +513,9 @@ class Parser {
         ->check(Within(0.3, 10.0, "metres (laser to target)"));
     c->add_option("--append", o_.append_file, "the samples file the capture adds to")
         ->type_name("FILE");
+    c->add_flag("--centre", o_.centre,
+                "(with --capture) drive the pan/tilt unit ahead and level first; without it a "
+                "unit not facing ahead and level refuses the sample");
     c->add_option_function<int>(
          "--pairs",
          [this](int v) {

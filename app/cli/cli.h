@@ -59,6 +59,7 @@ struct CliOptions {
   double distance_m = 0;         // --distance M: the tape-measured distance to the target
   std::string append_file;       // --append FILE: the samples file the capture adds to
   int capture_pairs = 5;         // --pairs N
+  bool centre = false;           // --centre: drive the pan/tilt unit ahead and level first
   bool capture_pairs_given = false;
   int columns_first = -1, columns_last = -1;  // --columns A-B: the target's columns (px)
   // loop

@@ -251,6 +251,14 @@ bool CalibrationPage::Capture(double distance_m) {
       status_->setText("No sample: laser pairs mode is on (Devices > Laser pairs): end it first");
       return false;
     }
+    // The laser model holds for the unit facing ahead and level: a pose left from driving it
+    // by hand would spoil the fit without a word.
+    const std::string pose = loop::PoseProblem(hub_->controller().state());
+    if (!pose.empty()) {
+      status_->setText("No sample: " + QString::fromStdString(pose) +
+                       " (Devices > Controller: Centre on pan and tilt)");
+      return false;
+    }
     // From here on captureDone always follows, so whoever placed the synthetic target (or
     // released the camera) for this capture puts things back.
     std::unique_ptr<FrameSource> camera = camera_(distance_m, &error);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "core/protocol/controller_protocol.h"
 
@@ -23,6 +24,20 @@ std::string SonarDisagreement(double typed_m, std::optional<double> sonar_m) {
       "and that the target faces the chair",
       *sonar_m, typed_m, 100 * std::abs(*sonar_m - typed_m) / typed_m);
   return buf;
+}
+
+std::string PoseProblem(const devices::ControllerState& state, int tolerance_deg) {
+  const int pan = protocol::kPanCentre, tilt = protocol::kTiltCentre;
+  if (!state.pan || !state.tilt)
+    return "the controller has not reported its pan and tilt: a sample needs the unit facing "
+           "ahead and level (pan " +
+           std::to_string(pan) + ", tilt " + std::to_string(tilt) + " deg)";
+  if (std::abs(*state.pan - pan) <= tolerance_deg && std::abs(*state.tilt - tilt) <= tolerance_deg)
+    return {};
+  return "the pan/tilt unit is at pan " + std::to_string(*state.pan) + ", tilt " +
+         std::to_string(*state.tilt) + " deg, and the laser model assumes it facing ahead and " +
+         "level (pan " + std::to_string(pan) + ", tilt " + std::to_string(tilt) +
+         "): centre it first";
 }
 
 TargetCapture CaptureTarget(FrameGrabber& grabber, devices::Controller& controller,

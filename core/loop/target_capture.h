@@ -17,6 +17,11 @@
 
 namespace lintel::loop {
 
+// What is wrong with the pan/tilt unit's pose for a calibration sample: the laser model assumes
+// the unit facing ahead (pan 180) and level (tilt 90), as the controller reports it, within
+// `tolerance_deg`. "" when it is; otherwise the reported pose and what to do.
+std::string PoseProblem(const devices::ControllerState& state, int tolerance_deg = 1);
+
 struct TargetCaptureOptions {
   int pairs = 5;
   std::optional<ColumnSpan> span;  // the target's columns; default the widest flat run

@@ -12,9 +12,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "core/laser/laser_frame.h"
 #include "core/loop/sim_capture.h"
+#include "core/protocol/controller_protocol.h"
 #include "core/record/recording.h"
 #include "core/sim/calibration_target.h"
 #include "core/sim/device_server.h"
@@ -144,6 +146,30 @@ TEST_F(CaptureTest, AControllerThatNeverConfirmsTheLaserGivesNoSampleAndAMessage
   EXPECT_NE(c.err.find("is unchanged"), std::string::npos) << c.err;
   EXPECT_EQ(ReadFile(samples_), before);
   EXPECT_EQ(server->LaserSpans().size(), 1u);  // only the first capture's pair lit it
+}
+
+// A pan/tilt unit left off ahead (manual driving) refuses the sample and says so; --centre
+// drives it ahead and level first, and the sample is taken.
+TEST_F(CaptureTest, AUnitNotFacingAheadAndLevelRefusesTheSampleUnlessCentred) {
+  auto server = Devices(1.2, "dev");
+  ASSERT_TRUE(server);
+  const auto pan = protocol::Encode(protocol::PanFixed(202));
+  server->InjectTowardsController({pan.begin(), pan.end()});  // as the devices panel would
+  // Until the simulated servo has got there (22 deg left of ahead), polled, not slept on.
+  for (int i = 0; i < 1000 && std::abs(server->Rig().pan_deg - 22) > 0.5; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_NEAR(server->Rig().pan_deg, 22, 0.5);
+  Outcome c = Capture(1.2, *server, 1);
+  EXPECT_EQ(c.exit_code, 4) << c.out << c.err;
+  EXPECT_NE(c.err.find("is at pan 202, tilt 90 deg"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("--centre drives it there"), std::string::npos) << c.err;
+  EXPECT_EQ(ReadFile(samples_), "");
+  EXPECT_TRUE(server->LaserSpans().empty());  // the laser never lit
+  c = Lintel({"--no-gui", "calibrate", "--capture", "--centre", "--distance", "1.2", "--append",
+              samples_, "--pairs", "1", "--source", "sim:calibration", "--sim-link",
+              server->link_dir()});
+  EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
+  EXPECT_NE(ReadFile(samples_).find("\"distance_m\""), std::string::npos);
 }
 
 TEST_F(CaptureTest, ASamplesFileThatCannotBeReadIsNeverReplaced) {

@@ -119,6 +119,27 @@ class RigTest : public QObject {
     QVERIFY(!w_->devices_window()->hub()->controller().laser_commanded());
   }
 
+  // A pan left from driving the unit by hand: the capture refuses and says what to do; centred,
+  // it captures.
+  void CaptureRefusesAUnitNotFacingAheadAndLevel() {
+    OpenBench();
+    CalibrationPage* page = w_->calibration_page();
+    page->findChild<QSpinBox*>("calibration-pairs")->setValue(1);
+    devices::Controller& c = w_->devices_window()->hub()->controller();
+    c.SetPan(202);
+    QTRY_COMPARE_WITH_TIMEOUT(c.state().pan, std::optional<int>(202), 10000);
+    QVERIFY(!page->Capture(1.4));
+    QVERIFY2(page->message().contains("is at pan 202") && page->message().contains("Centre"),
+             qPrintable(page->message()));
+    QVERIFY(!page->capturing());
+    c.SetPan(180);
+    QTRY_COMPARE_WITH_TIMEOUT(c.state().pan, std::optional<int>(180), 10000);
+    QSignalSpy done(page, &CalibrationPage::captureDone);
+    QVERIFY2(page->Capture(1.4), qPrintable(page->message()));
+    QVERIFY(done.wait(30000));
+    QVERIFY2(done.takeFirst().at(0).toBool(), qPrintable(page->message()));
+  }
+
   void LaserPairsModeShowsPairsAndTheSlidersActOnTheLastOne() {
     OpenBench();
     QString error;
