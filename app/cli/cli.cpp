@@ -391,9 +391,7 @@ class Parser {
     Labels(t);
     Iou(t);
     MaxFrames(t);
-    t->add_option("--stride", o_.tune_stride, "every N-th frame of a sim: scene")
-        ->type_name("N")
-        ->check(Within(1, 100000, "frames"));
+    Stride(t);
     t->add_option("--folds", o_.tune_folds, "cross-validation folds (default 5; 1: none)")
         ->type_name("K")
         ->check(Within(1, 100, "folds"));
@@ -425,6 +423,12 @@ class Parser {
     Split(t);
   }
 
+  void Stride(CLI::App* a) {
+    a->add_option("--stride", o_.tune_stride, "every N-th frame of a sim: scene")
+        ->type_name("N")
+        ->check(Within(1, 100000, "frames"));
+  }
+
   // Judging on items the search or the training never saw: the first part of a building's
   // frames tunes, the rest judges (a user's own building), before and after.
   void Split(CLI::App* a) {
@@ -445,9 +449,7 @@ class Parser {
     Labels(t);
     Iou(t);
     MaxFrames(t);
-    t->add_option("--stride", o_.tune_stride, "every N-th frame of a sim: scene")
-        ->type_name("N")
-        ->check(Within(1, 100000, "frames"));
+    Stride(t);
     t->add_option("--trees", o_.train_trees, "boosting rounds (default 100)")
         ->type_name("N")
         ->check(Within(1, 2000, "trees"));

@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "app/gui/port_picker.h"
+#include "app/gui/stop_banner.h"
 #include "widgets/colours.h"
 #include "widgets/icons.h"
 #include "widgets/sonar_ring.h"
@@ -30,21 +31,11 @@ QString HexBytes(const protocol::Packet& p) {
 ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(parent), hub_(hub) {
   auto* top = new QVBoxLayout(this);
   // The latched stop is shown here too: this window covers the bench's own banner.
-  stopped_ = new QWidget;
-  stopped_->setObjectName("devices-stop-banner");
-  stopped_->setStyleSheet("#devices-stop-banner { background: " + ToneColour(Tone::kStop).name() +
-                          "; border-radius: 3px; } QLabel { color: white; }");
-  auto* sb = new QHBoxLayout(stopped_);
-  sb->setContentsMargins(8, 4, 8, 4);
-  auto* stop_text = new QLabel(
-      "<b>STOPPED</b>: emergency stop latched. Laser off, servos held; commands are refused "
-      "until Reset.");
-  stop_text->setWordWrap(true);
-  sb->addWidget(stop_text, 1);
-  auto* reset = new QPushButton("Reset");
-  reset->setObjectName("devices-stop-reset");
-  reset->setFocusPolicy(Qt::NoFocus);  // a deliberate click, never a stray Space or Enter
-  sb->addWidget(reset);
+  QPushButton* reset = nullptr;
+  stopped_ = MakeStopBanner("devices-stop-banner", "devices-stop-reset",
+                            "<b>STOPPED</b>: emergency stop latched. Laser off, servos held; "
+                            "commands are refused until Reset.",
+                            &reset);
   connect(reset, &QPushButton::clicked, hub_, &DeviceHub::ResetStop);
   stopped_->setVisible(hub_->stopped());
   connect(hub_, &DeviceHub::stoppedChanged, this, [this](bool stopped) {

@@ -54,6 +54,7 @@
 #include "app/gui/param_command.h"
 #include "app/gui/rig_pairs.h"
 #include "app/gui/run_window.h"
+#include "app/gui/stop_banner.h"
 #include "app/gui/tune_dialog.h"
 #include "core/detect/result_json.h"
 #include "core/loop/sim_capture.h"
@@ -191,23 +192,12 @@ void MainWindow::BuildPanes() {
   banner_->hide();
   v->addWidget(banner_);
   // After an emergency stop, until Reset: the rig is latched (laser off, servos held).
-  stop_banner_ = new QWidget(central);
-  stop_banner_->setObjectName("stop-banner");
-  stop_banner_->setStyleSheet("#stop-banner { background: " + ToneColour(Tone::kStop).name() +
-                              "; border-radius: 3px; } QLabel { color: white; }");
-  auto* sh = new QHBoxLayout(stop_banner_);
-  sh->setContentsMargins(8, 4, 8, 4);
-  auto* stop_text = new QLabel(
+  QPushButton* reset = nullptr;
+  stop_banner_ = MakeStopBanner(
+      "stop-banner", "stop-reset",
       "<b>STOPPED</b>: emergency stop. Laser off, servos held, glove stopped; device commands are "
       "refused until Reset.",
-      stop_banner_);
-  stop_text->setWordWrap(true);
-  sh->addWidget(stop_text, 1);
-  auto* reset = new QPushButton("Reset", stop_banner_);
-  reset->setObjectName("stop-reset");
-  reset->setFocusPolicy(Qt::NoFocus);  // a deliberate click, never a stray Space or Enter
-  sh->addWidget(reset);
-  stop_banner_->hide();
+      &reset, central);
   v->addWidget(stop_banner_);
   sync_ = new ViewSync(this);
   auto* grid = new QGridLayout();

@@ -8,14 +8,11 @@
 #include "core/eval/sim_eval.h"
 
 namespace lintel {
-namespace {
 
 double F1Of(int tp, int fp, int doors) {
   const int denom = 2 * tp + fp + (doors - tp);
   return denom > 0 ? 2.0 * tp / denom : 0.0;
 }
-
-}  // namespace
 
 double SetMetrics::F1() const { return F1Of(true_positives, false_positives, doors); }
 

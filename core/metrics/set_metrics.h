@@ -47,6 +47,9 @@ struct PrPoint {
   double recall = 0, precision = 0, f1 = 0;
 };
 
+// F1 of `tp` true and `fp` false positives against `doors` to be found (0 when there is nothing).
+double F1Of(int tp, int fp, int doors);
+
 struct SetMetrics {
   int items = 0, doors = 0, detections = 0;  // detections counted (sim optional ones aside)
   int true_positives = 0, false_positives = 0, hard_negative_hits = 0, optional_matches = 0;

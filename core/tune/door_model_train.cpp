@@ -233,7 +233,7 @@ double BestThreshold(const LabelledSet& set, const std::vector<const SetMetrics*
     int n = 0;
     for (size_t g = 0; g < groups; ++g) {
       if (!doors[g]) continue;
-      sum += 2.0 * tp[g] / double(2 * tp[g] + fp[g] + (doors[g] - tp[g]));
+      sum += F1Of(tp[g], fp[g], doors[g]);
       ++n;
     }
     const double f1 = n ? sum / n : 0;
