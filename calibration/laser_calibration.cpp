@@ -278,9 +278,10 @@ std::string Report::Text() const {
   char buf[256];
   const LaserCalibration& c = calibration;
   if (solved) {
+    // One parameter a line: the report reads whole in the bench's narrow Calibration dock.
     std::snprintf(buf, sizeof(buf),
-                  "fy %.2f +- %.2f px   cy %.2f +- %.2f px   theta %.3f +- %.3f deg   (baseline "
-                  "%.3f m, fixed)\n",
+                  "fy       %8.2f +- %.2f px\ncy       %8.2f +- %.2f px\n"
+                  "theta    %8.3f +- %.3f deg\nbaseline %8.3f m (fixed)\n",
                   c.model.fy, std::sqrt(c.covariance[0]), c.model.cy, std::sqrt(c.covariance[4]),
                   RadToDeg(c.model.theta), RadToDeg(std::sqrt(c.covariance[8])), c.model.baseline);
     o << buf;

@@ -1,6 +1,7 @@
 #include "widgets/range_plot.h"
 
 #include <QPainter>
+#include <QPixmap>
 #include <algorithm>
 
 namespace lintel {
@@ -73,11 +74,20 @@ void RangePlot::paintEvent(QPaintEvent*) {
     p.fillRect(where, QColor(255, 255, 255, 200));
     p.drawText(where.adjusted(3, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, text);
   }
-  // Returns.
-  p.setPen(Qt::NoPen);
-  p.setBrush(QColor(230, 40, 40));
+  // Returns: one pre-drawn dot blitted per return. 640 drawEllipse calls were about half of a
+  // slider step's repaint (each ellipse is flattened from Bezier curves).
+  static const QPixmap dot = [] {
+    QPixmap d(4, 4);
+    d.fill(Qt::transparent);
+    QPainter dp(&d);
+    dp.setRenderHint(QPainter::Antialiasing);
+    dp.setPen(Qt::NoPen);
+    dp.setBrush(QColor(230, 40, 40));
+    dp.drawEllipse(QPointF(2, 2), 1.6, 1.6);
+    return d;
+  }();
   for (const RangePoint& q : laser_->range.points)
-    p.drawEllipse(QPointF(X(q.column), Y(q.z)), 1.6, 1.6);
+    p.drawPixmap(QPointF(X(q.column) - 2, Y(q.z) - 2), dot);
   // Wall segments as lines through their end points.
   QPen seg(QColor(40, 120, 255), 2.5);
   p.setPen(seg);

@@ -320,9 +320,10 @@ class Parser {
         ->type_name("NAME")
         ->check(OneOf({"system", "light", "dark"}));
     g->add_flag("--fresh", o_.gui_fresh, "do not restore the last session");
-    g->add_option("--layout", o_.layout, "tune | metrics | devices | run (View > Layout)")
+    g->add_option("--layout", o_.layout,
+                  "tune | metrics | calibrate | devices | run (View > Layout)")
         ->type_name("NAME")
-        ->check(OneOf({"tune", "metrics", "devices", "run"}));
+        ->check(OneOf({"tune", "metrics", "calibrate", "devices", "run"}));
     g->add_option_function<std::string>(
          "--geometry",
          [this](const std::string& v) {

@@ -16,6 +16,8 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScatterSeries>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -147,9 +149,11 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   text_ = new QPlainTextEdit(this);
   text_->setReadOnly(true);
   text_->setFont(QFont("monospace"));
-  text_->setMaximumHeight(170);
+  text_->setMaximumHeight(260);
   text_->setMinimumHeight(50);
-  text_->setLineWrapMode(QPlainTextEdit::NoWrap);  // a report in columns: scroll, never wrap
+  // The report's columns are narrower than the dock; a long gate line wraps rather than
+  // hiding its end past the right edge.
+  text_->setLineWrapMode(QPlainTextEdit::WidgetWidth);
   v->addWidget(text_);
   connect(capture, &QPushButton::clicked, this, [this] { Capture(distance_->value()); });
   connect(open, &QPushButton::clicked, this, [this] {
@@ -167,7 +171,11 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   connect(fit_, &QPushButton::clicked, this, &CalibrationPage::Fit);
   connect(cancel_button_, &QPushButton::clicked, this, [this] { cancel_ = true; });
   connect(save_, &QPushButton::clicked, this, [this] {
-    if (report_ && report_->accepted) emit saveRequested(report_->calibration);
+    if (!report_ || !report_->accepted) return;
+    emit saveRequested(report_->calibration);
+    status_->setText(QString("Calibration saved into the config (fy %1 px); File > Save config "
+                             "writes it to disk")
+                         .arg(report_->calibration.model.fy, 0, 'f', 1));
   });
   history_.push_back(std::nullopt);
   Plot();
@@ -339,8 +347,10 @@ void CalibrationPage::ShowPair(const loop::LaserPair& pair, const TargetRow& row
                        .arg(row.span.last)
                  : QString("pair %1: %2").arg(pair.serial).arg(QString::fromStdString(row.error)));
   p.end();
-  preview_->setPixmap(
-      QPixmap::fromImage(shown).scaled(320, 240, Qt::KeepAspectRatio, Qt::SmoothTransformation));
+  // Scaled to fit the label whole: a label crops a larger pixmap, and the stripe of a near
+  // target (row 445 of 480 at 0.8 m) is at the bottom edge, the first part cropped.
+  preview_->setPixmap(QPixmap::fromImage(shown).scaled(
+      QSize(320, preview_->maximumHeight()), Qt::KeepAspectRatio, Qt::SmoothTransformation));
 }
 
 void CalibrationPage::FinishCapture() {
@@ -474,6 +484,13 @@ void CalibrationPage::Fit() {
                                                    QString::fromStdString(r->hint));
               }
               ShowReport();
+              // The page scrolls in its dock: bring the charts and the report into view, the
+              // result the user pressed Fit for.
+              for (QWidget* w = parentWidget(); w; w = w->parentWidget())
+                if (auto* area = qobject_cast<QScrollArea*>(w)) {
+                  area->verticalScrollBar()->setValue(area->verticalScrollBar()->maximum());
+                  break;
+                }
               emit fitted();
             },
             Qt::QueuedConnection);

@@ -89,7 +89,14 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
     BuildControls(device_->QueryControls());
   });
   connect(save, &QPushButton::clicked, this, [this] {
-    if (auto c = CurrentChoice()) emit saveRequested(*c);
+    if (auto c = CurrentChoice()) {
+      emit saveRequested(*c);
+      SetStatus(QString("Saved %1 and its %2 controls into the config; File > Save config writes "
+                        "it to disk")
+                    .arg(QString::fromStdString(c->device))
+                    .arg(c->controls.size()),
+                false);
+    }
   });
   watcher_ = std::make_unique<camera::CameraWatcher>();
   if (watcher_->fd() >= 0) {

@@ -16,6 +16,7 @@
 #include "app/gui/glove_editor.h"
 #include "app/gui/packet_console.h"
 #include "app/gui/port_picker.h"
+#include "app/gui/screen_fit.h"
 #include "core/sim/device_server.h"
 #include "core/sim/scene_json.h"
 
@@ -42,6 +43,10 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   sim->setToolTip(
       "The simulated controller and glove on pseudo-terminals, seeing the synthetic corridor");
   sim_label_ = new QLabel;
+  // Two pty paths and two links make a long line: wrapped, it never widens the window past a
+  // 1024 px screen.
+  sim_label_->setWordWrap(true);
+  sim_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   bar->addWidget(sim);
   bar->addWidget(sim_label_, 1);
   top->addLayout(bar);
@@ -55,7 +60,7 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   tabs_->addTab(camera_, "Camera");
   tabs_->addTab(console_, "Packets");
   top->addWidget(tabs_, 1);
-  resize(1000, 720);
+  FitToScreen(this, {1000, 720});
 
   // Esc anywhere in the application: laser off, servos hold, glove stops.
   auto* stop = new QShortcut(QKeySequence(Qt::Key_Escape), this);
@@ -108,7 +113,9 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
 
 DevicesWindow::~DevicesWindow() {
   hub_.reset();  // laser off over the link before the simulator goes
+  const QString dir = simulated_dir();
   sim_.reset();
+  if (!dir.isEmpty()) QDir(dir).removeRecursively();  // its link.bin is ours, made at start
 }
 
 void DevicesWindow::SetConfig(const Config& config, bool connect_now) {
@@ -141,7 +148,9 @@ void DevicesWindow::StopSimulatedDevices() {
   hub_->DisconnectController();
   hub_->DisconnectGlove();
   hub_->SetExtraPorts({});
+  const QString dir = simulated_dir();
   sim_.reset();
+  if (!dir.isEmpty()) QDir(dir).removeRecursively();
   controller_->port_picker()->Refresh();
   glove_->port_picker()->Refresh();
   sim_label_->setText("Simulated devices stopped");

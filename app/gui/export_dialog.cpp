@@ -18,7 +18,10 @@ ExportDialog::ExportDialog(const QString& command, const QString& folder, const 
     : QDialog(parent), command_(command), folder_(folder) {
   setWindowTitle("Run the same configuration headless");
   auto* v = new QVBoxLayout(this);
-  v->addWidget(new QLabel("This command reproduces what the bench shows:", this));
+  // With a warning it does not reproduce the bench: the heading must not say it does.
+  v->addWidget(new QLabel(warning.isEmpty() ? "This command reproduces what the bench shows:"
+                                            : "This command runs the bench's configuration:",
+                          this));
   if (!warning.isEmpty()) {
     auto* warn = new QLabel(warning, this);
     warn->setObjectName("export-warning");

@@ -111,9 +111,7 @@ void AttachMetricsScript(MainWindow& window, const CliOptions& o) {
 
 void RunCalibrationDemo(MainWindow& window, const CliOptions& o) {
   CalibrationPage* page = window.calibration_page();
-  if (auto* dock = window.findChild<QDockWidget*>("dock-calibration")) dock->raise();
-  if (auto* range = window.findChild<QDockWidget*>("dock-range"))
-    range->hide();  // room for the page
+  window.ApplyLayout("calibrate");  // room for the page, as View > Layout > Calibrate gives
   // With --sim-devices each sample is captured from laser pairs through the controller, one
   // after the other once the controller reports; without, from the synthetic target at once.
   auto next = std::make_shared<size_t>(0);

@@ -139,6 +139,12 @@ bool LabelMode::Open(const QString& path, QString* error) {
   return true;
 }
 
+bool LabelMode::OpenChosen(const QString& path, QString* error) {
+  if (!Open(path, error)) return false;
+  emit opened(path_);
+  return true;
+}
+
 bool LabelMode::Save(QString* error) {
   std::string why;
   if (image_folder_) {
@@ -557,7 +563,7 @@ QWidget* LabelMode::MakePanel(QWidget* parent) {
                       : QFileDialog::getOpenFileName(panel_, "Video labels", path_,
                                                      "Video labels (*.jsonl);;All files (*)");
     QString error;
-    if (!path.isEmpty() && !Open(path, &error)) emit message(error);
+    if (!path.isEmpty() && !OpenChosen(path, &error)) emit message(error);
   });
   button(files, "Save", "label-save", [this] {
     QString error;

@@ -62,6 +62,9 @@ class LabelMode : public QObject {
   QString path() const { return path_; }
   void SetPath(const QString& path) { path_ = path; }
   bool Open(const QString& path, QString* error);
+  // Open as the panel's Open... does: the file the user chose, announced with opened() so the
+  // metrics panel scores the labels being edited (as it does after Save).
+  bool OpenChosen(const QString& path, QString* error);
   // Saves; an existing labels file is first kept as FILE.bak (the version replaced). When
   // `confirm_overwrite` says no (it is asked before replacing a file), nothing is written and
   // *error says so.
@@ -99,6 +102,7 @@ class LabelMode : public QObject {
   void changed();  // redraw
   void jumpTo(int frame);
   void saved(const QString& path);
+  void opened(const QString& path);  // by the user (OpenChosen), not by a source change
   void message(const QString& text);
 
  protected:

@@ -54,6 +54,7 @@
 #include "app/gui/param_command.h"
 #include "app/gui/rig_pairs.h"
 #include "app/gui/run_window.h"
+#include "app/gui/screen_fit.h"
 #include "app/gui/stop_banner.h"
 #include "app/gui/tune_dialog.h"
 #include "core/detect/result_json.h"
@@ -139,7 +140,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   InitResources();  // the icons, also for windows made without RunGui (the QtTests)
   config_.detector = MakePreset(Preset::kDefault);
   setAcceptDrops(true);
-  resize(1400, 900);
+  FitToScreen(this, {1400, 900});
   BuildPanes();
   BuildDocks();
   BuildDevices();
@@ -161,6 +162,12 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
       });
   qApp->installEventFilter(this);
   RefreshPresets();
+  // First start (no saved layout yet): the default layout, fitted to the screen's width. The
+  // range plot gets a fifth of the height, the panes the rest.
+  FitDocksToWidth();
+  FitToScreen(this, {1400, 900});  // again: the three columns grew it to their minimum width
+  if (QDockWidget* range = findChild<QDockWidget*>("dock-range"))
+    resizeDocks({range}, {std::clamp(height() / 5, 140, 240)}, Qt::Vertical);
   if (options_.restore_settings) {
     ApplyTheme(QSettings().value("theme", "system").toString());
     RestoreSettings();
@@ -355,6 +362,11 @@ void MainWindow::BuildDocks() {
     AttachMetrics(source_, path);
     statusBar()->showMessage("Labels saved to " + path + "; the metrics panel scores them", 8000);
   });
+  connect(label_mode_, &LabelMode::opened, this, [this](const QString& path) {
+    AttachMetrics(source_, path);
+    statusBar()->showMessage("Labels opened from " + path + "; the metrics panel scores them",
+                             8000);
+  });
 
   auto* cal = new QDockWidget("Calibration", this);
   cal->setObjectName("dock-calibration");
@@ -387,8 +399,10 @@ void MainWindow::BuildDocks() {
   timing_->setHorizontalHeaderLabels({"stage", "ms"});
   timing_->verticalHeader()->hide();
   timing_->horizontalHeader()->setStretchLastSection(true);
-  // Whole stage names on one line each: the name column fits its longest.
-  timing_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  // Whole stage names on one line each: the name column is fitted to its longest whenever a
+  // name changes (UpdateTiming), not measured again on every new time (ResizeToContents
+  // re-measured all rows each refresh).
+  timing_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
   timing_->setWordWrap(false);
   timing_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   timing->setWidget(timing_);
@@ -469,6 +483,7 @@ void MainWindow::OnOpened(const OpenResult& r) {
     label_undo_.clear();
   }
   source_ = spec;
+  ShowRangeForSource(spec);
   frame_count_ = r.frame_count;
   fps_ = 15;
   if (spec.startsWith("sim:")) {
@@ -560,7 +575,11 @@ void MainWindow::OnResult(std::shared_ptr<WorkResult> r) {
   }
   if (!banner_->isHidden() && banner_->text().startsWith("Frame ")) ClearError();
   UpdatePanes();
-  UpdateTiming();
+  // Painted now, not at the next update request: Qt paces update() with a timer of its own
+  // (QT_QPA_UPDATE_IDLE_TIME, 5 ms), which would add up to 5 ms to every slider step. Each
+  // pane repaints its own rectangle; a hidden one (another layout) is skipped by Qt.
+  for (ImageView* p : panes_) p->repaint();
+  ScheduleTiming();
   RecordShown();
   emit resultShown(r->serial);
 }
@@ -574,8 +593,31 @@ void MainWindow::OnPainted(quint64 serial) {
   last_latency_ms_ = Ms(shown_->requested, std::chrono::steady_clock::now());
   latencies_.push_back(last_latency_ms_);
   if (latencies_.size() > 50) latencies_.erase(latencies_.begin());
-  UpdateTiming();
+  ScheduleTiming();
   emit repainted(serial, last_latency_ms_);
+}
+
+void MainWindow::ScheduleTiming() {
+  // The table is read by a person, a few times a second at most; refreshed with every result
+  // it was a repaint of its own between a slider step and the panes showing it.
+  // The first result after a quiet spell shows at once; a stream of them (a drag, playback)
+  // at most every 200 ms, the last one always.
+  if (!timing_timer_) {
+    timing_timer_ = new QTimer(this);
+    timing_timer_->setSingleShot(true);
+    timing_timer_->setInterval(200);
+    connect(timing_timer_, &QTimer::timeout, this, [this] {
+      UpdateTiming();
+      timing_shown_.start();
+    });
+  }
+  if (timing_timer_->isActive()) return;
+  if (!timing_shown_.isValid() || timing_shown_.elapsed() >= 200) {
+    UpdateTiming();
+    timing_shown_.start();
+  } else {
+    timing_timer_->start();
+  }
 }
 
 void MainWindow::UpdateTiming() {
@@ -583,9 +625,20 @@ void MainWindow::UpdateTiming() {
   const auto& t = shown_->result.timings;
   timing_->setRowCount(int(t.size()) + 4);
   int row = 0;
+  // Items are kept and their text changed: new items each time re-measure the name column.
+  bool names_changed = false;
+  auto set = [&](int column, const QString& text) {
+    if (QTableWidgetItem* item = timing_->item(row, column)) {
+      if (item->text() == text) return;
+      item->setText(text);
+    } else {
+      timing_->setItem(row, column, new QTableWidgetItem(text));
+    }
+    names_changed |= column == 0;
+  };
   auto put = [&](const QString& name, double ms, int decimals = 2) {
-    timing_->setItem(row, 0, new QTableWidgetItem(name));
-    timing_->setItem(row, 1, new QTableWidgetItem(QString::number(ms, 'f', decimals)));
+    set(0, name);
+    set(1, QString::number(ms, 'f', decimals));
     ++row;
   };
   for (const StageTime& s : t) put(QString::fromStdString(s.stage), s.ms);
@@ -596,6 +649,7 @@ void MainWindow::UpdateTiming() {
   put("frames per second", interval > 0 ? 1000.0 / interval : 0, 1);
   // Paused, the rate of the last playback would count down as nothing new arrives: say so.
   if (!playing_) timing_->item(row - 1, 1)->setText("paused");
+  if (names_changed) timing_->resizeColumnToContents(0);
 }
 
 // --- parameters and configuration ---------------------------------------------------------

@@ -3,6 +3,7 @@
 // configuration the headless runner reads.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QUndoGroup>
 #include <QUndoStack>
@@ -97,6 +98,9 @@ class MainWindow : public QMainWindow {
   // View > Layout: "tune" (parameters and timing), "metrics" (the metrics panel beside the
   // parameters), "devices" (the device panels and the range pane), "run" (run mode).
   void ApplyLayout(const QString& name);
+  // Below 1280 px wide, Timing and Bookmarks become tabs of the bottom row (first start and
+  // every layout), so the panes keep their room on a laptop screen.
+  void FitDocksToWidth();
   // Laser pairs (Devices > Laser pairs, Ctrl+Shift+P): with the controller connected and a
   // camera source (v4l2:, or sim: linked to the simulated devices), laser-off/laser-on pairs
   // taken the loop's way and shown live: the stripe on Original, the range dock, verdicts on
@@ -145,7 +149,9 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* e) override;
 
  private:
-  void BuildMenus();  // main_window_menus.cpp
+  void ShowRangeForSource(const QString& spec);  // main_window_layout.cpp
+  std::optional<bool> range_shown_for_laser_;    // the last source kind the Range dock followed
+  void BuildMenus();                             // main_window_menus.cpp
   void BuildFileMenu();
   void BuildEditMenu();
   void BuildViewMenu();
@@ -170,6 +176,7 @@ class MainWindow : public QMainWindow {
   void UpdateTransport();
   void UpdateTitle();
   void UpdateTiming();
+  void ScheduleTiming();  // UpdateTiming within 200 ms, once however many results arrive
   void ShowError(const QString& message);
   void ClearError();
   void Inspect(QPointF frame_point);
@@ -221,6 +228,8 @@ class MainWindow : public QMainWindow {
   QCheckBox* loop_ = nullptr;
   QToolButton* play_button_ = nullptr;
   QTimer* play_timer_ = nullptr;
+  QTimer* timing_timer_ = nullptr;  // ScheduleTiming
+  QElapsedTimer timing_shown_;      // since the Timing table last changed
   QTableWidget* timing_ = nullptr;
   QListWidget* bookmark_list_ = nullptr;
   QMenu* recent_menu_ = nullptr;

@@ -7,6 +7,43 @@
 #include "app/gui/run_window.h"
 
 namespace lintel {
+namespace {
+
+bool SourceHasLaser(const QString& spec) {
+  // A simulated world and a loop recording carry laser frames; a live camera may have the
+  // controller's laser beside it. Videos and photos never do.
+  return spec.startsWith("sim:") || spec.endsWith(".rec") || spec.startsWith("v4l2:") ||
+         spec.startsWith("/dev/video");
+}
+
+}  // namespace
+
+void MainWindow::FitDocksToWidth() {
+  auto dock = [this](const char* object) { return findChild<QDockWidget*>(object); };
+  // Below 1280 px there is no room for a left column beside the panes and the parameters, and
+  // six tabs in the right column would cut every name: timing and bookmarks become tabs of
+  // the bottom row, beside the range plot (which a source without a laser hides).
+  if (width() >= 1280) return;
+  QDockWidget* range = dock("dock-range");
+  if (!range) return;
+  for (const char* object : {"dock-timing", "dock-bookmarks"})
+    if (QDockWidget* d = dock(object); d && dockWidgetArea(d) != Qt::BottomDockWidgetArea) {
+      addDockWidget(Qt::BottomDockWidgetArea, d);
+      tabifyDockWidget(range, d);
+    }
+  if (!range->isHidden()) range->raise();
+  layout()->activate();
+}
+
+void MainWindow::ShowRangeForSource(const QString& spec) {
+  // The Range dock is for laser frames: on a source without any it would take a quarter of
+  // the window to say "no laser on this frame". It follows the kind of source, and only when
+  // that changes, so a user's own choice for one source stays.
+  const bool laser = SourceHasLaser(spec);
+  if (range_shown_for_laser_ && *range_shown_for_laser_ == laser) return;
+  range_shown_for_laser_ = laser;
+  if (QDockWidget* d = findChild<QDockWidget*>("dock-range")) d->setVisible(laser);
+}
 
 void MainWindow::ApplyLayout(const QString& name) {
   auto dock = [this](const char* object) { return findChild<QDockWidget*>(object); };
@@ -20,18 +57,8 @@ void MainWindow::ApplyLayout(const QString& name) {
     }
   };
   const QString source = pending_source_.isEmpty() ? source_ : pending_source_;
-  const bool laser = (shown_ && shown_->laser.has_value()) || source.startsWith("sim:");
-  // Below 1280 px there is no room for a left column beside the panes and the parameters:
-  // timing and bookmarks become tabs of the right column.
-  if (width() < 1280) {
-    QDockWidget* params = dock("dock-parameters");
-    for (const char* object : {"dock-timing", "dock-bookmarks"})
-      if (QDockWidget* d = dock(object);
-          d && params && dockWidgetArea(d) != Qt::RightDockWidgetArea) {
-        addDockWidget(Qt::RightDockWidgetArea, d);
-        tabifyDockWidget(params, d);
-      }
-  }
+  const bool laser = (shown_ && shown_->laser.has_value()) || SourceHasLaser(source);
+  FitDocksToWidth();
   if (name == "tune") {
     raise("dock-parameters");
     show("dock-timing", true);
@@ -43,6 +70,15 @@ void MainWindow::ApplyLayout(const QString& name) {
     show("dock-timing", false);
     show("dock-bookmarks", false);
     show("dock-range", false);
+  } else if (name == "calibrate") {
+    // The page's fit report is in columns and its charts need height: the calibration dock
+    // takes most of the width and all of the height beside the panes.
+    raise("dock-calibration");
+    show("dock-timing", false);
+    show("dock-bookmarks", false);
+    show("dock-range", false);
+    if (QDockWidget* d = dock("dock-calibration"))
+      resizeDocks({d}, {width() * 55 / 100}, Qt::Horizontal);
   } else if (name == "devices") {
     show("dock-timing", false);
     show("dock-bookmarks", false);
@@ -55,6 +91,8 @@ void MainWindow::ApplyLayout(const QString& name) {
     run_window()->show();
     run_window()->raise();
   }
+  // The layout chose the Range dock for this source: opening it does not choose again.
+  range_shown_for_laser_ = SourceHasLaser(source);
   // The minimum size follows the docks now, so a resize to a small screen is not clamped to
   // the old one.
   layout()->activate();

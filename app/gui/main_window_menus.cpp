@@ -218,6 +218,7 @@ void MainWindow::BuildViewMenu() {
   QMenu* layouts = view->addMenu("&Layout");
   for (const auto& [name, label] :
        {std::pair{"tune", "&Tune (parameters, timing)"}, std::pair{"metrics", "&Metrics"},
+        std::pair{"calibrate", "&Calibrate (the page with room for its report)"},
         std::pair{"devices", "&Devices"}, std::pair{"run", "&Run"}})
     layouts->addAction(label, this, [this, n = QString(name)] { ApplyLayout(n); });
   view->addAction("&Fit", QKeySequence(Qt::Key_F), this, [this] { sync_->Fit(panes_[0]->size()); });

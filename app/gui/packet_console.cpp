@@ -159,12 +159,15 @@ void PacketConsole::Collect() {
     model_->Append(std::move(rows));
     view_->scrollToBottom();
   }
-  status_->setText(QString("%1 rows, %2 shown%3")
+  // The console keeps the newest kMaxRows (about 80 s of the controller at 250 packets/s);
+  // say so, so a user who scrolls back for an older packet knows why it is gone.
+  status_->setText(QString("%1 rows (the newest %4 are kept; Save... writes them), %2 shown%3")
                        .arg(model_->rowCount())
                        .arg(proxy_->rowCount())
                        .arg(pause_->isChecked()
                                 ? QString(", paused: %1 not shown").arg(missed_while_paused_)
-                                : QString()));
+                                : QString())
+                       .arg(qulonglong(PacketLogModel::kMaxRows)));
 }
 
 bool PacketConsole::Save(const QString& path, QString* error) const {

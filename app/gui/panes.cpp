@@ -1,9 +1,14 @@
 // What each pane draws, and the pixel inspector.
 #include <QAction>
 #include <QComboBox>
+#include <QHash>
 #include <QLabel>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPolygonF>
+#include <QStaticText>
+#include <array>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "app/gui/label_mode.h"
@@ -27,12 +32,33 @@ QColor SegmentColour(size_t i) {
 }
 
 void DrawSegments(QPainter& p, const Segments& segments, double k, double width, size_t* colour) {
-  for (const Segment& s : segments) {
-    QPen pen(SegmentColour((*colour)++), width);
+  // Batched by colour: one pen and one drawLines() for each of the eight, not a pen per
+  // segment (a few hundred segments are drawn on every slider step).
+  std::array<QVector<QLineF>, 8> by_colour;
+  for (const Segment& s : segments)
+    by_colour[(*colour)++ % 8].append(
+        QLineF(QPointF(s.a.x * k, s.a.y * k), QPointF(s.b.x * k, s.b.y * k)));
+  for (size_t c = 0; c < by_colour.size(); ++c) {
+    if (by_colour[c].isEmpty()) continue;
+    QPen pen(SegmentColour(c), width);
     pen.setCosmetic(true);
     p.setPen(pen);
-    p.drawLine(QPointF(s.a.x * k, s.a.y * k), QPointF(s.b.x * k, s.b.y * k));
+    p.drawLines(by_colour[c]);
   }
+}
+
+// A label drawn on every repaint, laid out once: QStaticText keeps the shaped glyphs, where
+// drawText() would shape the string again each time.
+void DrawLabel(QPainter& p, QPointF baseline_left, const QString& text) {
+  static QHash<QString, QStaticText> cache;
+  if (cache.size() > 512) cache.clear();  // labels change with the frame; keep it bounded
+  auto it = cache.find(text);
+  if (it == cache.end()) {
+    it = cache.insert(text, QStaticText(text));
+    it->setTextFormat(Qt::PlainText);
+  }
+  // drawStaticText places the top left; drawText placed the baseline.
+  p.drawStaticText(baseline_left - QPointF(0, p.fontMetrics().ascent()), *it);
 }
 
 void DrawCandidates(QPainter& p, const FrameResult& r, const std::vector<Verification>& verdicts) {
@@ -59,7 +85,7 @@ void DrawCandidates(QPainter& p, const FrameResult& r, const std::vector<Verific
     QString label = QString::number(d.score, 'f', 2);
     if (v)
       label += v->verified ? QString("  verified %1 m").arg(v->width_m, 0, 'f', 2) : "  refused";
-    p.drawText(QPointF(d.bbox.x * k, d.bbox.y * k - 3), label);
+    DrawLabel(p, QPointF(d.bbox.x * k, d.bbox.y * k - 3), label);
   }
 }
 
@@ -75,8 +101,8 @@ void DrawTruth(QPainter& p, const sim::FrameTruth& t) {
     p.setPen(pen);
     p.setBrush(Qt::NoBrush);
     p.drawRect(QRectF(o.bbox.x, o.bbox.y, o.bbox.width, o.bbox.height));
-    p.drawText(QPointF(o.bbox.x + 2, o.bbox.y + o.bbox.height - 3),
-               QString::fromStdString(o.label));
+    DrawLabel(p, QPointF(o.bbox.x + 2, o.bbox.y + o.bbox.height - 3),
+              QString::fromStdString(o.label));
   }
 }
 
@@ -107,12 +133,29 @@ void MainWindow::UpdatePanes() {
     if (truth) DrawTruth(p, *result->truth);
     labels->Draw(p);
     if (result->laser) {  // the stripe as extracted from the laser-on frame
-      p.setPen(Qt::NoPen);
-      p.setBrush(QColor(255, 40, 40));
+      // A polyline through each run of found columns (broken where a column was not found):
+      // one path for the stripe instead of an ellipse per column on every repaint.
+      QPen pen(QColor(255, 40, 40), 2.0);
+      pen.setCosmetic(true);
+      p.setPen(pen);
+      p.setBrush(Qt::NoBrush);
       const auto& st = result->laser->stripe;
-      for (size_t x = 0; x < st.row.size(); ++x)
-        if (st.status[x] == StripeStatus::kFound)
-          p.drawEllipse(QPointF(double(x) + 0.5, st.row[x] + 0.5), 0.9, 0.9);
+      QPolygonF run;
+      auto flush = [&] {
+        if (run.size() == 1) run.append(run.front() + QPointF(1, 0));  // a lone column: a dash
+        if (!run.isEmpty()) p.drawPolyline(run);
+        run.clear();
+      };
+      for (size_t x = 0; x < st.row.size(); ++x) {
+        if (st.status[x] != StripeStatus::kFound) {
+          flush();
+          continue;
+        }
+        const QPointF q(double(x) + 0.5, st.row[x] + 0.5);
+        if (!run.isEmpty() && std::abs(run.back().y() - q.y()) > 2) flush();  // a step in range
+        run.append(q);
+      }
+      flush();
     }
   });
   // Edges: vertical in cyan, horizontal in magenta, or one of them in grey.

@@ -162,7 +162,8 @@ void PipelineWorker::Process(const std::optional<std::pair<std::string, SourceOp
       if (auto* sim = dynamic_cast<SimSource*>(&frames_->source())) {
         // A sim frame's truth and laser-on exposure depend on the frame alone: render them
         // once per frame, not again on every slider move.
-        if (sim_frame_ != request->frame) {
+        // With the simulated devices attached the pose may have changed since: render again.
+        if (sim_frame_ != request->frame || sim->FramesDependOnDevices()) {
           sim_frame_ = request->frame;
           sim_laser_on_.release();
           if (sim->LastTruth().frame == request->frame)

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "app/gui/screen_fit.h"
 #include "core/config/config.h"
 #include "core/devices/glove_patterns.h"
 #include "core/sim/scene_json.h"
@@ -137,7 +138,7 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   split->setStretchFactor(1, 2);
   right->setMinimumWidth(280);  // the decisions stay readable beside the image
   top->addWidget(split, 1);
-  resize(1280, 800);
+  FitToScreen(this, {1280, 800});
 
   poll_ = new QTimer(this);
   poll_->setInterval(100);
@@ -202,6 +203,8 @@ bool RunWindow::SaveRecording(const QString& path, QString* error) {
     return false;
   }
   announce_->setText("Recording saved to " + path);
+  saved_to_ = path;
+  if (!summary_->isHidden()) ShowSummary();  // it no longer says the recording is temporary
   return true;
 }
 
@@ -241,6 +244,8 @@ bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) 
     return false;
   }
   exit_code_ = -1;
+  stopped_ = false;
+  saved_to_.clear();
   reader_.reset();
   machine_.reset();
   steps_.clear();
@@ -263,7 +268,7 @@ void RunWindow::ShowSummary() {
   const nlohmann::json& j = *parsed;
   QString text =
       QString(
-          "<b>Run finished</b>: %1 s, %2 frames, %3 verifications (%4 verified), %5 announcements; "
+          "<b>%9</b>: %1 s, %2 frames, %3 verifications (%4 verified), %5 announcements; "
           "laser duty at most %6% (limit %7%)%8")
           .arg(j.value("seconds", 0.0), 0, 'f', 1)
           .arg(j.value("frames", 0))
@@ -272,7 +277,8 @@ void RunWindow::ShowSummary() {
           .arg(j.value("announcements", 0))
           .arg(100 * j["laser"].value("duty_max", 0.0), 0, 'f', 0)
           .arg(100 * j["laser"].value("duty_limit", 0.0), 0, 'f', 0)
-          .arg(j.value("faults", 0) ? QString(", %1 faults").arg(j.value("faults", 0)) : QString());
+          .arg(j.value("faults", 0) ? QString(", %1 faults").arg(j.value("faults", 0)) : QString())
+          .arg(stopped_ ? "Run stopped" : "Run finished");
   if (j.contains("score")) {
     const auto& s = j["score"];
     text += QString(
@@ -283,12 +289,17 @@ void RunWindow::ShowSummary() {
                 .arg(s.value("trap_announcements", 0))
                 .arg(s.value("false_announcements", 0));
   }
-  summary_->setText(text + ". The recording is temporary: Save recording as... keeps it.");
+  summary_->setText(text +
+                    (saved_to_.isEmpty()
+                         ? QString(". The recording is temporary: Save recording as... keeps it.")
+                         : ". The recording is saved to " + saved_to_ + "."));
   summary_->show();
 }
 
 void RunWindow::StopLive() {
-  if (live()) child_->terminate();  // SIGTERM: the loop ends with the laser off
+  if (!live()) return;
+  stopped_ = true;
+  child_->terminate();  // SIGTERM: the loop ends with the laser off
 }
 
 bool RunWindow::OpenRecording(const QString& path, QString* error, bool follow) {
@@ -483,7 +494,11 @@ void RunWindow::ShowStep(int index) {
       else if (const auto* f = e.As<loop::FaultEvent>())
         text += QString::fromStdString(f->what);
       else if (const auto* k = e.As<loop::SkipEvent>())
-        text += loop::SkipWhyText(k->why);
+        text += QString(loop::SkipWhyText(k->why)) +
+                (k->duty ? QString(" (duty %1%; a pair may need up to loop.verify_timeout_ms "
+                                   "of the window)")
+                               .arg(100 * *k->duty, 0, 'f', 0)
+                         : QString());
       auto* item = new QListWidgetItem(text);
       item->setToolTip(text);
       if (e.As<loop::AnnounceEvent>()) item->setForeground(ToneColour(Tone::kOk));

@@ -84,6 +84,8 @@ class RunWindow : public QWidget {
   QString runner_;
   bool following_ = false;
   int exit_code_ = -1;
+  bool stopped_ = false;  // the user pressed Stop: the run did not run its course
+  QString saved_to_;      // where Save recording as... last wrote this run's recording
   QString recording_path_, log_path_, summary_path_, temp_dir_;
   std::unique_ptr<loop::RecordingReader> reader_;
   std::unique_ptr<loop::DoorwayLoop> machine_;

@@ -182,10 +182,9 @@ Verification VerifyOpening(const RangeProfile& r, const std::vector<WallSegment>
   }
   if (lefts.empty() || rights.empty()) {
     v.outcome = VerifyOutcome::kNoWall;
-    v.reason = std::string("no wall on the ") +
-               (lefts.empty() && rights.empty() ? "either side"
-                : lefts.empty()                 ? "left"
-                                                : "right") +
+    v.reason = std::string(lefts.empty() && rights.empty() ? "no wall on either side"
+                           : lefts.empty()                 ? "no wall on the left"
+                                                           : "no wall on the right") +
                " of it (a door on display, an open space or glass)";
     return v;
   }

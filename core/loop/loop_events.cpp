@@ -33,7 +33,7 @@ const char* FaultKindName(FaultKind kind) {
 const char* SkipWhyText(SkipWhy why) {
   switch (why) {
     case SkipWhy::kDutyLimit:
-      return "laser duty cycle at its limit";
+      return "no room in the laser duty cycle for another pair";
     case SkipWhy::kBeyondAnnounce:
       return "verified but beyond loop.announce_max_m";
     case SkipWhy::kGloveNotConnected:

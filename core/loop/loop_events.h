@@ -50,7 +50,7 @@ enum class SkipWhy {
   kGloveNotConnected,  // verified, no glove to tell
   kPassedBeforeGlove,  // the doorway was passed before the glove was free
 };
-const char* SkipWhyText(SkipWhy why);  // "laser duty cycle at its limit", ...
+const char* SkipWhyText(SkipWhy why);  // "no room in the laser duty cycle for another pair", ...
 
 struct StateEvent {
   LoopState from = LoopState::kSearch, to = LoopState::kSearch;

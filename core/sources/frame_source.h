@@ -36,6 +36,10 @@ class FrameSource {
   virtual bool SeekTime(double /*ms*/) { return false; }
   // kError reads after which the source cannot continue (video) vs. can (image folder).
   virtual bool CanContinueAfterError() const { return false; }
+  // True when a frame's image depends on more than its index (a sim: scene taking pan/tilt
+  // and laser from the simulated devices): such frames are rendered anew on every read, never
+  // served from a cache made at another pose.
+  virtual bool FramesDependOnDevices() const { return false; }
 };
 
 // How the synthetic world's laser behaves when no device simulator drives it.

@@ -22,6 +22,7 @@ class SimSource : public FrameSource {
   int FrameCount() const override { return frame_count_; }
   bool CanSeek() const override { return true; }
   bool Seek(int index) override;
+  bool FramesDependOnDevices() const override { return link_ != nullptr; }
 
   // Renders frame `index` with the given laser state (the verification stage grabs laser-on
   // and laser-off frames of the same pose this way).

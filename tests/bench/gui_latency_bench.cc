@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QSlider>
+#include <QTimer>
 #include <cstdio>
 
 #include "app/gui/main_window.h"
@@ -31,14 +32,20 @@ void BM_SliderToRepaint(benchmark::State& state, const char* source) {
   int v = slider->value();
   std::vector<double> ms;
   for (auto _ : state) {
-    slider->setValue(v = (v % 2) ? v - 1 : v + 1);  // what one step of a drag does
-    bool done = false;
+    // Waits in an event loop that sleeps between events, as the application's does: a loop
+    // polling processEvents() would keep one of the machine's cores busy and take it from the
+    // worker thread and from Qt's image threads, which is not what a user's bench sees.
     double latency = 0;
-    auto c = QObject::connect(&w, &lintel::MainWindow::repainted,
-                              [&](quint64, double l) { done = true, latency = l; });
-    QElapsedTimer t;
-    t.start();
-    while (!done && t.elapsed() < 10000) QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+    QEventLoop loop;
+    QTimer::singleShot(0, &loop, [&] {
+      slider->setValue(v = (v % 2) ? v - 1 : v + 1);  // what one step of a drag does
+    });
+    auto c = QObject::connect(&w, &lintel::MainWindow::repainted, &loop, [&](quint64, double l) {
+      latency = l;
+      loop.quit();
+    });
+    QTimer::singleShot(10000, &loop, &QEventLoop::quit);
+    loop.exec();
     QObject::disconnect(c);
     state.SetIterationTime(latency / 1000.0);
     ms.push_back(latency);

@@ -25,3 +25,7 @@ lintel_add_gui_test(lintel_metrics_gui_tests 300 metrics_panel_test.cc)
 lintel_add_gui_test(lintel_label_gui_tests 180 label_mode_test.cc)
 # The rig over ptys: calibration captured from laser pairs, the laser pairs mode.
 lintel_add_gui_test(lintel_rig_gui_tests 240 rig_test.cc)
+# First-start geometry on a 1024x700 laptop screen (the offscreen platform's screen from a file).
+lintel_add_gui_test(lintel_small_screen_gui_tests 120 small_screen_test.cc)
+set_tests_properties(lintel_small_screen_gui_tests PROPERTIES ENVIRONMENT
+  "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/small_screen.json;QT_LOGGING_RULES=qt.qpa.*=false")

@@ -5,6 +5,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QProgressBar>
@@ -314,6 +315,27 @@ class DevicesWindowTest : public QObject {
       window_->grab().save(qEnvironmentVariable("LINTEL_SCREENSHOT_DIR") +
                            "/gui-devices-camera.png");
     }
+  }
+
+  // The simulated devices' folder (its link.bin, the ptys' links) goes with them: stopped,
+  // and with the window that started them.
+  void TheSimulatedDevicesLeaveNothingInTheTemporaryFolder() {
+    QString dir;
+    {
+      MainWindowOptions options;
+      options.restore_settings = false;
+      MainWindow w(options);
+      DevicesWindow* d = w.devices_window();
+      QString error;
+      QVERIFY2(d->StartSimulatedDevices("corridor", &error), qPrintable(error));
+      dir = d->simulated_dir();
+      QVERIFY(QFile::exists(dir + "/link.bin"));
+      d->StopSimulatedDevices();
+      QVERIFY(!QDir(dir).exists());
+      QVERIFY2(d->StartSimulatedDevices("corridor", &error), qPrintable(error));
+      QVERIFY(QFile::exists(d->simulated_dir() + "/link.bin"));
+    }
+    QVERIFY(!QDir(dir).exists());
   }
 
   void ChosenPortsAndPatternsGoIntoTheExportedConfig() {

@@ -139,6 +139,35 @@ class LabelModeTest : public QObject {
     QCOMPARE(test::ReadFile((labels + ".bak").toStdString()), original);
   }
 
+  // A labels file opened in the Labels dock is the one the metrics panel scores, as a saved
+  // one is: the figures are never counted on another file than the one being edited.
+  void openingLabelsInTheDockAttachesThemToTheMetrics() {
+    const QString video = dir_.filePath("opened.avi");
+    WriteDoorVideo(video, 4, 150, 330, 20);
+    const QString labels = dir_.filePath("opened.jsonl");
+    {
+      std::ofstream out(labels.toStdString());
+      for (int i = 0; i < 4; ++i)
+        out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 150 + 20 * i << ", 90, "
+            << 330 + 20 * i << ", 440]}]}\n";
+    }
+    MainWindow w(Options());
+    w.resize(1400, 900);
+    w.show();
+    w.OpenSource(video);
+    QVERIFY(ShowFrame(w, 0));
+    QVERIFY(!w.metrics_panel()->set());
+    QString error;
+    QVERIFY2(w.label_mode()->OpenChosen(labels, &error), qPrintable(error));
+    QVERIFY(WaitFor(
+        [&] {
+          const auto set = w.metrics_panel()->set();
+          return set && QFileInfo(QString::fromStdString(set->labels_dir)) == QFileInfo(labels);
+        },
+        60000));
+    QCOMPARE(int(w.metrics_panel()->set()->items.size()), 4);
+  }
+
   void drawEditUndoSaveReloadOnAVideo() {
     const QString video = dir_.filePath("walk.avi");
     WriteDoorVideo(video, 8, 150, 330, 20);

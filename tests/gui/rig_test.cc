@@ -14,10 +14,14 @@
 #include "app/gui/devices_window.h"
 #include "app/gui/main_window.h"
 #include "app/gui/rig_pairs.h"
+#include "core/detect/pipeline.h"
+#include "core/detect/result_json.h"
 #include "core/laser/laser_frame.h"
 #include "core/loop/recorded_pairs.h"
 #include "core/loop/sim_capture.h"
 #include "core/sim/device_server.h"
+#include "core/sources/camera_frame.h"
+#include "core/sources/sim_source.h"
 #include "tests/support/qt/qt_sandbox.h"
 
 using namespace lintel;
@@ -138,6 +142,46 @@ class RigTest : public QObject {
     QVERIFY2(page->Capture(1.4), qPrintable(page->message()));
     QVERIFY(done.wait(30000));
     QVERIFY2(done.takeFirst().at(0).toBool(), qPrintable(page->message()));
+  }
+
+  // The synthetic camera follows the simulated pan/tilt: a frame shown while panned is never
+  // served again once the unit is back ahead, so the bench then shows what the exported
+  // command (the runner, no devices, unit ahead) computes for that frame.
+  void AFrameAfterAPanBackIsTheUnpannedFrame() {
+    OpenBench();
+    devices::Controller& c = w_->devices_window()->hub()->controller();
+    auto show = [&](int frame) {
+      w_->GoToFrame(frame);
+      return QTest::qWaitFor(
+          [&] {
+            return w_->shown() && w_->shown()->frame == frame && w_->shown()->read.index == frame;
+          },
+          20000);
+    };
+    // What the runner computes for frame 120: a fresh sim:corridor, no link, the bench's params.
+    std::string error;
+    auto fresh = OpenSimSource("sim:corridor", {}, &error);
+    QVERIFY2(fresh, error.c_str());
+    QVERIFY(fresh->Seek(120));
+    const FrameRead ahead = fresh->Read();
+    QCOMPARE(ahead.status, FrameRead::Status::kFrame);
+    const auto runner = DoorBoxesInSource(
+        DetectDoorways(ToCameraFrame(ahead.image, FrameFit::kFit).image, w_->params()), {});
+
+    c.SetPan(202);
+    QTRY_COMPARE_WITH_TIMEOUT(c.state().pan, std::optional<int>(202), 10000);
+    QVERIFY(show(119));
+    QVERIFY(show(120));
+    QVERIFY2(cv::norm(w_->shown()->read.image, ahead.image, cv::NORM_INF) > 0,
+             "panned 22 degrees, frame 120 looks the same as ahead");
+    c.SetPan(180);
+    QTRY_COMPARE_WITH_TIMEOUT(c.state().pan, std::optional<int>(180), 10000);
+    QVERIFY(show(121));
+    QVERIFY(show(120));
+    QCOMPARE(cv::norm(w_->shown()->read.image, ahead.image, cv::NORM_INF), 0.0);
+    const auto bench = DoorBoxesInSource(w_->shown()->result, {});
+    QCOMPARE(bench.size(), runner.size());
+    for (size_t i = 0; i < bench.size(); ++i) QCOMPARE(bench[i], runner[i]);
   }
 
   void LaserPairsModeShowsPairsAndTheSlidersActOnTheLastOne() {

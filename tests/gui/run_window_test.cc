@@ -30,12 +30,33 @@ class RunWindowTest : public QObject {
     // The end says what happened, and the temporary recording can be kept.
     QVERIFY2(w.summary_text().contains("verifications") && w.summary_text().contains("laser duty"),
              qPrintable(w.summary_text()));
+    QVERIFY2(w.summary_text().contains("Run finished") &&
+                 w.summary_text().contains("The recording is temporary"),
+             qPrintable(w.summary_text()));
     QTemporaryDir keep;
     QString saved_error;
     QVERIFY2(w.SaveRecording(keep.filePath("kept.rec"), &saved_error), qPrintable(saved_error));
+    // Once kept, the summary no longer calls it temporary.
+    QVERIFY2(!w.summary_text().contains("temporary") &&
+                 w.summary_text().contains(keep.filePath("kept.rec")),
+             qPrintable(w.summary_text()));
     RunWindow again;
     QVERIFY2(again.OpenRecording(keep.filePath("kept.rec"), &saved_error), qPrintable(saved_error));
     QCOMPARE(again.steps().size(), w.steps().size());
+  }
+
+  // A run the user stopped says so: it did not run its course.
+  void AStoppedRunSaysItWasStopped() {
+    RunWindow w;
+    w.SetRunner(LINTEL_BINARY_PATH);
+    QSignalSpy finished(&w, &RunWindow::liveFinished);
+    QString error;
+    QVERIFY2(w.StartLive("cabinet", 0, &error), qPrintable(error));  // 0: until stopped
+    QTRY_VERIFY_WITH_TIMEOUT(w.steps().size() > 5, 30000);           // running, its recording read
+    w.StopLive();
+    QVERIFY(finished.wait(30000));
+    QVERIFY2(w.summary_text().contains("Run stopped") && !w.summary_text().contains("finished"),
+             qPrintable(w.summary_text()));
   }
 
   void TheTemporaryRecordingGoesWithTheWindow() {
