@@ -87,6 +87,10 @@ std::string ReportMarkdown(const TuneResult& r, const DetectorParams& base,
       << (o.tune_threshold ? ", at the best score threshold on the items searched; held-out "
                              "items are scored at the threshold each config carries (score.min)"
                            : ", at the config's score threshold (score.min, not searched)")
+      << (r.model_threshold_searched
+              ? "; the trained scorer's own threshold is searched with it (the tuned "
+                "door_model carries the one chosen)"
+              : "")
       << ". A search keeps a change only if it helps a quarter of its items held back from "
          "it and loses on none of its four quarters.  \n"
       << "Search: CMA-ES over " << r.keys.size() << " parameters (the table's ranges), "

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <random>
 
+#include "core/detect/door_model.h"
 #include "core/params/param_table.h"
 #include "core/tune/cmaes.h"
 
@@ -202,11 +203,16 @@ SearchOutcome Search(const LabelledSet& set, const DetectorParams& base, const S
         improvements.empty() ? base.score.min : improvements.back().second.threshold;
     for (const std::string& key : o.switches) {
       const ParamSpec* spec = FindParam(key);
-      if (!spec || spec->type != ParamType::kBool) continue;
+      if (!spec || (spec->type != ParamType::kBool && spec->type != ParamType::kEnum)) continue;
       for (const DetectorParams* from : {&found, &base}) {
-        DetectorParams p = *from;
-        spec->set(p, spec->get(p) != 0 ? 0 : 1);
-        if (Validate(p).empty()) improvements.emplace_back(p, Scored{0, threshold});
+        // A boolean flipped; an enum at each of its other values (the other method).
+        for (double v = spec->min; v <= spec->max; v += 1) {
+          DetectorParams p = *from;
+          if (v == spec->get(p) || (spec->type == ParamType::kBool && v != 1 - spec->get(p)))
+            continue;
+          spec->set(p, v);
+          if (Validate(p).empty()) improvements.emplace_back(p, Scored{0, threshold});
+        }
         if (found_is_base) break;
       }
     }
@@ -262,7 +268,7 @@ std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score
 }
 
 std::vector<std::string> CueSwitches() {
-  return {"leaf.enabled", "leaf.spans_horizon", "match.border_jambs"};
+  return {"leaf.enabled", "leaf.spans_horizon", "match.border_jambs", "match.method"};
 }
 
 std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsigned seed) {
@@ -306,11 +312,44 @@ double TuneResult::MeanTunedTest() const {
   return folds.empty() ? 0 : sum / static_cast<double>(folds.size());
 }
 
-TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOptions& o,
+namespace {
+
+// A trained scorer drops candidates below its own threshold before score.min does: with the
+// threshold searched, that floor would hide the curve below it. The same filter, as one
+// number: the model's floor moved into score.min (a candidate is kept at score >= both
+// either way), so the curve spans every candidate the model scores.
+DetectorParams ModelFloorAsScoreMin(const DetectorParams& p) {
+  if (!p.score.model || p.score.model->threshold <= 0) return p;
+  DetectorParams out = p;
+  auto model = std::make_shared<DoorModel>(*p.score.model);
+  out.score.min = std::max(p.score.min, model->threshold);
+  model->threshold = 0;
+  out.score.model = std::move(model);
+  return out;
+}
+
+// ...and back: the tuned config's model carries the chosen threshold as its own floor, and
+// score.min stays as the user had it wherever that filters nothing more.
+DetectorParams ScoreMinAsModelFloor(const DetectorParams& p, const DetectorParams& given) {
+  if (!p.score.model || p.score.model->threshold > 0) return p;
+  DetectorParams out = p;
+  auto model = std::make_shared<DoorModel>(*p.score.model);
+  model->threshold = p.score.min;
+  out.score.model = std::move(model);
+  out.score.min = std::min(p.score.min, given.score.min);
+  return out;
+}
+
+}  // namespace
+
+TuneResult Tune(const LabelledSet& set, const DetectorParams& given, const TuneOptions& o,
                 const std::function<void(const TuneProgress&)>& progress,
                 const std::atomic<bool>* cancel) {
   const auto start = Clock::now();
   TuneResult r;
+  r.model_threshold_searched =
+      o.tune_threshold && given.score.model && given.score.model->threshold > 0;
+  const DetectorParams base = o.tune_threshold ? ModelFloorAsScoreMin(given) : given;
   r.keys = o.keys.empty() ? TunableKeys(base, o.tune_threshold) : o.keys;
   r.switches = o.switches;
   Space space;
@@ -364,7 +403,7 @@ TuneResult Tune(const LabelledSet& set, const DetectorParams& base, const TuneOp
   const SearchOutcome s =
       Search(set, base, space, all, o, searches - 1, searches, deadline_for(searches - 1), progress,
              cancel, &r.history, fold_winners);
-  r.tuned = s.params;
+  r.tuned = r.model_threshold_searched ? ScoreMinAsModelFloor(s.params, given) : s.params;
   {
     SetMetrics m;
     F1At(set, base, all, o.rules, &m);

@@ -13,8 +13,8 @@
 
 namespace lintel::tune {
 
-// The booleans that switch a cue on or off: the doorway-leaf cue, its horizon rule, jambs at the
-// image border.
+// The booleans and enums that switch a cue on or off: the doorway-leaf cue, its horizon rule,
+// jambs at the image border, and the lintel-coverage match (against the thesis's first match).
 std::vector<std::string> CueSwitches();
 
 struct TuneOptions {
@@ -24,16 +24,18 @@ struct TuneOptions {
   double seconds = 0;             // time budget for the whole tuning, 0 = none
   double sigma = 0.08;            // initial step, as a fraction of each parameter's range
   unsigned seed = 1;
-  // Also choose score.min: the objective becomes F1 at the best threshold on the items
-  // searched. Off by default: on a hundred images the chosen threshold overfits.
+  // Also choose score.min (and a trained scorer's own threshold, which filters the same
+  // scores): the objective becomes F1 at the best threshold on the items searched. Off by
+  // default: on a hundred images the chosen threshold overfits.
   bool tune_threshold = false;
   // A change is kept only if, on each quarter of the search's items (one of them held back
   // from the search), F1 drops by at most max_quarter_loss, and the quarters' F1 rise by
   // more than min_gain in sum. On a hundred images any loss allowed here shows up as a
   // worse held-out fold.
   double max_quarter_loss = 0;
-  // Booleans that switch a cue on or off (CueSwitches()), each tried flipped on the best
-  // configuration a search found and on the base, and kept under the same quarter rule.
+  // Booleans and enums that switch a cue on or off (CueSwitches()), each tried flipped (an
+  // enum at each other value) on the best configuration a search found and on the base, and
+  // kept under the same quarter rule.
   std::vector<std::string> switches = CueSwitches();
   // Called with every configuration just before it is evaluated (from the searching thread).
   std::function<void(const DetectorParams&)> on_evaluate;
@@ -86,6 +88,9 @@ struct TuneResult {
   int doors = 0;  // to be found in the whole set (what a quarter of it can show)
   std::vector<FoldResult> folds;
   DetectorParams tuned;  // searched on all items, score.min set
+  // With tune_threshold and a trained scorer: its threshold was searched with score.min (the
+  // tuned model carries the chosen one).
+  bool model_threshold_searched = false;
   double base_all = 0, tuned_all = 0;
   std::vector<Evaluation> history;
   bool cancelled = false;

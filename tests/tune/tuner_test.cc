@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "core/detect/door_model.h"
 #include "core/params/param_table.h"
 #include "core/tune/tune_report.h"
 
@@ -193,6 +194,58 @@ TEST(Tuner, TriesTheCueSwitchesUnderTheSameRule) {
   EXPECT_TRUE(r.tuned.leaf.enabled);
   o.switches.clear();
   EXPECT_FALSE(Tune(*set, base, o).tuned.leaf.enabled);
+}
+
+// An enum that switches a cue is tried at its other value: with the lintel-coverage match made
+// strict (a lintel must cover the whole span) the thesis's first-match rule scores higher over
+// these frames (0.86 against 0.76) though not in every stretch of them, so the quarter rule is
+// loosened here to let the overall gain decide; without the switch the search keeps coverage.
+TEST(Tuner, TriesAnEnumCueSwitch) {
+  std::string error;
+  const auto set = LoadSimSet("sim:corridor", {}, -1, 6, {}, &error);
+  ASSERT_TRUE(set) << error;
+  DetectorParams base = MakePreset(Preset::kDefault);
+  ASSERT_EQ(base.match.method, MatchMethod::kCoverage);
+  base.match.min_lintel_coverage = 1.0;
+  TuneOptions o;
+  o.folds = 1;
+  o.evaluations = 5;
+  o.max_quarter_loss = 1.0;
+  o.keys = {"vertical.max_gap"};
+  const TuneResult r = Tune(*set, base, o);
+  EXPECT_EQ(r.tuned.match.method, MatchMethod::kThesis);
+  EXPECT_TRUE(Validate(r.tuned).empty());
+  o.switches = {"leaf.enabled"};
+  EXPECT_EQ(Tune(*set, base, o).tuned.match.method, MatchMethod::kCoverage);
+}
+
+// A trained scorer's own threshold is searched with --tune-threshold: set too high it drops
+// every candidate (here every one scores 0.5, an untrained model), and the tuned model carries
+// a threshold that keeps them; without --tune-threshold it is left alone.
+TEST(Tuner, SearchesATrainedScorersThreshold) {
+  std::string error;
+  const auto set = LoadSimSet("sim:corridor", {}, -1, 6, {}, &error);
+  ASSERT_TRUE(set) << error;
+  DetectorParams base = MakePreset(Preset::kDefault);
+  auto model = std::make_shared<DoorModel>();
+  model->threshold = 0.6;
+  base.score.model = model;
+  TuneOptions o;
+  o.folds = 1;
+  o.evaluations = 3;
+  o.keys = {"vertical.max_gap"};
+  o.switches.clear();
+  o.tune_threshold = true;
+  const TuneResult r = Tune(*set, base, o);
+  EXPECT_TRUE(r.model_threshold_searched);
+  ASSERT_TRUE(r.tuned.score.model);
+  EXPECT_LE(r.tuned.score.model->threshold, 0.5);
+  EXPECT_GT(r.tuned_all, 0.0);
+  EXPECT_EQ(base.score.model->threshold, 0.6);  // the base's model is not changed
+  o.tune_threshold = false;
+  const TuneResult fixed = Tune(*set, base, o);
+  EXPECT_FALSE(fixed.model_threshold_searched);
+  EXPECT_EQ(fixed.tuned.score.model->threshold, 0.6);
 }
 
 // A search that kept nothing says what it tried, how far, and what held it back.
