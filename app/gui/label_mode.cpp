@@ -313,7 +313,7 @@ bool LabelMode::CandidateToLabel(cv::Point2f p) {
     if (c.contains(p) && (!best || c.area() < best->area())) best = &c;
   if (!best) return false;
   VideoFrameLabels after = set_.Get(frame_.frame);
-  after.doors.push_back(ProposeDoor(*best));
+  after.doors.push_back(ProposeDoor(ClipToImage(*best, frame_.source_size)));
   sel_kind_ = LabelHit::Kind::kDoor;
   sel_index_ = int(after.doors.size()) - 1;
   ReplaceCurrent(after, "candidate to label");
@@ -392,7 +392,7 @@ bool LabelMode::HandleMouse(ImageView* pane, QEvent* event) {
       drag_box_ = BoxFromCorners(drag_start_, p, frame_.source_size);
     } else {
       cv::Rect2f& box = SelectedBox(current_);
-      drag_box_ = DragBox(box, drag_edges_, p - drag_start_);
+      drag_box_ = ClipToImage(DragBox(box, drag_edges_, p - drag_start_), frame_.source_size);
       box = drag_box_;
     }
     emit changed();

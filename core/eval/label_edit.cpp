@@ -79,6 +79,11 @@ cv::Rect2f BoxFromCorners(cv::Point2f a, cv::Point2f b, cv::Size size) {
   return {x0, y0, std::max(kMinSide, x1 - x0 + 1), std::max(kMinSide, y1 - y0 + 1)};
 }
 
+cv::Rect2f ClipToImage(const cv::Rect2f& box, cv::Size size) {
+  if (size.width <= 0 || size.height <= 0) return box;
+  return BoxFromCorners({box.x, box.y}, {box.x + box.width - 1, box.y + box.height - 1}, size);
+}
+
 cv::Rect2f SnapToPixels(const cv::Rect2f& b) {
   const float x0 = std::round(b.x), y0 = std::round(b.y);
   const float x1 = std::max(x0 + kMinSide - 1, std::round(b.x + b.width - 1));

@@ -36,6 +36,10 @@ cv::Rect2f DragBox(const cv::Rect2f& box, int edges, cv::Point2f delta);
 // (size 0: not clipped).
 cv::Rect2f BoxFromCorners(cv::Point2f a, cv::Point2f b, cv::Size size = {});
 
+// `box` clipped to an image of `size` (size 0: unchanged): a label never reaches outside its
+// image, which the labels reader refuses (a candidate's box may: its lintel is extrapolated).
+cv::Rect2f ClipToImage(const cv::Rect2f& box, cv::Size size);
+
 // `box` on whole pixels, as the labels file stores it (inclusive corners rounded).
 cv::Rect2f SnapToPixels(const cv::Rect2f& box);
 

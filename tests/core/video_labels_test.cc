@@ -217,6 +217,10 @@ TEST(LabelEdit, DragsResizesAndSnapsBoxes) {
   EXPECT_EQ(DragBox(b, LabelHit::kLeft, {80, 0}), cv::Rect2f(150, 100, 30, 200));
   EXPECT_EQ(BoxFromCorners({120, 300}, {100, 100}), cv::Rect2f(100, 100, 21, 201));
   EXPECT_EQ(BoxFromCorners({-20, -5}, {700, 600}, {640, 480}), cv::Rect2f(0, 0, 640, 480));
+  // A candidate reaching above the image (its lintel extrapolated) becomes a label inside it.
+  EXPECT_EQ(ClipToImage({518, -5, 90, 483}, {640, 480}), cv::Rect2f(518, 0, 90, 478));
+  EXPECT_EQ(ClipToImage({10, 20, 30, 40}, {640, 480}), cv::Rect2f(10, 20, 30, 40));
+  EXPECT_EQ(ClipToImage({-5, -5, 30, 40}, {}), cv::Rect2f(-5, -5, 30, 40));
   // Corners 10.4-39.6 and 20.6-59.6 round to 10-40 and 21-60.
   EXPECT_EQ(SnapToPixels({10.4f, 20.6f, 30.2f, 40.f}), cv::Rect2f(10, 21, 31, 40));
 }
