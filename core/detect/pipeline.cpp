@@ -75,6 +75,10 @@ void AddLeaves(FrameResult& r, const DetectorParams& p) {
   o.nms_iou = p.match.nms_iou;
   if (p.leaf.spans_horizon) {
     o.horizon_row = rows / 2.0;
+    if (p.leaf.horizon_from_vp) {
+      const auto vp = FindVanishingPoint(r.merged_horizontal, r.working.size());
+      if (vp && vp->point.y >= 0.1 * rows && vp->point.y <= 0.9 * rows) o.horizon_row = vp->point.y;
+    }
     o.horizon_margin = px(p.leaf.horizon_margin);
   }
   cv::Mat integral;  // one per frame, for the filter and the leaves alike

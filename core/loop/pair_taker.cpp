@@ -9,6 +9,10 @@ PairTakerOptions PairTakerOptions::FromLoop(const LoopParams& p) {
   PairTakerOptions o;
   o.settle_ms = p.settle_ms;
   o.frame_timeout_ms = p.verify_timeout_ms;
+  // The confirmation may take as long as the pair may hold the laser on (the bound the duty
+  // cycle and the lease are sized for); a longer loop.verify_timeout_ms gives a slow or loaded
+  // controller link that much longer to answer.
+  o.confirm_timeout_ms = std::max(o.confirm_timeout_ms, p.verify_timeout_ms);
   o.controller_timeout_ms = p.controller_timeout_ms;
   o.duty_max = p.laser_duty_max;
   o.duty_window_s = p.duty_window_s;

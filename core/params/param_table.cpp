@@ -156,6 +156,11 @@ const std::vector<ParamSpec>& Table() {
           "leaf.horizon_margin", kDouble, leaf.horizon_margin, 0, 0, -120, 120, 1, "px240",
           "How far beyond the middle row each way the jambs must reach (negative: tolerance "
           "for a camera tilted down or up)"),
+      LINTEL_PARAM(
+          "leaf.horizon_from_vp", kBool, leaf.horizon_from_vp, 0, 0, 0, 1, 1, "",
+          "The horizon a leaf must span is the row of the corridor's vanishing point when one "
+          "is found (10-90% of the height), not the middle row: a camera pitched up or down, "
+          "or mounted low, sees its horizon elsewhere"),
       LINTEL_PARAM("leaf.filter_contrast", kDouble, leaf.filter_contrast, 0.15, -2, -2, 1, 0.01,
                    "fraction",
                    "A lintel-matched candidate whose inside is neither darker nor lighter than the "

@@ -89,6 +89,9 @@ struct LeafParams {
   double min_jamb_ratio = 0.4;  // shorter / longer jamb
   bool spans_horizon = true;    // both jambs cross the middle row (a level camera's horizon)
   double horizon_margin = 0;    // px240 beyond it, each way
+  // The horizon is the corridor's vanishing point's row when one is found (a camera pitched
+  // up or down, or mounted low, does not see it in the middle row), else the middle row.
+  bool horizon_from_vp = false;
   // Lintel-matched candidates whose inside differs from the wall beside them by less than
   // filter_contrast, either way, are dropped (the corridor's far end); < -1 keeps them all.
   double filter_contrast = 0.15;

@@ -268,7 +268,8 @@ std::vector<std::string> TunableKeys(const DetectorParams& base, bool with_score
 }
 
 std::vector<std::string> CueSwitches() {
-  return {"leaf.enabled", "leaf.spans_horizon", "match.border_jambs", "match.method"};
+  return {"leaf.enabled", "leaf.spans_horizon", "leaf.horizon_from_vp", "match.border_jambs",
+          "match.method"};
 }
 
 std::vector<std::vector<int>> MakeFolds(const LabelledSet& set, int folds, unsigned seed) {

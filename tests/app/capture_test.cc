@@ -113,11 +113,16 @@ TEST_F(CaptureTest, TwoCapturesAtOnceBothAppend) {
   auto near = Devices(1.2, "near");
   auto far = Devices(2.0, "far");
   ASSERT_TRUE(near && far);
+  // Two captures, two simulated controllers and this test on a 2-core machine that may be
+  // running other tests: a controller's confirmation of the laser can take longer than the
+  // default pair's 250 ms (seen: "did not confirm the laser on within 250 ms"). That limit is
+  // loop.verify_timeout_ms; this test is about the appends, so it allows 1.5 s.
   auto start = [&](double d, const sim::DeviceServer& server, const std::string& sub) {
     fs::create_directories(dir_ / sub);
     return test::StartLintel(
-        {"--no-gui", "calibrate", "--capture", "--distance", std::to_string(d), "--append",
-         samples_, "--pairs", "2", "--source", "sim:calibration", "--sim-link", server.link_dir()},
+        {"--no-gui", "--set", "loop.verify_timeout_ms=1500", "calibrate", "--capture", "--distance",
+         std::to_string(d), "--append", samples_, "--pairs", "2", "--source", "sim:calibration",
+         "--sim-link", server.link_dir()},
         dir_ / sub);
   };
   const pid_t a = start(1.2, *near, "a"), b = start(2.0, *far, "b");

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
+#include "core/detect/coverage_match.h"
 #include "core/detect/pipeline.h"
+#include "core/params/param_table.h"
 #include "core/sources/sim_source.h"
 #include "core/util/angles.h"
 
@@ -72,6 +75,50 @@ TEST(VanishingPoint, FollowsTheSwayingCameraOfGlossyCorridor) {
               frames, near);
   EXPECT_GE(found, frames * 6 / 10);
   EXPECT_GE(near, found * 9 / 10);
+}
+
+// leaf.horizon_from_vp: with the camera pitched down 12 degrees the horizon is well above the
+// middle row, and doors whose jambs end above the middle row are found as leaves only when the
+// horizon is taken from the vanishing point. Level, the two rules agree closely.
+TEST(VanishingPoint, GivesTheLeafCueItsHorizonWhenTheCameraIsPitched) {
+  std::string error;
+  auto sim = OpenSimSource("sim:corridor", {}, &error);
+  ASSERT_TRUE(sim) << error;
+  DetectorParams middle = MakePreset(Preset::kDefault);
+  DetectorParams from_vp = middle;
+  from_vp.leaf.horizon_from_vp = true;
+  // Leaves on a real door of the frame (IoU >= 0.3 with a seen door's box).
+  auto door_leaves = [](const FrameResult& r, const sim::FrameTruth& truth) {
+    int n = 0;
+    for (const DoorCandidate& d : r.doors) {
+      if (d.cue != DoorCandidate::Cue::kLeaf) continue;
+      const cv::Rect2f box(
+          d.bbox.x * float(r.working_to_frame), d.bbox.y * float(r.working_to_frame),
+          d.bbox.width * float(r.working_to_frame), d.bbox.height * float(r.working_to_frame));
+      for (const sim::ObjectTruth& o : truth.objects)
+        if (o.kind == sim::ObjectKind::kDoor && o.Seen() && IoU(box, o.bbox) >= 0.3) {
+          ++n;
+          break;
+        }
+    }
+    return n;
+  };
+  int pitched_middle = 0, pitched_vp = 0, level_middle = 0, level_vp = 0;
+  for (int i = 0; i < sim->FrameCount(); i += 12) {
+    sim::FrameTruth truth;
+    const cv::Mat down = sim->RenderFrame(i, false, 0, -12, &truth);
+    pitched_middle += door_leaves(DetectDoorways(down, middle), truth);
+    pitched_vp += door_leaves(DetectDoorways(down, from_vp), truth);
+    const cv::Mat level = sim->RenderFrame(i, false, &truth);
+    level_middle += door_leaves(DetectDoorways(level, middle), truth);
+    level_vp += door_leaves(DetectDoorways(level, from_vp), truth);
+  }
+  std::printf(
+      "door leaves, camera pitched down 12 deg: middle row %d, vanishing point %d; "
+      "level: %d, %d\n",
+      pitched_middle, pitched_vp, level_middle, level_vp);
+  EXPECT_GT(pitched_vp, pitched_middle + pitched_middle / 4);
+  EXPECT_NEAR(level_vp, level_middle, std::max(2, level_middle / 5));
 }
 
 }  // namespace
