@@ -114,6 +114,9 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
   accel_->setObjectName("accel");
   counts_ = new QLabel;
   counts_->setObjectName("link-counts");
+  // The long status lines wrap: the panel's width is set by its controls, not by a sentence
+  // (the devices window fits a 1024 px screen with room for a wider font).
+  counts_->setWordWrap(true);
   sn->addWidget(gyro_);
   sn->addWidget(accel_);
   sn->addWidget(counts_);
@@ -143,6 +146,7 @@ QWidget* ControllerPanel::MakeAxis(const QString& name, bool pan, Axis* axis) {
   axis->commanded = centre;
   axis->spin->setSuffix(" deg");
   axis->reported = new QLabel;
+  axis->reported->setWordWrap(true);
   axis->bytes = new QLabel;
   axis->bytes->setTextInteractionFlags(Qt::TextSelectableByMouse);
   g->addWidget(new QLabel(name), 0, 0);
