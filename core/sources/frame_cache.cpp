@@ -73,11 +73,10 @@ FrameRead FrameCache::Get(int index) {
   end.index = index;
   if (index < 0 || (frame_count_ >= 0 && index >= frame_count_)) return end;
   if (source_->FramesDependOnDevices() && source_->Seek(index)) {
-    next_ = index;  // a frame of the devices' pose now, whatever was rendered before
-    FrameRead r = source_->Read();
+    // A frame of the devices' pose now, whatever was rendered before: never from the cache.
     ++decoded_;
     next_ = index + 1;
-    return r;
+    return source_->Read();
   }
   if (auto it = cache_.find(index); it != cache_.end()) {
     lru_.remove(index);

@@ -75,6 +75,14 @@ void WriteDoorVideo(const QString& path, int frames, int x0, int x1, int step) {
     out.write(test::DrawDoor(x0 + step * i, x1 + step * i, 90, 440).frame);
 }
 
+// Video labels for WriteDoorVideo's doorways: one door a frame, where the video draws it.
+void WriteDoorLabels(const QString& path, int frames, int x0, int x1, int step) {
+  std::ofstream out(path.toStdString());
+  for (int i = 0; i < frames; ++i)
+    out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << x0 + step * i << ", 90, "
+        << x1 + step * i << ", 440]}]}\n";
+}
+
 // One pane pixel is a frame pixel or more; boxes land within a couple of them.
 constexpr float kPx = 2.5f;
 
@@ -102,12 +110,7 @@ class LabelModeTest : public QObject {
     const QString video = dir_.filePath("reference.avi");
     WriteDoorVideo(video, 4, 150, 330, 20);
     const QString labels = dir_.filePath("reference.jsonl");
-    {
-      std::ofstream out(labels.toStdString());
-      for (int i = 0; i < 4; ++i)
-        out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 150 + 20 * i << ", 90, "
-            << 330 + 20 * i << ", 440]}]}\n";
-    }
+    WriteDoorLabels(labels, 4, 150, 330, 20);
     const std::string original = test::ReadFile(labels.toStdString());
     MainWindow w(Options());
     w.resize(1400, 900);
@@ -145,12 +148,7 @@ class LabelModeTest : public QObject {
     const QString video = dir_.filePath("opened.avi");
     WriteDoorVideo(video, 4, 150, 330, 20);
     const QString labels = dir_.filePath("opened.jsonl");
-    {
-      std::ofstream out(labels.toStdString());
-      for (int i = 0; i < 4; ++i)
-        out << "{\"frame\": " << i << ", \"doors\": [{\"bbox\": [" << 150 + 20 * i << ", 90, "
-            << 330 + 20 * i << ", 440]}]}\n";
-    }
+    WriteDoorLabels(labels, 4, 150, 330, 20);
     MainWindow w(Options());
     w.resize(1400, 900);
     w.show();
