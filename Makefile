@@ -59,6 +59,7 @@ bench: build
 	$(BUILD)/tests/bench/lintel_bench --benchmark_min_time=0.2
 	$(BUILD)/tests/bench/lintel_sim_bench --benchmark_min_time=0.2
 	$(BUILD)/tests/bench/lintel_metrics_bench --benchmark_min_time=1
+	$(BUILD)/tests/bench/lintel_speech_bench
 	QT_QPA_PLATFORM=offscreen $(BUILD)/tests/bench/lintel_gui_bench
 
 # The protocol parsers under libFuzzer with ASan and UBSan, for FUZZ_SECONDS each.

@@ -12,6 +12,7 @@ add_subdirectory(record)    # the recording file format
 add_subdirectory(sources)   # frame sources: images, video, camera, sim, recordings
 add_subdirectory(config)    # the config file
 add_subdirectory(eval)      # labels and scoring
+add_subdirectory(speech)    # spoken announcements (espeak-ng)
 add_subdirectory(loop)      # the closed loop that runs on the chair
 add_subdirectory(metrics)   # set-wide metrics
 add_subdirectory(tune)      # the parameter search
@@ -21,4 +22,4 @@ add_library(lintel_core INTERFACE)
 target_link_libraries(lintel_core INTERFACE
   lintel_util lintel_protocol lintel_camera lintel_sim lintel_params lintel_detect
   lintel_devices lintel_laser lintel_record lintel_sources lintel_config lintel_eval
-  lintel_loop lintel_metrics lintel_tune)
+  lintel_speech lintel_loop lintel_metrics lintel_tune)

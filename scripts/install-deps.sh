@@ -10,6 +10,7 @@ headless=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libopencv-video-dev libopencv-ml-dev nlohmann-json3-dev libeigen3-dev libceres-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libespeak-ng-dev libasound2-dev  # speech: espeak-ng's voice, the ALSA sound output
 )
 packages=("${headless[@]}")
 if [ "${1:-}" != "--headless" ]; then

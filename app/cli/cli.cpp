@@ -342,7 +342,7 @@ class Parser {
                 "capture the synthetic target at 0.8-4.2 m and fit");
     g->add_option("--devices", o_.devices_tab, "open the device panels on a tab")
         ->type_name("TAB")
-        ->check(OneOf({"controller", "glove", "camera", "packets"}));
+        ->check(OneOf({"controller", "glove", "speech", "camera", "packets"}));
     g->add_flag("--sim-devices", o_.sim_devices,
                 "start the simulated controller and glove on ptys and connect");
     g->add_option("--run", o_.run_scene, "run mode: the closed loop on sim:SCENE, followed live")
@@ -566,6 +566,18 @@ class Parser {
                   "unplug, stall, noise, laser-dead or laser-forge at START s (repeatable)")
         ->type_name("KIND@START[+DURATION]")
         ->allow_extra_args(false);
+    l->add_flag("--speech", o_.speech,
+                "say verified doorways and safety messages aloud (espeak-ng; as "
+                "--set notify.speech=true)");
+    l->add_option("--speech-wav", o_.speech_wav, "also write each phrase as DIR/NNNN-Ts.wav")
+        ->type_name("DIR");
+    l->add_option("--speech-device", o_.speech_device,
+                  "the ALSA sound output (default: default; none: no sound, the log and "
+                  "--speech-wav only)")
+        ->type_name("PCM");
+    l->add_option("--speech-phrases", o_.speech_phrases,
+                  "a phrase table in another language or wording (docs/speech.md)")
+        ->type_name("FILE");
   }
 
   CliOptions& o_;

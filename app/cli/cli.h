@@ -69,7 +69,11 @@ struct CliOptions {
   std::string replay_file;              // --replay FILE
   std::vector<std::string> sim_faults;  // --sim-fault KIND@START[+DURATION]
   bool sim_repeat = false;              // --sim-repeat: the sim path starts again at its end
-  double duration_s = 0;  // --duration S: stop after S seconds (0 = at the source's end)
+  double duration_s = 0;   // --duration S: stop after S seconds (0 = at the source's end)
+  bool speech = false;     // --speech: notify.speech on (phrases spoken beside the glove)
+  std::string speech_wav;  // --speech-wav DIR: each phrase as a WAV file
+  std::string speech_device = "default";  // --speech-device PCM: ALSA output ("none": no sound)
+  std::string speech_phrases;             // --speech-phrases FILE: a translated phrase table
   // GUI
   bool source_given = false;      // --source on the command line (else the last one is restored)
   bool gui_fresh = false;         // --fresh: do not restore the last session

@@ -53,6 +53,20 @@ void LogPackets(LoopSession& s, const std::deque<devices::PacketLogEntry>& entri
   }
 }
 
+// A phrase begun, finished, cut or dropped: to the log, the recording and (begun) stdout.
+void SaySpoken(LoopSession& s, const speech::SpeechReport& r) {
+  s.spoken.Note(r);
+  s.log.Write(SpeechJson(r, s.t0));
+  if (s.recording)
+    s.recording->Speech(
+        {r.time_s, speech::ReportKindName(r.kind), r.text, r.u.doorway.value_or(-1), r.why});
+  if (r.kind == speech::SpeechReport::Kind::kBegun) {
+    std::printf("%7.2f s  says \"%s\"  [%.1f ms from the decision]\n", r.time_s - s.t0,
+                r.text.c_str(), r.latency_ms);
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 std::optional<SimFault> ParseFault(const std::string& s, std::string* error) {
@@ -163,6 +177,20 @@ int SetUpLoop(const Config& given, LoopSession& s) {
     std::cerr << "lintel: --summary " << s.error << "; nothing was run\n";
     return kExitCannotOpen;
   }
+  // The session's clock starts here: the outputs' times (the log's, the recording's, the
+  // speech WAV files' names) are seconds since t0.
+  s.t0 = MonotonicS();
+  if (o.speech) s.config.detector.notify.speech = true;
+  if (s.config.detector.notify.speech) {  // before any output is opened: nothing is left behind
+    s.speech = StartSpeech(o, s.config.detector.notify, s.t0, &s.error);
+    if (!s.speech) {
+      std::cerr << "lintel: speech: " << s.error << "\n";
+      return kExitCannotOpen;
+    }
+  } else if (!o.speech_wav.empty() || !o.speech_phrases.empty()) {
+    std::cerr << "lintel: --speech-wav and --speech-phrases need --speech (or notify.speech)\n";
+    return kExitUsage;
+  }
   if (!s.log.Open(o.log_file, &s.error)) {
     std::cerr << "lintel: " << s.error << "\n";
     return kExitCannotOpen;
@@ -192,7 +220,6 @@ int SetUpLoop(const Config& given, LoopSession& s) {
                                           s.config.detector.verify.max_width);
   s.grabber = std::make_unique<loop::FrameGrabber>(s.source.get(), o.sim_repeat);
   InstallInterruptHandlers();
-  s.t0 = MonotonicS();
   if (s.recording) {
     Config used = s.config;
     used.calibration = s.cal;  // replay needs the model this run used
@@ -202,6 +229,7 @@ int SetUpLoop(const Config& given, LoopSession& s) {
       s.config.detector, s.cal.model, s.config.devices.safety, s.t0, MonotonicS,
       [&s] { return OpenPort(s.controller_port, &s.error); },
       [&s] { return OpenPort(s.glove_port, &s.error); });
+  s.host->SetSpeaker(s.speech.get());
   s.grabber->Start();
   std::printf("lintel loop: %s, controller %s, glove %s%s\n", s.source->Description().c_str(),
               s.controller_port.c_str(), s.glove_port.c_str(), s.simulated ? " (simulated)" : "");
@@ -273,6 +301,7 @@ bool TickLoop(LoopSession& s) {
     if (const auto* st = e.As<loop::StateEvent>(); st && st->why == loop::StateWhy::kDevicesBack)
       std::fprintf(stderr, "lintel: %.2f s  resumed: devices back\n", now - s.t0);
   }
+  for (const speech::SpeechReport& r : t.spoken) SaySpoken(s, r);
   for (const std::string& why : t.glove_errors)
     s.log.Write({{"t", now - s.t0}, {"event", "fault"}, {"what", "glove: " + why}});
   for (const loop::GloveNews& news : t.told) {
@@ -306,6 +335,13 @@ int FinishLoop(LoopSession& s) {
   const double end = MonotonicS();
   LogPackets(s, s.controller->log(), s.controller->log_serial(), &s.ctl_seen, "controller");
   const bool interrupted = InterruptRequested();
+  if (s.speech) {
+    // The phrase being said is let finish (laser already off), unless the run was stopped.
+    if (!interrupted) s.speech->Drain(5);
+    s.host->SetSpeaker(nullptr);
+    s.speech->Stop();  // joins its thread; whatever was still said is cut
+    for (const speech::SpeechReport& r : s.speech->TakeReports()) SaySpoken(s, r);
+  }
   const loop::LaserAccount& laser = s.host->laser();
   const loop::SessionTally& tally = s.host->tally();
 
@@ -336,6 +372,7 @@ int FinishLoop(LoopSession& s) {
       {"interrupted", interrupted},
   };
   for (const auto& [k, n] : tally.fault_kinds) summary["fault_kinds"][k] = n;
+  if (s.config.detector.notify.speech) summary["speech"] = s.spoken.ToJson();
   std::printf("%.1f s, %d frames (%zu dropped), %d verifications (%d verified), %d announcements\n",
               end - s.t0, tally.frames, s.grabber->dropped(), tally.verifications, tally.verified,
               tally.announcements);
@@ -352,6 +389,7 @@ int FinishLoop(LoopSession& s) {
         "ms\n",
         tally.glove_wait_ms.size(), loop::Percentile(tally.glove_wait_ms, 0.5),
         loop::Percentile(tally.glove_wait_ms, 1.0));
+  if (s.config.detector.notify.speech) std::printf("%s\n", s.spoken.Line().c_str());
   std::printf(
       "laser duty cycle: at most %.1f%% over any %.0f s (limit %.0f%%), on %.1f%% of the run, "
       "longest %.2f s\n",

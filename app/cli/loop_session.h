@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/loop_speech.h"
 #include "app/cli/removed_at_exit.h"
 #include "core/devices/controller.h"
 #include "core/devices/glove.h"
@@ -73,6 +74,8 @@ struct LoopSession {
   JsonLog log;
   std::unique_ptr<loop::RecordingWriter> recording;
   // The loop, the laser's account from the controller's reports and the session's counts.
+  std::unique_ptr<speech::SpeechThread> speech;  // --speech: declared before the host uses it
+  SpeechTally spoken;
   std::unique_ptr<loop::LoopHost> host;
   std::unique_ptr<LoopScorer> scorer;
   std::unique_ptr<loop::FrameGrabber> grabber;

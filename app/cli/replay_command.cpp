@@ -43,6 +43,11 @@ int RunReplay(const CliOptions& o, const Config&) {
       ++packets;
       continue;
     }
+    if (const auto* sp = std::get_if<loop::RecordedSpeech>(&*record)) {
+      if (sp->what == "begun")
+        std::printf("%7.2f s  said \"%s\"\n", sp->time_s - h.t0, sp->text.c_str());
+      continue;
+    }
     const loop::StepInput& in = std::get<loop::StepInput>(*record);
     ++steps;
     frames += in.frame.has_value();

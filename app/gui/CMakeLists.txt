@@ -6,7 +6,7 @@ lintel_add_library(lintel_gui
           main_window.cpp main_window_layout.cpp main_window_menus.cpp main_window_presets.cpp
           main_window_rig.cpp main_window_transport.cpp metrics_engine.cpp
           metrics_panel.cpp packet_console.cpp panes.cpp pipeline_worker.cpp port_picker.cpp
-          rig_pairs.cpp run_window.cpp screen_fit.cpp stop_banner.cpp tune_dialog.cpp
+          rig_pairs.cpp run_window.cpp screen_fit.cpp speech_panel.cpp stop_banner.cpp tune_dialog.cpp
   PUBLIC_DEPS lintel_cli lintel_devices_qt lintel_widgets lintel_resources lintel_calibration Qt6::Widgets
               Qt6::Charts)
 set_target_properties(lintel_gui PROPERTIES AUTOMOC ON)

@@ -17,6 +17,7 @@
 #include "app/gui/packet_console.h"
 #include "app/gui/port_picker.h"
 #include "app/gui/screen_fit.h"
+#include "app/gui/speech_panel.h"
 #include "core/sim/device_server.h"
 #include "core/sim/scene_json.h"
 
@@ -57,6 +58,8 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   console_ = new PacketConsole(hub_.get());
   tabs_->addTab(controller_, "Controller");
   tabs_->addTab(glove_, "Glove");
+  speech_ = new SpeechPanel;
+  tabs_->addTab(speech_, "Speech");
   tabs_->addTab(camera_, "Camera");
   tabs_->addTab(console_, "Packets");
   top->addWidget(tabs_, 1);
@@ -133,7 +136,7 @@ void DevicesWindow::SetConfig(const Config& config, bool connect_now) {
 }
 
 void DevicesWindow::ShowTab(const QString& name) {
-  const QStringList names = {"controller", "glove", "camera", "packets"};
+  const QStringList names = {"controller", "glove", "speech", "camera", "packets"};
   const int i = int(names.indexOf(name.toLower()));
   if (i >= 0) tabs_->setCurrentIndex(i);
 }

@@ -28,6 +28,7 @@ class CameraPanel;
 class ControllerPanel;
 class GloveEditor;
 class PacketConsole;
+class SpeechPanel;
 
 class DevicesWindow : public QWidget {
   Q_OBJECT
@@ -42,7 +43,8 @@ class DevicesWindow : public QWidget {
   GloveEditor* glove_editor() { return glove_; }
   CameraPanel* camera_panel() { return camera_; }
   PacketConsole* console() { return console_; }
-  void ShowTab(const QString& name);  // controller, glove, camera, packets
+  SpeechPanel* speech_panel() { return speech_; }
+  void ShowTab(const QString& name);  // controller, glove, speech, camera, packets
 
   // Starts the simulated controller and glove (scene: the world its sonars see) and
   // connects to them. False with *error when the ptys cannot be made.
@@ -69,6 +71,7 @@ class DevicesWindow : public QWidget {
   GloveEditor* glove_ = nullptr;
   CameraPanel* camera_ = nullptr;
   PacketConsole* console_ = nullptr;
+  SpeechPanel* speech_ = nullptr;
   QLabel* sim_label_ = nullptr;
   QTimer* refresh_ = nullptr;
 };

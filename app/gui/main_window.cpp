@@ -55,6 +55,7 @@
 #include "app/gui/rig_pairs.h"
 #include "app/gui/run_window.h"
 #include "app/gui/screen_fit.h"
+#include "app/gui/speech_panel.h"
 #include "app/gui/stop_banner.h"
 #include "app/gui/tune_dialog.h"
 #include "core/detect/result_json.h"
@@ -659,6 +660,8 @@ void MainWindow::ApplyParams(const DetectorParams& params) {
   if (ParamValues(params) != ParamValues(config_.detector)) metrics_->SetBaseline(config_.detector);
   config_.detector = params;
   panel_->SetParams(params);
+  if (devices_window_) devices_window_->speech_panel()->SetParams(params.notify);
+  if (run_window_) run_window_->SetNotify(params.notify);
   Request();
 }
 
@@ -960,7 +963,10 @@ void MainWindow::RestoreSettings() {
 }
 
 RunWindow* MainWindow::run_window() {
-  if (!run_window_) run_window_ = new RunWindow(this);
+  if (!run_window_) {
+    run_window_ = new RunWindow(this);
+    run_window_->SetNotify(config_.detector.notify);
+  }
   return run_window_;
 }
 
@@ -983,6 +989,9 @@ void MainWindow::BuildDevices() {
             UpdateTitle();
           });
   connect(devices_window_, &DevicesWindow::useAsSource, this, &MainWindow::OpenSource);
+  // The Speech tab edits the notify.* parameters: one undo step each, as the sliders.
+  connect(devices_window_->speech_panel(), &SpeechPanel::paramChanged, this, &MainWindow::SetParam);
+  devices_window_->speech_panel()->SetParams(config_.detector.notify);
   connect(devices_window_, &DevicesWindow::simulatedDevicesStarted, this,
           [this](const QString& dir) {
             // The synthetic camera now follows the simulated pan/tilt and laser.

@@ -24,6 +24,7 @@
 #include "app/gui/screen_fit.h"
 #include "core/config/config.h"
 #include "core/devices/glove_patterns.h"
+#include "core/params/param_table.h"
 #include "core/sim/scene_json.h"
 #include "core/util/json_read.h"
 #include "widgets/colours.h"
@@ -224,10 +225,7 @@ bool RunWindow::StartLive(const QString& scene, double seconds, QString* error) 
   summary_->hide();
   save_->setEnabled(false);
   QFile::remove(recording_path_);
-  QStringList args = {"--no-gui",  "loop",          "--source", "sim:" + scene,
-                      "--record",  recording_path_, "--log",    log_path_,
-                      "--summary", summary_path_,   "--quiet"};
-  if (seconds > 0) args << "--duration" << QString::number(seconds);
+  const QStringList args = LiveArguments(scene, seconds);
   child_ = std::make_unique<QProcess>();
   child_->setProcessChannelMode(QProcess::ForwardedErrorChannel);
   connect(child_.get(), &QProcess::finished, this, [this](int code) {
@@ -289,11 +287,46 @@ void RunWindow::ShowSummary() {
                 .arg(s.value("trap_announcements", 0))
                 .arg(s.value("false_announcements", 0));
   }
+  if (j.contains("speech")) {
+    const auto& sp = j["speech"];
+    text += QString(
+                "; spoke %1 phrases (%2 cut, %3 dropped unsaid), first sample %4 ms after the "
+                "decision (median)")
+                .arg(sp.value("phrases", 0))
+                .arg(sp.value("cut", 0))
+                .arg(sp.value("dropped", 0))
+                .arg(sp["latency_ms"].value("median", 0.0), 0, 'f', 1);
+  }
   summary_->setText(text +
                     (saved_to_.isEmpty()
                          ? QString(". The recording is temporary: Save recording as... keeps it.")
                          : ". The recording is saved to " + saved_to_ + "."));
   summary_->show();
+}
+
+QStringList RunWindow::decision_lines() const {
+  QStringList lines;
+  for (int i = 0; i < decisions_->count(); ++i) lines << decisions_->item(i)->text();
+  return lines;
+}
+
+QStringList RunWindow::LiveArguments(const QString& scene, double seconds) const {
+  QStringList args = {"--no-gui",  "loop",          "--source", "sim:" + scene,
+                      "--record",  recording_path_, "--log",    log_path_,
+                      "--summary", summary_path_,   "--quiet"};
+  if (seconds > 0) args << "--duration" << QString::number(seconds);
+  if (notify_.speech) {
+    args << "--speech";
+    // The bench's voice settings, as the chair would use them from the exported config.
+    DetectorParams p;
+    p.notify = notify_;
+    for (const ParamSpec& spec : ParamTable()) {
+      if (spec.Group() != "notify") continue;
+      args << "--set"
+           << QString::fromStdString(std::string(spec.key) + "=" + spec.Format(spec.get(p)));
+    }
+  }
+  return args;
 }
 
 void RunWindow::StopLive() {
@@ -359,6 +392,8 @@ void RunWindow::Poll() {
     if (!r) break;
     if (auto* p = std::get_if<loop::RecordedPacket>(&*r))
       pending_packets_.push_back(*p);
+    else if (auto* sp = std::get_if<loop::RecordedSpeech>(&*r))
+      pending_speech_.push_back(*sp);
     else
       Process(std::get<loop::StepInput>(*r));
   }
@@ -399,6 +434,8 @@ void RunWindow::Process(const loop::StepInput& in) {
   s.pan = in.devices.pan;
   s.events = std::move(pending_events_);
   s.packets = std::move(pending_packets_);
+  s.speech = std::move(pending_speech_);
+  pending_speech_.clear();
   pending_events_.clear();
   pending_packets_.clear();
   s.announcement = out.announcement;
@@ -504,6 +541,30 @@ void RunWindow::ShowStep(int index) {
       if (e.As<loop::AnnounceEvent>()) item->setForeground(ToneColour(Tone::kOk));
       if (e.As<loop::FaultEvent>()) item->setForeground(ToneColour(Tone::kError));
       decisions_->insertItem(0, item);
+    }
+  // What was said, beside the decisions: the runner's own words and times.
+  for (int i = index, shown_speech = 0; i >= 0 && shown_speech < 20; --i)
+    for (auto it = steps_[size_t(i)].speech.rbegin();
+         it != steps_[size_t(i)].speech.rend() && shown_speech < 20; ++it) {
+      if (it->what == "finished") continue;
+      ++shown_speech;
+      const QString text =
+          QString("%1 s  speech  %2 \"%3\"%4")
+              .arg(it->time_s - t0_, 0, 'f', 2)
+              .arg(it->what == "begun" ? "said"
+                   : it->what == "cut" ? "cut"
+                                       : "not said")
+              .arg(QString::fromStdString(it->text),
+                   it->why.empty() ? QString() : " (" + QString::fromStdString(it->why) + ")");
+      auto* item = new QListWidgetItem(text);
+      item->setToolTip(text);
+      item->setForeground(ToneColour(it->what == "begun" ? Tone::kOk : Tone::kWarning));
+      // Among the decisions in time order.
+      int row = 0;
+      while (row < decisions_->count() &&
+             decisions_->item(row)->text().section(' ', 0, 0).toDouble() <= it->time_s - t0_)
+        ++row;
+      decisions_->insertItem(row, item);
     }
   decisions_->scrollToBottom();
   packets_->clear();

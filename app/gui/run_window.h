@@ -37,6 +37,7 @@ struct RunStep {
   int pan = 180;                        // protocol degrees, as reported
   std::vector<loop::LoopEvent> events;  // decided since the previous frame
   std::vector<loop::RecordedPacket> packets;
+  std::vector<loop::RecordedSpeech> speech;  // what the runner said since the previous frame
   std::optional<loop::Announcement> announcement;
   std::optional<LaserFrame> laser;  // when a verification happened at this step
   std::optional<Verification> verification;
@@ -53,6 +54,10 @@ class RunWindow : public QWidget {
   bool StartLive(const QString& scene, double seconds, QString* error);
   void StopLive();  // SIGTERM: the runner turns the laser off and exits
   void SetRunner(const QString& path) { runner_ = path; }  // default: this executable
+  // With notify.speech on, a live run speaks as the chair would (`loop --speech` with these
+  // voice settings) and the recording keeps what was said.
+  void SetNotify(const NotifyParams& p) { notify_ = p; }
+  QStringList LiveArguments(const QString& scene, double seconds) const;
   bool live() const { return child_ && child_->state() != QProcess::NotRunning; }
   int exit_code() const { return exit_code_; }
   // `follow`: the recording is still being written (read what is there, then what comes).
@@ -60,7 +65,8 @@ class RunWindow : public QWidget {
   const std::vector<RunStep>& steps() const { return steps_; }
   void ShowStep(int index);
   int shown() const { return shown_; }
-  int decisions() const;  // verify, announce, state, fault and skip events so far
+  int decisions() const;               // verify, announce, state, fault and skip events so far
+  QStringList decision_lines() const;  // as listed for the shown step (with what was said)
   QString state_text() const;
   // The runner's summary of the last live run (duration, verifications, announcements, laser
   // duty; on sim: the doors found and false announcements); empty until it ends.
@@ -94,6 +100,8 @@ class RunWindow : public QWidget {
   std::vector<RunStep> steps_;
   std::vector<loop::LoopEvent> pending_events_;
   std::vector<loop::RecordedPacket> pending_packets_;
+  std::vector<loop::RecordedSpeech> pending_speech_;
+  NotifyParams notify_;
   int shown_ = -1;
   QTimer* poll_ = nullptr;
 

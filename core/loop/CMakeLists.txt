@@ -6,5 +6,5 @@ lintel_add_library(lintel_loop
           pair_measure.cpp pair_taker.cpp pan_geometry.cpp recorded_pairs.cpp sim_capture.cpp
           retry_policy.cpp target_capture.cpp tracker.cpp
   PUBLIC_DEPS lintel_laser lintel_record lintel_sources lintel_detect lintel_devices lintel_sim
-              nlohmann_json::nlohmann_json
+              lintel_speech nlohmann_json::nlohmann_json
   PRIVATE_DEPS opencv_imgproc)

@@ -31,6 +31,10 @@ std::string Announcement::Text() const {
 DoorwayLoop::DoorwayLoop(const DetectorParams& params, const LaserModel& model)
     : params_(params), model_(model) {}
 
+bool DoorwayLoop::Notifiable(const StepInput& in) const {
+  return (params_.notify.glove && in.devices.glove_ok) || params_.notify.speech;
+}
+
 double DoorwayLoop::Duty(double now_s) const {
   const double from = now_s - params_.loop.duty_window_s;
   double on = 0;
@@ -443,6 +447,16 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
     if (!v.verified) {  // never announced
       if (track) {
         NoteRefusal(track, v, p);
+        // A doorway announced before is taken back; with speech on it is said again once
+        // confirmed again (speech has said it no longer holds).
+        if (Doorway* d = track->doorway >= 0 ? memory_.Find(track->doorway) : nullptr;
+            d && d->announcements > 0) {
+          out->events.push_back({in.now_s, WithdrawEvent{d->id, v.reason}});
+          if (params_.notify.speech) {
+            d->announced_direction.reset();
+            d->announced_class.clear();
+          }
+        }
         // Its doorway failed now: any news of it still waiting for the glove is dropped.
         std::erase_if(pending_, [&](const Pending& x) { return x.news.doorway == track->doorway; });
       }
@@ -463,7 +477,7 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
     }
     const devices::Direction dir = devices::DirectionOfBearing(bearing);
     if (d.Said(dir, DistanceClass(v.distance_m, p))) continue;
-    if (!in.devices.glove_ok) {
+    if (!Notifiable(in)) {
       out->events.push_back({in.now_s, SkipEvent{SkipWhy::kGloveNotConnected, d.id, {}}});
       continue;
     }
@@ -486,7 +500,9 @@ void DoorwayLoop::Verify(const CameraFrame& on, const StepInput& in, StepOutput*
 }
 
 void DoorwayLoop::AnnouncePending(const StepInput& in, StepOutput* out) {
-  if (pending_.empty() || in.now_s < glove_busy_until_s_ || !in.devices.glove_ok) return;
+  const bool glove = params_.notify.glove && in.devices.glove_ok;
+  // One glove pattern at a time; speech alone takes the news at once (its queue orders it).
+  if (pending_.empty() || !Notifiable(in) || (glove && in.now_s < glove_busy_until_s_)) return;
   const LoopParams& p = params_.loop;
   // Where each doorway is now, followed from its measurement at the chair's speed; one passed
   // or forgotten meanwhile is not announced. The nearest goes first.
@@ -524,9 +540,11 @@ void DoorwayLoop::AnnouncePending(const StepInput& in, StepOutput* out) {
   d.announced_direction = a.direction;
   d.announced_class = a.distance_class;
   ++d.announcements;
-  const protocol::GlovePattern pattern = devices::DoorwayAnnouncement(a.direction, a.distance_m);
-  glove_busy_until_s_ = in.now_s + pattern.TotalMs() / 1000.0;
-  out->commands.push_back({Command::Kind::kGlove, false, pattern});
+  if (glove) {
+    const protocol::GlovePattern pattern = devices::DoorwayAnnouncement(a.direction, a.distance_m);
+    glove_busy_until_s_ = in.now_s + pattern.TotalMs() / 1000.0;
+    out->commands.push_back({Command::Kind::kGlove, false, pattern});
+  }
   AnnounceEvent ae;
   ae.doorway = a.doorway;
   ae.text = a.Text();

@@ -101,6 +101,8 @@ class DoorwayLoop {
   bool NeedsCentring(const cv::Rect2f& box) const;  // its outer jamb near the edge of the view
   void StartLaser(const CameraFrame& f, StepOutput* out);
   void AnnouncePending(const StepInput& in, StepOutput* out);
+  // A verified doorway can be told: the glove (notify.glove) is connected, or speech is on.
+  bool Notifiable(const StepInput& in) const;
   // A verification the devices did not let finish: said why, no failure counted; then as
   // EndVerification.
   void TimedOut(const std::string& why, StateWhy state_why, const std::string& state_text,

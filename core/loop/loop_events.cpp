@@ -53,6 +53,7 @@ struct Kinds {
   const char* operator()(const AimedEvent&) const { return "aimed"; }
   const char* operator()(const FaultEvent&) const { return "fault"; }
   const char* operator()(const SkipEvent&) const { return "skip"; }
+  const char* operator()(const WithdrawEvent&) const { return "withdraw"; }
 };
 
 // The log's fields of each event (the README's log format).
@@ -107,6 +108,9 @@ struct Fields {
     if (e.doorway) j["doorway"] = *e.doorway;
     if (e.duty) j["duty"] = *e.duty;
     return j;
+  }
+  json operator()(const WithdrawEvent& e) const {
+    return {{"doorway", e.doorway}, {"reason", e.reason}};
   }
 };
 

@@ -104,14 +104,21 @@ struct SkipEvent {
   std::optional<double> duty;  // kDutyLimit: the duty cycle then
 };
 
-using LoopEventData =
-    std::variant<StateEvent, VerifyEvent, AnnounceEvent, AimedEvent, FaultEvent, SkipEvent>;
+// A doorway already announced failed a later verification: its news no longer holds (speech
+// takes it back: "doorway no longer confirmed").
+struct WithdrawEvent {
+  int doorway = 0;
+  std::string reason;  // the verification's
+};
+
+using LoopEventData = std::variant<StateEvent, VerifyEvent, AnnounceEvent, AimedEvent, FaultEvent,
+                                   SkipEvent, WithdrawEvent>;
 
 struct LoopEvent {
   double time_s = 0;
   LoopEventData data;
 
-  const char* Kind() const;  // state, verify, announce, aimed, fault, skip (the log's "event")
+  const char* Kind() const;  // state, verify, announce, aimed, fault, skip, withdraw ("event")
   template <typename T>
   const T* As() const {
     return std::get_if<T>(&data);

@@ -1,5 +1,7 @@
 #include "core/loop/loop_host.h"
 
+#include <algorithm>
+
 namespace lintel::loop {
 
 LoopHost::LoopHost(const DetectorParams& params, const LaserModel& model,
@@ -8,6 +10,7 @@ LoopHost::LoopHost(const DetectorParams& params, const LaserModel& model,
     : machine_(params, model),
       laser_(start_s, limits.laser_lease_s, params.loop.duty_window_s),
       clock_(std::move(clock)),
+      chair_speed_(params.loop.chair_speed),
       reopen_controller_(std::move(controller)),
       reopen_glove_(std::move(glove)),
       last_report_s_(start_s),
@@ -71,7 +74,61 @@ HostTick LoopHost::Tick(double now_s, std::optional<CameraFrame> frame,
     tally_.OnAnnounced(a, news.latency_ms);
     t.told.push_back(news);
   }
+  const bool glove_cmd =
+      std::any_of(t.output.commands.begin(), t.output.commands.end(),
+                  [](const Command& c) { return c.kind == Command::Kind::kGlove; });
+  if (t.output.announcement && !glove_cmd && speaker_) {  // speech alone tells it
+    const Announcement& a = *t.output.announcement;
+    GloveNews news{a, now_s, 1000 * (now_s - a.trigger_time_s - a.waited_s), false};
+    tally_.OnAnnounced(a, news.latency_ms);
+    t.told.push_back(news);
+  }
+  if (speaker_) {
+    Speak(t, now_s, controller);
+    t.spoken = speaker_->TakeReports();
+  }
   return t;
+}
+
+void LoopHost::Speak(const HostTick& t, double now_s, const devices::Controller& controller) {
+  using speech::SafetyMessage;
+  auto safety = [&](SafetyMessage m) {
+    speech::Utterance u;
+    u.priority = speech::Priority::kSafety;
+    u.safety = m;
+    u.decided_s = now_s;
+    speaker_->Offer(u, now_s);
+  };
+  for (const LoopEvent& e : t.output.events) {
+    if (const auto* f = e.As<FaultEvent>()) {
+      switch (f->kind) {
+        case FaultKind::kLaserUncommanded:
+          safety(SafetyMessage::kLaserFault);
+          break;
+        case FaultKind::kCameraStalled:
+          safety(SafetyMessage::kCameraStalled);
+          break;
+        case FaultKind::kControllerLost:
+        case FaultKind::kControllerStalled:
+          safety(SafetyMessage::kControllerLost);
+          break;
+      }
+    }
+    if (const auto* w = e.As<WithdrawEvent>()) speaker_->Withdraw(w->doorway, now_s);
+  }
+  if (controller.stopped() && !stop_latched_) safety(SafetyMessage::kEmergencyStop);
+  stop_latched_ = controller.stopped();
+  if (t.output.announcement) {
+    const Announcement& a = *t.output.announcement;
+    speech::Utterance u;
+    u.priority = speech::Priority::kDoorway;
+    u.decided_s = now_s;
+    u.doorway = a.doorway;
+    u.news = {a.distance_m, a.bearing_deg, a.width_m};
+    u.chair_speed = chair_speed_;
+    speaker_->Offer(u, now_s);
+  }
+  speaker_->Tick(now_s);
 }
 
 bool LoopHost::SwitchOffAndConfirm(devices::Controller& controller, double wait_s,

@@ -15,23 +15,26 @@
 #include "core/loop/doorway_loop.h"
 #include "core/loop/laser_account.h"
 #include "core/loop/session_tally.h"
+#include "core/speech/speaker.h"
 
 namespace lintel::loop {
 
-// An announcement the glove accepted, with its latency from the trigger frame (ms; the wait
-// for the glove's previous pattern left out).
+// An announcement the glove accepted (or, with speech alone, handed to speech), with its
+// latency from the trigger frame (ms; the wait for the glove's previous pattern left out).
 struct GloveNews {
   Announcement announcement;
   double time_s = 0;  // when the glove took it
   double latency_ms = 0;
+  bool glove = true;  // false: speech alone (notify.glove off or no glove)
 };
 
 struct HostTick {
   StepInput input;    // what the loop stepped on (for a recording)
   StepOutput output;  // what it decided
   std::vector<GloveNews> told;
-  std::vector<std::string> glove_errors;  // patterns the glove refused or could not be sent
-  std::vector<std::string> reconnected;   // "controller", "glove": a link opened again
+  std::vector<std::string> glove_errors;     // patterns the glove refused or could not be sent
+  std::vector<std::string> reconnected;      // "controller", "glove": a link opened again
+  std::vector<speech::SpeechReport> spoken;  // begun, finished, cut, dropped since the last tick
 };
 
 // Opens a device's link again after it went away (nullptr while it is not back).
@@ -52,8 +55,13 @@ class LoopHost {
                 devices::Glove& glove);
   // The end of a session: the laser off and confirmed by the controller's report within
   // wait_s (ticking the controller with `tick`, which returns the time and waits a little).
+  void Speak(const HostTick& t, double now_s, const devices::Controller& controller);
   bool SwitchOffAndConfirm(devices::Controller& controller, double wait_s,
                            const std::function<double()>& tick);
+
+  // Speech beside the glove (notify.speech): announcements, withdrawals and safety messages
+  // go to it; nullptr (the default) says nothing. Not owned.
+  void SetSpeaker(speech::Speaker* speaker) { speaker_ = speaker; }
 
   DoorwayLoop& machine() { return machine_; }
   const DoorwayLoop& machine() const { return machine_; }
@@ -68,6 +76,9 @@ class LoopHost {
   LaserAccount laser_;
   SessionTally tally_;
   std::function<double()> clock_;
+  speech::Speaker* speaker_ = nullptr;
+  bool stop_latched_ = false;  // the controller's emergency stop, as last seen
+  double chair_speed_;
   Reopen reopen_controller_, reopen_glove_;
   size_t last_packets_ = 0;
   double last_report_s_;

@@ -290,6 +290,27 @@ const std::vector<ParamSpec>& Table() {
       LINTEL_PARAM("loop.aim_timeout_ms", kDouble, loop.aim_timeout_ms, 1500, 1500, 200, 10000, 100,
                    "ms",
                    "From the pan command to a steady view; then the verification is abandoned"),
+      LINTEL_PARAM("notify.glove", kBool, notify.glove, 1, 1, 0, 1, 1, "",
+                   "Tell verified doorways on the tactile glove (a 3x3 pattern)"),
+      LINTEL_PARAM("notify.speech", kBool, notify.speech, 0, 0, 0, 1, 1, "",
+                   "Say verified doorways and safety messages aloud (espeak-ng; loop --speech)"),
+      LINTEL_PARAM("notify.language", kEnum, notify.language, 0, 0, 0, 1, 1, "",
+                   "The phrases' language (docs/speech.md): en or de", "en", "de"),
+      LINTEL_PARAM("notify.voice", kEnum, notify.voice, 0, 0, 0, 3, 1, "",
+                   "espeak-ng voice variant for the language", "default", "female", "male",
+                   "whisper"),
+      LINTEL_PARAM("notify.rate_wpm", kInt, notify.rate_wpm, 175, 175, 80, 450, 5, "wpm",
+                   "Speaking rate, words per minute"),
+      LINTEL_PARAM("notify.volume", kInt, notify.volume, 100, 100, 0, 200, 5, "",
+                   "Speech amplitude (100 normal)"),
+      LINTEL_PARAM("notify.pitch", kInt, notify.pitch, 50, 50, 0, 99, 1, "",
+                   "Speech base pitch (50 normal)"),
+      LINTEL_PARAM("notify.max_age_s", kDouble, notify.max_age_s, 3, 3, 0.5, 20, 0.5, "s",
+                   "A doorway phrase that has not begun this long after its news is dropped, "
+                   "never spoken late"),
+      LINTEL_PARAM("notify.speak_repeats", kBool, notify.speak_repeats, 1, 1, 0, 1, 1, "",
+                   "Speak a doorway again when its direction or distance class changes (the "
+                   "glove always plays it)"),
   };
   return table;
 }

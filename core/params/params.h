@@ -170,6 +170,21 @@ struct LoopParams {
   double aim_timeout_ms = 1500;   // from the pan command to a steady view
 };
 
+// How the chair tells its user: the glove's patterns, spoken phrases (espeak-ng), or both.
+enum class SpeechLanguage { kEnglish, kGerman };
+enum class SpeechVoice { kDefault, kFemale, kMale, kWhisper };
+struct NotifyParams {
+  bool glove = true;    // doorway patterns on the tactile glove
+  bool speech = false;  // doorway and safety phrases spoken (espeak-ng)
+  SpeechLanguage language = SpeechLanguage::kEnglish;
+  SpeechVoice voice = SpeechVoice::kDefault;
+  int rate_wpm = 175;         // words per minute (espeak-ng: 80..450)
+  int volume = 100;           // espeak-ng amplitude, 100 normal
+  int pitch = 50;             // espeak-ng base pitch, 50 normal
+  double max_age_s = 3;       // a doorway phrase not begun this long after the news is dropped
+  bool speak_repeats = true;  // say a doorway again when its direction or distance class changes
+};
+
 struct DetectorParams {
   GeometryParams geometry;
   VerticalParams vertical;
@@ -182,6 +197,7 @@ struct DetectorParams {
   StripeParams stripe;
   VerifyParams verify;
   LoopParams loop;
+  NotifyParams notify;
 };
 
 // Working-image pixels for a px240 length at `rows` working rows.

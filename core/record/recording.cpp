@@ -131,6 +131,17 @@ void RecordingWriter::Packet(double time_s, const std::string& link, bool sent,
   cv_.notify_one();
 }
 
+void RecordingWriter::Speech(const RecordedSpeech& sp) {
+  json j = {{"t", sp.time_s},
+            {"what", sp.what},
+            {"text", sp.text},
+            {"doorway", sp.doorway},
+            {"why", sp.why}};
+  std::lock_guard<std::mutex> lock(mu_);
+  queue_.push_back({'T', JsonText(j), {}});
+  cv_.notify_one();
+}
+
 void RecordingWriter::Run() {
   for (;;) {
     Item item;
@@ -237,7 +248,7 @@ RecordingReader::~RecordingReader() {
   if (file_) std::fclose(file_);
 }
 
-std::optional<std::variant<StepInput, RecordedPacket>> RecordingReader::Next(std::string* error) {
+std::optional<RecordingReader::Record> RecordingReader::Next(std::string* error) {
   for (;;) {
     if (ended_) return std::nullopt;
     const long start = std::ftell(file_);
@@ -251,8 +262,7 @@ std::optional<std::variant<StepInput, RecordedPacket>> RecordingReader::Next(std
       return std::nullopt;
     }
     ++record_;
-    auto damaged =
-        [&](const std::string& what) -> std::optional<std::variant<StepInput, RecordedPacket>> {
+    auto damaged = [&](const std::string& what) -> std::optional<Record> {
       if (follow_ && what.find("truncated") != std::string::npos) {
         std::clearerr(file_);
         std::fseek(file_, start, SEEK_SET);  // not written yet: read it again later
@@ -309,6 +319,15 @@ std::optional<std::variant<StepInput, RecordedPacket>> RecordingReader::Next(std
         p.text = j.at("text").get<std::string>();
         p.problem = j.at("problem").get<bool>();
         return p;
+      }
+      if (type == 'T') {
+        RecordedSpeech sp;
+        sp.time_s = j.at("t").get<double>();
+        sp.what = j.at("what").get<std::string>();
+        sp.text = j.at("text").get<std::string>();
+        sp.doorway = j.at("doorway").get<int>();
+        sp.why = j.at("why").get<std::string>();
+        return sp;
       }
       if (type != 'S') return damaged(std::string("unknown record type '") + type + "'");
       StepInput in;

@@ -29,6 +29,16 @@ struct RecordedPacket {
   bool problem = false;
 };
 
+// A phrase the chair spoke (or cut, or dropped), as the runner's speech reported it: a replay
+// shows what was said and when.
+struct RecordedSpeech {
+  double time_s = 0;
+  std::string what;  // begun, finished, cut, dropped
+  std::string text;
+  int doorway = -1;  // -1: a safety message
+  std::string why;   // cut, dropped
+};
+
 struct RecordingHeader {
   std::string config_json;  // the config the loop ran with (calibration included)
   double t0 = 0;            // the session's start, MonotonicS
@@ -43,6 +53,7 @@ class RecordingWriter {
   void Step(const StepInput& in);
   void Packet(double time_s, const std::string& link, bool sent, const protocol::Packet& p,
               const std::string& text, bool problem);
+  void Speech(const RecordedSpeech& s);
   // Flushes, closes, and renames its temporary (FILE.XXXXXX.partial) to FILE. False with
   // *error on a write error.
   bool Close(std::string* error = nullptr);
@@ -77,7 +88,8 @@ class RecordingReader {
   const RecordingHeader& header() const { return header_; }
   // The next record; nullopt at the end, or with *error when the file is damaged (the
   // records before the damage are still good).
-  std::optional<std::variant<StepInput, RecordedPacket>> Next(std::string* error);
+  using Record = std::variant<StepInput, RecordedPacket, RecordedSpeech>;
+  std::optional<Record> Next(std::string* error);
   // Following a recording still being written: a record cut off at the end is not damage
   // but not there yet; Next() returns nullopt without an error and reads it once complete.
   void SetFollow(bool follow) { follow_ = follow; }

@@ -26,3 +26,8 @@ lintel_set_common(lintel_metrics_bench)
 add_executable(lintel_bench_candidate_recall candidate_recall.cc)
 target_link_libraries(lintel_bench_candidate_recall PRIVATE lintel_core)
 lintel_set_common(lintel_bench_candidate_recall)
+
+# Speech: the loop's decision to the first sample handed to the sound output.
+add_executable(lintel_speech_bench speech_bench.cc)
+target_link_libraries(lintel_speech_bench PRIVATE lintel_speech lintel_test_simtime benchmark::benchmark)
+lintel_set_common(lintel_speech_bench)

@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QFile>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -24,6 +25,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/packet_console.h"
 #include "app/gui/port_picker.h"
+#include "app/gui/speech_panel.h"
 #include "core/camera/controls_json.h"
 #include "core/sim/device_server.h"
 #include "widgets/glove_grid.h"
@@ -336,6 +338,36 @@ class DevicesWindowTest : public QObject {
       QVERIFY(QFile::exists(d->simulated_dir() + "/link.bin"));
     }
     QVERIFY(!QDir(dir).exists());
+  }
+
+  // The Speech tab: its controls are the notify.* parameters (one undo step each, exported with
+  // the config), and Say speaks the phrase with that voice, as the runner would.
+  void TheSpeechTabSetsTheNotifyParametersAndSays() {
+    MainWindowOptions options;
+    options.restore_settings = false;
+    MainWindow w(options);
+    SpeechPanel* panel = w.devices_window()->speech_panel();
+    auto* on = panel->findChild<QCheckBox*>("speech-on");
+    QVERIFY(on && !on->isChecked());
+    on->click();
+    QVERIFY(w.config().detector.notify.speech);
+    w.undo_stack()->undo();
+    QVERIFY(!w.config().detector.notify.speech);
+    QVERIFY(!on->isChecked());  // the panel follows the parameter, whoever changed it
+    w.SetParam("notify.rate_wpm", 300);
+    panel->phrase_box()->setText("doorway ahead, one metre");
+    QVERIFY(panel->findChild<QPushButton*>("speech-say")->isEnabled());
+    QTest::mouseClick(panel->findChild<QPushButton*>("speech-say"), Qt::LeftButton);
+    QTRY_VERIFY2_WITH_TIMEOUT(panel->status().startsWith("Said"), qPrintable(panel->status()),
+                              10000);
+    const speech::Clip* clip = panel->last_clip();
+    QVERIFY(clip);
+    QCOMPARE(QString::fromStdString(clip->text), QString("doorway ahead, one metre"));
+    double sum = 0;
+    for (const int16_t x : clip->samples) sum += double(x) * x;
+    QVERIFY(clip->samples.size() > 2205 && std::sqrt(sum / double(clip->samples.size())) > 500);
+    // 300 wpm: four words take about a second, not the two they take at 150.
+    QVERIFY2(clip->seconds() < 1.6, qPrintable(QString::number(clip->seconds())));
   }
 
   void ChosenPortsAndPatternsGoIntoTheExportedConfig() {

@@ -45,6 +45,34 @@ class RunWindowTest : public QObject {
     QCOMPARE(again.steps().size(), w.steps().size());
   }
 
+  // With speech on, the live run speaks as the chair would (loop --speech with the bench's
+  // voice), and what it said is in the recording and beside the decisions.
+  void SpeaksAsTheChairWouldWithSpeechOn() {
+    RunWindow w;
+    w.SetRunner(LINTEL_BINARY_PATH);
+    NotifyParams n;
+    n.speech = true;
+    n.rate_wpm = 300;
+    w.SetNotify(n);
+    const QStringList args = w.LiveArguments("corridor", 3);
+    QVERIFY(args.contains("--speech"));
+    QVERIFY(args.contains("notify.rate_wpm=300"));
+    QSignalSpy finished(&w, &RunWindow::liveFinished);
+    QString error;
+    QVERIFY2(w.StartLive("corridor", 3, &error), qPrintable(error));
+    QVERIFY(finished.wait(30000));
+    QCOMPARE(finished.at(0).at(0).toInt(), 0);
+    int said = 0;
+    for (const RunStep& s : w.steps())
+      for (const auto& sp : s.speech)
+        said += sp.what == "begun" && sp.text.rfind("doorway ", 0) == 0;
+    QVERIFY(said >= 1);
+    w.ShowStep(int(w.steps().size()) - 1);
+    QVERIFY2(w.decision_lines().join("\n").contains("speech  said \"doorway"),
+             qPrintable(w.decision_lines().join("\n")));
+    QVERIFY2(w.summary_text().contains("spoke"), qPrintable(w.summary_text()));
+  }
+
   // A run the user stopped says so: it did not run its course.
   void AStoppedRunSaysItWasStopped() {
     RunWindow w;

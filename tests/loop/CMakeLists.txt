@@ -13,3 +13,8 @@ add_dependencies(lintel_loop_e2e_tests lintel)
 lintel_add_test(lintel_loop_fault_tests
   SOURCES loop_faults_test.cc
   DEPS lintel_core lintel_test_simtime)
+
+# Speech beside the glove in simulated time (espeak-ng into memory).
+lintel_add_test(lintel_speech_loop_tests
+  SOURCES speech_loop_test.cc
+  DEPS lintel_core lintel_test_simtime)

@@ -94,7 +94,8 @@ std::optional<loop::CameraFrame> SimTimeRig::Camera() {
   const int index = index_++;
   next_frame_s_ += 1.0 / sim_->Fps();
   if (t < camera_stalled_until_) return std::nullopt;  // a stalled camera delivers nothing
-  const bool lit = controller_sim_.LaserLit(t);
+  // A stripe the camera cannot see (sunlight, a dirty lens): the frame is rendered unlit.
+  const bool lit = controller_sim_.LaserLit(t) && t >= stripe_hidden_until_;
   const sim::LinkRig rig = controller_sim_.Rig();
   sim::FrameTruth truth;
   cv::Mat image;
@@ -132,6 +133,7 @@ void SimTimeRig::Tick() {
     glove_sim_.Feed(glove_line_->to_device, &decoded);
     glove_line_->to_device.clear();
     for (const auto& e : decoded) {
+      ++glove_patterns_;
       const auto b = protocol::Encode(e.ack);
       glove_line_->to_host.insert(glove_line_->to_host.end(), b.begin(), b.end());
     }
@@ -143,6 +145,7 @@ void SimTimeRig::Tick() {
   loop::HostTick t = host_->Tick(now_, std::move(waiting_), *controller_, *glove_);
   waiting_.reset();
   for (const auto& e : t.output.events) events_.push_back(e);
+  for (const auto& r : t.spoken) spoken_.push_back(r);
   for (const auto& n : t.told) {
     told_.push_back(n);
     scorer_.OnAnnouncement(n.announcement);

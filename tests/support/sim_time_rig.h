@@ -67,11 +67,16 @@ class SimTimeRig {
   void StallCameraUntil(double t) { camera_stalled_until_ = t, faulted_ = true; }
   void FreezeHostUntil(double t) { host_frozen_until_ = t, faulted_ = true; }
   void FreezeControllerUntil(double t) { controller_frozen_until_ = t, faulted_ = true; }
+  // The laser lights, the controller reports it, and the camera sees no stripe until t.
+  void HideStripeUntil(double t) { stripe_hidden_until_ = t, faulted_ = true; }
   void SetLaserDead(bool dead) { controller_sim_.set_laser_dead(dead, now_), faulted_ = true; }
 
   // What happened.
   const std::vector<loop::LoopEvent>& events() const { return events_; }
   const std::vector<loop::GloveNews>& told() const { return told_; }
+  // What the host's speaker (host().SetSpeaker) reported: begun, finished, cut, dropped.
+  const std::vector<speech::SpeechReport>& spoken() const { return spoken_; }
+  int glove_packets() const { return glove_patterns_; }  // what reached the simulated glove
   // The laser's light as the simulated controller gave it (closed at now for one still lit).
   std::vector<std::pair<double, double>> LitSpans() const;
   double LongestLitS() const;
@@ -109,10 +114,13 @@ class SimTimeRig {
   double start_s_ = 100, now_ = 100;
   int index_ = 0;
   double next_frame_s_ = 100;
+  double stripe_hidden_until_ = -1;
   double camera_stalled_until_ = -1, host_frozen_until_ = -1, controller_frozen_until_ = -1;
   std::optional<loop::CameraFrame> waiting_;  // the grabber's one-slot mailbox
   std::vector<loop::LoopEvent> events_;
   std::vector<loop::GloveNews> told_;
+  std::vector<speech::SpeechReport> spoken_;
+  int glove_patterns_ = 0;
   int frames_delivered_ = 0, searched_seen_ = 0;
   double last_activity_s_ = 100, last_frame_s_ = 100, longest_blind_s_ = 0;
 };
