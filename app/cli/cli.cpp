@@ -454,6 +454,11 @@ class Parser {
     t->add_option("--trees", o_.train_trees, "boosting rounds (default 100)")
         ->type_name("N")
         ->check(Within(1, 2000, "trees"));
+    t->add_option("--ignore-features", o_.train_ignored,
+                  "measurements the trees may not use (names as in door_model.json; "
+                  "camera: the ones that depend on where the camera is)")
+        ->type_name("NAME,...")
+        ->delimiter(',');
     t->add_option("--depth", o_.train_depth, "depth of each tree (default 3)")
         ->type_name("D")
         ->check(Within(1, 8, "levels"));

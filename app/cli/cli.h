@@ -111,8 +111,9 @@ struct CliOptions {
   double split = 0;          // --split F: the first F of each building's items train
   std::string own_building;  // --building B: (--suite, --split) only B is split, the rest train
   // train
-  int train_trees = 100;  // --trees N: boosting rounds
-  int train_depth = 3;    // --depth D: of each tree
+  int train_trees = 100;                   // --trees N: boosting rounds
+  std::vector<std::string> train_ignored;  // --ignore-features NAME,...: measurements not used
+  int train_depth = 3;                     // --depth D: of each tree
 };
 
 // Parses argv; nullopt with *error set on a bad command line.

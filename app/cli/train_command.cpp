@@ -33,6 +33,25 @@ int RunTrain(const CliOptions& o, const Config& config) {
   t.trees = o.train_trees;
   t.depth = o.train_depth;
   t.seed = o.tune_seed;
+  for (const std::string& name : o.train_ignored) {
+    // "camera": every measurement of where the door sits in the image and how bright it is,
+    // which follow the camera's height, pitch and the building's light, not the door.
+    if (name == "camera") {
+      for (const int f : {kHeightShare, kWidthShare, kTopRow, kBottomRow, kCentreColumn,
+                          kAboveHorizon, kAtBorder, kLeafLevel})
+        t.ignored.push_back(f);
+      continue;
+    }
+    int found = -1;
+    for (int f = 0; f < kDoorFeatureCount; ++f)
+      if (name == DoorFeatureName(f)) found = f;
+    if (found < 0) {
+      std::cerr << "lintel: --ignore-features: no measurement named '" << name
+                << "' (door_model.json lists them; or camera)\n";
+      return kExitUsage;
+    }
+    t.ignored.push_back(found);
+  }
   t.rules = {o.min_iou, o.hard_negative_iou};
   if (!o.own_building.empty())
     for (size_t g = 0; g < set->groups.size(); ++g)
@@ -73,6 +92,7 @@ int RunTrain(const CliOptions& o, const Config& config) {
                     {"background", samples.background},
                     {"trees", t.trees},
                     {"depth", t.depth},
+                    {"ignored", o.train_ignored},
                     {"date", date}};
   Config trained = config;
   trained.detector.score.model = std::make_shared<const DoorModel>(*model);

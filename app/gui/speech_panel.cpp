@@ -53,6 +53,10 @@ SpeechPanel::SpeechPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("Rate", rate_row);
   volume_ = Slider(0, 200, 5, this);
   volume_label_ = new QLabel(this);
+  // One width for both value labels, so the two sliders line up.
+  const int value_width = rate_label_->fontMetrics().horizontalAdvance("450 wpm");
+  rate_label_->setMinimumWidth(value_width);
+  volume_label_->setMinimumWidth(value_width);
   auto* volume_row = new QHBoxLayout;
   volume_row->addWidget(volume_, 1);
   volume_row->addWidget(volume_label_);

@@ -175,7 +175,13 @@ std::optional<DoorModel> TrainDoorModel(const TrainingSamples& samples, const Tr
     if (samples.labels.at<int>(i)) weights.at<float>(i) *= float(background_sum / door_sum);
   cv::Mat var_type(kDoorFeatureCount + 1, 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
   var_type.at<uchar>(kDoorFeatureCount) = cv::ml::VAR_CATEGORICAL;
-  const auto data = cv::ml::TrainData::create(samples.features, cv::ml::ROW_SAMPLE, samples.labels,
+  // An ignored measurement is made constant: no split on it gains anything, so no tree uses it.
+  cv::Mat features = samples.features;
+  if (!options.ignored.empty()) {
+    features = samples.features.clone();
+    for (const int f : options.ignored) features.col(f).setTo(0);
+  }
+  const auto data = cv::ml::TrainData::create(features, cv::ml::ROW_SAMPLE, samples.labels,
                                               cv::noArray(), cv::noArray(), weights, var_type);
   cv::Ptr<cv::ml::Boost> boost = cv::ml::Boost::create();
   boost->setBoostType(cv::ml::Boost::GENTLE);

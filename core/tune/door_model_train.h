@@ -30,6 +30,10 @@ struct TrainOptions {
   int heavy_group = -1;
   double heavy_weight = 4;
   unsigned seed = 1;
+  // Measurements the trees may not use (DoorFeature values): those that depend on the camera
+  // rather than the door (where in the image it sits, how bright the building is), for a
+  // scorer meant for buildings and cameras it was not trained on.
+  std::vector<int> ignored;
 };
 
 struct TrainingSamples {

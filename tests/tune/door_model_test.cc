@@ -158,6 +158,37 @@ TEST(DoorModel, TrainedOnHalfASimCorridorItFindsTheOtherHalfsDoors) {
   EXPECT_LT(bad.F1(), after.F1() - 0.2);
 }
 
+TEST(DoorModel, AnIgnoredMeasurementIsUsedByNoTree) {
+  // The label's rule uses leaf_level: trained with it ignored, no split is on it, and the
+  // trees still learn what they can from the rest; trained with it, they split on it.
+  cv::Mat x, y;
+  MakeSamples(3000, 3, &x, &y);
+  tune::TrainingSamples s;
+  s.features = x;
+  s.labels = y;
+  s.weights = cv::Mat(x.rows, 1, CV_32F, cv::Scalar(1));
+  for (int i = 0; i < y.rows; ++i) (y.at<int>(i) ? s.doors : s.background)++;
+  tune::TrainOptions o;
+  o.trees = 30;
+  std::string error;
+  auto uses = [](const DoorModel& m, int feature) {
+    for (const auto& tree : m.trees)
+      for (const DoorModel::Node& n : tree)
+        if (n.feature == feature) return true;
+    return false;
+  };
+  const auto with = tune::TrainDoorModel(s, o, &error);
+  ASSERT_TRUE(with) << error;
+  EXPECT_TRUE(uses(*with, kLeafLevel));
+  o.ignored = {kLeafLevel};
+  const auto without = tune::TrainDoorModel(s, o, &error);
+  ASSERT_TRUE(without) << error;
+  EXPECT_FALSE(uses(*without, kLeafLevel));
+  EXPECT_TRUE(uses(*without, kLintelEdge));
+  // The samples themselves are left as they were.
+  EXPECT_NE(cv::countNonZero(s.features.col(kLeafLevel)), 0);
+}
+
 TEST(DoorModel, TooFewExamplesAreRefusedWithWhatToDo) {
   tune::TrainingSamples s;
   s.doors = 2;
