@@ -73,12 +73,16 @@ std::string SpeechTally::Line() const {
   char buf[300];
   std::snprintf(buf, sizeof buf,
                 "speech: %d phrases (%d cut, %d dropped unsaid); from the decision to the first "
-                "sample: median %.1f ms, p95 %.1f ms; %zu waited for the phrase before (median "
-                "%.0f ms)",
+                "sample: median %.1f ms, p95 %.1f ms",
                 begun, cut, dropped, loop::Percentile(latency_ms, 0.5),
-                loop::Percentile(latency_ms, 0.95), waited_ms.size(),
-                loop::Percentile(waited_ms, 0.5));
-  return buf;
+                loop::Percentile(latency_ms, 0.95));
+  std::string line = buf;
+  if (!waited_ms.empty()) {
+    std::snprintf(buf, sizeof buf, "; %zu waited for the phrase before (median %.0f ms)",
+                  waited_ms.size(), loop::Percentile(waited_ms, 0.5));
+    line += buf;
+  }
+  return line;
 }
 
 nlohmann::json SpeechJson(const speech::SpeechReport& r, double t0) {

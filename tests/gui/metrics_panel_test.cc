@@ -172,9 +172,14 @@ class MetricsPanelTest : public QObject {
     QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
     w.SetParam("vertical.edge_threshold", 40);  // a change: the curve before it is "previous"
     QVERIFY(WaitFor([&] { return previous->count() > 0; }));
-    w.AttachMetrics("sim:junction", {}, 20);  // another set: nothing to compare with yet
+    // Another set: nothing to compare with yet. Waited for until the junction's own result is
+    // shown (the engine holds the new set a moment before the panel hears it was loaded, and
+    // the corridor's result is still shown then: a loaded machine saw that moment).
+    const auto corridor = panel->current();
+    w.AttachMetrics("sim:junction", {}, 20);
     QVERIFY(WaitFor([&] {
-      return panel->current() && QString::fromStdString(panel->set()->source) == "sim:junction";
+      return panel->current() && panel->current() != corridor &&
+             QString::fromStdString(panel->set()->source) == "sim:junction";
     }));
     QCOMPARE(previous->count(), 0);
   }
