@@ -302,6 +302,14 @@ bool TickLoop(LoopSession& s) {
       std::fprintf(stderr, "lintel: %.2f s  resumed: devices back\n", now - s.t0);
   }
   for (const speech::SpeechReport& r : t.spoken) SaySpoken(s, r);
+  if (s.speech) {  // a voice or sound output that failed, or the thread's end, said once
+    const std::string se = s.speech->error();
+    if (se != s.speech_error && !se.empty()) {
+      std::cerr << "lintel: speech: " << se << " (the loop and the glove go on)\n";
+      s.log.Write({{"t", now - s.t0}, {"event", "fault"}, {"what", "speech: " + se}});
+    }
+    s.speech_error = se;
+  }
   for (const std::string& why : t.glove_errors)
     s.log.Write({{"t", now - s.t0}, {"event", "fault"}, {"what", "glove: " + why}});
   for (const loop::GloveNews& news : t.told) {

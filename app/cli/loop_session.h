@@ -83,7 +83,7 @@ struct LoopSession {
 
   // What the ticks keep between them.
   uint64_t ctl_seen = 0, glv_seen = 0;
-  std::string camera_error;
+  std::string camera_error, speech_error;
 };
 
 // kExitOk when the session is ready to tick, else the exit code (said on stderr).

@@ -204,6 +204,7 @@ SpeechThread::SpeechThread(std::unique_ptr<SpeechChannel> channel, std::function
         std::lock_guard<std::mutex> lock(mu_);
         error_ = e;
         idle_ = true;
+        dead_ = true;  // what comes later is not taken: nobody would say it
         cv_.notify_all();
       });
 }
@@ -258,6 +259,7 @@ void SpeechThread::Run() {
 
 void SpeechThread::Offer(Utterance u, double) {
   std::lock_guard<std::mutex> lock(mu_);
+  if (dead_) return;
   inbox_.push_back({u, std::nullopt, std::nullopt, false});
   idle_ = false;
   cv_.notify_all();
@@ -265,6 +267,7 @@ void SpeechThread::Offer(Utterance u, double) {
 
 void SpeechThread::Withdraw(int doorway, double) {
   std::lock_guard<std::mutex> lock(mu_);
+  if (dead_) return;
   inbox_.push_back({std::nullopt, doorway, std::nullopt, false});
   idle_ = false;
   cv_.notify_all();
@@ -272,6 +275,7 @@ void SpeechThread::Withdraw(int doorway, double) {
 
 void SpeechThread::SayNow(const std::string& text) {
   std::lock_guard<std::mutex> lock(mu_);
+  if (dead_) return;
   inbox_.push_back({std::nullopt, std::nullopt, text, false});
   idle_ = false;
   cv_.notify_all();
@@ -279,6 +283,7 @@ void SpeechThread::SayNow(const std::string& text) {
 
 void SpeechThread::CutNow() {
   std::lock_guard<std::mutex> lock(mu_);
+  if (dead_) return;
   inbox_.push_back({std::nullopt, std::nullopt, std::nullopt, true});
   idle_ = false;
   cv_.notify_all();

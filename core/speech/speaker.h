@@ -136,7 +136,7 @@ class SpeechThread : public Speaker {
   std::condition_variable cv_;
   std::vector<Inbox> inbox_;
   std::vector<SpeechReport> outbox_;
-  bool stop_ = false, idle_ = true;
+  bool stop_ = false, idle_ = true, dead_ = false;
   std::string error_;
   std::thread thread_;
 };

@@ -243,7 +243,8 @@ TEST(SpeechThread, AnExceptionInTheThreadIsReportedAndNothingElseStops) {
   thread.Offer(Door(1, Now(), 2.0), Now());
   EXPECT_TRUE(thread.Drain(30));
   EXPECT_NE(thread.error().find("speech"), std::string::npos) << thread.error();
-  thread.Offer(Door(2, Now(), 2.0), Now());  // taken, not played: the thread has ended
+  thread.Offer(Door(2, Now(), 2.0), Now());  // not taken: the thread has ended
+  EXPECT_TRUE(thread.Drain(0));              // so nothing waits, and the end is not delayed
 }
 
 }  // namespace
