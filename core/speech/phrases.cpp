@@ -1,8 +1,6 @@
 #include "core/speech/phrases.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "core/util/json_read.h"
@@ -119,15 +117,10 @@ const PhraseTable& BuiltInPhrases(SpeechLanguage language) {
 }
 
 std::optional<PhraseTable> LoadPhraseTable(const std::string& path, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot open";
-    return std::nullopt;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
+  if (!ReadFileBounded(path, kMaxJsonFileBytes, &text, error, "phrase table")) return std::nullopt;
   std::string parse_error;
-  const auto j = ParseJsonStrict(ss.str(), &parse_error);
+  const auto j = ParseJsonStrict(text, &parse_error);
   if (!j || !j->is_object()) {
     *error = path + ": " + (j ? "expected a JSON object" : parse_error);
     return std::nullopt;

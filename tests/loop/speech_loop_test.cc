@@ -30,6 +30,15 @@ struct Spoken {
   std::unique_ptr<speech::SpeechChannel> channel;
 };
 
+// The corridor in simulated time with `speech` as its host's speaker.
+struct SpeakingRig {
+  explicit SpeakingRig(const DetectorParams& p) : rig("corridor", p), speech(p) {
+    rig.host().SetSpeaker(speech.channel.get());
+  }
+  SimTimeRig rig;
+  Spoken speech;
+};
+
 DetectorParams WithSpeech(bool glove = true) {
   DetectorParams p;
   p.notify.speech = true;
@@ -46,9 +55,8 @@ std::vector<const SpeechReport*> Of(const SimTimeRig& rig, SpeechReport::Kind k)
 
 TEST(SpeechLoop, EveryAnnouncedDoorwayIsSpokenOnceInTheTablesWords) {
   const DetectorParams p = WithSpeech();
-  SimTimeRig rig("corridor", p);
-  Spoken speech(p);
-  rig.host().SetSpeaker(speech.channel.get());
+  SpeakingRig s(p);
+  SimTimeRig& rig = s.rig;
   rig.Run(60);
   std::vector<const AnnounceEvent*> announced;
   std::vector<double> at;
@@ -97,7 +105,7 @@ TEST(SpeechLoop, EveryAnnouncedDoorwayIsSpokenOnceInTheTablesWords) {
     EXPECT_TRUE(next) << r->text;
   }
   EXPECT_GE(superseded, 1);
-  for (const auto& c : speech.memory->clips()) EXPECT_GT(c.samples.size(), 0u) << c.text;
+  for (const auto& c : s.speech.memory->clips()) EXPECT_GT(c.samples.size(), 0u) << c.text;
 }
 
 TEST(SpeechLoop, AWithdrawnDoorwayIsTakenBackAndNotSpokenAfter) {
@@ -125,9 +133,8 @@ TEST(SpeechLoop, AWithdrawnDoorwayIsTakenBackAndNotSpokenAfter) {
   ASSERT_GT(t2, 0);
   // The same run, with the camera blind to the stripe (sunlight) from just after t1: the
   // doorway's second verification finds no wall, and what was said of it is taken back.
-  SimTimeRig rig("corridor", p);
-  Spoken speech(p);
-  rig.host().SetSpeaker(speech.channel.get());
+  SpeakingRig s(p);
+  SimTimeRig& rig = s.rig;
   while (rig.now() < t1 + 0.05) rig.Tick();
   rig.HideStripeUntil(t2 + 2);
   while (rig.now() < t2 + 4) rig.Tick();
@@ -151,9 +158,8 @@ TEST(SpeechLoop, AWithdrawnDoorwayIsTakenBackAndNotSpokenAfter) {
 TEST(SpeechLoop, ASafetyMessagePreemptsTheDoorwayBeingSpoken) {
   DetectorParams p = WithSpeech();
   p.notify.rate_wpm = 80;  // long phrases: the stall comes while one is said
-  SimTimeRig rig("corridor", p);
-  Spoken speech(p);
-  rig.host().SetSpeaker(speech.channel.get());
+  SpeakingRig s(p);
+  SimTimeRig& rig = s.rig;
   while (!rig.done() && Of(rig, SpeechReport::Kind::kBegun).empty()) rig.Tick();
   ASSERT_FALSE(Of(rig, SpeechReport::Kind::kBegun).empty());
   for (int i = 0; i < 20; ++i) rig.Tick();  // 0.1 s into the phrase
@@ -170,9 +176,8 @@ TEST(SpeechLoop, ASafetyMessagePreemptsTheDoorwayBeingSpoken) {
 
 TEST(SpeechLoop, TheLaserFaultAndTheEmergencyStopAreSaid) {
   const DetectorParams p = WithSpeech();
-  SimTimeRig rig("corridor", p);
-  Spoken speech(p);
-  rig.host().SetSpeaker(speech.channel.get());
+  SpeakingRig s(p);
+  SimTimeRig& rig = s.rig;
   rig.Run(1);
   // "Laser 1" arriving at the controller without the host's command: switched off, a fault.
   const auto on = protocol::Encode(protocol::Laser(true));
@@ -190,9 +195,8 @@ TEST(SpeechLoop, TheLaserFaultAndTheEmergencyStopAreSaid) {
 
 TEST(SpeechLoop, SpeechAloneTellsTheDoorwaysAndTheGloveHearsNothing) {
   const DetectorParams p = WithSpeech(/*glove=*/false);
-  SimTimeRig rig("corridor", p);
-  Spoken speech(p);
-  rig.host().SetSpeaker(speech.channel.get());
+  SpeakingRig s(p);
+  SimTimeRig& rig = s.rig;
   rig.Run(60);
   EXPECT_EQ(rig.glove_packets(), 0);
   ASSERT_FALSE(rig.told().empty());
@@ -207,9 +211,8 @@ TEST(SpeechLoop, WithoutSpeechTheLoopDecidesAsBefore) {
   SimTimeRig a("corridor", off);
   a.Run(60);
   const DetectorParams on = WithSpeech();
-  SimTimeRig b("corridor", on);
-  Spoken speech(on);
-  b.host().SetSpeaker(speech.channel.get());
+  SpeakingRig with(on);
+  SimTimeRig& b = with.rig;
   b.Run(60);
   bool withdrawals = false;
   for (const LoopEvent& e : b.events()) withdrawals |= e.As<WithdrawEvent>() != nullptr;
