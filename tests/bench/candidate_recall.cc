@@ -1,9 +1,14 @@
 // Where each building's doors are lost, stage by stage: for every near, fully visible door of
 // a suite, is there a merged vertical segment at each of its sides (the jambs), a jamb pair
 // whose box matches it, a candidate before suppression, and a final detection?
-//   lintel_bench_candidate_recall SUITE.json
+//   lintel_bench_candidate_recall SUITE.json [--draw DIR]
+// With --draw, each item with a missed door is written to DIR as a picture of the working
+// image: merged verticals (yellow), merged horizontals (cyan), the missed doors (red), the
+// found ones (green) and the detections (magenta), to see which evidence is there.
 #include <cstdio>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/detect/coverage_match.h"
 #include "core/detect/pipeline.h"
@@ -23,7 +28,28 @@ cv::Rect2f Working(const cv::Rect2f& source, const LabelledItem& item, double wo
           float(source.height / ky)};
 }
 
-int Run(const std::string& path) {
+void Draw(const std::string& dir, const std::string& name, const FrameResult& r,
+          const std::vector<std::pair<cv::Rect2f, bool>>& doors) {
+  cv::Mat out;
+  cv::cvtColor(r.working, out, cv::COLOR_GRAY2BGR);
+  cv::resize(out, out, {}, 2, 2, cv::INTER_NEAREST);
+  auto p = [](cv::Point2f q) { return cv::Point(cvRound(2 * q.x), cvRound(2 * q.y)); };
+  auto rect = [](const cv::Rect2f& b) {
+    return cv::Rect(cvRound(2 * b.x), cvRound(2 * b.y), cvRound(2 * b.width),
+                    cvRound(2 * b.height));
+  };
+  for (const Segment& s : r.merged_vertical) cv::line(out, p(s.a), p(s.b), {0, 255, 255}, 1);
+  for (const Segment& s : r.merged_horizontal) cv::line(out, p(s.a), p(s.b), {255, 255, 0}, 1);
+  for (const DoorCandidate& d : r.doors) cv::rectangle(out, rect(d.bbox), {255, 0, 255}, 1);
+  for (const auto& [b, found] : doors)
+    cv::rectangle(out, rect(b), found ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 255), 2);
+  std::string file = name;
+  for (char& ch : file)
+    if (ch == '/' || ch == ' ') ch = '_';
+  cv::imwrite(dir + "/" + file + ".png", out);
+}
+
+int Run(const std::string& path, const std::string& draw_dir) {
   std::string error;
   const auto suite = LoadSuite(path, &error);
   if (!suite) {
@@ -44,6 +70,8 @@ int Run(const std::string& path) {
       for (size_t i = 0; i < v.size(); ++i)
         for (size_t j = i + 1; j < v.size(); ++j) c.pairs += 1;
       const auto finals = DoorBoxesInSource(r, item.scale);
+      std::vector<std::pair<cv::Rect2f, bool>> drawn;
+      bool missed = false;
       for (const VideoDoorLabel& door : item.video->doors) {
         if (!door.Required()) continue;
         ++c.doors;
@@ -76,7 +104,10 @@ int Run(const std::string& path) {
         bool found = false;
         for (const cv::Rect2f& b : finals) found |= IoU(b, door.box) >= 0.3f;
         c.final += found;
+        drawn.emplace_back(w, found);
+        missed |= !found;
       }
+      if (!draw_dir.empty() && missed) Draw(draw_dir, set.building + "_" + item.name, r, drawn);
     }
   }
   std::printf("%-14s %5s %5s %6s %6s %6s %6s %6s %9s %9s\n", "building", "items", "doors", "left",
@@ -93,9 +124,10 @@ int Run(const std::string& path) {
 }  // namespace lintel
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: lintel_bench_candidate_recall SUITE.json\n");
+  const bool draw = argc == 4 && std::string(argv[2]) == "--draw";
+  if (argc != 2 && !draw) {
+    std::fprintf(stderr, "usage: lintel_bench_candidate_recall SUITE.json [--draw DIR]\n");
     return 1;
   }
-  return lintel::Run(argv[1]);
+  return lintel::Run(argv[1], draw ? argv[3] : "");
 }
