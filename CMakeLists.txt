@@ -55,3 +55,6 @@ if(LINTEL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+include(cmake/LintelTargetGraph.cmake)
+lintel_write_target_graph()

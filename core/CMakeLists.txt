@@ -14,6 +14,8 @@ add_subdirectory(config)    # the config file
 add_subdirectory(eval)      # labels and scoring
 add_subdirectory(speech)    # spoken announcements (espeak-ng)
 add_subdirectory(loop)      # the closed loop that runs on the chair
+add_subdirectory(rig)       # the loop's camera thread, laser pairs and target captures
+add_subdirectory(simlab)    # the synthetic world as a judge of the loop and of calibration
 add_subdirectory(metrics)   # set-wide metrics
 add_subdirectory(tune)      # the parameter search
 
@@ -22,4 +24,4 @@ add_library(lintel_core INTERFACE)
 target_link_libraries(lintel_core INTERFACE
   lintel_util lintel_protocol lintel_camera lintel_sim lintel_params lintel_detect
   lintel_devices lintel_laser lintel_record lintel_sources lintel_config lintel_eval
-  lintel_speech lintel_loop lintel_metrics lintel_tune)
+  lintel_speech lintel_loop lintel_rig lintel_simlab lintel_metrics lintel_tune)

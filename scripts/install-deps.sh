@@ -7,6 +7,7 @@ set -euo pipefail
 # Only the OpenCV modules Lintel uses: libopencv-dev would bring highgui and with it Qt 5.
 headless=(
   build-essential cmake ninja-build pkg-config git
+  python3  # the include-versus-link check (scripts/check-links.py), a test of the suite
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libopencv-video-dev libopencv-ml-dev nlohmann-json3-dev libeigen3-dev libceres-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -5,6 +5,8 @@
 #include <QWheelEvent>
 #include <cmath>
 
+#include "widgets/colours.h"
+
 namespace lintel {
 
 ImageView::ImageView(const QString& title, ViewSync* sync, QWidget* parent)
@@ -56,7 +58,7 @@ QImage ImageView::Render(QSizeF frame) const {
                         .boundingRect(label)
                         .adjusted(-6, -3, 6, 3)
                         .translated(10, 8 + p.fontMetrics().ascent());
-  p.fillRect(box, QColor(0, 0, 0, 150));
+  p.fillRect(box, InkColour(Ink::kShade, 150));
   p.setPen(Qt::white);
   p.drawText(box, Qt::AlignCenter, label);
   return out;
@@ -85,7 +87,7 @@ void ImageView::paintEvent(QPaintEvent*) {
                         .boundingRect(label)
                         .adjusted(-6, -3, 6, 3)
                         .translated(10, 8 + painter.fontMetrics().ascent());
-  painter.fillRect(box, QColor(0, 0, 0, 150));
+  painter.fillRect(box, InkColour(Ink::kShade, 150));
   painter.setPen(Qt::white);
   painter.drawText(box, Qt::AlignCenter, label);
   painted_serial_ = serial_;

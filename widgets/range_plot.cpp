@@ -4,6 +4,8 @@
 #include <QPixmap>
 #include <algorithm>
 
+#include "widgets/colours.h"
+
 namespace lintel {
 
 RangePlot::RangePlot(QWidget* parent) : QWidget(parent) {
@@ -59,10 +61,11 @@ void RangePlot::paintEvent(QPaintEvent*) {
   int row = 0;
   for (const RangeCandidate* candidate : by_column) {
     const RangeCandidate& c = *candidate;
-    const QColor colour = c.verdict.verified ? QColor(40, 180, 60, 60) : QColor(220, 50, 40, 50);
+    const QColor colour = InkColour(c.verdict.verified ? Ink::kVerified : Ink::kRefused,
+                                    c.verdict.verified ? 60 : 50);
     const QRectF span(QPointF(X(c.u0), plot.top()), QPointF(X(c.u1), plot.bottom()));
     p.fillRect(span, colour);
-    p.setPen(c.verdict.verified ? QColor(30, 140, 40) : QColor(190, 40, 30));
+    p.setPen(InkColour(c.verdict.verified ? Ink::kVerified : Ink::kRefused));
     const QString text = c.verdict.verified ? QString("verified %1 m wide at %2 m")
                                                   .arg(c.verdict.width_m, 0, 'f', 2)
                                                   .arg(c.verdict.distance_m, 0, 'f', 1)
@@ -71,7 +74,7 @@ void RangePlot::paintEvent(QPaintEvent*) {
     const qreal w = std::min<qreal>(p.fontMetrics().horizontalAdvance(text) + 6, plot.width());
     const QRectF where(std::min(span.left() + 2, plot.right() - w), plot.top() + 2 + line * row++,
                        w, line);
-    p.fillRect(where, QColor(255, 255, 255, 200));
+    p.fillRect(where, InkColour(Ink::kPlate, 200));
     p.drawText(where.adjusted(3, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, text);
   }
   // Returns: one pre-drawn dot blitted per return. 640 drawEllipse calls were about half of a
@@ -82,14 +85,14 @@ void RangePlot::paintEvent(QPaintEvent*) {
     QPainter dp(&d);
     dp.setRenderHint(QPainter::Antialiasing);
     dp.setPen(Qt::NoPen);
-    dp.setBrush(QColor(230, 40, 40));
+    dp.setBrush(InkColour(Ink::kStripe));
     dp.drawEllipse(QPointF(2, 2), 1.6, 1.6);
     return d;
   }();
   for (const RangePoint& q : laser_->range.points)
     p.drawPixmap(QPointF(X(q.column) - 2, Y(q.z) - 2), dot);
   // Wall segments as lines through their end points.
-  QPen seg(QColor(40, 120, 255), 2.5);
+  QPen seg(InkColour(Ink::kWall), 2.5);
   p.setPen(seg);
   for (const WallSegment& s : laser_->walls) {
     const RangePoint& a = laser_->range.points[size_t(s.first)];
@@ -102,9 +105,9 @@ void RangePlot::paintEvent(QPaintEvent*) {
       p.fontMetrics().horizontalAdvance(returns) + p.fontMetrics().horizontalAdvance(walls) + 70;
   const QRectF legend(plot.right() - lw, plot.bottom() - line - 4, lw, line + 2);
   p.setPen(Qt::NoPen);
-  p.setBrush(QColor(255, 255, 255, 210));
+  p.setBrush(InkColour(Ink::kPlate, 210));
   p.drawRect(legend);
-  p.setBrush(QColor(230, 40, 40));
+  p.setBrush(InkColour(Ink::kStripe));
   p.drawEllipse(QPointF(legend.left() + 8, legend.center().y()), 3, 3);
   p.setPen(palette().color(QPalette::Text));
   const qreal rw = p.fontMetrics().horizontalAdvance(returns);

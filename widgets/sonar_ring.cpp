@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/util/angles.h"
+#include "widgets/colours.h"
 
 namespace lintel {
 
@@ -56,9 +57,9 @@ void SonarRing::paintEvent(QPaintEvent*) {
     wedge.closeSubpath();
     // No echo: a faint wedge, so the echoes (what the chair could hit) stand out.
     QColor fill = !v             ? palette().color(QPalette::Mid)
-                  : !echo        ? QColor(150, 150, 150, 40)
-                  : i == nearest ? QColor(220, 60, 50, 200)
-                                 : QColor(60, 140, 220, 170);
+                  : !echo        ? InkColour(Ink::kNeutral, 40)
+                  : i == nearest ? InkColour(Ink::kRefused, 200)
+                                 : InkColour(Ink::kEcho, 170);
     p.fillPath(wedge, fill);
     // The reading at the wedge's tip.
     const double a = DegToRad(90 + protocol::kSonarBearingDeg[i]);

@@ -10,7 +10,7 @@
 #include "calibration/laser_calibration.h"
 #include "calibration/samples_file.h"
 #include "core/laser/laser_frame.h"
-#include "core/loop/sim_capture.h"
+#include "core/simlab/sim_capture.h"
 #include "core/util/atomic_file.h"
 #include "core/util/json_read.h"
 

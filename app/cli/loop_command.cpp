@@ -8,10 +8,10 @@ namespace lintel {
 int RunLoop(const CliOptions& o, const Config& given) {
   if (!o.replay_file.empty()) return RunReplay(o, given);
   LoopSession session(o);
-  if (const int code = SetUpLoop(given, session); code != kExitOk) return code;
-  while (!InterruptRequested() && TickLoop(session)) {
+  if (const int code = session.SetUp(given); code != kExitOk) return code;
+  while (!InterruptRequested() && session.Tick()) {
   }
-  return FinishLoop(session);
+  return session.Finish();
 }
 
 }  // namespace lintel

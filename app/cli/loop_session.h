@@ -13,29 +13,20 @@
 #include "app/cli/commands.h"
 #include "app/cli/loop_speech.h"
 #include "app/cli/removed_at_exit.h"
+#include "app/cli/runner_events.h"
 #include "core/devices/controller.h"
 #include "core/devices/glove.h"
-#include "core/loop/doorway_loop.h"
-#include "core/loop/frame_grabber.h"
-#include "core/loop/laser_account.h"
 #include "core/loop/loop_host.h"
-#include "core/loop/loop_score.h"
-#include "core/loop/session_tally.h"
 #include "core/record/recording.h"
+#include "core/rig/frame_grabber.h"
 #include "core/sim/device_server.h"
+#include "core/sim/sim_fault.h"
+#include "core/simlab/loop_score.h"
 #include "core/sources/frame_source.h"
 #include "core/util/atomic_file.h"
 #include "core/util/utf8.h"
 
 namespace lintel {
-
-// A scheduled fault of the simulated devices: KIND@START[+DURATION], seconds from the start.
-struct SimFault {
-  std::string kind;  // unplug, stall, noise, laser-dead, laser-forge
-  double start = 0, duration = 0;
-  bool begun = false, ended = false;
-};
-std::optional<SimFault> ParseFault(const std::string& s, std::string* error);
 
 // JSON lines to FILE.partial, renamed over FILE when the session ends with its summary (a
 // session stopped by a signal ends that way too); a failed write keeps the old FILE.
@@ -53,45 +44,76 @@ class JsonLog {
   OutputFile out_;
 };
 
-// The session's parts, in the order they are made: destroyed in reverse, so the grabber stops
-// before its source closes, the controller switches the laser off before its link closes, and
-// the simulated devices' folder goes last.
-struct LoopSession {
-  explicit LoopSession(const CliOptions& cli) : o(cli) {}
+class LoopSession {
+ public:
+  explicit LoopSession(const CliOptions& cli) : o_(cli) {}
 
-  const CliOptions& o;
-  Config config;
-  std::vector<SimFault> faults;
-  bool simulated = false;
-  LaserCalibration cal;
-  RemovedAtExit sim_dir;
-  std::unique_ptr<sim::DeviceServer> server;
-  std::string controller_port, glove_port, error;
-  SourceOptions options;
-  std::unique_ptr<FrameSource> source;
-  std::unique_ptr<devices::Controller> controller;
-  std::unique_ptr<devices::Glove> glove;
-  JsonLog log;
-  std::unique_ptr<loop::RecordingWriter> recording;
+  // kExitOk when the session is ready to tick, else the exit code (said on stderr).
+  int SetUp(const Config& given);
+  // One step: a frame (or 5 ms without one), the devices, the loop, its commands and log.
+  // False when the session is over (the source ended or the duration is up).
+  bool Tick();
+  // The laser off and confirmed, the summary printed and written, every output committed.
+  int Finish();
+
+ private:
+  struct ScheduledFault {
+    sim::SimFault fault;
+    bool begun = false, ended = false;
+  };
+
+  // SetUp, in order.
+  int ReadFaults();
+  int ChooseLaserModel();
+  int StartDevices();  // the simulated ones on ptys, or the chair's from the config
+  int OpenOutputs();   // the summary's folder checked, speech, the log, the recording
+  void LimitPanToController();
+  void StartLoop();  // the scorer, the camera thread, the recording's header, the host
+
+  // Tick's steps.
+  void ApplyFaults(double now);
+  void ReportLoopEvents(const loop::HostTick& t, double now);
+  void ReportSpeechFault(double now);
+  void ReportGlove(const loop::HostTick& t);
+  void LogPackets(const std::deque<devices::PacketLogEntry>& entries, uint64_t serial,
+                  uint64_t* seen, const char* link);
+  void SaySpoken(const speech::SpeechReport& r);
+  void Log(double time_s, RunnerEvent::What what);  // time_s on the session clock
+
+  // Finish's steps.
+  nlohmann::json Summary(double end, bool laser_off_at_end, bool interrupted) const;
+  void PrintSummary(const nlohmann::json& summary) const;
+  void ScoreAgainstTruth(nlohmann::json* summary) const;
+  int CommitOutputs(const nlohmann::json& summary);
+
+  // The session's parts, in the order they are made: destroyed in reverse, so the grabber
+  // stops before its source closes, the controller switches the laser off before its link
+  // closes, and the simulated devices' folder goes last.
+  const CliOptions& o_;
+  Config config_;
+  std::vector<ScheduledFault> faults_;
+  bool simulated_ = false;
+  LaserCalibration cal_;
+  RemovedAtExit sim_dir_;
+  std::unique_ptr<sim::DeviceServer> server_;
+  std::string controller_port_, glove_port_, error_;
+  SourceOptions options_;
+  std::unique_ptr<FrameSource> source_;
+  std::unique_ptr<devices::Controller> controller_;
+  std::unique_ptr<devices::Glove> glove_;
+  JsonLog log_;
+  std::unique_ptr<loop::RecordingWriter> recording_;
   // The loop, the laser's account from the controller's reports and the session's counts.
-  std::unique_ptr<speech::SpeechThread> speech;  // --speech: declared before the host uses it
-  SpeechTally spoken;
-  std::unique_ptr<loop::LoopHost> host;
-  std::unique_ptr<LoopScorer> scorer;
-  std::unique_ptr<loop::FrameGrabber> grabber;
-  double t0 = 0;
+  std::unique_ptr<speech::SpeechThread> speech_;  // --speech: declared before the host uses it
+  SpeechTally spoken_;
+  std::unique_ptr<loop::LoopHost> host_;
+  std::unique_ptr<LoopScorer> scorer_;
+  std::unique_ptr<loop::FrameGrabber> grabber_;
+  double t0_ = 0;
 
   // What the ticks keep between them.
-  uint64_t ctl_seen = 0, glv_seen = 0;
-  std::string camera_error, speech_error;
+  uint64_t ctl_seen_ = 0, glv_seen_ = 0;
+  std::string camera_error_, speech_error_;
 };
-
-// kExitOk when the session is ready to tick, else the exit code (said on stderr).
-int SetUpLoop(const Config& given, LoopSession& s);
-// One step: a frame (or 5 ms without one), the devices, the loop, its commands and log. False
-// when the session is over (the source ended or the duration is up).
-bool TickLoop(LoopSession& s);
-// The laser off and confirmed, the summary printed and written, every output committed.
-int FinishLoop(LoopSession& s);
 
 }  // namespace lintel

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "core/loop/frame_grabber.h"
 #include "core/loop/session_tally.h"
+#include "core/rig/frame_grabber.h"
 
 namespace lintel {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/devices/devices_config.h"
+#include "core/config/devices_config.h"
 
 namespace lintel {
 

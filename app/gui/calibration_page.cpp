@@ -27,9 +27,10 @@
 #include "app/devices/device_hub.h"
 #include "app/gui/rig_pairs.h"
 #include "core/laser/laser_frame.h"
-#include "core/loop/sim_capture.h"
-#include "core/loop/target_capture.h"
+#include "core/rig/target_capture.h"
+#include "core/simlab/sim_capture.h"
 #include "core/util/guarded.h"
+#include "widgets/colours.h"
 
 namespace lintel {
 
@@ -331,7 +332,7 @@ void CalibrationPage::ShowPair(const loop::LaserPair& pair, const TargetRow& row
   QPainter p(&shown);
   if (row.error.empty()) {
     // The columns measured, and the row found there.
-    p.setPen(QPen(QColor(0, 220, 255), 2));
+    p.setPen(QPen(InkColour(Ink::kTarget), 2));
     p.drawLine(QPointF(row.span.first, row.row), QPointF(row.span.last, row.row));
     p.drawLine(QPointF(row.span.first, row.row - 12), QPointF(row.span.first, row.row + 12));
     p.drawLine(QPointF(row.span.last, row.row - 12), QPointF(row.span.last, row.row + 12));
@@ -558,8 +559,8 @@ void CalibrationPage::Plot() {
   }
   residuals->addSeries(points);
   auto* area = new QAreaSeries(upper, lower);
-  area->setColor(QColor(60, 130, 220, 110));
-  area->setBorderColor(QColor(60, 130, 220));
+  area->setColor(InkColour(Ink::kFitBand, 110));
+  area->setBorderColor(InkColour(Ink::kFitBand));
   band->addSeries(area);
   for (QChart* c : {residuals, band}) {
     // Short axis titles with units (the chart's title says what is plotted): a narrow chart

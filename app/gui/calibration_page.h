@@ -19,8 +19,8 @@
 #include "calibration/laser_calibration.h"
 #include "calibration/samples_file.h"
 #include "core/laser/target_row.h"
-#include "core/loop/pair_taker.h"
 #include "core/params/params.h"
+#include "core/rig/pair_taker.h"
 #include "core/sources/frame_source.h"
 
 class QDoubleSpinBox;

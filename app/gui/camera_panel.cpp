@@ -174,9 +174,9 @@ void CameraPanel::CloseDevice() {
   device_.reset();
 }
 
-std::optional<devices::CameraChoice> CameraPanel::CurrentChoice() const {
+std::optional<camera::CameraChoice> CameraPanel::CurrentChoice() const {
   if (!device_) return std::nullopt;
-  devices::CameraChoice c;
+  camera::CameraChoice c;
   c.device = remembered_bus_.empty() ? device_->path() : "bus:" + remembered_bus_;
   c.controls = device_->CurrentSettings();
   return c;

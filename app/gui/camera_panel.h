@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "core/camera/v4l2_camera.h"
-#include "core/devices/devices_config.h"
+#include "core/config/devices_config.h"
 
 class QComboBox;
 class QFormLayout;
@@ -37,12 +37,12 @@ class CameraPanel : public QWidget {
   QWidget* Editor(const QString& key) const;  // the slider, checkbox, combo or button
   QString status() const;
   // The settings to save: the device (by bus address) and every settable control.
-  std::optional<devices::CameraChoice> CurrentChoice() const;
+  std::optional<camera::CameraChoice> CurrentChoice() const;
 
  signals:
   void controlEdited(quint32 id, qint64 value);  // the user moved a control
   void useAsSource(const QString& spec);
-  void saveRequested(const devices::CameraChoice& choice);
+  void saveRequested(const camera::CameraChoice& choice);
 
  private:
   struct Row {

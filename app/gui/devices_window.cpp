@@ -100,8 +100,8 @@ DevicesWindow::DevicesWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
           &DeviceHub::DisconnectGlove);
   connect(glove_, &GloveEditor::patternsChanged, this, &DevicesWindow::glovePatternsChanged);
   connect(camera_, &CameraPanel::useAsSource, this, &DevicesWindow::useAsSource);
-  connect(camera_, &CameraPanel::saveRequested, this, [this](const devices::CameraChoice& c) {
-    devices::CameraChoice merged = devices_.camera.value_or(devices::CameraChoice{});
+  connect(camera_, &CameraPanel::saveRequested, this, [this](const camera::CameraChoice& c) {
+    camera::CameraChoice merged = devices_.camera.value_or(camera::CameraChoice{});
     merged.device = c.device;
     merged.controls = c.controls;
     devices_.camera = merged;

@@ -14,6 +14,7 @@
 
 #include "app/gui/port_picker.h"
 #include "core/devices/glove_patterns.h"
+#include "widgets/colours.h"
 #include "widgets/glove_grid.h"
 
 namespace lintel {
@@ -30,7 +31,7 @@ QIcon FrameIcon(const protocol::GloveFrame& f) {
   p.setRenderHint(QPainter::Antialiasing);
   for (int t = 0; t < protocol::kTactors; ++t) {
     const int v = f.intensity[size_t(t)];
-    p.setBrush(v ? QColor(230, 120, 30, 80 + v * 175 / 255) : QColor(200, 200, 200));
+    p.setBrush(v ? InkColour(Ink::kTactor, 80 + v * 175 / 255) : InkColour(Ink::kNeutral));
     p.setPen(Qt::NoPen);
     p.drawEllipse(QRectF(2 + (t % 3) * 11.3, 2 + (t / 3) * 11.3, 9.5, 9.5));
   }

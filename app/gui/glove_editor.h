@@ -6,7 +6,7 @@
 #include <QWidget>
 
 #include "app/devices/device_hub.h"
-#include "core/devices/devices_config.h"
+#include "core/config/devices_config.h"
 #include "core/devices/glove_patterns.h"
 
 class QLabel;

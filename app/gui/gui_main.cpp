@@ -14,8 +14,8 @@
 #include "app/gui/run_window.h"
 #include "app/gui/tune_dialog.h"
 #include "core/laser/laser_frame.h"
-#include "core/loop/sim_capture.h"
 #include "core/params/param_table.h"
+#include "core/simlab/sim_capture.h"
 #include "resources/resources.h"
 
 namespace lintel {

@@ -16,7 +16,7 @@
 #include "app/gui/metrics_panel.h"
 #include "app/gui/run_window.h"
 #include "app/gui/tune_dialog.h"
-#include "core/loop/sim_capture.h"
+#include "core/simlab/sim_capture.h"
 
 namespace lintel {
 

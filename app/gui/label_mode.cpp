@@ -19,6 +19,7 @@
 #include "core/metrics/labelled_set.h"
 #include "core/util/atomic_file.h"
 #include "core/util/json_read.h"
+#include "widgets/colours.h"
 #include "widgets/image_view.h"
 
 namespace lintel {
@@ -452,7 +453,7 @@ void LabelMode::Draw(QPainter& p, bool score) const {
     p.drawRect(r);
     const QRectF tr = p.fontMetrics().boundingRect(text).adjusted(-2, -1, 2, 1);
     const QRectF at(r.left(), r.bottom() - tr.height(), tr.width(), tr.height());
-    p.fillRect(at, QColor(0, 0, 0, 150));
+    p.fillRect(at, InkColour(Ink::kShade, 150));
     p.setPen(c);
     p.drawText(at, Qt::AlignCenter, text);
   };
@@ -462,11 +463,11 @@ void LabelMode::Draw(QPainter& p, bool score) const {
   for (size_t i = 0; i < current_.doors.size(); ++i) {
     const VideoDoorLabel& d = current_.doors[i];
     if (score && missed[i] && drag_ == Drag::kNone) {
-      box(ToFrame(d.box), QColor(255, 60, 200), Qt::DashLine, true, "MISSED " + DoorText(d));
+      box(ToFrame(d.box), InkColour(Ink::kMissed), Qt::DashLine, true, "MISSED " + DoorText(d));
       continue;
     }
-    box(ToFrame(d.box), d.Required() ? QColor(90, 200, 255) : QColor(150, 170, 200), Qt::DashLine,
-        sel_kind_ == LabelHit::Kind::kDoor && int(i) == sel_index_, DoorText(d));
+    box(ToFrame(d.box), InkColour(d.Required() ? Ink::kDoorLabel : Ink::kOptionalLabel),
+        Qt::DashLine, sel_kind_ == LabelHit::Kind::kDoor && int(i) == sel_index_, DoorText(d));
   }
   if (score) {
     // TP / FP beside each candidate's top right corner (its own colour stays the laser's verdict).
@@ -476,7 +477,7 @@ void LabelMode::Draw(QPainter& p, bool score) const {
       const QString tag = tp ? "TP" : "FP";
       const QRectF tr = p.fontMetrics().boundingRect(tag).adjusted(-2, -1, 2, 1);
       const QRectF at(r.right() - tr.width(), r.top(), tr.width(), tr.height());
-      p.fillRect(at, tp ? QColor(20, 120, 40, 200) : QColor(170, 30, 30, 200));
+      p.fillRect(at, InkColour(tp ? Ink::kVerified : Ink::kRefused, 200));
       p.setPen(Qt::white);
       p.drawText(at, Qt::AlignCenter, tag);
     }
@@ -490,14 +491,14 @@ void LabelMode::Draw(QPainter& p, bool score) const {
     const double bottom = frame_.source_size.height / frame_.to_source_y - 4;
     const double n = double(lines.size());
     const QRectF legend(4, bottom - lh * n - 4, w + 8, lh * n + 4);
-    p.fillRect(legend, QColor(0, 0, 0, 160));
+    p.fillRect(legend, InkColour(Ink::kShade, 160));
     p.setPen(Qt::white);
     for (int i = 0; i < lines.size(); ++i)
       p.drawText(QPointF(legend.left() + 4, legend.top() + 2 + lh * (i + 0.8)), lines[i]);
   }
   for (size_t i = 0; i < current_.distractors.size(); ++i) {
     const VideoDistractor& d = current_.distractors[i];
-    box(ToFrame(d.box), QColor(255, 160, 40), Qt::DashDotLine,
+    box(ToFrame(d.box), InkColour(Ink::kDistractor), Qt::DashDotLine,
         sel_kind_ == LabelHit::Kind::kDistractor && int(i) == sel_index_,
         QString::fromStdString(d.type));
   }

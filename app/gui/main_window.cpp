@@ -59,10 +59,10 @@
 #include "app/gui/stop_banner.h"
 #include "app/gui/tune_dialog.h"
 #include "core/detect/result_json.h"
-#include "core/loop/sim_capture.h"
 #include "core/params/param_table.h"
 #include "core/record/recording.h"
 #include "core/sim/scene_json.h"
+#include "core/simlab/sim_capture.h"
 #include "resources/resources.h"
 #include "widgets/colours.h"
 #include "widgets/icons.h"
@@ -109,21 +109,7 @@ void ApplyTheme(const QString& theme) {
     QApplication::setPalette(QApplication::style()->standardPalette());
     return;
   }
-  QPalette p;
-  p.setColor(QPalette::Window, QColor(45, 45, 48));
-  p.setColor(QPalette::WindowText, QColor(230, 230, 230));
-  p.setColor(QPalette::Base, QColor(30, 30, 32));
-  p.setColor(QPalette::AlternateBase, QColor(45, 45, 48));
-  p.setColor(QPalette::Text, QColor(230, 230, 230));
-  p.setColor(QPalette::Button, QColor(55, 55, 58));
-  p.setColor(QPalette::ButtonText, QColor(230, 230, 230));
-  p.setColor(QPalette::Highlight, QColor(42, 130, 218));
-  p.setColor(QPalette::HighlightedText, Qt::white);
-  p.setColor(QPalette::ToolTipBase, QColor(55, 55, 58));
-  p.setColor(QPalette::ToolTipText, QColor(230, 230, 230));
-  p.setColor(QPalette::Disabled, QPalette::Text, QColor(120, 120, 120));
-  p.setColor(QPalette::Disabled, QPalette::ButtonText, QColor(120, 120, 120));
-  QApplication::setPalette(p);
+  QApplication::setPalette(DarkPalette());
 }
 
 namespace {

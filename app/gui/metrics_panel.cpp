@@ -114,19 +114,19 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   chart->setMargins(QMargins(2, 2, 2, 2));
   previous_curve_ = new QLineSeries;
   previous_curve_->setName("previous");
-  previous_curve_->setPen(QPen(QColor(160, 160, 160), 1.5, Qt::DashLine));
+  previous_curve_->setPen(QPen(InkColour(Ink::kPlotPrevious), 1.5, Qt::DashLine));
   curve_ = new QLineSeries;
   curve_->setName("now");
-  curve_->setPen(QPen(QColor(31, 119, 180), 2));
+  curve_->setPen(QPen(InkColour(Ink::kPlotNow), 2));
   at_threshold_ = new QScatterSeries;
   at_threshold_->setName("score.min");
   at_threshold_->setMarkerSize(10);
-  at_threshold_->setColor(QColor(214, 39, 40));
+  at_threshold_->setColor(InkColour(Ink::kPlotThreshold));
   best_ = new QScatterSeries;
   best_->setName("best F1");
   best_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
   best_->setMarkerSize(9);
-  best_->setColor(QColor(44, 160, 44));
+  best_->setColor(InkColour(Ink::kPlotBest));
   for (QAbstractSeries* s :
        std::initializer_list<QAbstractSeries*>{previous_curve_, curve_, best_, at_threshold_})
     chart->addSeries(s);
@@ -376,7 +376,7 @@ void MetricsPanel::ShowFindings() {
       auto* row = new QListWidgetItem(
           QString("missed   %1: %2").arg(QString::fromStdString(item.name), what));
       row->setData(Qt::UserRole, item.source_index);
-      row->setForeground(QColor(192, 57, 43));
+      row->setForeground(ToneColour(Tone::kError));
       findings_->addItem(row);
     }
     for (const DetectionOutcome& d : o.detections) {
@@ -386,7 +386,7 @@ void MetricsPanel::ShowFindings() {
                                           .arg(d.score, 0, 'f', 2)
                                           .arg(d.hard_negative ? " (hard negative)" : ""));
       row->setData(Qt::UserRole, item.source_index);
-      row->setForeground(QColor(211, 84, 0));
+      row->setForeground(ToneColour(Tone::kWarning));
       findings_->addItem(row);
     }
   }

@@ -13,6 +13,7 @@
 
 #include "app/gui/controller_panel.h"
 #include "core/util/atomic_file.h"
+#include "widgets/colours.h"
 
 namespace lintel {
 
@@ -33,7 +34,7 @@ QVariant PacketLogModel::data(const QModelIndex& index, int role) const {
         return r.meaning;
     }
   }
-  if (role == Qt::ForegroundRole && r.problem) return QColor(200, 50, 40);
+  if (role == Qt::ForegroundRole && r.problem) return ToneColour(Tone::kError);
   if (role == Qt::FontRole && index.column() == 3) {
     QFont f("monospace");
     f.setStyleHint(QFont::Monospace);

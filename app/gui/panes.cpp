@@ -15,6 +15,7 @@
 #include "app/gui/main_window.h"
 #include "core/detect/result_json.h"
 #include "core/detect/vanishing_point.h"
+#include "widgets/colours.h"
 #include "widgets/image_view.h"
 #include "widgets/qt_image.h"
 #include "widgets/range_plot.h"
@@ -22,14 +23,6 @@
 
 namespace lintel {
 namespace {
-
-// Distinct colours for neighbouring segments (each segment its own colour).
-QColor SegmentColour(size_t i) {
-  static const QColor palette[] = {
-      QColor(255, 80, 80),   QColor(80, 220, 80), QColor(80, 160, 255), QColor(255, 220, 0),
-      QColor(255, 120, 255), QColor(0, 230, 230), QColor(255, 160, 40), QColor(170, 120, 255)};
-  return palette[i % 8];
-}
 
 void DrawSegments(QPainter& p, const Segments& segments, double k, double width, size_t* colour) {
   // Batched by colour: one pen and one drawLines() for each of the eight, not a pen per
@@ -74,10 +67,10 @@ void DrawCandidates(QPainter& p, const FrameResult& r, const std::vector<Verific
     path.lineTo(d.right_jamb.a.x * k, bottom * k);
     path.closeSubpath();
     // Green once the laser verified it, red when it refused, yellow while camera-only.
-    p.fillPath(path, v ? (v->verified ? QColor(40, 200, 60, 90) : QColor(255, 40, 40, 60))
-                       : QColor(255, 40, 40, 80));
-    QPen pen(v ? (v->verified ? QColor(40, 230, 80) : QColor(255, 80, 60)) : QColor(255, 230, 0),
-             2.0);
+    p.fillPath(path,
+               v ? (v->verified ? InkColour(Ink::kVerified, 90) : InkColour(Ink::kRefused, 60))
+                 : InkColour(Ink::kRefused, 80));
+    QPen pen(InkColour(v ? (v->verified ? Ink::kVerified : Ink::kRefused) : Ink::kCandidate), 2.0);
     pen.setCosmetic(true);
     p.setPen(pen);
     for (const Segment* s : {&d.left_jamb, &d.right_jamb, &d.lintel})
@@ -92,10 +85,9 @@ void DrawCandidates(QPainter& p, const FrameResult& r, const std::vector<Verific
 void DrawTruth(QPainter& p, const sim::FrameTruth& t) {
   for (const sim::ObjectTruth& o : t.objects) {
     if (!o.Seen()) continue;
-    const QColor c = o.kind == sim::ObjectKind::kTrap ? QColor(200, 200, 200)
-                     : o.kind == sim::ObjectKind::kJunction
-                         ? QColor(0, 200, 200)
-                         : QColor(90, 200, 255);  // as door labels; green is "verified"
+    const QColor c = InkColour(o.kind == sim::ObjectKind::kTrap       ? Ink::kNeutral
+                               : o.kind == sim::ObjectKind::kJunction ? Ink::kOpening
+                                                                      : Ink::kDoorLabel);
     QPen pen(c, 1.0, Qt::DashLine);
     pen.setCosmetic(true);
     p.setPen(pen);
@@ -135,7 +127,7 @@ void MainWindow::UpdatePanes() {
     if (result->laser) {  // the stripe as extracted from the laser-on frame
       // A polyline through each run of found columns (broken where a column was not found):
       // one path for the stripe instead of an ellipse per column on every repaint.
-      QPen pen(QColor(255, 40, 40), 2.0);
+      QPen pen(InkColour(Ink::kStripe), 2.0);
       pen.setCosmetic(true);
       p.setPen(pen);
       p.setBrush(Qt::NoBrush);
@@ -184,7 +176,7 @@ void MainWindow::UpdatePanes() {
     const FrameResult& fr = result->result;
     if (region && fr.horizontal_rows > 0) {
       p.fillRect(QRectF(0, 0, fr.working.cols * k, fr.horizontal_rows * k),
-                 QColor(80, 160, 255, 35));
+                 InkColour(Ink::kSearchRegion, 35));
     }
     size_t colour = 0;
     if (raw) {

@@ -15,8 +15,8 @@
 
 #include "core/detect/pipeline.h"
 #include "core/laser/laser_frame.h"
-#include "core/loop/pair_taker.h"
 #include "core/params/params.h"
+#include "core/rig/pair_taker.h"
 #include "core/sim/truth.h"
 #include "core/sources/camera_frame.h"
 #include "core/sources/frame_cache.h"

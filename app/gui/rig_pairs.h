@@ -11,8 +11,8 @@
 #include <memory>
 #include <optional>
 
-#include "core/loop/frame_grabber.h"
-#include "core/loop/pair_taker.h"
+#include "core/rig/frame_grabber.h"
+#include "core/rig/pair_taker.h"
 #include "core/sources/frame_source.h"
 
 namespace lintel {

@@ -457,9 +457,9 @@ QImage RunWindow::Render(const RunStep& s) const {
   p.setFont(f);
   std::vector<QRectF> labels;  // placed so far: a label that would cover one moves down
   for (const auto& t : s.tracks) {
-    const QColor c = t.verified   ? QColor(40, 200, 90)
-                     : t.failures ? QColor(220, 70, 60)
-                                  : QColor(250, 200, 40);
+    const QColor c = InkColour(t.verified   ? Ink::kVerified
+                               : t.failures ? Ink::kRefused
+                                            : Ink::kCandidate);
     p.setPen(QPen(c, t.missed ? 1 : 3, t.missed ? Qt::DashLine : Qt::SolidLine));
     p.drawRect(QRectF(t.box.x, t.box.y, t.box.width, t.box.height));
     // Identity, frames tracked and confidence (smoothed score x persistence), on a dark plate.
@@ -478,13 +478,13 @@ QImage RunWindow::Render(const RunStep& s) const {
         }
     }
     labels.push_back(r);
-    p.fillRect(r, QColor(0, 0, 0, 170));
+    p.fillRect(r, InkColour(Ink::kShade, 170));
     p.setPen(c);
     p.drawText(r, Qt::AlignCenter, text);
   }
   if (s.verification) {
     p.setPen(
-        QPen(s.verification->verified ? QColor(40, 200, 90) : QColor(220, 70, 60), 2, Qt::DotLine));
+        QPen(InkColour(s.verification->verified ? Ink::kVerified : Ink::kRefused), 2, Qt::DotLine));
     p.drawRect(QRectF(s.verified_box.x - 4, s.verified_box.y - 4, s.verified_box.width + 8,
                       s.verified_box.height + 8));
   }

@@ -11,7 +11,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "core/loop/frame_grabber.h"
+#include "core/rig/frame_grabber.h"
 #include "widgets/colours.h"
 
 namespace lintel {

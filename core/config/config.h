@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/devices/devices_config.h"
+#include "core/config/devices_config.h"
 #include "core/laser/laser_model.h"
 #include "core/params/params.h"
 

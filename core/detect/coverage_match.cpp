@@ -7,6 +7,22 @@
 
 namespace lintel {
 
+CoverageOptions CoverageOptionsFor(const DetectorParams& p, int rows, int cols) {
+  auto px = [&](double px240) { return ScaledPx(p.geometry, px240, rows); };
+  CoverageOptions o;
+  o.corner_distance = px(p.match.corner_distance);
+  o.min_separation = px(p.match.min_jamb_separation);
+  o.min_coverage = p.match.min_lintel_coverage;
+  o.max_slope = p.horizontal.max_slope;
+  o.min_aspect = p.match.min_aspect;
+  o.max_aspect = p.match.max_aspect;
+  o.min_jamb_ratio = p.match.min_jamb_ratio;
+  o.min_height = px(p.match.min_height);
+  o.nms_iou = p.match.nms_iou;  // which of overlapping boxes is the door: by geometry
+  o.image_cols = p.match.border_jambs ? cols : 0;
+  return o;
+}
+
 cv::Rect2f CandidateBox(const DoorCandidate& d) {
   const float x0 = std::min({d.left_jamb.a.x, d.left_jamb.b.x, d.lintel.a.x});
   const float x1 = std::max({d.right_jamb.a.x, d.right_jamb.b.x, d.lintel.b.x});

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/detect/types.h"
+#include "core/params/params.h"
 
 namespace lintel {
 
@@ -21,6 +22,10 @@ struct CoverageOptions {
   double nms_iou = 0.1;
   int image_cols = 0;  // working image width, for border jambs (0: no border jambs)
 };
+
+// The match stage's options from the parameter table, lengths scaled to a working image of
+// `rows` x `cols` (border jambs only with match.border_jambs).
+CoverageOptions CoverageOptionsFor(const DetectorParams& p, int rows, int cols);
 
 // Candidates with bbox and score filled in, best first.
 DoorCandidates MatchByCoverage(const Segments& verticals, const Segments& horizontals,

@@ -29,6 +29,25 @@ float MidX(const Segment& s) { return 0.5f * (s.a.x + s.b.x); }
 
 }  // namespace
 
+LeafOptions LeafOptionsFor(const DetectorParams& p, int rows) {
+  auto px = [&](double px240) { return ScaledPx(p.geometry, px240, rows); };
+  LeafOptions o;
+  o.min_height = px(p.leaf.min_height);
+  o.min_width = px(p.leaf.min_width);
+  o.max_width = px(p.leaf.max_width);
+  o.min_aspect = p.leaf.min_aspect;
+  o.max_aspect = p.leaf.max_aspect;
+  o.min_overlap = p.leaf.min_overlap;
+  o.min_jamb_ratio = p.leaf.min_jamb_ratio;
+  o.min_contrast = p.leaf.min_contrast;
+  o.nms_iou = p.match.nms_iou;
+  if (p.leaf.spans_horizon) {
+    o.horizon_row = rows / 2.0;
+    o.horizon_margin = px(p.leaf.horizon_margin);
+  }
+  return o;
+}
+
 double LeafLevels::Contrast() const {
   const double wall = std::max(left_wall, right_wall);
   if (wall <= 0) return -1;

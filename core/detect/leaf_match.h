@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/detect/types.h"
+#include "core/params/params.h"
 
 namespace lintel {
 
@@ -27,6 +28,11 @@ struct LeafOptions {       // working-image px where not said
   double horizon_row = -1;
   double horizon_margin = 0;
 };
+
+// The leaf stage's options from the parameter table (lengths scaled to a working image of
+// `rows`), the horizon at its middle row when leaf.spans_horizon (the pipeline moves it to the
+// vanishing point's with leaf.horizon_from_vp).
+LeafOptions LeafOptionsFor(const DetectorParams& p, int rows);
 
 // Mean grey levels of a candidate's leaf (between its jambs, inset) and of the wall strips
 // just outside each jamb, over the rows both jambs cover; a strip cut by the image edge is

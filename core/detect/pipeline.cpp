@@ -62,24 +62,10 @@ namespace {
 // from the wall beside them too little, either way, are dropped first.
 void AddLeaves(FrameResult& r, const DetectorParams& p) {
   const int rows = r.working.rows;
-  auto px = [&](double px240) { return ScaledPx(p.geometry, px240, rows); };
-  LeafOptions o;
-  o.min_height = px(p.leaf.min_height);
-  o.min_width = px(p.leaf.min_width);
-  o.max_width = px(p.leaf.max_width);
-  o.min_aspect = p.leaf.min_aspect;
-  o.max_aspect = p.leaf.max_aspect;
-  o.min_overlap = p.leaf.min_overlap;
-  o.min_jamb_ratio = p.leaf.min_jamb_ratio;
-  o.min_contrast = p.leaf.min_contrast;
-  o.nms_iou = p.match.nms_iou;
-  if (p.leaf.spans_horizon) {
-    o.horizon_row = rows / 2.0;
-    if (p.leaf.horizon_from_vp) {
-      const auto vp = FindVanishingPoint(r.merged_horizontal, r.working.size());
-      if (vp && vp->point.y >= 0.1 * rows && vp->point.y <= 0.9 * rows) o.horizon_row = vp->point.y;
-    }
-    o.horizon_margin = px(p.leaf.horizon_margin);
+  LeafOptions o = LeafOptionsFor(p, rows);
+  if (p.leaf.spans_horizon && p.leaf.horizon_from_vp) {
+    const auto vp = FindVanishingPoint(r.merged_horizontal, r.working.size());
+    if (vp && vp->point.y >= 0.1 * rows && vp->point.y <= 0.9 * rows) o.horizon_row = vp->point.y;
   }
   cv::Mat integral;  // one per frame, for the filter and the leaves alike
   cv::integral(r.working, integral, CV_64F);
@@ -269,18 +255,8 @@ FrameResult DetectInWorking(const cv::Mat& working, cv::Size frame_size, const D
       for (DoorCandidate& d : r.doors) d.bbox = CandidateBox(d);
       r.doors = SuppressOverlaps(std::move(r.doors), p.match.nms_iou);
     } else {
-      CoverageOptions o;
-      o.corner_distance = px(p.match.corner_distance);
-      o.min_separation = px(p.match.min_jamb_separation);
-      o.min_coverage = p.match.min_lintel_coverage;
-      o.max_slope = p.horizontal.max_slope;
-      o.min_aspect = p.match.min_aspect;
-      o.max_aspect = p.match.max_aspect;
-      o.min_jamb_ratio = p.match.min_jamb_ratio;
-      o.min_height = px(p.match.min_height);
-      o.nms_iou = p.match.nms_iou;  // which of overlapping boxes is the door: by geometry
-      o.image_cols = p.match.border_jambs ? r.working.cols : 0;
-      r.doors = MatchByCoverage(r.merged_vertical, r.merged_horizontal, o);
+      r.doors = MatchByCoverage(r.merged_vertical, r.merged_horizontal,
+                                CoverageOptionsFor(p, rows, r.working.cols));
     }
     if (p.leaf.enabled) AddLeaves(r, p);
     // The survivors are scored from their evidence and ranked by it; the threshold comes

@@ -7,6 +7,7 @@
 #include "core/detect/result_json.h"
 #include "core/detect/vanishing_point.h"
 #include "core/devices/controller.h"
+#include "core/loop/duty_window.h"
 #include "core/loop/pair_measure.h"
 #include "core/loop/pan_geometry.h"
 #include "core/loop/retry_policy.h"
@@ -37,11 +38,7 @@ bool DoorwayLoop::Notifiable(const StepInput& in) const {
 
 double DoorwayLoop::Duty(double now_s) const {
   const double from = now_s - params_.loop.duty_window_s;
-  double on = 0;
-  for (const auto& [a, b] : laser_spans_)
-    on += std::max(0.0, std::min(b, now_s) - std::max(a, from));
-  for (const auto& [a, b] : stray_spans_)
-    on += std::max(0.0, std::min(b, now_s) - std::max(a, from));
+  double on = OnTimeIn(laser_spans_, from, now_s) + OnTimeIn(stray_spans_, from, now_s);
   if (laser_commanded_)
     on += now_s - std::max(laser_spans_.empty() ? now_s : laser_spans_.back().first, from);
   return on / params_.loop.duty_window_s;
@@ -62,8 +59,7 @@ StateEvent* DoorwayLoop::Enter(LoopState s, double now_s, StateWhy why, const st
 
 void DoorwayLoop::SetLaser(bool on, double now_s, StepOutput* out) {
   if (on == laser_commanded_) {
-    if (!on)
-      out->commands.push_back({Command::Kind::kLaser, false, {}});  // off again: harmless, safe
+    if (!on) out->commands.push_back(LaserCommand{false});  // off again: harmless, safe
     return;
   }
   laser_commanded_ = on;
@@ -77,7 +73,7 @@ void DoorwayLoop::SetLaser(bool on, double now_s, StepOutput* out) {
          laser_spans_.front().second < now_s - params_.loop.duty_window_s &&
          !(laser_commanded_ && laser_spans_.size() == 1))
     laser_spans_.pop_front();
-  out->commands.push_back({Command::Kind::kLaser, on, {}});
+  out->commands.push_back(LaserCommand{on});
 }
 
 void DoorwayLoop::Fault(const FaultEvent& fault, double now_s, StepOutput* out) {
@@ -221,7 +217,7 @@ bool DoorwayLoop::PanSteady(const StepInput& in) const {
 void DoorwayLoop::SetPan(int pan, StepOutput* out) {
   if (pan == pan_target_) return;
   pan_target_ = pan;
-  out->commands.push_back({Command::Kind::kPan, false, {}, pan});
+  out->commands.push_back(PanCommand{pan});
 }
 
 void DoorwayLoop::PanHome(StepOutput* out) { SetPan(kPanAhead, out); }
@@ -543,7 +539,7 @@ void DoorwayLoop::AnnouncePending(const StepInput& in, StepOutput* out) {
   if (glove) {
     const protocol::GlovePattern pattern = devices::DoorwayAnnouncement(a.direction, a.distance_m);
     glove_busy_until_s_ = in.now_s + pattern.TotalMs() / 1000.0;
-    out->commands.push_back({Command::Kind::kGlove, false, pattern});
+    out->commands.push_back(GloveCommand{pattern, a});
   }
   AnnounceEvent ae;
   ae.doorway = a.doorway;

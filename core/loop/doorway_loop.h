@@ -25,6 +25,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/laser/laser_frame.h"
@@ -36,13 +37,6 @@
 #include "core/record/step.h"
 
 namespace lintel::loop {
-
-struct Command {
-  enum class Kind { kLaser, kGlove, kPan } kind = Kind::kLaser;
-  bool laser_on = false;
-  protocol::GlovePattern pattern;
-  int pan = 180;  // protocol degrees (180 ahead, + left)
-};
 
 struct Announcement {
   int doorway = 0;
@@ -60,6 +54,20 @@ struct Announcement {
   double waited_s = 0;
   std::string Text() const;  // "doorway on the left (ahead-left), 2.4 m, 0.91 m wide"
 };
+
+// What the loop asks of the devices, in order: the laser on or off, the pan unit to an angle,
+// or the glove to play a verified doorway's pattern (with the news it tells).
+struct LaserCommand {
+  bool on = false;
+};
+struct PanCommand {
+  int pan = 180;  // protocol degrees (180 ahead, + left)
+};
+struct GloveCommand {
+  protocol::GlovePattern pattern;
+  Announcement announcement;
+};
+using Command = std::variant<LaserCommand, PanCommand, GloveCommand>;
 
 struct StepOutput {
   std::vector<Command> commands;

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "core/loop/duty_window.h"
+
 namespace lintel::loop {
 
 LaserAccount::LaserAccount(double start_s, double lease_s, double window_s)
@@ -57,24 +59,9 @@ double LaserAccount::longest_on_s() const {
 }
 
 double LaserAccount::duty_max() const {
-  if (window_s_ <= 0) return 0;
   std::vector<std::pair<double, double>> all = spans_;
   if (on_since_s_ >= 0) all.push_back({on_since_s_, end_s_});
-  // The on-time in a window is piecewise linear in its start, so its maximum is at a window
-  // that starts or ends at a span's edge: try exactly those.
-  std::vector<double> starts;
-  for (const auto& [a, b] : all) {
-    starts.push_back(a);
-    starts.push_back(b - window_s_);
-  }
-  double best = 0;
-  for (const double w0 : starts) {
-    double on = 0;
-    for (const auto& [a, b] : all)
-      on += std::max(0.0, std::min(b, w0 + window_s_) - std::max(a, w0));
-    best = std::max(best, on / window_s_);
-  }
-  return best;
+  return MaxDuty(all, window_s_);
 }
 
 }  // namespace lintel::loop

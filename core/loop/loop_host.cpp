@@ -55,28 +55,30 @@ HostTick LoopHost::Tick(double now_s, std::optional<CameraFrame> frame,
     tally_.OnFrame();
   }
   t.output = machine_.Step(t.input);
+  // The controller first (the laser and the pan unit), then the glove: a doorway's news never
+  // holds up a laser-off.
   for (const Command& c : t.output.commands) {
-    if (c.kind == Command::Kind::kLaser) controller.SetLaser(c.laser_on, clock_());
-    if (c.kind == Command::Kind::kPan) controller.SetPan(c.pan);
+    if (const auto* laser = std::get_if<LaserCommand>(&c)) controller.SetLaser(laser->on, clock_());
+    if (const auto* pan = std::get_if<PanCommand>(&c)) controller.SetPan(pan->pan);
   }
   for (const LoopEvent& e : t.output.events) tally_.OnEvent(e);
+  bool glove_cmd = false;
   for (const Command& c : t.output.commands) {
-    if (c.kind != Command::Kind::kGlove) continue;
+    const auto* g = std::get_if<GloveCommand>(&c);
+    if (!g) continue;
+    glove_cmd = true;
     std::string why;
-    const bool sent = glove.Play(c.pattern, clock_(), &why);
+    const bool sent = glove.Play(g->pattern, clock_(), &why);
     const double at = clock_();
     if (!sent) {
       t.glove_errors.push_back(why);
       continue;
     }
-    const Announcement& a = *t.output.announcement;
+    const Announcement& a = g->announcement;
     GloveNews news{a, at, 1000 * (at - a.trigger_time_s - a.waited_s)};
     tally_.OnAnnounced(a, news.latency_ms);
     t.told.push_back(news);
   }
-  const bool glove_cmd =
-      std::any_of(t.output.commands.begin(), t.output.commands.end(),
-                  [](const Command& c) { return c.kind == Command::Kind::kGlove; });
   if (t.output.announcement && !glove_cmd && speaker_) {  // speech alone tells it
     const Announcement& a = *t.output.announcement;
     GloveNews news{a, now_s, 1000 * (now_s - a.trigger_time_s - a.waited_s), false};

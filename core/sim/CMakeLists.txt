@@ -3,6 +3,6 @@
 lintel_add_library(lintel_sim
   SOURCES
     builtin_scenes.cpp calibration_target.cpp camera.cpp controller_sim.cpp device_server.cpp link.cpp renderer.cpp
-    scene_json.cpp truth.cpp world.cpp
+    scene_json.cpp sim_fault.cpp truth.cpp world.cpp
   PUBLIC_DEPS lintel_util lintel_protocol opencv_core nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)

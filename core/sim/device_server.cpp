@@ -156,6 +156,33 @@ void DeviceServer::SetLaserDead(bool dead) {
   controller_.set_laser_dead(dead, Now() - t0_);
 }
 
+void DeviceServer::BeginFault(SimFaultKind kind) {
+  switch (kind) {
+    case SimFaultKind::kUnplug:
+      Unplug();
+      break;
+    case SimFaultKind::kNoise:  // a stray byte, a header with a bad type, a packet cut short
+      InjectTowardsHost({0x00, 0xFF, 0x81, 0x99, 0x13, 0x81, 0x05, 0x00, 0x07, 0x42});
+      break;
+    case SimFaultKind::kLaserDead:
+      SetLaserDead(true);
+      break;
+    case SimFaultKind::kLaserForge: {  // 81 05 00 01 arriving at the controller, not sent by us
+      const auto b = protocol::Encode(protocol::Laser(true));
+      InjectTowardsController({b.begin(), b.end()});
+      break;
+    }
+    case SimFaultKind::kStall:
+      break;
+  }
+}
+
+bool DeviceServer::EndFault(SimFaultKind kind, std::string* error) {
+  if (kind == SimFaultKind::kUnplug) return Replug(error);
+  if (kind == SimFaultKind::kLaserDead) SetLaserDead(false);
+  return true;
+}
+
 double DeviceServer::LeaseS() const {
   std::lock_guard<std::mutex> lock(mu_);
   return controller_.lease_s();

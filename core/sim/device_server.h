@@ -13,6 +13,7 @@
 #include "core/protocol/glove_protocol.h"
 #include "core/sim/controller_sim.h"
 #include "core/sim/link.h"
+#include "core/sim/sim_fault.h"
 #include "core/sim/world.h"
 
 namespace lintel::sim {
@@ -58,6 +59,12 @@ class DeviceServer {
   const Scene& scene() const { return options_.scene; }
   // A laser that gives no light (for verification timeouts); false restores it.
   void SetLaserDead(bool dead);
+  // A scheduled fault of the simulated devices (sim_fault.h) begins, or ends after its
+  // duration: an unplug is plugged back, a dead laser lights again; noise and a forged "laser
+  // on" are one-off and have no end. kStall is the camera's (the frame grabber's), not the
+  // devices': nothing here. EndFault is false with *error when the end could not be applied.
+  void BeginFault(SimFaultKind kind);
+  bool EndFault(SimFaultKind kind, std::string* error);
   double LeaseS() const;  // the lease the simulated controller holds
 
   std::vector<ReceivedPattern> Patterns() const;

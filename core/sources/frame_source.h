@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/devices/devices_config.h"
+#include "core/camera/camera_choice.h"
 
 namespace lintel {
 
@@ -49,8 +49,8 @@ struct SourceOptions {
   unsigned sim_seed = 0;  // 0: the scene's own seed
   double sim_speed = 0;   // m/s; 0: the scene's path speed
   SimLaser sim_laser = SimLaser::kOff;
-  std::string sim_link;          // directory of a running device simulator's link ("" = none)
-  devices::CameraChoice camera;  // format, rate, exposure lock and controls for v4l2: sources
+  std::string sim_link;         // directory of a running device simulator's link ("" = none)
+  camera::CameraChoice camera;  // format, rate, exposure lock and controls for v4l2: sources
   std::vector<std::string>* camera_messages = nullptr;  // where v4l2: says what it adjusted
 };
 

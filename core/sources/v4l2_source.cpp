@@ -12,7 +12,7 @@ constexpr int kFrameTimeoutMs = 2000;  // a camera silent this long is stalled
 
 class V4l2Source : public FrameSource {
  public:
-  V4l2Source(std::unique_ptr<camera::V4l2Camera> cam, const devices::CameraChoice& choice)
+  V4l2Source(std::unique_ptr<camera::V4l2Camera> cam, const camera::CameraChoice& choice)
       : cam_(std::move(cam)), choice_(choice) {}
   // The exposure, white balance and gain the laser pairs needed locked go back to what they
   // were when the camera was opened.
@@ -67,7 +67,7 @@ class V4l2Source : public FrameSource {
 
  private:
   std::unique_ptr<camera::V4l2Camera> cam_;
-  devices::CameraChoice choice_;
+  camera::CameraChoice choice_;
   int index_ = 0;
 };
 

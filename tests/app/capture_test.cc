@@ -10,16 +10,17 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
 
 #include "core/laser/laser_frame.h"
-#include "core/loop/sim_capture.h"
 #include "core/protocol/controller_protocol.h"
 #include "core/record/recording.h"
 #include "core/sim/calibration_target.h"
 #include "core/sim/device_server.h"
+#include "core/simlab/sim_capture.h"
 #include "core/sources/sim_source.h"
 #include "tests/support/run_binary.h"
 #include "tests/support/temp_dir.h"
@@ -35,13 +36,11 @@ using test::ReadFile;
 class CaptureTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("lintel_capture_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    tmp_.emplace("capture");
+    dir_ = tmp_->path();
     samples_ = (dir_ / "samples.json").string();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { tmp_.reset(); }
 
   Outcome Lintel(const std::vector<std::string>& args) { return test::RunLintel(args, dir_); }
 
@@ -60,6 +59,7 @@ class CaptureTest : public ::testing::Test {
                    "sim:calibration", "--sim-link", server.link_dir()});
   }
 
+  std::optional<test::TempDir> tmp_;  // removed with the test
   fs::path dir_;
   std::string samples_;
 };

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <optional>
 #include <sstream>
 
 #include "tests/support/run_binary.h"
@@ -31,12 +32,10 @@ using test::ReadFile;
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("lintel_run_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    tmp_.emplace("run");
+    dir_ = tmp_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { tmp_.reset(); }
 
   // Runs lintel with `args`; stdout and stderr captured through files.
   Outcome Lintel(const std::vector<std::string>& args) { return test::RunLintel(args, dir_); }
@@ -50,6 +49,7 @@ class RunnerTest : public ::testing::Test {
     return path;
   }
 
+  std::optional<test::TempDir> tmp_;  // removed with the test
   fs::path dir_;
 };
 

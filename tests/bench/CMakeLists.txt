@@ -29,5 +29,5 @@ lintel_set_common(lintel_bench_candidate_recall)
 
 # Speech: the loop's decision to the first sample handed to the sound output.
 add_executable(lintel_speech_bench speech_bench.cc)
-target_link_libraries(lintel_speech_bench PRIVATE lintel_speech lintel_test_simtime benchmark::benchmark)
+target_link_libraries(lintel_speech_bench PRIVATE lintel_speech lintel_rig lintel_test_simtime benchmark::benchmark)
 lintel_set_common(lintel_speech_bench)

@@ -116,7 +116,7 @@ int Run(const std::string& path, const std::string& draw_dir) {
     std::printf("%-14s %5ld %5d %6.2f %6.2f %6.2f %6.2f %6.2f %9.1f %9.1f\n", b.c_str(), c.items,
                 c.doors, double(c.left) / c.doors, double(c.right) / c.doors,
                 double(c.both) / c.doors, double(c.pair) / c.doors, double(c.final) / c.doors,
-                double(c.verticals) / c.items, double(c.pairs) / c.items);
+                double(c.verticals) / double(c.items), double(c.pairs) / double(c.items));
   return 0;
 }
 

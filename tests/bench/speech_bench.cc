@@ -7,7 +7,7 @@
 
 #include <algorithm>
 
-#include "core/loop/frame_grabber.h"
+#include "core/rig/frame_grabber.h"
 #include "core/speech/speaker.h"
 #include "tests/support/sim_time_rig.h"
 

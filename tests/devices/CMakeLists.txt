@@ -1,5 +1,5 @@
 add_executable(lintel_devices_tests device_hub_test.cc)
-target_link_libraries(lintel_devices_tests PRIVATE lintel_devices_qt lintel_sim GTest::gtest)
+target_link_libraries(lintel_devices_tests PRIVATE lintel_devices_qt lintel_sim lintel_test_support GTest::gtest)
 lintel_set_common(lintel_devices_tests)
 include(GoogleTest)
 gtest_discover_tests(lintel_devices_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -9,12 +9,14 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <filesystem>
+#include <optional>
 
 #include "app/devices/qt_serial_transport.h"
 #include "app/devices/serial_ports.h"
 #include "core/devices/glove_patterns.h"
 #include "core/sim/device_server.h"
 #include "core/sim/scene_json.h"
+#include "tests/support/temp_dir.h"
 
 namespace lintel {
 namespace {
@@ -36,10 +38,8 @@ bool Until(F done, double seconds) {
 class DeviceHubTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("lintel_hub_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    tmp_.emplace("hub");
+    dir_ = tmp_->path() / "link";  // made by the server
     std::string error;
     server_ =
         sim::DeviceServer::Start({dir_.string(), *sim::BuiltinScene("corridor"), {}, ""}, &error);
@@ -47,10 +47,11 @@ class DeviceHubTest : public ::testing::Test {
   }
   void TearDown() override {
     server_.reset();
-    fs::remove_all(dir_);
+    tmp_.reset();
   }
   devices::PortChoice Controller() const { return {server_->controller_path(), 115200}; }
   devices::PortChoice Glove() const { return {server_->glove_path(), 115200}; }
+  std::optional<test::TempDir> tmp_;  // removed with the test
   fs::path dir_;
   std::unique_ptr<sim::DeviceServer> server_;
 };

@@ -203,10 +203,16 @@ class MetricsPanelTest : public QObject {
     }
     MainWindow w(Options());
     w.show();
+    // Both widths are taken with the window shown and laid out, and the second once the
+    // engine is idle with every pending event handled (on a loaded machine the layout's
+    // update can come after the result).
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCoreApplication::processEvents();
     MetricsPanel* panel = w.metrics_panel();
     const int narrowest = panel->minimumSizeHint().width();
     w.AttachMetrics(video, labels, -1, 0, 5);
-    QVERIFY(WaitFor([&] { return panel->current() != nullptr; }));
+    QVERIFY(WaitFor([&] { return panel->current() != nullptr && !panel->engine()->busy(); }));
+    QCoreApplication::processEvents();
     QCOMPARE(panel->current()->metrics.items, 3);  // frames 1, 3 and 5
     // A video set's summary is a long line: it wraps, and the dock keeps its width.
     QVERIFY2(

@@ -6,8 +6,8 @@
 
 #include "calibration/laser_calibration.h"
 #include "core/laser/laser_frame.h"
-#include "core/loop/sim_capture.h"
 #include "core/params/param_table.h"
+#include "core/simlab/sim_capture.h"
 #include "core/util/angles.h"
 
 namespace lintel {

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "calibration/samples_file.h"
+#include "tests/support/temp_dir.h"
 
 namespace lintel {
 namespace {
@@ -68,8 +69,8 @@ TEST(TargetRow, PairsCombineByMedianWhenMostOfThemGaveARow) {
 
 TEST(SamplesFile, RoundTripsWithItsFramesAndRefusesABadOneNamingTheSample) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("lintel_samples_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test::TempDir tmp("samples");
+  const fs::path& dir = tmp.path();
   const std::string path = (dir / "s.json").string();
   calibration::SamplesFile f;
   calibration::StoredSample s;
@@ -109,7 +110,6 @@ TEST(SamplesFile, RoundTripsWithItsFramesAndRefusesABadOneNamingTheSample) {
       << R"({"samples": [{"distance_m": 1.0, "row": 300}, {"row": 290}]})";
   EXPECT_FALSE(calibration::LoadSamplesFile((dir / "bad.json").string(), false, &error));
   EXPECT_NE(error.find("sample 2"), std::string::npos) << error;
-  fs::remove_all(dir);
 }
 
 }  // namespace

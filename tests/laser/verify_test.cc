@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "core/laser/laser_frame.h"
-#include "core/loop/sim_capture.h"
 #include "core/params/param_table.h"
+#include "core/simlab/sim_capture.h"
 #include "core/sources/sim_source.h"
 
 namespace lintel {

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "tests/support/run_binary.h"
@@ -34,12 +35,10 @@ std::vector<json> Lines(const fs::path& p) {
 class LoopRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("lintel_loop_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    tmp_.emplace("loop");
+    dir_ = tmp_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { tmp_.reset(); }
 
   // Starts lintel --no-gui loop ARGS with stdout and stderr to files; returns its pid.
   pid_t Start(std::vector<std::string> args) {
@@ -53,6 +52,7 @@ class LoopRun : public ::testing::Test {
   std::string Err() { return ReadFile(dir_ / "stderr.txt"); }
   std::string P(const char* name) { return (dir_ / name).string(); }
 
+  std::optional<lintel::test::TempDir> tmp_;  // removed with the test
   fs::path dir_;
 };
 

@@ -10,12 +10,12 @@
 #include "core/laser/laser_frame.h"
 #include "core/loop/doorway_loop.h"
 #include "core/loop/doorway_memory.h"
-#include "core/loop/loop_score.h"
 #include "core/loop/pan_geometry.h"
-#include "core/loop/sim_capture.h"
 #include "core/loop/tracker.h"
 #include "core/params/params.h"
 #include "core/sim/scene_json.h"
+#include "core/simlab/loop_score.h"
+#include "core/simlab/sim_capture.h"
 #include "core/sources/sim_source.h"
 #include "core/util/angles.h"
 
@@ -94,11 +94,13 @@ class Bench {
   }
   StepOutput Apply(StepOutput out) {
     for (const Command& c : out.commands) {
-      if (c.kind == Command::Kind::kLaser && !laser_dead && view_.controller_ok) {
-        laser_target_ = c.laser_on;
+      if (const auto* laser = std::get_if<LaserCommand>(&c);
+          laser && !laser_dead && view_.controller_ok) {
+        laser_target_ = laser->on;
         switch_at_ = now_ + 0.030;
       }
-      if (c.kind == Command::Kind::kPan && view_.controller_ok && !pan_stuck) pan_target_ = c.pan;
+      if (const auto* pan = std::get_if<PanCommand>(&c); pan && view_.controller_ok && !pan_stuck)
+        pan_target_ = pan->pan;
     }
     return out;
   }
@@ -129,7 +131,7 @@ bool HasEvent(const std::vector<StepOutput>& outs, const std::string& kind,
 bool CommandsLaserOff(const std::vector<StepOutput>& outs) {
   for (const auto& o : outs)
     for (const auto& c : o.commands)
-      if (c.kind == Command::Kind::kLaser && !c.laser_on) return true;
+      if (const auto* laser = std::get_if<LaserCommand>(&c); laser && !laser->on) return true;
   return false;
 }
 
@@ -220,17 +222,19 @@ TEST(DoorwayLoop, AnnouncesOnlyWhatTheLaserVerifiedAndSaysEachDoorwayOnce) {
           verified_at[*v->doorway] = e.time_s;
         }
       for (const auto& c : o.commands) {
-        if (c.kind != Command::Kind::kGlove) continue;
+        const auto* glove = std::get_if<GloveCommand>(&c);
+        if (!glove) continue;
         ++announcements;
         ASSERT_TRUE(o.announcement);
-        const Announcement& a = *o.announcement;
+        const Announcement& a = glove->announcement;
+        EXPECT_EQ(a.doorway, o.announcement->doorway) << "the pattern tells another doorway";
         // Told only of a doorway the laser verified, lately; one pattern at a time.
         ASSERT_TRUE(verified_at.count(a.doorway))
             << "a glove command for a doorway never verified: " << a.Text();
         EXPECT_NEAR(a.waited_s, a.time_s - verified_at[a.doorway], 1e-9);
         EXPECT_LT(a.waited_s, 2.5) << a.Text();
         EXPECT_GE(a.time_s, glove_free_s) << "a pattern sent over the last one: " << a.Text();
-        glove_free_s = a.time_s + c.pattern.TotalMs() / 1000.0;
+        glove_free_s = a.time_s + glove->pattern.TotalMs() / 1000.0;
         waited += a.waited_s > 0;
         const std::string cls = std::string(devices::DirectionName(a.direction)) + a.distance_class;
         EXPECT_TRUE(said[a.doorway].insert(cls).second) << "said twice: " << a.Text();
@@ -261,7 +265,8 @@ TEST(DoorwayLoop, CentresADoorwayAtTheEdgeOfTheViewAndTurnsBack) {
   std::optional<int> aim;
   for (const auto& o : outs)
     for (const auto& c : o.commands)
-      if (c.kind == Command::Kind::kPan && c.pan != 180 && !aim) aim = c.pan;
+      if (const auto* pan = std::get_if<PanCommand>(&c); pan && pan->pan != 180 && !aim)
+        aim = pan->pan;
   ASSERT_TRUE(aim) << "no centring";
   EXPECT_GT(*aim, 195);  // to the left
   EXPECT_LE(*aim, 180 + 60);
@@ -361,7 +366,7 @@ TEST(DoorwayLoop, WithoutTheGloveAVerifiedDoorwayIsNotAnnounced) {
     for (auto& o : bench.Frame()) outs.push_back(o);
   EXPECT_TRUE(HasEvent(outs, "skip", "glove not connected"));
   for (const auto& o : outs)
-    for (const auto& c : o.commands) EXPECT_NE(c.kind, Command::Kind::kGlove);
+    for (const auto& c : o.commands) EXPECT_FALSE(std::holds_alternative<GloveCommand>(c));
 }
 
 TEST(DoorwayLoop, APanUnitThatDoesNotTurnAbandonsTheCentringWithTheLaserOff) {
@@ -373,7 +378,8 @@ TEST(DoorwayLoop, APanUnitThatDoesNotTurnAbandonsTheCentringWithTheLaserOff) {
   ASSERT_TRUE(HasEvent(outs, "verify", "timed out: the pan unit did not reach"));
   for (const auto& o : outs)
     for (const auto& c : o.commands)
-      EXPECT_FALSE(c.kind == Command::Kind::kLaser && c.laser_on) << "laser on before aimed";
+      EXPECT_FALSE(std::holds_alternative<LaserCommand>(c) && std::get<LaserCommand>(c).on)
+          << "laser on before aimed";
   EXPECT_FALSE(bench.machine().laser_commanded());
   EXPECT_EQ(bench.machine().state(), LoopState::kSearch);
   // The search goes on straight ahead (frames count again once the pan is home).

@@ -7,11 +7,13 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include "core/protocol/glove_protocol.h"
 #include "core/sim/device_server.h"
 #include "core/sim/scene_json.h"
 #include "core/sources/sim_source.h"
+#include "tests/support/temp_dir.h"
 
 namespace lintel::sim {
 namespace {
@@ -93,18 +95,17 @@ class Port {
 class DeviceServerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("lintel_dev_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    tmp_.emplace("dev");
+    dir_ = tmp_->path() / "link";  // made by the server
     std::string error;
     server_ = DeviceServer::Start({dir_.string(), *BuiltinScene("corridor"), {}, ""}, &error);
     ASSERT_TRUE(server_) << error;
   }
   void TearDown() override {
     server_.reset();
-    fs::remove_all(dir_);
+    tmp_.reset();
   }
+  std::optional<test::TempDir> tmp_;  // removed with the test
   fs::path dir_;
   std::unique_ptr<DeviceServer> server_;
 };

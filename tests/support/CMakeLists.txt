@@ -13,5 +13,5 @@ endif()
 # controller and glove on lines in memory.
 add_library(lintel_test_simtime STATIC sim_time_rig.cc)
 target_include_directories(lintel_test_simtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lintel_test_simtime PUBLIC lintel_loop GTest::gtest)
+target_link_libraries(lintel_test_simtime PUBLIC lintel_loop lintel_rig lintel_simlab lintel_sources lintel_sim GTest::gtest)
 lintel_set_common(lintel_test_simtime)

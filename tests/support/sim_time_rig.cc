@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "core/loop/sim_capture.h"
 #include "core/sim/scene_json.h"
+#include "core/simlab/sim_capture.h"
 
 namespace lintel::testing {
 

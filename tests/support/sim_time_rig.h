@@ -16,9 +16,9 @@
 #include "core/devices/controller.h"
 #include "core/devices/glove.h"
 #include "core/loop/loop_host.h"
-#include "core/loop/loop_score.h"
 #include "core/params/params.h"
 #include "core/sim/controller_sim.h"
+#include "core/simlab/loop_score.h"
 #include "core/sources/sim_source.h"
 
 namespace lintel::testing {

@@ -3,4 +3,4 @@
 lintel_add_test(lintel_tune_tests
   SOURCES score_test.cc metrics_test.cc cmaes_test.cc tuner_test.cc tune_command_test.cc
           door_model_test.cc
-  DEPS lintel_core lintel_test_support opencv_imgcodecs opencv_videoio opencv_ml)
+  DEPS lintel_tune lintel_config lintel_test_support opencv_imgcodecs opencv_videoio opencv_ml)

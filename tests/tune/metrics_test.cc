@@ -10,6 +10,7 @@
 #include "core/eval/sim_eval.h"
 #include "core/metrics/set_metrics.h"
 #include "core/params/param_table.h"
+#include "tests/support/temp_dir.h"
 #include "tests/support/test_scenes.h"
 
 namespace lintel {
@@ -103,8 +104,7 @@ TEST(SetMetrics, CancelStopsWithWhatWasDone) {
 }
 
 // A YOLO folder of drawn doorways, one corrupt image and one malformed label file.
-fs::path MakeImageSet() {
-  const fs::path dir = fs::temp_directory_path() / ("lintel_metrics_" + std::to_string(::getpid()));
+void MakeImageSet(const fs::path& dir) {
   fs::create_directories(dir / "images");
   fs::create_directories(dir / "labels");
   for (int i = 0; i < 4; ++i) {
@@ -120,11 +120,12 @@ fs::path MakeImageSet() {
   std::ofstream(dir / "labels" / "broken.txt") << "";
   cv::imwrite((dir / "images" / "badlabel.png").string(), test::DrawDoor().frame);
   std::ofstream(dir / "labels" / "badlabel.txt") << "0 0.5 0.5\n";
-  return dir;
 }
 
 TEST(LabelledSet, ImagesLoadWithProblemsNamed) {
-  const fs::path dir = MakeImageSet();
+  const test::TempDir tmp("metrics");
+  const fs::path& dir = tmp.path();
+  MakeImageSet(dir);
   std::string error;
   EXPECT_EQ(GuessLabelsDir((dir / "images").string()), (dir / "labels").string());
   const auto set = LoadImageSet((dir / "images").string(), (dir / "labels").string(),
@@ -144,7 +145,6 @@ TEST(LabelledSet, ImagesLoadWithProblemsNamed) {
   EXPECT_FALSE(LoadImageSet((dir / "labels").string(), (dir / "labels").string(), FrameFit::kFit,
                             {}, &error));
   EXPECT_NE(error.find("no images"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 }  // namespace

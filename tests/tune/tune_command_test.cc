@@ -13,6 +13,7 @@
 #include "core/config/config.h"
 #include "core/metrics/set_metrics.h"
 #include "core/params/param_table.h"
+#include "tests/support/temp_dir.h"
 #include "tests/support/test_scenes.h"
 
 namespace lintel {
@@ -42,8 +43,8 @@ std::string Read(const fs::path& p) {
 }
 
 TEST(TuneCommand, WritesConfigReportPlotAndHistory) {
-  const fs::path dir = fs::temp_directory_path() / ("lintel_tune_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const test::TempDir tmp("tune");
+  const fs::path dir = tmp.path() / "report";
   const Outcome r =
       Lintel("tune --source sim:corridor --stride 6 --folds 2 --budget 12 --quiet --report-dir " +
              dir.string());
@@ -64,7 +65,6 @@ TEST(TuneCommand, WritesConfigReportPlotAndHistory) {
     EXPECT_TRUE(j.contains("objective"));
   }
   EXPECT_EQ(lines, 3 * 12);
-  fs::remove_all(dir);
 }
 
 TEST(TuneCommand, RefusesUnknownAndNonNumericKeys) {
@@ -81,8 +81,8 @@ TEST(TuneCommand, RefusesUnknownAndNonNumericKeys) {
 }
 
 TEST(TuneCommand, EvalSummaryIsTheSetMetrics) {
-  const fs::path summary =
-      fs::temp_directory_path() / ("lintel_summary_" + std::to_string(::getpid()) + ".json");
+  const test::TempDir tmp("summary");
+  const fs::path summary = tmp.path() / "summary.json";
   const Outcome r =
       Lintel("eval --source sim:corridor --max-frames 40 --quiet --summary " + summary.string());
   ASSERT_EQ(r.code, 0) << r.out;
@@ -96,7 +96,6 @@ TEST(TuneCommand, EvalSummaryIsTheSetMetrics) {
   EXPECT_EQ(j["doors"], m.doors);
   EXPECT_DOUBLE_EQ(j["best"]["f1"].get<double>(), m.best.f1);
   EXPECT_EQ(j["curve"].size(), m.curve.size());
-  fs::remove(summary);
 }
 
 // A video through FFmpeg of a door walking right, labelled on every frame.
@@ -115,9 +114,8 @@ fs::path DoorVideoWithLabels(const fs::path& dir, int frames) {
 }
 
 TEST(TuneCommand, OnAVideoLabelsFileItTunesJudgesTheRestAndItsConfigLoads) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("lintel_tune_video_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const test::TempDir tmp("tune_video");
+  const fs::path& dir = tmp.path();
   const fs::path labels = DoorVideoWithLabels(dir, 12);
   const Outcome r =
       Lintel("tune --source " + (dir / "walk.avi").string() + " --labels " + labels.string() +
@@ -132,12 +130,11 @@ TEST(TuneCommand, OnAVideoLabelsFileItTunesJudgesTheRestAndItsConfigLoads) {
   const Outcome dump =
       Lintel("--config " + (dir / "out" / "tuned.json").string() + " --dump-config");
   EXPECT_EQ(dump.code, 0) << dump.out;
-  fs::remove_all(dir);
 }
 
 TEST(TrainCommand, TrainsAScorerOnASimSceneWhoseConfigTheRunnerUses) {
-  const fs::path dir = fs::temp_directory_path() / ("lintel_train_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const test::TempDir tmp("train");
+  const fs::path dir = tmp.path() / "report";
   Outcome r = Lintel(
       "train --source sim:corridor --stride 5 --split 0.5 --trees 30 --quiet "
       "--report-dir " +
@@ -160,7 +157,6 @@ TEST(TrainCommand, TrainsAScorerOnASimSceneWhoseConfigTheRunnerUses) {
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("--leave-out names a building of a --suite"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "x"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,0 +1,3 @@
+lintel_add_test(lintel_params_tests
+  SOURCES param_table_test.cc
+  DEPS lintel_params)
