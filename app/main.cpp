@@ -36,7 +36,8 @@ int CheckedStdout(int code) {
   return code == lintel::kExitOk ? lintel::kExitCannotOpen : code;
 }
 
-int Headless(const lintel::CliOptions& options) {
+int Headless(const lintel::ParsedCli& parsed, const lintel::CommandTable& table) {
+  const lintel::GlobalArgs& options = parsed.global;
   std::vector<std::string> errors;
   const auto config = lintel::ResolveConfig(options, &errors);
   if (!config) {
@@ -56,45 +57,49 @@ int Headless(const lintel::CliOptions& options) {
     }
     return lintel::kExitOk;
   }
-  if (options.command == "eval") return lintel::RunEval(options, *config);
-  if (options.command == "tune") return lintel::RunTune(options, *config);
-  if (options.command == "train") return lintel::RunTrain(options, *config);
-  if (options.command == "sheet") return lintel::RunSheet(options, *config);
-  if (options.command == "check") return lintel::RunCheck(options, *config);
-  if (options.command == "calibrate") return lintel::RunCalibrate(options, *config);
-  if (options.command == "verify") return lintel::RunVerify(options, *config);
-  if (options.command == "loop") return lintel::RunLoop(options, *config);
-  return lintel::RunDetect(options, *config);
+  // `lintel gui --no-gui` means the runner, as `lintel --no-gui` does.
+  lintel::Command* command = parsed.command;
+  if (std::string(command->Name()) == "gui") {
+    for (const auto& c : table)
+      if (std::string(c->Name()) == "run") command = c.get();
+    command->Global() = options;
+  }
+  return command->Run(*config);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  lintel::CommandTable table =
+      lintel::MakeCommands([argc, argv](const lintel::GuiArgs& args, const lintel::Config& config) {
+        return lintel::RunGui(argc, argv, args, &config);
+      });
   std::string error;
-  const auto options = lintel::ParseCli(argc, argv, &error);
-  if (!options) {
+  const auto parsed = lintel::ParseCli(argc, argv, table, &error);
+  if (!parsed) {
     std::cerr << "lintel: " << error << "\n";
     return lintel::kExitUsage;
   }
-  if (options->help) {
-    std::cout << options->help_text;
+  const lintel::GlobalArgs& options = parsed->global;
+  if (options.help) {
+    std::cout << parsed->help_text;
     return CheckedStdout(lintel::kExitOk);
   }
-  if (options->param_docs) {
+  if (options.param_docs) {
     std::cout << lintel::ParamDocs();
     return CheckedStdout(lintel::kExitOk);
   }
-  if (options->scene_docs) {
+  if (options.scene_docs) {
     std::cout << lintel::sim::SceneDocs();
     return CheckedStdout(lintel::kExitOk);
   }
-  if (options->list_scenes) {
+  if (options.list_scenes) {
     for (const std::string& name : lintel::sim::BuiltinSceneNames())
       std::cout << name << "\t" << lintel::sim::BuiltinScene(name)->description << "\n";
     return CheckedStdout(lintel::kExitOk);
   }
-  if (!options->dump_scene.empty()) {
-    const lintel::sim::SceneLoad load = lintel::sim::ResolveScene(options->dump_scene);
+  if (!options.dump_scene.empty()) {
+    const lintel::sim::SceneLoad load = lintel::sim::ResolveScene(options.dump_scene);
     if (!load.scene) {
       for (const std::string& e : load.errors) std::cerr << "lintel: " << e << "\n";
       return lintel::kExitUsage;
@@ -102,22 +107,22 @@ int main(int argc, char** argv) {
     std::cout << lintel::sim::SceneToJson(*load.scene);
     return CheckedStdout(lintel::kExitOk);
   }
-  if (options->version) {
+  if (options.version) {
     std::cout << "lintel " << LINTEL_VERSION << "\n";
     return CheckedStdout(lintel::kExitOk);
   }
-  if (!options->no_gui) {
+  if (!options.no_gui) {
     std::vector<std::string> errors;
-    const auto config = lintel::ResolveConfig(*options, &errors);
+    const auto config = lintel::ResolveConfig(options, &errors);
     if (!config) {
       for (const std::string& e : errors) std::cerr << "lintel: " << e << "\n";
       return lintel::kExitUsage;
     }
-    return lintel::RunGui(argc, argv, *options, &*config);
+    return parsed->command->Run(*config);
   }
   int code;
   try {
-    code = Headless(*options);
+    code = Headless(*parsed, table);
   } catch (const std::exception& e) {  // broken invariants end here, with a message
     std::cerr << "lintel: internal error: " << e.what() << "\n";
     return 70;

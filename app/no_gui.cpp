@@ -7,7 +7,7 @@
 
 namespace lintel {
 
-int RunGui(int, char**, const CliOptions&, const Config*) {
+int RunGui(int, char**, const GuiArgs&, const Config*) {
   std::cerr << "lintel: this build has no GUI (configured with -DLINTEL_BUILD_GUI=OFF); run a "
                "headless command with --no-gui, or rebuild with -DLINTEL_BUILD_GUI=ON for the "
                "bench\n";

@@ -42,7 +42,7 @@ void PrintRows(const std::vector<loop::LaserPair>& pairs, const std::vector<Targ
 }
 
 // The sample from its pairs, appended with their frames; the file is unchanged on any failure.
-int AppendSample(const CliOptions& o, calibration::SamplesFile* file,
+int AppendSample(const CalibrateArgs& o, calibration::SamplesFile* file,
                  const std::vector<loop::LaserPair>& pairs, const std::vector<TargetRow>& rows,
                  const CombinedRow& combined, std::optional<double> sonar_m,
                  const std::string& source) {
@@ -105,7 +105,7 @@ int AppendSample(const CliOptions& o, calibration::SamplesFile* file,
 }
 
 // A recording's laser pairs (the target stood at --distance while it was recorded).
-int CaptureFromRecording(const CliOptions& o, const Config& config,
+int CaptureFromRecording(const CalibrateArgs& o, const Config& config,
                          calibration::SamplesFile* file) {
   std::string error;
   auto reader = loop::RecordingReader::Open(o.source, &error);
@@ -140,7 +140,7 @@ int CaptureFromRecording(const CliOptions& o, const Config& config,
 
 }  // namespace
 
-int RunCalibrateCapture(const CliOptions& o, const Config& config) {
+int RunCalibrateCapture(const CalibrateArgs& o, const Config& config) {
   std::string error;
   // The file first: a samples file that cannot be read is never replaced by a new one.
   auto file = calibration::LoadSamplesFile(o.append_file, true, &error);

@@ -47,7 +47,7 @@ std::optional<LaserCalibration> ConfigOrSimCalibration(const Config& config) {
   return c;
 }
 
-int RunCalibrate(const CliOptions& o, const Config& config) {
+int RunCalibrate(const CalibrateArgs& o, const Config& config) {
   std::vector<LaserCalibration::Sample> samples;
   std::string error;
   if (o.capture) return RunCalibrateCapture(o, config);

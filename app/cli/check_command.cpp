@@ -14,7 +14,7 @@
 
 namespace lintel {
 
-int RunCheck(const CliOptions& o, const Config& config) {
+int RunCheck(const CheckArgs& o, const Config& config) {
   std::string text, error;
   if (!ReadFileBounded(o.bookmarks_file, kMaxJsonFileBytes, &text, &error)) {
     std::cerr << "lintel: " << error << "\n";

@@ -70,7 +70,7 @@ cv::Mat DrawVideoEval(const cv::Mat& camera_image, const LabelledItem& item,
 
 // Prints a set's figures the way eval does for every kind of set (`item`: "image" or "frame");
 // writes --summary.
-int ReportSet(const CliOptions& o, const Config& config, const SetMetrics& m, const char* item) {
+int ReportSet(const EvalArgs& o, const Config& config, const SetMetrics& m, const char* item) {
   std::printf("%ss %d  doors %d  detections %d  true positives %d\n", item, m.items, m.doors,
               m.detections, m.true_positives);
   std::printf("recall %.3f  precision %.3f  false positives/%s %.3f  hard-negative hits %d\n",
@@ -118,7 +118,7 @@ nlohmann::json ItemLine(const FrameResult& result, const std::string& source, in
 // A video (or any seekable source) with a video labels file: recall on near, fully visible
 // doors and false positives per frame by distractor; --out, --save-dir, --save-every and
 // --max-frames (labelled frames) as for images.
-int RunVideoEval(const CliOptions& o, const Config& config) {
+int RunVideoEval(const EvalArgs& o, const Config& config) {
   std::string error;
   WorkControl control;
   auto set = LoadVideoSet(o.source, o.labels_dir, o.frame_fit, o.frames_first, o.frames_last,
@@ -187,7 +187,7 @@ int RunVideoEval(const CliOptions& o, const Config& config) {
 }
 
 // Stills (a stills labels file with its images folder): scored as video frames are.
-int RunStillsEval(const CliOptions& o, const Config& config) {
+int RunStillsEval(const EvalArgs& o, const Config& config) {
   std::string error;
   WorkControl control;
   auto set = LoadStillsSet(o.stills_file, o.images_dir, o.frame_fit, control, &error);
@@ -243,7 +243,7 @@ int RunStillsEval(const CliOptions& o, const Config& config) {
 }
 
 // A suite: one row per building, the worst building and the pooled figures.
-int RunSuiteEval(const CliOptions& o, const Config& config) {
+int RunSuiteEval(const EvalArgs& o, const Config& config) {
   std::string error;
   const auto suite = LoadSuite(o.suite_file, &error);
   if (!suite) {
@@ -296,7 +296,7 @@ int RunSuiteEval(const CliOptions& o, const Config& config) {
 
 }  // namespace
 
-int RunEval(const CliOptions& o, const Config& config) {
+int RunEval(const EvalArgs& o, const Config& config) {
   std::string error;
   if (!o.summary_file.empty() && !CanWriteOutput(o.summary_file, &error)) {
     std::cerr << "lintel: --summary " << error << "; nothing was evaluated\n";

@@ -10,8 +10,9 @@
 
 namespace lintel {
 
-std::optional<LabelledSet> LoadLabelledInput(const CliOptions& o, std::string* error) {
-  Progress loading(0, !o.quiet, o.images_dir.empty() ? "frames loaded" : "images loaded");
+std::optional<LabelledSet> LoadLabelledInput(const GlobalArgs& g, const LabelledArgs& o,
+                                             const SplitArgs& split, std::string* error) {
+  Progress loading(0, !g.quiet, o.images_dir.empty() ? "frames loaded" : "images loaded");
   WorkControl control;
   control.progress = [&](int done, int) { loading.Update(done); };
   std::error_code ec;
@@ -19,7 +20,7 @@ std::optional<LabelledSet> LoadLabelledInput(const CliOptions& o, std::string* e
     // Several buildings: each item keeps its building, so folds and figures go by building.
     const auto suite = LoadSuite(o.suite_file, error);
     if (!suite) return std::nullopt;
-    const SuiteData data = LoadSuiteData(*suite, o.frame_fit, control);
+    const SuiteData data = LoadSuiteData(*suite, g.frame_fit, control);
     for (const std::string& s : data.skipped) std::cerr << "lintel: " << s << "\n";
     if (data.sets.empty()) {
       *error = o.suite_file + ": no set could be loaded here";
@@ -28,14 +29,14 @@ std::optional<LabelledSet> LoadLabelledInput(const CliOptions& o, std::string* e
     return MergeSuite(data);
   }
   if (!o.stills_file.empty())
-    return LoadStillsSet(o.stills_file, o.images_dir, o.frame_fit, control, error);
+    return LoadStillsSet(o.stills_file, o.images_dir, g.frame_fit, control, error);
   if (o.images_dir.empty() && !o.labels_dir.empty() &&
       std::filesystem::is_regular_file(o.labels_dir, ec))
-    return LoadVideoSet(o.source, o.labels_dir, o.frame_fit, o.frames_first, o.frames_last, control,
+    return LoadVideoSet(g.source, o.labels_dir, g.frame_fit, o.frames_first, o.frames_last, control,
                         error);
   if (o.images_dir.empty())
-    return LoadSimSet(o.source, o.sim, o.max_frames, o.tune_stride, control, error);
-  return LoadImageSet(o.images_dir, o.labels_dir, o.frame_fit, control, error);
+    return LoadSimSet(g.source, g.sim, o.max_frames, split.stride, control, error);
+  return LoadImageSet(o.images_dir, o.labels_dir, g.frame_fit, control, error);
 }
 
 namespace {
@@ -51,24 +52,24 @@ int GroupNamed(const LabelledSet& set, const std::string& name, const char* flag
 }
 }  // namespace
 
-std::optional<ItemSplit> ChooseItems(const CliOptions& o, const LabelledSet& set,
-                                     std::string* error) {
+std::optional<ItemSplit> ChooseItems(const LabelledArgs& o, const SplitArgs& split,
+                                     const LabelledSet& set, std::string* error) {
   ItemSplit s;
   if (!o.leave_out.empty()) {
     const int g = GroupNamed(set, o.leave_out, "--leave-out", error);
     if (g < 0) return std::nullopt;
     for (size_t i = 0; i < set.items.size(); ++i)
       (set.items[i].group == g ? s.judge : s.train).push_back(int(i));
-  } else if (o.split > 0) {
+  } else if (split.split > 0) {
     int only = -1;
-    if (!o.own_building.empty() &&
-        (only = GroupNamed(set, o.own_building, "--building", error)) < 0)
+    if (!split.own_building.empty() &&
+        (only = GroupNamed(set, split.own_building, "--building", error)) < 0)
       return std::nullopt;
-    s = SplitItems(set, o.split, only);
+    s = SplitItems(set, split.split, only);
   } else {
     for (size_t i = 0; i < set.items.size(); ++i) s.train.push_back(int(i));
   }
-  if (s.train.empty() || ((o.split > 0 || !o.leave_out.empty()) && s.judge.empty())) {
+  if (s.train.empty() || ((split.split > 0 || !o.leave_out.empty()) && s.judge.empty())) {
     *error = "nothing left to " + std::string(s.train.empty() ? "use" : "judge on") + " in " +
              set.Description();
     return std::nullopt;

@@ -6,20 +6,21 @@
 #include <optional>
 #include <string>
 
-#include "app/cli/cli.h"
+#include "app/cli/cli_args.h"
 #include "core/metrics/labelled_set.h"
 #include "core/metrics/set_metrics.h"
 
 namespace lintel {
 
 // Prints the loading progress (unless --quiet) and any skipped set or item to stderr.
-std::optional<LabelledSet> LoadLabelledInput(const CliOptions& options, std::string* error);
+std::optional<LabelledSet> LoadLabelledInput(const GlobalArgs& global, const LabelledArgs& set,
+                                             const SplitArgs& split, std::string* error);
 
 // Every item is used and none judged, unless --split or --leave-out says otherwise. nullopt
 // with *error for a --building or --leave-out that the set does not hold, or nothing left to
 // use or to judge.
-std::optional<ItemSplit> ChooseItems(const CliOptions& options, const LabelledSet& set,
-                                     std::string* error);
+std::optional<ItemSplit> ChooseItems(const LabelledArgs& set_args, const SplitArgs& split,
+                                     const LabelledSet& set, std::string* error);
 
 // "## Judged on N items never used" and a table: per building (and all), recall, false
 // positives per item and F1, before and after.

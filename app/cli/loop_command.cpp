@@ -5,7 +5,7 @@
 
 namespace lintel {
 
-int RunLoop(const CliOptions& o, const Config& given) {
+int RunLoop(const LoopArgs& o, const Config& given) {
   if (!o.replay_file.empty()) return RunReplay(o, given);
   LoopSession session(o);
   if (const int code = session.SetUp(given); code != kExitOk) return code;

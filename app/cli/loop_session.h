@@ -46,7 +46,7 @@ class JsonLog {
 
 class LoopSession {
  public:
-  explicit LoopSession(const CliOptions& cli) : o_(cli) {}
+  explicit LoopSession(const LoopArgs& cli) : o_(cli) {}
 
   // kExitOk when the session is ready to tick, else the exit code (said on stderr).
   int SetUp(const Config& given);
@@ -89,7 +89,7 @@ class LoopSession {
   // The session's parts, in the order they are made: destroyed in reverse, so the grabber
   // stops before its source closes, the controller switches the laser off before its link
   // closes, and the simulated devices' folder goes last.
-  const CliOptions& o_;
+  const LoopArgs& o_;
   Config config_;
   std::vector<ScheduledFault> faults_;
   bool simulated_ = false;

@@ -8,7 +8,7 @@
 
 namespace lintel {
 
-std::unique_ptr<speech::SpeechThread> StartSpeech(const CliOptions& o, const NotifyParams& p,
+std::unique_ptr<speech::SpeechThread> StartSpeech(const LoopArgs& o, const NotifyParams& p,
                                                   double t0, std::string* error) {
   speech::PhraseTable table = speech::BuiltInPhrases(p.language);
   if (!o.speech_phrases.empty()) {

@@ -17,7 +17,7 @@ namespace lintel {
 // the run goes on (the log, the recording and --speech-wav still get every phrase); a voice
 // or phrase table that does not work is an error: nullptr with *error.
 // WAV files are named by their time since t0 (the run's start).
-std::unique_ptr<speech::SpeechThread> StartSpeech(const CliOptions& o, const NotifyParams& p,
+std::unique_ptr<speech::SpeechThread> StartSpeech(const LoopArgs& o, const NotifyParams& p,
                                                   double t0, std::string* error);
 
 // What was said, cut and dropped, and the decision-to-first-sample latency (ms).

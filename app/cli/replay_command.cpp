@@ -11,7 +11,7 @@
 
 namespace lintel {
 
-int RunReplay(const CliOptions& o, const Config&) {
+int RunReplay(const LoopArgs& o, const Config&) {
   std::string error;
   bool damaged = false;
   auto reader = loop::RecordingReader::Open(o.replay_file, &error, &damaged);

@@ -31,7 +31,7 @@ std::unique_ptr<FrameSource> OpenSourceSaying(const std::string& spec, SourceOpt
   return source;
 }
 
-int RunDetect(const CliOptions& o, const Config& config) {
+int RunDetect(const RunArgs& o, const Config& config) {
   std::string error;
   std::unique_ptr<FrameSource> source = OpenSourceSaying(o.source, o.sim, config);
   if (!source) return kExitCannotOpen;

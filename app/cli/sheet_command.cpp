@@ -26,7 +26,7 @@ void Caption(cv::Mat* tile, const std::string& text) {
 
 }  // namespace
 
-int RunSheet(const CliOptions& o, const Config& config) {
+int RunSheet(const SheetArgs& o, const Config& config) {
   std::vector<cv::Mat> rows;
   for (const std::string& name : sim::BuiltinSceneNames()) {
     std::string error;

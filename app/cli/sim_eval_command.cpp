@@ -17,7 +17,7 @@
 
 namespace lintel {
 
-int RunSimEval(const CliOptions& o, const Config& config) {
+int RunSimEval(const EvalArgs& o, const Config& config) {
   std::string error;
   std::unique_ptr<SimSource> source = OpenSimSource(o.source, o.sim, &error);
   if (!source) {

@@ -18,11 +18,11 @@
 namespace lintel {
 namespace fs = std::filesystem;
 
-int RunTrain(const CliOptions& o, const Config& config) {
+int RunTrain(const TrainArgs& o, const Config& config) {
   InstallInterruptHandlers();
   std::string error;
-  const std::optional<LabelledSet> set = LoadLabelledInput(o, &error);
-  const auto chosen = set ? ChooseItems(o, *set, &error) : std::nullopt;
+  const std::optional<LabelledSet> set = LoadLabelledInput(o, o, o, &error);
+  const auto chosen = set ? ChooseItems(o, o, *set, &error) : std::nullopt;
   if (!set || !chosen) {
     std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;
@@ -30,10 +30,10 @@ int RunTrain(const CliOptions& o, const Config& config) {
   for (const std::string& p : set->problems) std::cerr << "lintel: " << p << "\n";
 
   tune::TrainOptions t;
-  t.trees = o.train_trees;
-  t.depth = o.train_depth;
-  t.seed = o.tune_seed;
-  for (const std::string& name : o.train_ignored) {
+  t.trees = o.trees;
+  t.depth = o.depth;
+  t.seed = o.seed;
+  for (const std::string& name : o.ignored) {
     // "camera": every measurement of where the door sits in the image and how bright it is,
     // which follow the camera's height, pitch and the building's light, not the door.
     if (name == "camera") {
@@ -92,7 +92,7 @@ int RunTrain(const CliOptions& o, const Config& config) {
                     {"background", samples.background},
                     {"trees", t.trees},
                     {"depth", t.depth},
-                    {"ignored", o.train_ignored},
+                    {"ignored", o.ignored},
                     {"date", date}};
   Config trained = config;
   trained.detector.score.model = std::make_shared<const DoorModel>(*model);

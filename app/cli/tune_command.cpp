@@ -18,15 +18,15 @@
 namespace lintel {
 namespace fs = std::filesystem;
 
-int RunTune(const CliOptions& o, const Config& config) {
+int RunTune(const TuneArgs& o, const Config& config) {
   InstallInterruptHandlers();
   tune::TuneOptions t;
-  t.folds = o.tune_folds;
-  t.evaluations = o.tune_budget;
-  t.seconds = o.tune_seconds;
-  t.seed = o.tune_seed;
+  t.folds = o.folds;
+  t.evaluations = o.budget;
+  t.seconds = o.seconds;
+  t.seed = o.seed;
   t.rules = {o.min_iou, o.hard_negative_iou};
-  t.keys = o.tune_keys;
+  t.keys = o.keys;
   t.tune_threshold = o.tune_threshold;
   // Keys are checked before the set is loaded: a typo should not cost the load.
   for (const std::string& k : t.keys) {
@@ -38,8 +38,8 @@ int RunTune(const CliOptions& o, const Config& config) {
     }
   }
   std::string error;
-  const std::optional<LabelledSet> all = LoadLabelledInput(o, &error);
-  const auto chosen = all ? ChooseItems(o, *all, &error) : std::nullopt;
+  const std::optional<LabelledSet> all = LoadLabelledInput(o, o, o, &error);
+  const auto chosen = all ? ChooseItems(o, o, *all, &error) : std::nullopt;
   if (!all || !chosen) {
     std::cerr << "lintel: " << error << "\n";
     return kExitCannotOpen;

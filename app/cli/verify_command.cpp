@@ -17,7 +17,7 @@
 
 namespace lintel {
 
-int RunVerify(const CliOptions& o, const Config& config) {
+int RunVerify(const VerifyArgs& o, const Config& config) {
   std::string error;
   auto source = OpenSimSource(o.source, o.sim, &error);
   if (!source) {

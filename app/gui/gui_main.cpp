@@ -20,7 +20,7 @@
 
 namespace lintel {
 
-int RunGui(int argc, char** argv, const CliOptions& o, const Config* config) {
+int RunGui(int argc, char** argv, const GuiArgs& o, const Config* config) {
   // Without a display Qt would abort with a terse message; say what to do instead.
   if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
       qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {

@@ -20,7 +20,7 @@
 
 namespace lintel {
 
-bool StartRunMode(MainWindow& window, const CliOptions& o) {
+bool StartRunMode(MainWindow& window, const GuiArgs& o) {
   RunWindow* run = window.run_window();
   if (o.window_width > 0) run->resize(o.window_width, o.window_height);
   run->show();
@@ -50,7 +50,7 @@ bool StartRunMode(MainWindow& window, const CliOptions& o) {
   return true;
 }
 
-void ShowDevicesTab(MainWindow& window, const CliOptions& o) {
+void ShowDevicesTab(MainWindow& window, const GuiArgs& o) {
   DevicesWindow* devices = window.devices_window();
   devices->ShowTab(QString::fromStdString(o.devices_tab));
   if (o.window_width > 0) devices->resize(o.window_width, o.window_height);
@@ -66,7 +66,7 @@ void ShowDevicesTab(MainWindow& window, const CliOptions& o) {
   }
 }
 
-void AttachMetricsScript(MainWindow& window, const CliOptions& o) {
+void AttachMetricsScript(MainWindow& window, const GuiArgs& o) {
   window.AttachMetrics(QString::fromStdString(o.metrics_spec), QString::fromStdString(o.labels_dir),
                        o.max_frames, o.frames_first, o.frames_last);
   MetricsPanel* panel = window.metrics_panel();
@@ -109,7 +109,7 @@ void AttachMetricsScript(MainWindow& window, const CliOptions& o) {
   }
 }
 
-void RunCalibrationDemo(MainWindow& window, const CliOptions& o) {
+void RunCalibrationDemo(MainWindow& window, const GuiArgs& o) {
   CalibrationPage* page = window.calibration_page();
   window.ApplyLayout("calibrate");  // room for the page, as View > Layout > Calibrate gives
   // With --sim-devices each sample is captured from laser pairs through the controller, one
@@ -149,7 +149,7 @@ void RunCalibrationDemo(MainWindow& window, const CliOptions& o) {
   }
 }
 
-void ScreenshotWhenPainted(MainWindow& window, const CliOptions& o) {
+void ScreenshotWhenPainted(MainWindow& window, const GuiArgs& o) {
   const QString path = QString::fromStdString(o.screenshot);
   QObject::connect(&window, &MainWindow::repainted, &window, [&window, path, f = o.start_frame] {
     if (!window.idle() || (f > 0 && window.shown()->frame != f)) return;  // the frame asked for

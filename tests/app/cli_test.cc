@@ -10,24 +10,40 @@
 namespace lintel {
 namespace {
 
-std::optional<CliOptions> Parse(std::vector<std::string> args, std::string* error) {
+// A parse against the program's table of commands (the bench's run is not called here).
+struct Parsed {
+  CommandTable table;
+  ParsedCli cli;
+  template <typename Args>
+  const Args& As() const {
+    return dynamic_cast<const CommandOf<Args>&>(*cli.command).args();
+  }
+  std::string Name() const { return cli.command->Name(); }
+};
+
+std::optional<Parsed> Parse(std::vector<std::string> args, std::string* error) {
   args.insert(args.begin(), "lintel");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  return ParseCli(int(argv.size()), argv.data(), error);
+  Parsed p;
+  p.table = MakeCommands([](const GuiArgs&, const Config&) { return 0; });
+  auto cli = ParseCli(int(argv.size()), argv.data(), p.table, error);
+  if (!cli) return std::nullopt;
+  p.cli = *cli;
+  return p;
 }
 
 TEST(Cli, APlainFileIsTheBenchsSource) {
   std::string error;
   auto o = Parse({"walk.mp4", "--frame", "12"}, &error);
   ASSERT_TRUE(o) << error;
-  EXPECT_EQ(o->source, "walk.mp4");
-  EXPECT_TRUE(o->source_given);
-  EXPECT_FALSE(o->no_gui);
+  EXPECT_EQ(o->cli.global.source, "walk.mp4");
+  EXPECT_TRUE(o->cli.global.source_given);
+  EXPECT_FALSE(o->cli.global.no_gui);
   o = Parse({"--label-mode", "sim:glossy_corridor"}, &error);
   ASSERT_TRUE(o) << error;
-  EXPECT_EQ(o->source, "sim:glossy_corridor");
-  EXPECT_TRUE(o->label_mode);
+  EXPECT_EQ(o->cli.global.source, "sim:glossy_corridor");
+  EXPECT_TRUE(o->As<GuiArgs>().label_mode);
 }
 
 TEST(Cli, HeadlessAndASecondSourceStillRefuseAStrayArgument) {
@@ -50,12 +66,12 @@ TEST(Cli, CalibrateCaptureNeedsItsDistanceAndFileAndRefusesBadNumbers) {
                   "--pairs", "3", "--columns", "200-420"},
                  &error);
   ASSERT_TRUE(o) << error;
-  EXPECT_TRUE(o->capture);
-  EXPECT_DOUBLE_EQ(o->distance_m, 1.2);
-  EXPECT_EQ(o->append_file, "s.json");
-  EXPECT_EQ(o->capture_pairs, 3);
-  EXPECT_EQ(o->columns_first, 200);
-  EXPECT_EQ(o->columns_last, 420);
+  EXPECT_TRUE(o->As<CalibrateArgs>().capture);
+  EXPECT_DOUBLE_EQ(o->As<CalibrateArgs>().distance_m, 1.2);
+  EXPECT_EQ(o->As<CalibrateArgs>().append_file, "s.json");
+  EXPECT_EQ(o->As<CalibrateArgs>().capture_pairs, 3);
+  EXPECT_EQ(o->As<CalibrateArgs>().columns_first, 200);
+  EXPECT_EQ(o->As<CalibrateArgs>().columns_last, 420);
   EXPECT_FALSE(Parse({"--no-gui", "calibrate", "--capture", "--append", "s.json"}, &error));
   EXPECT_NE(error.find("--distance M"), std::string::npos) << error;
   EXPECT_FALSE(Parse(
@@ -69,8 +85,8 @@ TEST(Cli, CalibrateCaptureNeedsItsDistanceAndFileAndRefusesBadNumbers) {
   EXPECT_FALSE(Parse({"--layout", "sideways"}, &error));
   o = Parse({"--geometry", "1024x700", "--layout", "metrics"}, &error);
   ASSERT_TRUE(o) << error;
-  EXPECT_EQ(o->window_width, 1024);
-  EXPECT_EQ(o->layout, "metrics");
+  EXPECT_EQ(o->As<GuiArgs>().window_width, 1024);
+  EXPECT_EQ(o->As<GuiArgs>().layout, "metrics");
 }
 
 }  // namespace
@@ -96,15 +112,15 @@ TEST(Cli, AnOptionOfAnotherCommandIsRefusedAndItsOwnerNamed) {
       Parse({"--no-gui", "--config", "c.json", "tune", "--budget", "5", "--source", "sim:corridor"},
             &error);
   ASSERT_TRUE(o) << error;
-  EXPECT_EQ(o->command, "tune");
-  EXPECT_EQ(o->tune_budget, 5);
-  EXPECT_EQ(o->config_file, "c.json");
-  EXPECT_EQ(o->source, "sim:corridor");
+  EXPECT_EQ(o->Name(), "tune");
+  EXPECT_EQ(o->As<TuneArgs>().budget, 5);
+  EXPECT_EQ(o->cli.global.config_file, "c.json");
+  EXPECT_EQ(o->cli.global.source, "sim:corridor");
   // A value that is also a command word is a value.
   o = Parse({"--layout", "run", "sim:corridor"}, &error);
   ASSERT_TRUE(o) << error;
-  EXPECT_EQ(o->layout, "run");
-  EXPECT_FALSE(o->no_gui);
+  EXPECT_EQ(o->As<GuiArgs>().layout, "run");
+  EXPECT_FALSE(o->cli.global.no_gui);
 }
 
 // Every number is read one way: whole, finite, in range, with the unit in the message.
@@ -133,14 +149,14 @@ TEST(Cli, HelpIsGeneratedPerCommand) {
   std::string error;
   auto o = Parse({"--no-gui", "eval", "--help"}, &error);
   ASSERT_TRUE(o) << error;
-  EXPECT_TRUE(o->help);
-  EXPECT_NE(o->help_text.find("--labels"), std::string::npos) << o->help_text;
-  EXPECT_EQ(o->help_text.find("--budget"), std::string::npos) << o->help_text;
+  EXPECT_TRUE(o->cli.global.help);
+  EXPECT_NE(o->cli.help_text.find("--labels"), std::string::npos) << o->cli.help_text;
+  EXPECT_EQ(o->cli.help_text.find("--budget"), std::string::npos) << o->cli.help_text;
   o = Parse({"--help"}, &error);
   ASSERT_TRUE(o) << error;
   for (const char* word :
        {"loop", "eval", "tune", "calibrate", "--no-gui", "--config", "--verbose", "70"})
-    EXPECT_NE(o->help_text.find(word), std::string::npos) << word;
+    EXPECT_NE(o->cli.help_text.find(word), std::string::npos) << word;
 }
 
 }  // namespace
