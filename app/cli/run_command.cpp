@@ -31,6 +31,60 @@ std::unique_ptr<FrameSource> OpenSourceSaying(const std::string& spec, SourceOpt
   return source;
 }
 
+namespace {
+
+// A sim: frame scored against the world's truth: the tally and the line's "eval"; returns the
+// frame's readable line.
+std::string ScoreAgainstTruth(const SimSource& sim, const FrameResult& result,
+                              const CameraFrame& camera, const SimScoreRules& rules,
+                              SimEvalSummary* summary, nlohmann::json* line) {
+  const auto boxes = DoorBoxesInSource(result, {camera.to_source_x, camera.to_source_y});
+  const SimFrameScore score = ScoreSimFrame(boxes, sim.LastTruth(), rules);
+  summary->Add(score, sim.LastTruth());
+  (*line)["eval"] = {{"doors", score.required},
+                     {"true_positives", score.true_positives},
+                     {"false_positives", score.false_positives},
+                     {"trap_hits", score.trap_hits}};
+  return SimFrameLine(sim.LastTruth(), score, boxes);
+}
+
+// The thesis's composite of frame `index` into `dir`; false (said) when it cannot be written.
+bool SaveComposite(const std::string& dir, int index, const cv::Mat& image,
+                   const FrameResult& result) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "frame_%06d.png", index);
+  const std::string path = (std::filesystem::path(dir) / name).string();
+  bool saved = false;
+  try {
+    saved = cv::imwrite(path, DrawComposite(image, result));
+  } catch (const cv::Exception&) {
+  }
+  if (!saved) std::cerr << "\nlintel: " << path << ": cannot write composite\n";
+  return saved;
+}
+
+// Only a finished run replaces the old files; a failed write or a signal leaves them as they
+// were, with this run's lines in .partial. False (said) when a commit failed.
+bool CommitOrAbandon(std::initializer_list<OutputFile*> files, bool interrupted) {
+  bool written = true;
+  for (OutputFile* f : files) {
+    if (!f->is_open()) continue;
+    std::string error;
+    if (interrupted) {  // a signal, or the reader of standard output went away (SIGPIPE)
+      const std::string kept = f->Abandon();
+      if (kept != "standard output" && kept != f->path())
+        std::cerr << "lintel: interrupted: " << f->path()
+                  << " left as it was; this run's lines are in " << kept << "\n";
+    } else if (!f->Commit(&error)) {
+      std::cerr << "lintel: " << error << "\n";
+      written = false;
+    }
+  }
+  return written;
+}
+
+}  // namespace
+
 int RunDetect(const RunArgs& o, const Config& config) {
   std::string error;
   std::unique_ptr<FrameSource> source = OpenSourceSaying(o.source, o.sim, config);
@@ -88,56 +142,23 @@ int RunDetect(const RunArgs& o, const Config& config) {
     nlohmann::json line = FrameResultJson(result, source->Description(), read.index, read.name,
                                           {camera.to_source_x, camera.to_source_y});
     if (sim) {
-      const auto boxes = DoorBoxesInSource(result, {camera.to_source_x, camera.to_source_y});
-      const SimFrameScore score = ScoreSimFrame(boxes, sim->LastTruth(), rules);
-      summary.Add(score, sim->LastTruth());
-      line["eval"] = {{"doors", score.required},
-                      {"true_positives", score.true_positives},
-                      {"false_positives", score.false_positives},
-                      {"trap_hits", score.trap_hits}};
-      if (!o.quiet)
-        std::fprintf(report, "%s\n", SimFrameLine(sim->LastTruth(), score, boxes).c_str());
+      const std::string said = ScoreAgainstTruth(*sim, result, camera, rules, &summary, &line);
+      if (!o.quiet) std::fprintf(report, "%s\n", said.c_str());
       if (truth_file.is_open())
         truth_file.Write(JsonText(sim::TruthToJson(sim->LastTruth())) + "\n");
     }
     out.Write(JsonText(line) + "\n");
     out.Flush();  // line by line: a follower (or a kill) sees every finished frame
-    if (o.save_every > 0 && read.index % o.save_every == 0) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "frame_%06d.png", read.index);
-      const std::string path = (std::filesystem::path(o.save_dir) / name).string();
-      bool saved = false;
-      try {
-        saved = cv::imwrite(path, DrawComposite(camera.image, result));
-      } catch (const cv::Exception&) {
-      }
-      if (!saved) {
-        std::cerr << "\nlintel: " << path << ": cannot write composite\n";
-        ++unsaved;
-      }
-    }
+    if (o.save_every > 0 && read.index % o.save_every == 0 &&
+        !SaveComposite(o.save_dir, read.index, camera.image, result))
+      ++unsaved;
     ++frames;
     progress.Update(frames);
   }
   progress.Finish(frames);
   if (sim && !o.quiet) PrintSimSummary(report, source->Description(), summary, rules);
-  // Only a finished run replaces the old files; a failed write or a signal leaves them as
-  // they were, with this run's lines in .partial.
   const bool interrupted = InterruptRequested();
-  bool written = true;
-  for (OutputFile* f : {&out, &truth_file}) {
-    if (!f->is_open()) continue;
-    if (interrupted) {  // a signal, or the reader of standard output went away (SIGPIPE)
-      const std::string kept = f->Abandon();
-      if (kept != "standard output" && kept != f->path())
-        std::cerr << "lintel: interrupted: " << f->path()
-                  << " left as it was; this run's lines are in " << kept << "\n";
-    } else if (!f->Commit(&error)) {
-      std::cerr << "lintel: " << error << "\n";
-      written = false;
-    }
-  }
-  if (!written) return kExitCannotOpen;
+  if (!CommitOrAbandon({&out, &truth_file}, interrupted)) return kExitCannotOpen;
   if (!o.quiet) {
     std::cerr << "lintel: " << frames << " frames from " << source->Description();
     if (errors) std::cerr << ", " << errors << " unreadable";

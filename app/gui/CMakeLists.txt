@@ -4,7 +4,7 @@ lintel_add_library(lintel_gui
           devices_window.cpp export_dialog.cpp glove_editor.cpp gui_main.cpp gui_scripts.cpp
           label_mode.cpp
           main_window.cpp main_window_layout.cpp main_window_menus.cpp main_window_presets.cpp
-          main_window_rig.cpp main_window_transport.cpp metrics_engine.cpp
+          main_window_rig.cpp main_window_transport.cpp frame_requests.cpp metrics_engine.cpp
           metrics_panel.cpp packet_console.cpp panes.cpp pipeline_worker.cpp port_picker.cpp
           rig_pairs.cpp run_window.cpp screen_fit.cpp speech_panel.cpp stop_banner.cpp tune_dialog.cpp
   PUBLIC_DEPS lintel_cli lintel_devices_qt lintel_widgets lintel_resources lintel_calibration Qt6::Widgets

@@ -20,11 +20,12 @@ namespace lintel {
 
 void MainWindow::AddBookmark(const QString& note, BookmarkKind kind) {
   Bookmark b;
-  b.frame = frame_;
+  b.frame = transport_.frame;
   b.note = note.toStdString();
   b.kind = kind;
-  if (shown_ && shown_->frame == frame_ && shown_->read.status == FrameRead::Status::kFrame)
-    b.detections = DoorBoxesInSource(shown_->result, {});
+  if (requests_.shown() && requests_.shown()->frame == transport_.frame &&
+      requests_.shown()->read.status == FrameRead::Status::kFrame)
+    b.detections = DoorBoxesInSource(requests_.shown()->result, {});
   bookmarks_.push_back(b);
   bookmark_list_->addItem(QString("frame %1  %2  (%3, %4 detections)")
                               .arg(b.frame)
@@ -34,13 +35,14 @@ void MainWindow::AddBookmark(const QString& note, BookmarkKind kind) {
 }
 
 bool MainWindow::ExportBookmarks(const QString& path, QString* error) {
-  if (source_.isEmpty()) {
+  if (opened_.source.isEmpty()) {
     *error = "No source is open, so the bookmarks have no frames to refer to";
     return false;
   }
   BookmarkFile f;
-  f.source =
-      (source_.startsWith("sim:") ? source_ : QFileInfo(source_).absoluteFilePath()).toStdString();
+  f.source = (opened_.source.startsWith("sim:") ? opened_.source
+                                                : QFileInfo(opened_.source).absoluteFilePath())
+                 .toStdString();
   f.frame_fit = options_.frame_fit;
   f.sim = options_.sim;
   f.sim.sim_link.clear();
@@ -54,7 +56,7 @@ bool MainWindow::ExportBookmarks(const QString& path, QString* error) {
 }
 
 bool MainWindow::SaveSnapshot(const QString& png_path, QString* error) {
-  if (!shown_ || shown_->read.status != FrameRead::Status::kFrame) {
+  if (!requests_.shown() || requests_.shown()->read.status != FrameRead::Status::kFrame) {
     *error = "Nothing to snapshot: no frame is shown";
     return false;
   }
@@ -79,12 +81,13 @@ bool MainWindow::SaveSnapshot(const QString& png_path, QString* error) {
       {"program", "lintel"},
       {"version", LINTEL_VERSION},
       {"time", QDateTime::currentDateTime().toString(Qt::ISODate).toStdString()},
-      {"source", source_.toStdString()},
-      {"frame", shown_->frame},
+      {"source", opened_.source.toStdString()},
+      {"frame", requests_.shown()->frame},
       {"frame_fit", ToString(options_.frame_fit)},
       {"panes", {"Original", "Edges", "Lines", "Doors"}},
-      {"config", nlohmann::json::parse(ConfigToJson(config_))},
-      {"result", FrameResultJson(shown_->result, source_.toStdString(), shown_->frame, "", {})}};
+      {"config", nlohmann::json::parse(ConfigToJson(doc_.config))},
+      {"result", FrameResultJson(requests_.shown()->result, opened_.source.toStdString(),
+                                 requests_.shown()->frame, "", {})}};
   std::string e;
   const QString json_path =
       QFileInfo(png_path).path() + "/" + QFileInfo(png_path).completeBaseName() + ".json";

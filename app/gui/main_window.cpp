@@ -112,20 +112,10 @@ void ApplyTheme(const QString& theme) {
   QApplication::setPalette(DarkPalette());
 }
 
-namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
 MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
   InitResources();  // the icons, also for windows made without RunGui (the QtTests)
-  config_.detector = MakePreset(Preset::kDefault);
+  doc_.config.detector = MakePreset(Preset::kDefault);
   setAcceptDrops(true);
   FitToScreen(this, {1400, 900});
   BuildPanes();
@@ -221,31 +211,31 @@ void MainWindow::BuildDocks() {
   params->setWidget(panel_);
   addDockWidget(Qt::RightDockWidgetArea, params);
   connect(panel_, &ParamPanel::liveChange, this, [this](const QString& key, double v) {
-    if (!dragging_) {  // a drag starts: its metrics are measured against the values before it
-      dragging_ = true;
-      metrics_->SetBaseline(config_.detector);
+    if (!edit_.dragging) {  // a drag starts: its metrics are measured against the values before it
+      edit_.dragging = true;
+      metrics_->SetBaseline(doc_.config.detector);
     }
-    DetectorParams p = config_.detector;
+    DetectorParams p = doc_.config.detector;
     FindParam(key.toStdString())->set(p, v);
-    config_.detector = p;
+    doc_.config.detector = p;
     Request();
   });
   connect(panel_, &ParamPanel::committed, this, [this](const QString& key, double old, double now) {
-    if (!dragging_) {  // a typed value: no live changes came first
-      DetectorParams before = config_.detector;
+    if (!edit_.dragging) {  // a typed value: no live changes came first
+      DetectorParams before = doc_.config.detector;
       FindParam(key.toStdString())->set(before, old);
       metrics_->SetBaseline(before);
     }
-    dragging_ = false;
+    edit_.dragging = false;
     undo_.push(new ParamCommand(key, old, now, [this](const QString& k, double v) {
-      DetectorParams p = config_.detector;
+      DetectorParams p = doc_.config.detector;
       FindParam(k.toStdString())->set(p, v);
       ApplyParams(p);
     }));
   });
   connect(panel_, &ParamPanel::resetAllRequested, this, [this] {
     undo_.push(new ParamsCommand<DetectorParams>(
-        "reset all", config_.detector, MakePreset(Preset::kDefault),
+        "reset all", doc_.config.detector, MakePreset(Preset::kDefault),
         [this](const DetectorParams& p) { ApplyParams(p); }));
   });
   connect(panel_, &ParamPanel::presetRequested, this, &MainWindow::LoadPreset);
@@ -260,7 +250,7 @@ void MainWindow::BuildDocks() {
     }
     QDir().mkpath(PresetDir());
     std::string error;
-    if (!SaveConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_, &error)) {
+    if (!SaveConfigFile((PresetDir() + "/" + name + ".json").toStdString(), doc_.config, &error)) {
       ShowError(QString::fromStdString(error));
       return;
     }
@@ -274,10 +264,10 @@ void MainWindow::BuildDocks() {
   metrics_dock->setWidget(Scrolled(metrics_));
   addDockWidget(Qt::RightDockWidgetArea, metrics_dock);
   connect(metrics_, &MetricsPanel::jumpTo, this, [this](const QString& spec, int index) {
-    if (spec == source_) {
+    if (spec == opened_.source) {
       GoToFrame(index);
     } else {
-      restore_frame_ = index;
+      transport_.restore_frame = index;
       OpenSource(spec);
     }
   });
@@ -285,7 +275,7 @@ void MainWindow::BuildDocks() {
   connect(metrics_, &MetricsPanel::baselineRequested, this, [this](const QString& name) {
     if (name.isEmpty()) {
       metrics_->Unpin();
-      metrics_->SetBaseline(config_.detector);
+      metrics_->SetBaseline(doc_.config.detector);
       return;
     }
     if (auto p = PresetParams(name)) metrics_->PinBaseline(*p, name);
@@ -301,10 +291,10 @@ void MainWindow::BuildDocks() {
     AttachMetrics(dir, labels);
   });
   connect(metrics_, &MetricsPanel::attachVideoRequested, this, [this] {
-    const QString labels =
-        QFileDialog::getOpenFileName(this, "Video labels for " + source_, QFileInfo(source_).path(),
-                                     "Video labels (*.jsonl);;All files (*)");
-    if (!labels.isEmpty()) AttachMetrics(source_, labels);
+    const QString labels = QFileDialog::getOpenFileName(this, "Video labels for " + opened_.source,
+                                                        QFileInfo(opened_.source).path(),
+                                                        "Video labels (*.jsonl);;All files (*)");
+    if (!labels.isEmpty()) AttachMetrics(opened_.source, labels);
   });
   connect(metrics_, &MetricsPanel::attachSimRequested, this, [this] {
     QStringList names;
@@ -346,11 +336,11 @@ void MainWindow::BuildDocks() {
           [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   connect(label_mode_, &LabelMode::saved, this, [this](const QString& path) {
     // The metrics follow the labels at once: the set is re-read from what was just saved.
-    AttachMetrics(source_, path);
+    AttachMetrics(opened_.source, path);
     statusBar()->showMessage("Labels saved to " + path + "; the metrics panel scores them", 8000);
   });
   connect(label_mode_, &LabelMode::opened, this, [this](const QString& path) {
-    AttachMetrics(source_, path);
+    AttachMetrics(opened_.source, path);
     statusBar()->showMessage("Labels opened from " + path + "; the metrics panel scores them",
                              8000);
   });
@@ -366,8 +356,8 @@ void MainWindow::BuildDocks() {
   params->raise();
   connect(calibration_page_, &CalibrationPage::saveRequested, this,
           [this](const LaserCalibration& c) {
-            config_.calibration = c;
-            config_dirty_ = true;
+            doc_.config.calibration = c;
+            doc_.dirty = true;
             UpdateTitle();
             statusBar()->showMessage(
                 "Calibration saved into the config (File > Save config writes it to disk)", 8000);
@@ -444,9 +434,9 @@ void MainWindow::BuildDocks() {
 void MainWindow::OpenSource(const QString& spec) {
   SetPlaying(false);
   if (laser_pairs()) SetLaserPairs(false);
-  last_pair_.reset();
-  camera_released_ = false;
-  pending_source_ = spec;
+  rig_.last_pair.reset();
+  rig_.camera_released = false;
+  opened_.pending = spec;
   statusBar()->showMessage("Opening " + spec + "...");
   worker_->Open(spec.toStdString(), options_.sim);
 }
@@ -463,18 +453,19 @@ void MainWindow::OnOpened(const OpenResult& r) {
     Request();  // the worker kept the previous source; show its frame again
     return;
   }
-  if (spec != source_) {
-    frame_ = std::exchange(restore_frame_, 0);  // the saved frame, once
+  if (spec != opened_.source) {
+    transport_.frame = std::exchange(transport_.restore_frame, 0);  // the saved frame, once
     label_mode_->SetSource(spec, QFileInfo(spec).isDir(),
-                           video_labels_.first == spec ? video_labels_.second : "");
+                           opened_.video_labels.first == spec ? opened_.video_labels.second : "");
     label_undo_.clear();
   }
-  source_ = spec;
+  opened_.source = spec;
   ShowRangeForSource(spec);
-  frame_count_ = r.frame_count;
-  fps_ = 15;
+  transport_.frame_count = r.frame_count;
+  transport_.fps = 15;
   if (spec.startsWith("sim:")) {
-    if (auto scene = sim::ResolveScene(spec.mid(4).toStdString()).scene) fps_ = scene->camera.fps;
+    if (auto scene = sim::ResolveScene(spec.mid(4).toStdString()).scene)
+      transport_.fps = scene->camera.fps;
   }
   ClearError();
   RememberRecent(spec);
@@ -486,51 +477,49 @@ void MainWindow::OnOpened(const OpenResult& r) {
 }
 
 void MainWindow::GoToFrame(int frame) {
-  if (frame_count_ > 0) frame = std::clamp(frame, 0, frame_count_ - 1);
+  if (transport_.frame_count > 0) frame = std::clamp(frame, 0, transport_.frame_count - 1);
   frame = std::max(0, frame);
-  if (last_pair_ && !laser_pairs()) last_pair_.reset();  // a step leaves the held pair
-  if (frame == frame_ && shown_ && shown_->frame == frame && shown_->pair_serial == 0) return;
-  frame_ = frame;
+  if (rig_.last_pair && !laser_pairs()) rig_.last_pair.reset();  // a step leaves the held pair
+  if (frame == transport_.frame && requests_.shown() && requests_.shown()->frame == frame &&
+      requests_.shown()->pair_serial == 0)
+    return;
+  transport_.frame = frame;
   UpdateTransport();
   Request();
 }
 
 void MainWindow::Request() {
   // The metrics panel recomputes only when a parameter changed, not on a frame step.
-  const std::vector<double> values = ParamValues(config_.detector);
-  if (values != metrics_params_) {
-    metrics_params_ = values;
-    metrics_->SetParams(config_.detector);
+  const std::vector<double> values = ParamValues(doc_.config.detector);
+  if (values != edit_.metrics_params) {
+    edit_.metrics_params = values;
+    metrics_->SetParams(doc_.config.detector);
   }
-  if (source_.isEmpty()) return;
+  if (opened_.source.isEmpty()) return;
   WorkRequest r;
-  r.serial = next_serial_++;
-  r.frame = frame_;
-  r.params = config_.detector;
+  r.serial = requests_.Issue();
+  r.frame = transport_.frame;
+  r.params = doc_.config.detector;
   r.fit = options_.frame_fit;
-  if (use_laser_->isChecked() && source_.startsWith("sim:"))
-    r.laser = config_.calibration ? config_.calibration->model : SimTrueModel();
-  if (last_pair_) {  // the rig's laser pair: analysed with the config's calibration
-    r.pair = last_pair_;
-    r.laser = config_.calibration ? config_.calibration->model : SimTrueModel();
+  if (use_laser_->isChecked() && opened_.source.startsWith("sim:"))
+    r.laser = doc_.config.calibration ? doc_.config.calibration->model : SimTrueModel();
+  if (rig_.last_pair) {  // the rig's laser pair: analysed with the config's calibration
+    r.pair = rig_.last_pair;
+    r.laser = doc_.config.calibration ? doc_.config.calibration->model : SimTrueModel();
   }
   r.requested = std::chrono::steady_clock::now();
-  requested_serial_ = r.serial;
-  requested_at_ = r.requested;
   worker_->Submit(r);
 }
 
-bool MainWindow::idle() const {
-  return !worker_->busy() && shown_ && shown_->serial == requested_serial_;
-}
+bool MainWindow::idle() const { return !worker_->busy() && requests_.Settled(); }
 
 void MainWindow::OnResult(std::shared_ptr<WorkResult> r) {
-  if (r->serial < (shown_ ? shown_->serial : 0)) return;  // an older answer overtaken
+  if (requests_.Overtaken(*r)) return;  // an older answer overtaken
   if (r->read.status != FrameRead::Status::kFrame) {
     if (r->read.status == FrameRead::Status::kEnd && r->frame_count >= 0) {
-      frame_count_ = r->frame_count;  // the video was shorter than its header said
-      if (frame_ >= frame_count_) {
-        frame_ = std::max(0, frame_count_ - 1);
+      transport_.frame_count = r->frame_count;  // the video was shorter than its header said
+      if (transport_.frame >= transport_.frame_count) {
+        transport_.frame = std::max(0, transport_.frame_count - 1);
         UpdateTransport();
         Request();
         return;
@@ -541,23 +530,17 @@ void MainWindow::OnResult(std::shared_ptr<WorkResult> r) {
             .arg(r->frame)
             .arg(r->read.error.empty() ? "no such frame" : QString::fromStdString(r->read.error)));
     SetPlaying(false);
-    shown_ = r;
+    requests_.Shown(r, std::chrono::steady_clock::now(), /*counted=*/false);
     emit resultShown(r->serial);
     return;
   }
-  if (frame_count_ != r->frame_count && r->frame_count >= 0) {
-    frame_count_ = r->frame_count;
+  if (transport_.frame_count != r->frame_count && r->frame_count >= 0) {
+    transport_.frame_count = r->frame_count;
     UpdateTransport();
   }
-  const auto now = std::chrono::steady_clock::now();
-  if (last_shown_ != SteadyTime{}) {
-    intervals_.push_back(Ms(last_shown_, now));
-    if (intervals_.size() > 30) intervals_.erase(intervals_.begin());
-  }
-  last_shown_ = now;
-  shown_ = r;
-  if (QString::fromStdString(r->read.name) != shown_name_) {
-    shown_name_ = QString::fromStdString(r->read.name);
+  requests_.Shown(r, std::chrono::steady_clock::now());
+  if (QString::fromStdString(r->read.name) != opened_.shown_name) {
+    opened_.shown_name = QString::fromStdString(r->read.name);
     UpdateTitle();
   }
   if (!banner_->isHidden() && banner_->text().startsWith("Frame ")) ClearError();
@@ -572,16 +555,14 @@ void MainWindow::OnResult(std::shared_ptr<WorkResult> r) {
 }
 
 void MainWindow::OnPainted(quint64 serial) {
-  if (!shown_ || serial != shown_->serial || reported_serial_ == serial) return;
+  if (!requests_.shown() || serial != requests_.shown()->serial) return;
   for (ImageView* p : panes_)
     if (p->paint_serial() != serial) return;
   // Every pane shows this result: the latency from the request to here is what a user sees.
-  reported_serial_ = serial;
-  last_latency_ms_ = Ms(shown_->requested, std::chrono::steady_clock::now());
-  latencies_.push_back(last_latency_ms_);
-  if (latencies_.size() > 50) latencies_.erase(latencies_.begin());
+  const auto latency = requests_.Painted(serial, std::chrono::steady_clock::now());
+  if (!latency) return;
   ScheduleTiming();
-  emit repainted(serial, last_latency_ms_);
+  emit repainted(serial, *latency);
 }
 
 void MainWindow::ScheduleTiming() {
@@ -595,21 +576,21 @@ void MainWindow::ScheduleTiming() {
     timing_timer_->setInterval(200);
     connect(timing_timer_, &QTimer::timeout, this, [this] {
       UpdateTiming();
-      timing_shown_.start();
+      requests_.table_changed().start();
     });
   }
   if (timing_timer_->isActive()) return;
-  if (!timing_shown_.isValid() || timing_shown_.elapsed() >= 200) {
+  if (!requests_.table_changed().isValid() || requests_.table_changed().elapsed() >= 200) {
     UpdateTiming();
-    timing_shown_.start();
+    requests_.table_changed().start();
   } else {
     timing_timer_->start();
   }
 }
 
 void MainWindow::UpdateTiming() {
-  if (!shown_) return;
-  const auto& t = shown_->result.timings;
+  if (!requests_.shown()) return;
+  const auto& t = requests_.shown()->result.timings;
   timing_->setRowCount(int(t.size()) + 4);
   int row = 0;
   // Items are kept and their text changed: new items each time re-measure the name column.
@@ -629,13 +610,13 @@ void MainWindow::UpdateTiming() {
     ++row;
   };
   for (const StageTime& s : t) put(QString::fromStdString(s.stage), s.ms);
-  put("pipeline total", shown_->result.total_ms);
-  put("request to result", Ms(shown_->requested, shown_->done));
-  put("slider to repaint (median)", Median(latencies_));
-  const double interval = Median(intervals_);
+  put("pipeline total", requests_.shown()->result.total_ms);
+  put("request to result", Ms(requests_.shown()->requested, requests_.shown()->done));
+  put("slider to repaint (median)", requests_.MedianLatencyMs());
+  const double interval = requests_.MedianIntervalMs();
   put("frames per second", interval > 0 ? 1000.0 / interval : 0, 1);
   // Paused, the rate of the last playback would count down as nothing new arrives: say so.
-  if (!playing_) timing_->item(row - 1, 1)->setText("paused");
+  if (!transport_.playing) timing_->item(row - 1, 1)->setText("paused");
   if (names_changed) timing_->resizeColumnToContents(0);
 }
 
@@ -643,8 +624,9 @@ void MainWindow::UpdateTiming() {
 
 void MainWindow::ApplyParams(const DetectorParams& params) {
   // An undo, redo, preset or reset is one step: the metrics compare with the state before it.
-  if (ParamValues(params) != ParamValues(config_.detector)) metrics_->SetBaseline(config_.detector);
-  config_.detector = params;
+  if (ParamValues(params) != ParamValues(doc_.config.detector))
+    metrics_->SetBaseline(doc_.config.detector);
+  doc_.config.detector = params;
   panel_->SetParams(params);
   if (devices_window_) devices_window_->speech_panel()->SetParams(params.notify);
   if (run_window_) run_window_->SetNotify(params.notify);
@@ -654,13 +636,13 @@ void MainWindow::ApplyParams(const DetectorParams& params) {
 void MainWindow::SetParam(const QString& key, double value) {
   const ParamSpec* spec = FindParam(key.toStdString());
   if (!spec) return;
-  const double old = spec->get(config_.detector);
+  const double old = spec->get(doc_.config.detector);
   if (old == value) return;
-  DetectorParams p = config_.detector;
+  DetectorParams p = doc_.config.detector;
   spec->set(p, value);
   ApplyParams(p);
   undo_.push(new ParamCommand(key, old, value, [this](const QString& k, double v) {
-    DetectorParams q = config_.detector;
+    DetectorParams q = doc_.config.detector;
     FindParam(k.toStdString())->set(q, v);
     ApplyParams(q);
   }));
@@ -677,13 +659,13 @@ bool MainWindow::LoadConfig(const QString& path, QString* error) {
     return false;
   }
   undo_.push(new ParamsCommand<DetectorParams>(
-      "open " + QFileInfo(path).fileName(), config_.detector, load.config->detector,
+      "open " + QFileInfo(path).fileName(), doc_.config.detector, load.config->detector,
       [this](const DetectorParams& p) { ApplyParams(p); }));
-  if (load.config->calibration) config_.calibration = load.config->calibration;
-  config_.devices = load.config->devices;
-  config_.glove_patterns = load.config->glove_patterns;
-  devices_window_->SetConfig(config_, true);
-  config_path_ = path;
+  if (load.config->calibration) doc_.config.calibration = load.config->calibration;
+  doc_.config.devices = load.config->devices;
+  doc_.config.glove_patterns = load.config->glove_patterns;
+  devices_window_->SetConfig(doc_.config, true);
+  doc_.path = path;
   undo_.setClean();
   UpdateTitle();
   return true;
@@ -691,13 +673,13 @@ bool MainWindow::LoadConfig(const QString& path, QString* error) {
 
 bool MainWindow::SaveConfig(const QString& path, QString* error) {
   std::string e;
-  if (!SaveConfigFile(path.toStdString(), config_, &e)) {
+  if (!SaveConfigFile(path.toStdString(), doc_.config, &e)) {
     *error = QString::fromStdString(e);
     return false;
   }
-  config_path_ = path;
+  doc_.path = path;
   undo_.setClean();
-  config_dirty_ = false;
+  doc_.dirty = false;
   UpdateTitle();
   statusBar()->showMessage("Saved " + path, 4000);
   return true;
@@ -713,9 +695,10 @@ bool MainWindow::ExportForHeadless(const QString& config_path, QString* command,
       options_.binary.isEmpty() ? QCoreApplication::applicationFilePath() : options_.binary;
   QString c =
       quote(binary) + " --no-gui --config " + quote(QFileInfo(config_path).absoluteFilePath());
-  if (!source_.isEmpty()) {
-    const QString src =
-        source_.startsWith("sim:") ? source_ : QFileInfo(source_).absoluteFilePath();
+  if (!opened_.source.isEmpty()) {
+    const QString src = opened_.source.startsWith("sim:")
+                            ? opened_.source
+                            : QFileInfo(opened_.source).absoluteFilePath();
     c += " --source " + quote(src);
   }
   c += QString(" --frame-fit ") + ToString(options_.frame_fit);
@@ -727,25 +710,25 @@ bool MainWindow::ExportForHeadless(const QString& config_path, QString* command,
 }
 
 void MainWindow::UpdateTitle() {
-  const QString name =
-      config_path_.isEmpty() ? "untitled config" : QFileInfo(config_path_).fileName();
-  setWindowModified(!undo_.isClean() || config_dirty_);
+  const QString name = doc_.path.isEmpty() ? "untitled config" : QFileInfo(doc_.path).fileName();
+  setWindowModified(!undo_.isClean() || doc_.dirty);
   // A folder's current image by name, so a missed door in the metrics list can be found again.
-  const QString shown = source_.isEmpty()       ? "no source"
-                        : shown_name_.isEmpty() ? source_
-                                                : source_ + " : " + shown_name_;
+  const QString shown = opened_.source.isEmpty() ? "no source"
+                        : opened_.shown_name.isEmpty()
+                            ? opened_.source
+                            : opened_.source + " : " + opened_.shown_name;
   setWindowTitle(QString("%1[*] - %2 - lintel").arg(name, shown));
 }
 
 bool MainWindow::MaybeSave() {
-  if (undo_.isClean() && !config_dirty_) return true;
+  if (undo_.isClean() && !doc_.dirty) return true;
   const auto answer =
       QMessageBox::question(this, "Unsaved parameters",
                             "The parameters have changed since the config was saved. Save them?",
                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Discard) return true;
-  QString path = config_path_;
+  QString path = doc_.path;
   if (path.isEmpty())
     path = QFileDialog::getSaveFileName(this, "Save config", "lintel.json", "Config (*.json)");
   if (path.isEmpty()) return false;
@@ -758,22 +741,22 @@ bool MainWindow::MaybeSave() {
 }
 
 bool MainWindow::StartRecording(const QString& path, QString* error) {
-  if (recorder_) {
-    *error = "Already recording to " + record_path_;
+  if (recording_.writer) {
+    *error = "Already recording to " + recording_.path;
     return false;
   }
   std::string why;
-  recorder_ = loop::RecordingWriter::Open(path.toStdString(), &why);
-  if (!recorder_) {
+  recording_.writer = loop::RecordingWriter::Open(path.toStdString(), &why);
+  if (!recording_.writer) {
     *error = "Cannot record to " + path + ": " + QString::fromStdString(why);
     record_button_->setChecked(false);
     return false;
   }
-  recorder_->Header(
-      {ConfigToJson(config_), devices_window_->hub()->now_s(), source_.toStdString()});
-  record_path_ = path;
-  recorded_frames_ = 0;
-  last_recorded_frame_ = -1;
+  recording_.writer->Header(
+      {ConfigToJson(doc_.config), devices_window_->hub()->now_s(), opened_.source.toStdString()});
+  recording_.path = path;
+  recording_.frames = 0;
+  recording_.last_frame = -1;
   record_button_->setChecked(true);
   record_button_->setText("Stop (0)");
   RecordShown();  // the frame on screen now is the first
@@ -781,43 +764,47 @@ bool MainWindow::StartRecording(const QString& path, QString* error) {
 }
 
 bool MainWindow::StopRecording(QString* error) {
-  if (!recorder_) return true;
+  if (!recording_.writer) return true;
   std::string why;
-  const QString writing = QString::fromStdString(recorder_->writing_path());
-  const bool ok = recorder_->Close(&why);
-  recorder_.reset();
+  const QString writing = QString::fromStdString(recording_.writer->writing_path());
+  const bool ok = recording_.writer->Close(&why);
+  recording_.writer.reset();
   record_button_->setChecked(false);
   record_button_->setText("Record");
   if (!ok) {
-    *error = "Recording " + record_path_ + " failed: " + QString::fromStdString(why) +
+    *error = "Recording " + recording_.path + " failed: " + QString::fromStdString(why) +
              " (what was written is in " + writing + ")";
     return false;
   }
   statusBar()->showMessage(QString("Recorded %1 frames to %2 (File > Open opens it as a source)")
-                               .arg(recorded_frames_)
-                               .arg(record_path_),
+                               .arg(recording_.frames)
+                               .arg(recording_.path),
                            10000);
   return true;
 }
 
 void MainWindow::RecordShown() {
-  if (!recorder_ || !shown_ || shown_->read.status != FrameRead::Status::kFrame) return;
-  if (shown_->pair_serial > 0) return;                // laser pairs are recorded whole (RecordPair)
-  if (shown_->frame == last_recorded_frame_) return;  // a parameter change, not a new frame
-  last_recorded_frame_ = shown_->frame;
+  if (!recording_.writer || !requests_.shown() ||
+      requests_.shown()->read.status != FrameRead::Status::kFrame)
+    return;
+  if (requests_.shown()->pair_serial > 0) return;  // laser pairs are recorded whole (RecordPair)
+  if (requests_.shown()->frame == recording_.last_frame)
+    return;  // a parameter change, not a new frame
+  recording_.last_frame = requests_.shown()->frame;
   DeviceHub* hub = devices_window_->hub();
   const devices::ControllerState& c = hub->controller().state();
   loop::StepInput in;
   in.now_s = hub->now_s();
-  in.frame = loop::CameraFrame{in.now_s, recorded_frames_, shown_->camera.image.clone()};
+  in.frame =
+      loop::CameraFrame{in.now_s, recording_.frames, requests_.shown()->camera.image.clone()};
   in.devices.controller_ok = hub->controller_link().status == LinkStatus::kConnected;
   in.devices.glove_ok = hub->glove_link().status == LinkStatus::kConnected;
   in.devices.laser_on = c.laser;
   in.devices.pan = c.pan.value_or(180);
   in.devices.last_report_s = in.now_s;
-  recorder_->Step(in);
-  ++recorded_frames_;
-  record_button_->setText(QString("Stop (%1)").arg(recorded_frames_));
+  recording_.writer->Step(in);
+  ++recording_.frames;
+  record_button_->setText(QString("Stop (%1)").arg(recording_.frames));
 }
 
 bool MainWindow::stop_banner_shown() const { return !stop_banner_->isHidden(); }
@@ -846,8 +833,8 @@ void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, i
   } else if (QFileInfo(labels_dir).isFile()) {  // a video labels file: the spec is the video
     metrics_->AttachVideo(spec, labels_dir, options_.frame_fit, first, last);
     // The labels drawn on the panes are the ones scored (unless some are being edited).
-    video_labels_ = {spec, labels_dir};
-    if (spec == source_ && !label_mode_->dirty() && label_mode_->path() != labels_dir) {
+    opened_.video_labels = {spec, labels_dir};
+    if (spec == opened_.source && !label_mode_->dirty() && label_mode_->path() != labels_dir) {
       QString error;
       if (!label_mode_->Open(labels_dir, &error)) ShowError(error);
     }
@@ -857,8 +844,8 @@ void MainWindow::AttachMetrics(const QString& spec, const QString& labels_dir, i
                                : labels_dir;
     metrics_->AttachImages(spec, labels, options_.frame_fit);
   }
-  metrics_params_.clear();
-  metrics_->SetParams(config_.detector);
+  edit_.metrics_params.clear();
+  metrics_->SetParams(doc_.config.detector);
   if (auto* dock = findChild<QDockWidget*>("dock-metrics")) {
     dock->show();
     dock->raise();
@@ -876,7 +863,7 @@ TuneDialog* MainWindow::OpenTuneDialog() {
     return tune_dialog_;
   }
   delete tune_dialog_;
-  tune_dialog_ = new TuneDialog(set, config_.detector, PresetDir(), this);
+  tune_dialog_ = new TuneDialog(set, doc_.config.detector, PresetDir(), this);
   connect(tune_dialog_, &TuneDialog::presetReady, this, [this](const QString& name) {
     RefreshPresets();
     LoadPreset(name);
@@ -921,10 +908,10 @@ void MainWindow::SaveSettings() {
   QSettings s;
   s.setValue("geometry", saveGeometry());
   s.setValue("state", saveState());
-  s.setValue("source", source_);
-  s.setValue("frame", frame_);
-  s.setValue("config", QString::fromStdString(ConfigToJson(config_)));
-  s.setValue("config_path", config_path_);
+  s.setValue("source", opened_.source);
+  s.setValue("frame", transport_.frame);
+  s.setValue("config", QString::fromStdString(ConfigToJson(doc_.config)));
+  s.setValue("config_path", doc_.path);
 }
 
 void MainWindow::RestoreSettings() {
@@ -933,17 +920,17 @@ void MainWindow::RestoreSettings() {
   restoreState(s.value("state").toByteArray());
   const QString json = s.value("config").toString();
   if (!json.isEmpty()) {
-    const ConfigLoad load = ParseConfig(json.toStdString(), "saved settings", config_);
+    const ConfigLoad load = ParseConfig(json.toStdString(), "saved settings", doc_.config);
     if (load.config) {
-      config_ = *load.config;
-      panel_->SetParams(config_.detector);
-      devices_window_->SetConfig(config_, true);
+      doc_.config = *load.config;
+      panel_->SetParams(doc_.config.detector);
+      devices_window_->SetConfig(doc_.config, true);
     }
   }
-  config_path_ = s.value("config_path").toString();
+  doc_.path = s.value("config_path").toString();
   const QString source = s.value("source").toString();
   if (!source.isEmpty()) {
-    restore_frame_ = std::max(0, s.value("frame").toInt());
+    transport_.restore_frame = std::max(0, s.value("frame").toInt());
     OpenSource(source);
   }
 }
@@ -951,7 +938,7 @@ void MainWindow::RestoreSettings() {
 RunWindow* MainWindow::run_window() {
   if (!run_window_) {
     run_window_ = new RunWindow(this);
-    run_window_->SetNotify(config_.detector.notify);
+    run_window_->SetNotify(doc_.config.detector.notify);
   }
   return run_window_;
 }
@@ -964,25 +951,25 @@ void MainWindow::BuildDevices() {
           &DeviceHub::ResetStop);
   connect(devices_window_, &DevicesWindow::devicesChanged, this,
           [this](const devices::DevicesConfig& d) {
-            config_.devices = d;
-            config_dirty_ = true;
+            doc_.config.devices = d;
+            doc_.dirty = true;
             UpdateTitle();
           });
   connect(devices_window_, &DevicesWindow::glovePatternsChanged, this,
           [this](const devices::GlovePatterns& p) {
-            config_.glove_patterns = p;
-            config_dirty_ = true;
+            doc_.config.glove_patterns = p;
+            doc_.dirty = true;
             UpdateTitle();
           });
   connect(devices_window_, &DevicesWindow::useAsSource, this, &MainWindow::OpenSource);
   // The Speech tab edits the notify.* parameters: one undo step each, as the sliders.
   connect(devices_window_->speech_panel(), &SpeechPanel::paramChanged, this, &MainWindow::SetParam);
-  devices_window_->speech_panel()->SetParams(config_.detector.notify);
+  devices_window_->speech_panel()->SetParams(doc_.config.detector.notify);
   connect(devices_window_, &DevicesWindow::simulatedDevicesStarted, this,
           [this](const QString& dir) {
             // The synthetic camera now follows the simulated pan/tilt and laser.
             options_.sim.sim_link = dir.toStdString();
-            if (source_.startsWith("sim:")) OpenSource(source_);
+            if (opened_.source.startsWith("sim:")) OpenSource(opened_.source);
           });
 }
 

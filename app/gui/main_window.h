@@ -10,6 +10,8 @@
 #include <memory>
 #include <optional>
 
+#include "app/gui/frame_requests.h"
+#include "app/gui/main_window_state.h"
 #include "app/gui/pipeline_worker.h"
 #include "core/config/config.h"
 #include "core/eval/bookmarks.h"
@@ -64,16 +66,16 @@ class MainWindow : public QMainWindow {
 
   // Sources: a video, image, folder or sim:SCENE. Failure shows in the window.
   void OpenSource(const QString& spec);
-  QString source() const { return source_; }
+  QString source() const { return opened_.source; }
   void GoToFrame(int frame);
-  void Step(int delta) { GoToFrame(frame_ + delta); }
-  int frame() const { return frame_; }
-  int frame_count() const { return frame_count_; }
+  void Step(int delta) { GoToFrame(transport_.frame + delta); }
+  int frame() const { return transport_.frame; }
+  int frame_count() const { return transport_.frame_count; }
   void SetPlaying(bool playing);
-  bool playing() const { return playing_; }
+  bool playing() const { return transport_.playing; }
 
   // Parameters and configuration.
-  const DetectorParams& params() const { return config_.detector; }
+  const DetectorParams& params() const { return doc_.config.detector; }
   void SetParam(const QString& key, double value);  // one undo step, like a field edit
   bool LoadConfig(const QString& path, QString* error);
   bool SaveConfig(const QString& path, QString* error);
@@ -93,8 +95,8 @@ class MainWindow : public QMainWindow {
   // devices' state (laser as reported, pan), to a loop recording (.rec) that opens as a source.
   bool StartRecording(const QString& path, QString* error);
   bool StopRecording(QString* error);
-  bool recording() const { return recorder_ != nullptr; }
-  int recorded_frames() const { return recorded_frames_; }
+  bool recording() const { return recording_.writer != nullptr; }
+  int recorded_frames() const { return recording_.frames; }
   // View > Layout: "tune" (parameters and timing), "metrics" (the metrics panel beside the
   // parameters), "devices" (the device panels and the range pane), "run" (run mode).
   void ApplyLayout(const QString& name);
@@ -109,7 +111,7 @@ class MainWindow : public QMainWindow {
   bool SetLaserPairs(bool on, QString* error = nullptr);
   bool laser_pairs() const;
   RigPairs* rig_pairs() { return rig_pairs_; }
-  std::shared_ptr<const loop::LaserPair> last_pair() const { return last_pair_; }
+  std::shared_ptr<const loop::LaserPair> last_pair() const { return rig_.last_pair; }
   QString pairs_status() const;
   // Attaches a labelled set to the metrics panel: an images folder (labels beside it in
   // "labels", or `labels_dir`) or sim:SCENE. Shows the panel.
@@ -121,7 +123,7 @@ class MainWindow : public QMainWindow {
   // Loads a preset by name (built-in or saved), as one undo step.
   void LoadPreset(const QString& name);
   std::optional<DetectorParams> PresetParams(const QString& name);  // nullopt (said) if unreadable
-  const Config& config() const { return config_; }
+  const Config& config() const { return doc_.config; }
 
   // Bookmarks and snapshots.
   void AddBookmark(const QString& note, BookmarkKind kind);
@@ -130,11 +132,11 @@ class MainWindow : public QMainWindow {
   bool SaveSnapshot(const QString& png_path, QString* error);
 
   // What is on screen.
-  const WorkResult* shown() const { return shown_.get(); }
+  const WorkResult* shown() const { return requests_.shown().get(); }
   QString error_text() const;
   bool stop_banner_shown() const;
   bool idle() const;  // nothing requested that is not yet shown
-  double last_latency_ms() const { return last_latency_ms_; }
+  double last_latency_ms() const { return requests_.last_latency_ms(); }
   std::vector<ImageView*> panes() const { return panes_; }
 
  signals:
@@ -150,7 +152,6 @@ class MainWindow : public QMainWindow {
 
  private:
   void ShowRangeForSource(const QString& spec);  // main_window_layout.cpp
-  std::optional<bool> range_shown_for_laser_;    // the last source kind the Range dock followed
   void BuildMenus();                             // main_window_menus.cpp
   void BuildFileMenu();
   void BuildEditMenu();
@@ -193,26 +194,18 @@ class MainWindow : public QMainWindow {
   void ShowShortcuts();
   void AddBookmarkDialog();  // asks for the note and kind, then AddBookmark
 
+  // What the window holds besides widgets and actions (main_window_state.h, frame_requests.h).
   MainWindowOptions options_;
-  Config config_;
-  QString config_path_;
+  EditedConfig doc_;
+  FrameRequests requests_;
+  TransportState transport_;
+  OpenedSource opened_;
+  BenchRecording recording_;
+  RigSession rig_;
+  ParamEdit edit_;
   QUndoStack undo_;
   std::unique_ptr<PipelineWorker> worker_;
-  QString source_, pending_source_;
-  QString shown_name_;  // the image file shown (folders), for the title
-  int frame_ = 0, frame_count_ = -1;
-  int restore_frame_ = 0;  // the last session's frame, for the source it reopens
-  double fps_ = 15;
-  uint64_t next_serial_ = 1, requested_serial_ = 0;
-  SteadyTime requested_at_{};
-  std::shared_ptr<WorkResult> shown_;
-  uint64_t reported_serial_ = 0;
-  double last_latency_ms_ = 0;
-  std::vector<double> latencies_;
-  std::vector<double> intervals_;
-  SteadyTime last_shown_{};
   std::vector<Bookmark> bookmarks_;
-  bool playing_ = false;
 
   ViewSync* sync_ = nullptr;
   std::vector<ImageView*> panes_;
@@ -229,7 +222,6 @@ class MainWindow : public QMainWindow {
   QToolButton* play_button_ = nullptr;
   QTimer* play_timer_ = nullptr;
   QTimer* timing_timer_ = nullptr;  // ScheduleTiming
-  QElapsedTimer timing_shown_;      // since the Timing table last changed
   QTableWidget* timing_ = nullptr;
   QListWidget* bookmark_list_ = nullptr;
   QMenu* recent_menu_ = nullptr;
@@ -241,7 +233,6 @@ class MainWindow : public QMainWindow {
   QAction* use_laser_ = nullptr;
   RangePlot* range_ = nullptr;
   CalibrationPage* calibration_page_ = nullptr;
-  bool config_dirty_ = false;  // calibration, devices or glove patterns changed, not yet on disk
   DevicesWindow* devices_window_ = nullptr;
   RunWindow* run_window_ = nullptr;
   MetricsPanel* metrics_ = nullptr;
@@ -249,22 +240,13 @@ class MainWindow : public QMainWindow {
   QUndoGroup undo_group_;  // Edit > Undo acts on the labels while labelling, else on the parameters
   LabelMode* label_mode_ = nullptr;
   QAction* label_action_ = nullptr;
-  std::unique_ptr<loop::RecordingWriter> recorder_;
-  QString record_path_;
-  int recorded_frames_ = 0, last_recorded_frame_ = -1;
   QToolButton* record_button_ = nullptr;
   void RecordShown();
   void RecordPair(const loop::LaserPair& pair);  // both frames, with the laser as reported
-  std::pair<QString, QString> video_labels_;     // the video the metrics score, and its labels file
   TuneDialog* tune_dialog_ = nullptr;
   RigPairs* rig_pairs_ = nullptr;
   QAction* pairs_action_ = nullptr;
   QLabel* pairs_status_ = nullptr;
-  std::shared_ptr<const loop::LaserPair> last_pair_;
-  bool camera_released_ = false;
-  std::vector<double> metrics_params_;
-  bool dragging_ = false;  // live slider changes since the last committed step  // the parameter
-                           // values the panel was last given
 };
 
 }  // namespace lintel

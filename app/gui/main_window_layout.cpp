@@ -40,8 +40,8 @@ void MainWindow::ShowRangeForSource(const QString& spec) {
   // the window to say "no laser on this frame". It follows the kind of source, and only when
   // that changes, so a user's own choice for one source stays.
   const bool laser = SourceHasLaser(spec);
-  if (range_shown_for_laser_ && *range_shown_for_laser_ == laser) return;
-  range_shown_for_laser_ = laser;
+  if (opened_.range_shown_for_laser && *opened_.range_shown_for_laser == laser) return;
+  opened_.range_shown_for_laser = laser;
   if (QDockWidget* d = findChild<QDockWidget*>("dock-range")) d->setVisible(laser);
 }
 
@@ -56,8 +56,9 @@ void MainWindow::ApplyLayout(const QString& name) {
       d->raise();
     }
   };
-  const QString source = pending_source_.isEmpty() ? source_ : pending_source_;
-  const bool laser = (shown_ && shown_->laser.has_value()) || SourceHasLaser(source);
+  const QString source = opened_.pending.isEmpty() ? opened_.source : opened_.pending;
+  const bool laser =
+      (requests_.shown() && requests_.shown()->laser.has_value()) || SourceHasLaser(source);
   FitDocksToWidth();
   if (name == "tune") {
     raise("dock-parameters");
@@ -92,7 +93,7 @@ void MainWindow::ApplyLayout(const QString& name) {
     run_window()->raise();
   }
   // The layout chose the Range dock for this source: opening it does not choose again.
-  range_shown_for_laser_ = SourceHasLaser(source);
+  opened_.range_shown_for_laser = SourceHasLaser(source);
   // The minimum size follows the docks now, so a resize to a small screen is not clamped to
   // the old one.
   layout()->activate();

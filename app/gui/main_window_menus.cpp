@@ -113,7 +113,7 @@ void MainWindow::BuildFileMenu() {
     if (!p.isEmpty() && !LoadConfig(p, &error)) ShowError(error);
   });
   file->addAction("&Save config", QKeySequence::Save, this, [this] {
-    QString path = config_path_;
+    QString path = doc_.path;
     if (path.isEmpty())
       path = QFileDialog::getSaveFileName(this, "Save config", "lintel.json", "Config (*.json)");
     QString error;
@@ -149,7 +149,7 @@ void MainWindow::BuildFileMenu() {
   });
   file->addAction("Snapshot of all panes...", QKeySequence(Qt::Key_F12), this, [this] {
     const QString path = QFileDialog::getSaveFileName(
-        this, "Snapshot", QString("lintel_frame_%1.png").arg(frame_), "PNG (*.png)");
+        this, "Snapshot", QString("lintel_frame_%1.png").arg(transport_.frame), "PNG (*.png)");
     QString error;
     if (!path.isEmpty() && !SaveSnapshot(path, &error)) ShowError(error);
   });
@@ -306,9 +306,9 @@ void MainWindow::BuildDevicesMenu() {
                        run_window()->raise();
                        // On a synthetic scene the run starts at once, on that scene; elsewhere the
                        // window says how.
-                       if (source_.startsWith("sim:") && !run_window()->live()) {
+                       if (opened_.source.startsWith("sim:") && !run_window()->live()) {
                          QString error;
-                         if (!run_window()->StartLive(source_.mid(4), 0, &error))
+                         if (!run_window()->StartLive(opened_.source.mid(4), 0, &error))
                            ShowError("Run mode: " + error);
                        }
                      });
@@ -331,7 +331,7 @@ void MainWindow::BuildHelpMenu() {
 
 void MainWindow::AddBookmarkDialog() {
   QDialog dialog(this);
-  dialog.setWindowTitle("Bookmark frame " + QString::number(frame_));
+  dialog.setWindowTitle("Bookmark frame " + QString::number(transport_.frame));
   auto* form = new QVBoxLayout(&dialog);
   auto* note = new QLineEdit(&dialog);
   note->setPlaceholderText("missed door, false positive on the cabinet, ...");

@@ -70,7 +70,7 @@ namespace lintel {
 std::optional<DetectorParams> MainWindow::PresetParams(const QString& name) {
   if (auto builtin = PresetFromString(name.toStdString())) return MakePreset(*builtin);
   const ConfigLoad load =
-      LoadConfigFile((PresetDir() + "/" + name + ".json").toStdString(), config_);
+      LoadConfigFile((PresetDir() + "/" + name + ".json").toStdString(), doc_.config);
   if (!load.config) {
     ShowError(
         QString::fromStdString(load.errors.empty() ? "cannot load preset" : load.errors.front()));
@@ -83,8 +83,9 @@ void MainWindow::LoadPreset(const QString& name) {
   const std::optional<DetectorParams> preset = PresetParams(name);
   if (!preset) return;
   const DetectorParams p = *preset;
-  undo_.push(new ParamsCommand<DetectorParams>(
-      "preset " + name, config_.detector, p, [this](const DetectorParams& q) { ApplyParams(q); }));
+  undo_.push(
+      new ParamsCommand<DetectorParams>("preset " + name, doc_.config.detector, p,
+                                        [this](const DetectorParams& q) { ApplyParams(q); }));
   panel_->SelectPreset(name);
 }
 

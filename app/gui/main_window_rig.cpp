@@ -92,7 +92,7 @@ void MainWindow::BuildRig() {
           [this](std::shared_ptr<const loop::LaserPair> pair) {
             if (!pairs_action_->isChecked()) return;  // a calibration capture's
             RecordPair(*pair);
-            last_pair_ = std::move(pair);
+            rig_.last_pair = std::move(pair);
             pairs_status_->setText(pairs_status());
             Request();
           });
@@ -104,7 +104,7 @@ void MainWindow::BuildRig() {
     ReturnCamera();
   });
 
-  calibration_page_->SetLoopParams(config_.detector.loop);
+  calibration_page_->SetLoopParams(doc_.config.detector.loop);
   new ColumnMarker(panes_[0], calibration_page_);
   calibration_page_->SetRig(hub, rig_pairs_, [this](double distance_m, QString* error) {
     return RigCamera(distance_m, error);
@@ -112,37 +112,37 @@ void MainWindow::BuildRig() {
   connect(calibration_page_, &CalibrationPage::captureDone, this, [this] {
     // The simulated sonars see the bench's scene again, and a released camera goes back.
     if (sim::DeviceServer* server = devices_window_->simulated_server())
-      if (source_.startsWith("sim:"))
-        if (auto scene = sim::ResolveScene(source_.mid(4).toStdString()).scene)
+      if (opened_.source.startsWith("sim:"))
+        if (auto scene = sim::ResolveScene(opened_.source.mid(4).toStdString()).scene)
           server->SetScene(*scene);
     ReturnCamera();
   });
 }
 
 void MainWindow::RecordPair(const loop::LaserPair& pair) {
-  if (!recorder_) return;
+  if (!recording_.writer) return;
   DeviceHub* hub = devices_window_->hub();
   const devices::ControllerState& c = hub->controller().state();
   // As the pair was taken (its own clock): the off frame with the laser reported off, the
   // report of it on settle_ms before the on frame's exposure, the on frame, the laser off again.
   // A recording calibrates from these (`calibrate --capture --source FILE.rec`).
-  const double settle_s = config_.detector.loop.settle_ms / 1000;
+  const double settle_s = doc_.config.detector.loop.settle_ms / 1000;
   auto step = [&](double t, std::optional<bool> laser, const loop::CameraFrame* f) {
     loop::StepInput in;
     in.now_s = t;
-    if (f) in.frame = loop::CameraFrame{f->time_s, recorded_frames_++, f->image.clone()};
+    if (f) in.frame = loop::CameraFrame{f->time_s, recording_.frames++, f->image.clone()};
     in.devices.controller_ok = true;
     in.devices.glove_ok = hub->glove_link().status == LinkStatus::kConnected;
     in.devices.laser_on = laser;
     in.devices.pan = c.pan.value_or(180);
     in.devices.last_report_s = t;
-    recorder_->Step(in);
+    recording_.writer->Step(in);
   };
   step(pair.off.time_s, false, &pair.off);
   step(pair.on.time_s - settle_s, true, nullptr);
   step(pair.on.time_s, true, &pair.on);
   step(pair.on.time_s + 1e-3, false, nullptr);
-  record_button_->setText(QString("Stop (%1)").arg(recorded_frames_));
+  record_button_->setText(QString("Stop (%1)").arg(recording_.frames));
 }
 
 bool MainWindow::laser_pairs() const {
@@ -157,12 +157,12 @@ QString MainWindow::pairs_status() const {
       .arg(rig_pairs_->pairs_taken())
       .arg(rig_pairs_->pair_rate_hz(), 0, 'f', 1)
       .arg(100 * rig_pairs_->duty(), 0, 'f', 0)
-      .arg(100 * config_.detector.loop.laser_duty_max, 0, 'f', 0);
+      .arg(100 * doc_.config.detector.loop.laser_duty_max, 0, 'f', 0);
 }
 
 std::unique_ptr<FrameSource> MainWindow::RigCamera(std::optional<double> target_m, QString* error) {
   std::string e;
-  if (source_.startsWith("sim:")) {
+  if (opened_.source.startsWith("sim:")) {
     sim::DeviceServer* server = devices_window_->simulated_server();
     if (options_.sim.sim_link.empty() || !server) {
       *error = "a sim: camera needs the simulated devices (Devices > Start simulated devices)";
@@ -175,7 +175,7 @@ std::unique_ptr<FrameSource> MainWindow::RigCamera(std::optional<double> target_
       server->SetScene(target);
       camera = std::make_unique<SimSource>(target, options_.sim);
     } else {
-      camera = OpenSimSource(source_.toStdString(), options_.sim, &e);
+      camera = OpenSimSource(opened_.source.toStdString(), options_.sim, &e);
     }
     if (!camera || !camera->AttachLink(options_.sim.sim_link, &e)) {
       *error = QString::fromStdString(e);
@@ -183,7 +183,7 @@ std::unique_ptr<FrameSource> MainWindow::RigCamera(std::optional<double> target_
     }
     return camera;
   }
-  if (!source_.startsWith("v4l2:")) {
+  if (!opened_.source.startsWith("v4l2:")) {
     *error =
         "the source is a file; laser pairs need a camera: open v4l2:/dev/videoN, or a sim: scene "
         "with the "
@@ -192,11 +192,11 @@ std::unique_ptr<FrameSource> MainWindow::RigCamera(std::optional<double> target_
   }
   // The camera is the worker's: it lets it go, and gets it back when the rig is done.
   worker_->Close();
-  camera_released_ = true;
+  rig_.camera_released = true;
   SourceOptions options = options_.sim;
-  if (config_.devices.camera) options.camera = *config_.devices.camera;
+  if (doc_.config.devices.camera) options.camera = *doc_.config.devices.camera;
   options.camera.lock_exposure = true;  // two frames that differ only by the laser
-  auto camera = OpenFrameSource(source_.toStdString(), &e, options);
+  auto camera = OpenFrameSource(opened_.source.toStdString(), &e, options);
   if (!camera) {
     *error = QString::fromStdString(e);
     ReturnCamera();
@@ -205,9 +205,9 @@ std::unique_ptr<FrameSource> MainWindow::RigCamera(std::optional<double> target_
 }
 
 void MainWindow::ReturnCamera() {
-  if (!camera_released_) return;
-  camera_released_ = false;
-  worker_->Open(source_.toStdString(), options_.sim);
+  if (!rig_.camera_released) return;
+  rig_.camera_released = false;
+  worker_->Open(opened_.source.toStdString(), options_.sim);
 }
 
 bool MainWindow::SetLaserPairs(bool on, QString* error) {
@@ -229,7 +229,7 @@ bool MainWindow::SetLaserPairs(bool on, QString* error) {
   SetPlaying(false);
   std::unique_ptr<FrameSource> camera = RigCamera(std::nullopt, &e);
   if (camera && !rig_pairs_->Start(std::move(camera), 0,
-                                   loop::PairTakerOptions::FromLoop(config_.detector.loop), &e))
+                                   loop::PairTakerOptions::FromLoop(doc_.config.detector.loop), &e))
     ReturnCamera();
   const bool ok = rig_pairs_->active();
   pairs_action_->setChecked(ok);

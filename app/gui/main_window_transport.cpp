@@ -99,8 +99,8 @@ void MainWindow::BuildTransport(QWidget* parent) {
       "media-seek-backward", "10", "Back 10 frames (Shift+Left)", [this] { Step(-10); }, true);
   button("go-previous", "<", "Previous frame (Left)", [this] { Step(-1); });
   play_button_ = button(
-      "media-playback-start", "Play", "Play / pause (Space)", [this] { SetPlaying(!playing_); },
-      true);
+      "media-playback-start", "Play", "Play / pause (Space)",
+      [this] { SetPlaying(!transport_.playing); }, true);
   play_button_->setObjectName("play");
   button("go-next", ">", "Next frame (Right)", [this] { Step(1); });
   button(
@@ -108,7 +108,7 @@ void MainWindow::BuildTransport(QWidget* parent) {
   button(
       "media-seek-forward", "100", "Forward 100 frames (Page Down)", [this] { Step(100); }, true);
   button("media-skip-forward", ">|", "Last frame (End)",
-         [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
+         [this] { GoToFrame(std::max(0, transport_.frame_count - 1)); });
   timeline_ = new QSlider(Qt::Horizontal, timeline_row);
   timeline_->setObjectName("timeline");
   timeline_->setFocusPolicy(Qt::NoFocus);
@@ -116,14 +116,14 @@ void MainWindow::BuildTransport(QWidget* parent) {
   th->addWidget(timeline_, 1);
   h->addStretch(1);
   connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
-    if (v != frame_) GoToFrame(v);
+    if (v != transport_.frame) GoToFrame(v);
   });
   goto_ = new QSpinBox(timeline_row);
   goto_->setObjectName("goto");
   goto_->setToolTip("Go to frame N");
   goto_->setKeyboardTracking(false);
   connect(goto_, &QSpinBox::valueChanged, this, [this](int v) {
-    if (v != frame_) GoToFrame(v);
+    if (v != transport_.frame) GoToFrame(v);
   });
   th->addWidget(goto_);
   frame_label_ = new QLabel(timeline_row);
@@ -133,7 +133,7 @@ void MainWindow::BuildTransport(QWidget* parent) {
   for (const char* s : {"0.25x", "0.5x", "1x", "2x", "4x", "max"}) speed_->addItem(s);
   speed_->setCurrentText("1x");
   connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
-    if (playing_) SetPlaying(true);
+    if (transport_.playing) SetPlaying(true);
   });
   th->addWidget(speed_);
   loop_ = new QCheckBox("Loop", timeline_row);
@@ -162,7 +162,7 @@ void MainWindow::BuildTransport(QWidget* parent) {
 }
 
 void MainWindow::SetPlaying(bool playing) {
-  playing_ = playing;
+  transport_.playing = playing;
   play_button_->setText(playing ? "Pause" : "Play");
   if (const QIcon i = ThemeIcon(playing ? "media-playback-pause" : "media-playback-start");
       !i.isNull())
@@ -173,12 +173,12 @@ void MainWindow::SetPlaying(bool playing) {
   }
   const QString s = speed_->currentText();
   const double speed = s == "max" ? 0 : s.chopped(1).toDouble();
-  play_timer_->start(speed > 0 ? int(1000.0 / (fps_ * speed)) : 0);
+  play_timer_->start(speed > 0 ? int(1000.0 / (transport_.fps * speed)) : 0);
 }
 
 void MainWindow::PlayTick() {
   if (!idle()) return;  // pace to the pipeline: never skip a frame while playing
-  if (frame_count_ > 0 && frame_ >= frame_count_ - 1) {
+  if (transport_.frame_count > 0 && transport_.frame >= transport_.frame_count - 1) {
     if (loop_->isChecked()) {
       GoToFrame(0);
     } else {
@@ -186,22 +186,23 @@ void MainWindow::PlayTick() {
     }
     return;
   }
-  GoToFrame(frame_ + 1);
+  GoToFrame(transport_.frame + 1);
 }
 
 void MainWindow::UpdateTransport() {
-  const int last = std::max(0, frame_count_ - 1);
+  const int last = std::max(0, transport_.frame_count - 1);
   {
     const QSignalBlocker a(timeline_), b(goto_);
     timeline_->setRange(0, last);
-    timeline_->setValue(frame_);
-    goto_->setRange(0, frame_count_ > 0 ? last : 1 << 30);
-    goto_->setValue(frame_);
+    timeline_->setValue(transport_.frame);
+    goto_->setRange(0, transport_.frame_count > 0 ? last : 1 << 30);
+    goto_->setValue(transport_.frame);
   }
   // Frames count from 0: "of 432" for frames 0-431 (not "/ 431", read as 431 frames).
-  frame_label_->setText(frame_count_ > 0 ? QString("of %1").arg(frame_count_) : "of ?");
-  frame_label_->setToolTip(frame_count_ > 0 ? QString("frames 0 to %1").arg(last)
-                                            : QString("length not known yet"));
+  frame_label_->setText(transport_.frame_count > 0 ? QString("of %1").arg(transport_.frame_count)
+                                                   : "of ?");
+  frame_label_->setToolTip(transport_.frame_count > 0 ? QString("frames 0 to %1").arg(last)
+                                                      : QString("length not known yet"));
 }
 
 void MainWindow::AddTransportKeys() {
@@ -213,7 +214,7 @@ void MainWindow::AddTransportKeys() {
     connect(a, &QAction::triggered, this, fn);
     addAction(a);
   };
-  key(Qt::Key_Space, "play / pause", [this] { SetPlaying(!playing_); });
+  key(Qt::Key_Space, "play / pause", [this] { SetPlaying(!transport_.playing); });
   key(Qt::Key_Right, "next frame", [this] { Step(1); });
   key(Qt::Key_Left, "previous frame", [this] { Step(-1); });
   key(QKeySequence(Qt::SHIFT | Qt::Key_Right), "forward 10 frames", [this] { Step(10); });
@@ -221,7 +222,7 @@ void MainWindow::AddTransportKeys() {
   key(Qt::Key_PageDown, "forward 100 frames", [this] { Step(100); });
   key(Qt::Key_PageUp, "back 100 frames", [this] { Step(-100); });
   key(Qt::Key_Home, "first frame", [this] { GoToFrame(0); });
-  key(Qt::Key_End, "last frame", [this] { GoToFrame(std::max(0, frame_count_ - 1)); });
+  key(Qt::Key_End, "last frame", [this] { GoToFrame(std::max(0, transport_.frame_count - 1)); });
 }
 
 }  // namespace lintel

@@ -101,14 +101,14 @@ void DrawTruth(QPainter& p, const sim::FrameTruth& t) {
 }  // namespace
 
 void MainWindow::UpdatePanes() {
-  if (!shown_ || shown_->read.status != FrameRead::Status::kFrame) return;
-  const WorkResult& w = *shown_;
+  if (!requests_.shown() || requests_.shown()->read.status != FrameRead::Status::kFrame) return;
+  const WorkResult& w = *requests_.shown();
   const FrameResult& r = w.result;
   const double k = r.working_to_frame;
   sync_->SetFrameSize(QSizeF(w.camera.image.cols, w.camera.image.rows));
   for (ImageView* p : panes_) p->SetSerial(w.serial);
   const bool truth = show_truth_->isChecked() && w.truth.has_value();
-  auto result = shown_;  // overlays keep the result alive
+  auto result = requests_.shown();  // overlays keep the result alive
   LabelFrame lf;
   lf.frame = w.frame;
   lf.to_source_x = w.camera.to_source_x;
@@ -218,7 +218,7 @@ void MainWindow::UpdatePanes() {
       spans.push_back({boxes[i].x, boxes[i].x + boxes[i].width, w.verifications[i]});
     range_->SetData(w.laser, spans, w.camera.image.cols);
   } else {
-    range_->SetMessage(source_.startsWith("sim:")
+    range_->SetMessage(opened_.source.startsWith("sim:")
                            ? "laser verification is off (View)"
                            : "no laser on this frame: Devices > Laser pairs (Ctrl+Shift+P) takes "
                              "laser pairs from the camera and controller");
@@ -226,8 +226,8 @@ void MainWindow::UpdatePanes() {
 }
 
 void MainWindow::Inspect(QPointF f) {
-  if (!shown_ || shown_->read.status != FrameRead::Status::kFrame) return;
-  const WorkResult& w = *shown_;
+  if (!requests_.shown() || requests_.shown()->read.status != FrameRead::Status::kFrame) return;
+  const WorkResult& w = *requests_.shown();
   const int x = int(std::floor(f.x())), y = int(std::floor(f.y()));
   const cv::Mat& img = w.camera.image;
   if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) {
