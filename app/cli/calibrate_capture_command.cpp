@@ -138,6 +138,80 @@ int CaptureFromRecording(const CalibrateArgs& o, const Config& config,
   return AppendSample(o, file, pairs, rows, combined, std::nullopt, o.source);
 }
 
+// The capture's devices and camera: the simulated ones (started here, removed at the end, in
+// the reverse order of these members), or the config's controller and camera.
+struct CaptureRig {
+  RemovedAtExit sim_dir;
+  std::unique_ptr<sim::DeviceServer> server;
+  std::string controller_port;
+  std::unique_ptr<FrameSource> source;
+};
+
+int OpenCaptureRig(const CalibrateArgs& o, const Config& config, const std::string& spec,
+                   bool sim_target, CaptureRig* rig) {
+  std::string error, link_dir = o.sim.sim_link;
+  // Devices: the simulated ones (started here, removed at the end), or the config's controller.
+  const sim::Scene target =
+      sim::CalibrationTargetScene(o.distance_m, o.sim.sim_seed ? o.sim.sim_seed : 1);
+  if (sim_target && link_dir.empty()) {
+    link_dir =
+        (fs::temp_directory_path() / ("lintel-calibrate-" + std::to_string(::getpid()))).string();
+    fs::remove_all(link_dir);
+    rig->sim_dir.dir = link_dir;
+    rig->server = sim::DeviceServer::Start({link_dir, target, {}, ""}, &error);
+    if (!rig->server) {
+      std::cerr << "lintel: simulated devices: " << error << "\n";
+      return kExitCannotOpen;
+    }
+  }
+  if (!link_dir.empty()) {
+    rig->controller_port = link_dir + "/controller";
+  } else if (config.devices.controller) {
+    rig->controller_port = config.devices.controller->port;
+  } else {
+    std::cerr
+        << "lintel: calibrate --capture needs the controller: devices.controller in the config\n";
+    return kExitUsage;
+  }
+  if (sim_target) {
+    auto sim = std::make_unique<SimSource>(target, o.sim);
+    if (!sim->AttachLink(link_dir, &error)) {
+      std::cerr << "lintel: " << error << "\n";
+      return kExitCannotOpen;
+    }
+    rig->source = std::move(sim);
+  } else {
+    SourceOptions options = o.sim;
+    options.camera.lock_exposure = true;  // two frames that differ only by the laser
+    rig->source = OpenSourceSaying(spec, options, config);
+    if (!rig->source) return kExitCannotOpen;
+  }
+  return kExitOk;
+}
+
+// The pose the laser model assumes: facing ahead and level, as the controller reports it; with
+// --centre the unit is driven there first (the user's consent), else a pose left from manual
+// driving refuses the sample (said) instead of spoiling the fit.
+bool FacingAheadAndLevel(devices::Controller& controller, bool centre,
+                         const std::string& append_file) {
+  auto wait_for = [&](double seconds, const std::function<bool()>& done) {
+    for (const double until = loop::MonotonicS() + seconds; loop::MonotonicS() < until && !done();)
+      controller.Tick(loop::MonotonicS(), 10);
+  };
+  const auto& s = controller.state();
+  wait_for(2, [&] { return s.pan && s.tilt; });
+  if (centre && !loop::PoseProblem(s).empty()) {
+    controller.SetPan(protocol::kPanCentre);
+    controller.SetTilt(protocol::kTiltCentre);
+    wait_for(5, [&] { return loop::PoseProblem(s).empty(); });
+  }
+  const std::string pose = loop::PoseProblem(s);
+  if (pose.empty()) return true;
+  std::cerr << "lintel: no sample: " << pose << " (--centre drives it there); " << append_file
+            << " is unchanged\n";
+  return false;
+}
+
 }  // namespace
 
 int RunCalibrateCapture(const CalibrateArgs& o, const Config& config) {
@@ -168,46 +242,12 @@ int RunCalibrateCapture(const CalibrateArgs& o, const Config& config) {
     return kExitUsage;
   }
 
-  // Devices: the simulated ones (started here, removed at the end), or the config's controller.
-  RemovedAtExit sim_dir;
-  std::unique_ptr<sim::DeviceServer> server;
-  std::string controller_port, link_dir = o.sim.sim_link;
-  const sim::Scene target =
-      sim::CalibrationTargetScene(o.distance_m, o.sim.sim_seed ? o.sim.sim_seed : 1);
-  if (sim_target && link_dir.empty()) {
-    link_dir =
-        (fs::temp_directory_path() / ("lintel-calibrate-" + std::to_string(::getpid()))).string();
-    fs::remove_all(link_dir);
-    sim_dir.dir = link_dir;
-    server = sim::DeviceServer::Start({link_dir, target, {}, ""}, &error);
-    if (!server) {
-      std::cerr << "lintel: simulated devices: " << error << "\n";
-      return kExitCannotOpen;
-    }
-  }
-  if (!link_dir.empty()) {
-    controller_port = link_dir + "/controller";
-  } else if (config.devices.controller) {
-    controller_port = config.devices.controller->port;
-  } else {
-    std::cerr
-        << "lintel: calibrate --capture needs the controller: devices.controller in the config\n";
-    return kExitUsage;
-  }
-  std::unique_ptr<FrameSource> source;
-  if (sim_target) {
-    auto sim = std::make_unique<SimSource>(target, o.sim);
-    if (!sim->AttachLink(link_dir, &error)) {
-      std::cerr << "lintel: " << error << "\n";
-      return kExitCannotOpen;
-    }
-    source = std::move(sim);
-  } else {
-    SourceOptions options = o.sim;
-    options.camera.lock_exposure = true;  // two frames that differ only by the laser
-    source = OpenSourceSaying(spec, options, config);
-    if (!source) return kExitCannotOpen;
-  }
+  CaptureRig rig;
+  if (const int code = OpenCaptureRig(o, config, spec, sim_target, &rig); code != kExitOk)
+    return code;
+  const std::string& controller_port = rig.controller_port;
+  std::unique_ptr<FrameSource>& source = rig.source;
+  const std::unique_ptr<sim::DeviceServer>& server = rig.server;
   const auto path = devices::ResolveSerialPort(controller_port, &error);
   devices::Controller controller(path ? devices::OpenSerial(*path, &error) : nullptr,
                                  config.devices.safety);
@@ -216,29 +256,7 @@ int RunCalibrateCapture(const CalibrateArgs& o, const Config& config) {
     return kExitCannotOpen;
   }
 
-  // The pose the laser model assumes: facing ahead and level, as the controller reports it;
-  // with --centre the unit is driven there first (the user's consent), else a pose left from
-  // manual driving refuses the sample instead of spoiling the fit.
-  {
-    auto wait_for = [&](double seconds, const std::function<bool()>& done) {
-      for (const double until = loop::MonotonicS() + seconds;
-           loop::MonotonicS() < until && !done();)
-        controller.Tick(loop::MonotonicS(), 10);
-    };
-    const auto& s = controller.state();
-    wait_for(2, [&] { return s.pan && s.tilt; });
-    if (o.centre && !loop::PoseProblem(s).empty()) {
-      controller.SetPan(protocol::kPanCentre);
-      controller.SetTilt(protocol::kTiltCentre);
-      wait_for(5, [&] { return loop::PoseProblem(s).empty(); });
-    }
-    const std::string pose = loop::PoseProblem(s);
-    if (!pose.empty()) {
-      std::cerr << "lintel: no sample: " << pose << " (--centre drives it there); " << o.append_file
-                << " is unchanged\n";
-      return kExitCheckFailed;
-    }
-  }
+  if (!FacingAheadAndLevel(controller, o.centre, o.append_file)) return kExitCheckFailed;
 
   loop::TargetCaptureOptions options;
   options.pairs = o.capture_pairs;

@@ -83,6 +83,29 @@ bool CommitOrAbandon(std::initializer_list<OutputFile*> files, bool interrupted)
   return written;
 }
 
+// --save-dir made if it is not there; false (said) when it cannot be.
+bool MakeFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) return true;
+  std::cerr << "lintel: " << dir << ": cannot create directory: " << ec.message() << "\n";
+  return false;
+}
+
+// The run's exit: interrupted, composites that could not be written, or the frames' own code.
+int RunEnd(bool interrupted, int frames, int unsaved, const std::string& save_dir, int code) {
+  if (interrupted) {
+    std::cerr << "lintel: interrupted; " << frames << " frames written\n";
+    return kExitInterrupted;
+  }
+  if (unsaved) {
+    std::cerr << "lintel: " << unsaved << " composites could not be written to " << save_dir
+              << "\n";
+    return kExitCannotOpen;
+  }
+  return code;
+}
+
 }  // namespace
 
 int RunDetect(const RunArgs& o, const Config& config) {
@@ -93,15 +116,7 @@ int RunDetect(const RunArgs& o, const Config& config) {
     std::cerr << "lintel: --truth needs a sim: source (" << o.source << " has no ground truth)\n";
     return kExitUsage;
   }
-  if (!o.save_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.save_dir, ec);
-    if (ec) {
-      std::cerr << "lintel: " << o.save_dir << ": cannot create directory: " << ec.message()
-                << "\n";
-      return kExitCannotOpen;
-    }
-  }
+  if (!o.save_dir.empty() && !MakeFolder(o.save_dir)) return kExitCannotOpen;
   // Results go to FILE.partial, renamed over --out only when the run finishes, so an earlier
   // good file is replaced only by a complete one (an interrupted or failed run keeps its lines
   // in .partial). "-", a device or a FIFO is written straight through.
@@ -165,16 +180,7 @@ int RunDetect(const RunArgs& o, const Config& config) {
     if (!o.out.empty()) std::cerr << " -> " << o.out;
     std::cerr << "\n";
   }
-  if (interrupted) {
-    std::cerr << "lintel: interrupted; " << frames << " frames written\n";
-    return kExitInterrupted;
-  }
-  if (unsaved) {
-    std::cerr << "lintel: " << unsaved << " composites could not be written to " << o.save_dir
-              << "\n";
-    return kExitCannotOpen;
-  }
-  return exit_code;
+  return RunEnd(interrupted, frames, unsaved, o.save_dir, exit_code);
 }
 
 }  // namespace lintel

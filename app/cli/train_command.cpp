@@ -18,6 +18,73 @@
 namespace lintel {
 namespace fs = std::filesystem;
 
+namespace {
+
+// --ignore-features by name into *ignored; false (said) for a name that is no measurement.
+bool IgnoredFeatures(const std::vector<std::string>& names, std::vector<int>* ignored) {
+  for (const std::string& name : names) {
+    // "camera": every measurement of where the door sits in the image and how bright it is,
+    // which follow the camera's height, pitch and the building's light, not the door.
+    if (name == "camera") {
+      for (const int f : {kHeightShare, kWidthShare, kTopRow, kBottomRow, kCentreColumn,
+                          kAboveHorizon, kAtBorder, kLeafLevel})
+        ignored->push_back(f);
+      continue;
+    }
+    int found = -1;
+    for (int f = 0; f < kDoorFeatureCount; ++f)
+      if (name == DoorFeatureName(f)) found = f;
+    if (found < 0) {
+      std::cerr << "lintel: --ignore-features: no measurement named '" << name
+                << "' (door_model.json lists them; or camera)\n";
+      return false;
+    }
+    ignored->push_back(found);
+  }
+  return true;
+}
+
+// The model with its threshold, with progress; a signal cancels it (*cancel set).
+std::optional<DoorModel> Train(const LabelledSet& set, const Config& config,
+                               const std::vector<int>& items, const tune::TrainOptions& t,
+                               bool show, std::atomic<bool>* cancel, tune::TrainingSamples* samples,
+                               std::string* error) {
+  Progress progress(int(items.size()), show, "items measured");
+  WorkControl control;
+  control.cancel = cancel;
+  control.progress = [&](int done, int) {
+    if (InterruptRequested()) *cancel = true;
+    progress.Update(done);
+  };
+  auto model = tune::TrainWithThreshold(set, config.detector, items, t, samples, error, control);
+  progress.Finish(int(items.size()));
+  return model;
+}
+
+// The model, the config that carries it, the report and what was judged, into `dir`.
+int WriteTrained(const fs::path& dir, const Config& trained, const std::string& report,
+                 const nlohmann::json& judged) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::string error;
+  const std::string config_path = (dir / "trained.json").string();
+  if (!WriteFileAtomically((dir / "door_model.json").string(),
+                           trained.detector.score.model->ToJson(), &error) ||
+      !SaveConfigFile(config_path, trained, &error) ||
+      !WriteFileAtomically((dir / "report.md").string(), report, &error) ||
+      (!judged.is_null() &&
+       !WriteFileAtomically((dir / "judged.json").string(), JsonText(judged, 2) + "\n", &error))) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::fputs(report.c_str(), stdout);
+  std::printf("\nWrote %s (--config it), %s/door_model.json and %s/report.md\n",
+              config_path.c_str(), dir.c_str(), dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
 int RunTrain(const TrainArgs& o, const Config& config) {
   InstallInterruptHandlers();
   std::string error;
@@ -33,25 +100,7 @@ int RunTrain(const TrainArgs& o, const Config& config) {
   t.trees = o.trees;
   t.depth = o.depth;
   t.seed = o.seed;
-  for (const std::string& name : o.ignored) {
-    // "camera": every measurement of where the door sits in the image and how bright it is,
-    // which follow the camera's height, pitch and the building's light, not the door.
-    if (name == "camera") {
-      for (const int f : {kHeightShare, kWidthShare, kTopRow, kBottomRow, kCentreColumn,
-                          kAboveHorizon, kAtBorder, kLeafLevel})
-        t.ignored.push_back(f);
-      continue;
-    }
-    int found = -1;
-    for (int f = 0; f < kDoorFeatureCount; ++f)
-      if (name == DoorFeatureName(f)) found = f;
-    if (found < 0) {
-      std::cerr << "lintel: --ignore-features: no measurement named '" << name
-                << "' (door_model.json lists them; or camera)\n";
-      return kExitUsage;
-    }
-    t.ignored.push_back(found);
-  }
+  if (!IgnoredFeatures(o.ignored, &t.ignored)) return kExitUsage;
   t.rules = {o.min_iou, o.hard_negative_iou};
   if (!o.own_building.empty())
     for (size_t g = 0; g < set->groups.size(); ++g)
@@ -60,19 +109,8 @@ int RunTrain(const TrainArgs& o, const Config& config) {
                set->Description().c_str());
   std::atomic<bool> cancel{false};
   tune::TrainingSamples samples;
-  std::optional<DoorModel> model;
-  {
-    Progress progress(int(chosen->train.size()), !o.quiet, "items measured");
-    WorkControl control;
-    control.cancel = &cancel;
-    control.progress = [&](int done, int) {
-      if (InterruptRequested()) cancel = true;
-      progress.Update(done);
-    };
-    model = tune::TrainWithThreshold(*set, config.detector, chosen->train, t, &samples, &error,
-                                     control);
-    progress.Finish(int(chosen->train.size()));
-  }
+  std::optional<DoorModel> model =
+      Train(*set, config, chosen->train, t, !o.quiet, &cancel, &samples, &error);
   if (cancel || InterruptRequested()) {
     std::cerr << "lintel: training interrupted; nothing written\n";
     return kExitInterrupted;
@@ -110,23 +148,7 @@ int RunTrain(const TrainArgs& o, const Config& config) {
   if (!chosen->judge.empty())
     report += JudgedTable(*set, chosen->judge, config.detector, trained.detector, t.rules, &judged);
 
-  const fs::path dir = o.report_dir;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  const std::string config_path = (dir / "trained.json").string();
-  if (!WriteFileAtomically((dir / "door_model.json").string(),
-                           trained.detector.score.model->ToJson(), &error) ||
-      !SaveConfigFile(config_path, trained, &error) ||
-      !WriteFileAtomically((dir / "report.md").string(), report, &error) ||
-      (!judged.is_null() &&
-       !WriteFileAtomically((dir / "judged.json").string(), JsonText(judged, 2) + "\n", &error))) {
-    std::cerr << "lintel: " << error << "\n";
-    return kExitCannotOpen;
-  }
-  std::fputs(report.c_str(), stdout);
-  std::printf("\nWrote %s (--config it), %s/door_model.json and %s/report.md\n",
-              config_path.c_str(), dir.c_str(), dir.c_str());
-  return kExitOk;
+  return WriteTrained(o.report_dir, trained, report, judged);
 }
 
 }  // namespace lintel

@@ -18,6 +18,55 @@
 namespace lintel {
 namespace fs = std::filesystem;
 
+namespace {
+
+// False (said) when a --tune-keys name is not a numeric parameter.
+bool NumericKeys(const std::vector<std::string>& keys) {
+  for (const std::string& k : keys) {
+    const ParamSpec* spec = FindParam(k);
+    if (!spec || spec->type == ParamType::kEnum || spec->type == ParamType::kBool) {
+      std::cerr << "lintel: --tune-keys: '" << k << "' is not a numeric parameter"
+                << (spec ? "" : " (did you mean " + SuggestKey(k) + "?)") << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The tuned config, the report, the search's history and its plot, into `dir`.
+int WriteTuned(const fs::path& dir, const Config& tuned, const tune::TuneResult& r,
+               const std::string& report) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::string history_text;
+  for (const tune::Evaluation& e : r.history) {
+    const nlohmann::json h = {{"search", e.search},
+                              {"index", e.index},
+                              {"objective", e.objective},
+                              {"threshold", e.threshold}};
+    history_text += JsonText(h) + "\n";
+  }
+  std::vector<uchar> png;
+  cv::imencode(".png", tune::PlotSearch(r), png);
+  std::string error;
+  const std::string config_path = (dir / "tuned.json").string();
+  if (!SaveConfigFile(config_path, tuned, &error) ||
+      !WriteFileAtomically((dir / "report.md").string(), report, &error) ||
+      !WriteFileAtomically((dir / "search.jsonl").string(), history_text, &error) ||
+      !WriteFileAtomically((dir / "search.png").string(),
+                           std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+                           &error)) {
+    std::cerr << "lintel: " << error << "\n";
+    return kExitCannotOpen;
+  }
+  std::fputs(report.c_str(), stdout);
+  std::printf("\nWrote %s, %s/report.md, %s/search.png and %s/search.jsonl\n", config_path.c_str(),
+              dir.c_str(), dir.c_str(), dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
 int RunTune(const TuneArgs& o, const Config& config) {
   InstallInterruptHandlers();
   tune::TuneOptions t;
@@ -29,14 +78,7 @@ int RunTune(const TuneArgs& o, const Config& config) {
   t.keys = o.keys;
   t.tune_threshold = o.tune_threshold;
   // Keys are checked before the set is loaded: a typo should not cost the load.
-  for (const std::string& k : t.keys) {
-    const ParamSpec* spec = FindParam(k);
-    if (!spec || spec->type == ParamType::kEnum || spec->type == ParamType::kBool) {
-      std::cerr << "lintel: --tune-keys: '" << k << "' is not a numeric parameter"
-                << (spec ? "" : " (did you mean " + SuggestKey(k) + "?)") << "\n";
-      return kExitUsage;
-    }
-  }
+  if (!NumericKeys(t.keys)) return kExitUsage;
   std::string error;
   const std::optional<LabelledSet> all = LoadLabelledInput(o, o, o, &error);
   const auto chosen = all ? ChooseItems(o, o, *all, &error) : std::nullopt;
@@ -73,39 +115,12 @@ int RunTune(const TuneArgs& o, const Config& config) {
     return kExitInterrupted;
   }
 
-  const fs::path dir = o.report_dir;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
   Config tuned = config;
   tuned.detector = r.tuned;
   std::string report = tune::ReportMarkdown(r, config.detector, set->Description(), t);
   if (!chosen->judge.empty())
     report += JudgedTable(*all, chosen->judge, config.detector, r.tuned, t.rules);
-  nlohmann::json history = nlohmann::json::array();
-  for (const tune::Evaluation& e : r.history) {
-    history.push_back({{"search", e.search},
-                       {"index", e.index},
-                       {"objective", e.objective},
-                       {"threshold", e.threshold}});
-  }
-  std::string history_text;
-  for (const auto& h : history) history_text += JsonText(h) + "\n";
-  std::vector<uchar> png;
-  cv::imencode(".png", tune::PlotSearch(r), png);
-  const std::string config_path = (dir / "tuned.json").string();
-  if (!SaveConfigFile(config_path, tuned, &error) ||
-      !WriteFileAtomically((dir / "report.md").string(), report, &error) ||
-      !WriteFileAtomically((dir / "search.jsonl").string(), history_text, &error) ||
-      !WriteFileAtomically((dir / "search.png").string(),
-                           std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
-                           &error)) {
-    std::cerr << "lintel: " << error << "\n";
-    return kExitCannotOpen;
-  }
-  std::fputs(report.c_str(), stdout);
-  std::printf("\nWrote %s, %s/report.md, %s/search.png and %s/search.jsonl\n", config_path.c_str(),
-              dir.c_str(), dir.c_str(), dir.c_str());
-  return kExitOk;
+  return WriteTuned(o.report_dir, tuned, r, report);
 }
 
 }  // namespace lintel

@@ -36,6 +36,16 @@ namespace lintel {
 
 CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   auto* v = new QVBoxLayout(this);
+  BuildTargetRows(v);
+  BuildSampleTable(v);
+  BuildFitRow(v);
+  BuildReport(v);
+  history_.push_back(std::nullopt);
+  Plot();
+}
+
+// The target's distance, pairs and columns, Capture, and the samples file's buttons.
+void CalibrationPage::BuildTargetRows(QVBoxLayout* v) {
   auto* row = new QHBoxLayout();
   distance_ = new QDoubleSpinBox(this);
   distance_->setObjectName("calibration-distance");
@@ -91,6 +101,22 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   row3->addWidget(open);
   row3->addWidget(save_samples);
   v->addLayout(row3);
+  connect(capture, &QPushButton::clicked, this, [this] { Capture(distance_->value()); });
+  connect(open, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open samples", {}, "Samples (*.json)");
+    QString error;
+    if (!path.isEmpty() && !LoadSamples(path, &error)) status_->setText(error);
+  });
+  connect(save_samples, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Save samples", "samples.json", "Samples (*.json)");
+    QString error;
+    if (!path.isEmpty() && !SaveSamples(path, &error)) status_->setText(error);
+  });
+}
+
+// One row per sample, and the last laser pair under the table.
+void CalibrationPage::BuildSampleTable(QVBoxLayout* v) {
   preview_ = new QLabel(this);
   preview_->setMinimumSize(160, 90);
   preview_->setMaximumHeight(150);
@@ -118,6 +144,10 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   // The table full width (its five columns need it), the last pair under it.
   v->addWidget(table_, 1);
   v->addWidget(preview_);
+}
+
+// Delete, Fit, Cancel, the fit's progress, Save into config, and the status line.
+void CalibrationPage::BuildFitRow(QVBoxLayout* v) {
   auto* buttons = new QHBoxLayout();
   auto* remove = new QPushButton("Delete sample", this);
   fit_ = new QPushButton("Fit", this);
@@ -137,6 +167,20 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   v->addWidget(status_);
+  connect(remove, &QPushButton::clicked, this, [this] { DeleteSample(table_->currentRow()); });
+  connect(fit_, &QPushButton::clicked, this, &CalibrationPage::Fit);
+  connect(cancel_button_, &QPushButton::clicked, this, [this] { cancel_ = true; });
+  connect(save_, &QPushButton::clicked, this, [this] {
+    if (!report_ || !report_->accepted) return;
+    emit saveRequested(report_->calibration);
+    status_->setText(QString("Calibration saved into the config (fy %1 px); File > Save config "
+                             "writes it to disk")
+                         .arg(report_->calibration.model.fy, 0, 'f', 1));
+  });
+}
+
+// The residual and uncertainty charts and the fit's report.
+void CalibrationPage::BuildReport(QVBoxLayout* v) {
   auto* charts = new QHBoxLayout();
   auto* rc = new QChartView(this);
   auto* sc = new QChartView(this);
@@ -156,30 +200,6 @@ CalibrationPage::CalibrationPage(QWidget* parent) : QWidget(parent) {
   // hiding its end past the right edge.
   text_->setLineWrapMode(QPlainTextEdit::WidgetWidth);
   v->addWidget(text_);
-  connect(capture, &QPushButton::clicked, this, [this] { Capture(distance_->value()); });
-  connect(open, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open samples", {}, "Samples (*.json)");
-    QString error;
-    if (!path.isEmpty() && !LoadSamples(path, &error)) status_->setText(error);
-  });
-  connect(save_samples, &QPushButton::clicked, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, "Save samples", "samples.json", "Samples (*.json)");
-    QString error;
-    if (!path.isEmpty() && !SaveSamples(path, &error)) status_->setText(error);
-  });
-  connect(remove, &QPushButton::clicked, this, [this] { DeleteSample(table_->currentRow()); });
-  connect(fit_, &QPushButton::clicked, this, &CalibrationPage::Fit);
-  connect(cancel_button_, &QPushButton::clicked, this, [this] { cancel_ = true; });
-  connect(save_, &QPushButton::clicked, this, [this] {
-    if (!report_ || !report_->accepted) return;
-    emit saveRequested(report_->calibration);
-    status_->setText(QString("Calibration saved into the config (fy %1 px); File > Save config "
-                             "writes it to disk")
-                         .arg(report_->calibration.model.fy, 0, 'f', 1));
-  });
-  history_.push_back(std::nullopt);
-  Plot();
 }
 
 CalibrationPage::~CalibrationPage() {

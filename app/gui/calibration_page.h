@@ -31,6 +31,8 @@ class QPushButton;
 class QSpinBox;
 class QTableWidget;
 
+class QVBoxLayout;
+
 namespace lintel {
 
 class DeviceHub;
@@ -76,6 +78,10 @@ class CalibrationPage : public QWidget {
   void saveRequested(const LaserCalibration& calibration);
 
  private:
+  void BuildTargetRows(QVBoxLayout* layout);
+  void BuildSampleTable(QVBoxLayout* layout);
+  void BuildFitRow(QVBoxLayout* layout);
+  void BuildReport(QVBoxLayout* layout);
   void ShowReport();
   bool AddSample(const calibration::StoredSample& s, const QString& how);
   void OnPair(const loop::LaserPair& pair);

@@ -21,6 +21,28 @@ namespace lintel {
 using camera::ControlInfo;
 using T = ControlInfo::Type;
 
+// Reset to defaults: every control that can be written back to its driver's default.
+void CameraPanel::ResetToDefaults() {
+  if (!device_) return;
+  for (uint32_t id : order_) {
+    const Row& r = rows_[id];
+    if (r.info.type != T::kButton && !r.info.read_only && !r.info.inactive && !r.info.write_only)
+      device_->SetControl(id, r.info.default_value);
+  }
+  BuildControls(device_->QueryControls());
+}
+
+void CameraPanel::SaveIntoConfig() {
+  if (auto c = CurrentChoice()) {
+    emit saveRequested(*c);
+    SetStatus(QString("Saved %1 and its %2 controls into the config; File > Save config writes "
+                      "it to disk")
+                  .arg(QString::fromStdString(c->device))
+                  .arg(c->controls.size()),
+              false);
+  }
+}
+
 CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   auto* top = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
@@ -79,25 +101,8 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
     BuildControls(device_->QueryControls());
     SetStatus(lines.join("; "));
   });
-  connect(defaults, &QPushButton::clicked, this, [this] {
-    if (!device_) return;
-    for (uint32_t id : order_) {
-      const Row& r = rows_[id];
-      if (r.info.type != T::kButton && !r.info.read_only && !r.info.inactive && !r.info.write_only)
-        device_->SetControl(id, r.info.default_value);
-    }
-    BuildControls(device_->QueryControls());
-  });
-  connect(save, &QPushButton::clicked, this, [this] {
-    if (auto c = CurrentChoice()) {
-      emit saveRequested(*c);
-      SetStatus(QString("Saved %1 and its %2 controls into the config; File > Save config writes "
-                        "it to disk")
-                    .arg(QString::fromStdString(c->device))
-                    .arg(c->controls.size()),
-                false);
-    }
-  });
+  connect(defaults, &QPushButton::clicked, this, &CameraPanel::ResetToDefaults);
+  connect(save, &QPushButton::clicked, this, &CameraPanel::SaveIntoConfig);
   watcher_ = std::make_unique<camera::CameraWatcher>();
   if (watcher_->fd() >= 0) {
     hotplug_ = new QSocketNotifier(watcher_->fd(), QSocketNotifier::Read, this);
@@ -188,6 +193,36 @@ QWidget* CameraPanel::Editor(const QString& key) const {
   return nullptr;
 }
 
+// A slider beside the field for an integer control whose range an int holds; the field alone
+// for a 64-bit or huge range. Returns the widget for the form's row.
+QWidget* CameraPanel::IntegerEditor(const ControlInfo& info, Row* row) {
+  const uint32_t id = info.id;
+  // A slider needs an int range; 64-bit and huge ranges get the field alone.
+  const bool fits = info.minimum >= INT32_MIN / 2 && info.maximum <= INT32_MAX / 2;
+  auto* spin = new QSpinBox;
+  spin->setRange(int(std::max<int64_t>(info.minimum, INT32_MIN)),
+                 int(std::min<int64_t>(info.maximum, INT32_MAX)));
+  spin->setSingleStep(int(info.step));
+  connect(spin, &QSpinBox::valueChanged, this, [this, id](int v) { Edit(id, v); });
+  row->field = spin;
+  if (!fits) {
+    row->editor = spin;
+    return spin;
+  }
+  auto* slider = new QSlider(Qt::Horizontal);
+  slider->setRange(int(info.minimum), int(info.maximum));
+  slider->setSingleStep(int(info.step));
+  slider->setPageStep(int(std::max<int64_t>(info.step, (info.maximum - info.minimum) / 10)));
+  connect(slider, &QSlider::valueChanged, this, [this, id](int v) { Edit(id, v); });
+  row->editor = slider;
+  auto* line = new QWidget;
+  auto* h = new QHBoxLayout(line);
+  h->setContentsMargins(0, 0, 0, 0);
+  h->addWidget(slider, 1);
+  h->addWidget(spin);
+  return line;
+}
+
 void CameraPanel::BuildControls(const std::vector<ControlInfo>& controls) {
   while (form_->rowCount() > 0) form_->removeRow(0);
   rows_.clear();
@@ -200,34 +235,9 @@ void CameraPanel::BuildControls(const std::vector<ControlInfo>& controls) {
     QWidget* line = nullptr;
     switch (info.type) {
       case T::kInteger:
-      case T::kInteger64: {
-        // A slider needs an int range; 64-bit and huge ranges get the field alone.
-        const bool fits = info.minimum >= INT32_MIN / 2 && info.maximum <= INT32_MAX / 2;
-        auto* spin = new QSpinBox;
-        spin->setRange(int(std::max<int64_t>(info.minimum, INT32_MIN)),
-                       int(std::min<int64_t>(info.maximum, INT32_MAX)));
-        spin->setSingleStep(int(info.step));
-        connect(spin, &QSpinBox::valueChanged, this, [this, id](int v) { Edit(id, v); });
-        row.field = spin;
-        if (fits) {
-          auto* slider = new QSlider(Qt::Horizontal);
-          slider->setRange(int(info.minimum), int(info.maximum));
-          slider->setSingleStep(int(info.step));
-          slider->setPageStep(
-              int(std::max<int64_t>(info.step, (info.maximum - info.minimum) / 10)));
-          connect(slider, &QSlider::valueChanged, this, [this, id](int v) { Edit(id, v); });
-          row.editor = slider;
-          line = new QWidget;
-          auto* h = new QHBoxLayout(line);
-          h->setContentsMargins(0, 0, 0, 0);
-          h->addWidget(slider, 1);
-          h->addWidget(spin);
-        } else {
-          row.editor = spin;
-          line = spin;
-        }
+      case T::kInteger64:
+        line = IntegerEditor(info, &row);
         break;
-      }
       case T::kBoolean: {
         auto* check = new QCheckBox;
         connect(check, &QCheckBox::toggled, this, [this, id](bool v) { Edit(id, v ? 1 : 0); });

@@ -45,12 +45,15 @@ class CameraPanel : public QWidget {
   void saveRequested(const camera::CameraChoice& choice);
 
  private:
+  void ResetToDefaults();
+  void SaveIntoConfig();
   struct Row {
     camera::ControlInfo info;
     QWidget* editor = nullptr;  // QSlider, QCheckBox, QComboBox or QPushButton
     QWidget* field = nullptr;   // the QSpinBox beside a slider
     QLabel* label = nullptr;
   };
+  QWidget* IntegerEditor(const camera::ControlInfo& info, Row* row);
   void Edit(uint32_t id, int64_t value);
   void ShowValue(Row& row);
   void ShowFlags(Row& row);

@@ -62,6 +62,18 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
   sv->addWidget(MakeAxis("Pan", true, &pan_));
   sv->addWidget(MakeAxis("Tilt", false, &tilt_));
 
+  sv->addLayout(BuildLaserRow());
+  sv->addWidget(BuildStopButton());
+  sv->addStretch();
+  middle->addWidget(servos, 3);
+
+  middle->addWidget(BuildSensors(), 2);
+  top->addLayout(middle, 1);
+  Refresh();
+}
+
+// The laser's switch, its on-time against the limit, its state and the bytes sent.
+QGridLayout* ControllerPanel::BuildLaserRow() {
   auto* laser_row = new QGridLayout;
   laser_ = new QPushButton(ThemeIcon("lintel-laser"), "Laser on");
   laser_->setObjectName("laser");
@@ -83,7 +95,6 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
   laser_row->addWidget(laser_state_, 1, 1, 1, 2);
   laser_row->addWidget(laser_bytes_, 2, 1, 1, 2);
   laser_row->setColumnStretch(2, 1);
-  sv->addLayout(laser_row);
   connect(laser_, &QPushButton::toggled, this, [this](bool on) {
     devices::Controller& c = hub_->controller();
     if (on != c.laser_commanded()) c.SetLaser(on, hub_->now_s());
@@ -93,6 +104,10 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
     Refresh();
   });
 
+  return laser_row;
+}
+
+QPushButton* ControllerPanel::BuildStopButton() {
   auto* stop = new QPushButton(ThemeIcon("process-stop"), "EMERGENCY STOP  (Esc)");
   stop->setObjectName("emergency-stop");
   stop->setMinimumHeight(44);
@@ -100,10 +115,11 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
                       "; color: white; font-weight: bold; }");
   stop->setToolTip("Laser off, servos hold where they are, glove stops");
   connect(stop, &QPushButton::clicked, hub_, &DeviceHub::EmergencyStop);
-  sv->addWidget(stop);
-  sv->addStretch();
-  middle->addWidget(servos, 3);
+  return stop;
+}
 
+// The sonar ring, the gyro's and accelerometer's readings and the link's counts.
+QGroupBox* ControllerPanel::BuildSensors() {
   auto* sensors = new QGroupBox("Sonars and inertial sensors");
   auto* sn = new QVBoxLayout(sensors);
   ring_ = new SonarRing;
@@ -120,9 +136,7 @@ ControllerPanel::ControllerPanel(DeviceHub* hub, QWidget* parent) : QWidget(pare
   sn->addWidget(gyro_);
   sn->addWidget(accel_);
   sn->addWidget(counts_);
-  middle->addWidget(sensors, 2);
-  top->addLayout(middle, 1);
-  Refresh();
+  return sensors;
 }
 
 QWidget* ControllerPanel::MakeAxis(const QString& name, bool pan, Axis* axis) {

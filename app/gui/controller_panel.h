@@ -14,6 +14,8 @@ class QPushButton;
 class QSlider;
 class QSpinBox;
 
+class QGridLayout;
+class QGroupBox;
 namespace lintel {
 
 class PortPicker;
@@ -27,6 +29,9 @@ class ControllerPanel : public QWidget {
   void Refresh();  // from the hub's state (called at the display rate)
 
  private:
+  QGridLayout* BuildLaserRow();
+  QPushButton* BuildStopButton();
+  QGroupBox* BuildSensors();
   struct Axis {
     QSlider* slider = nullptr;
     QSpinBox* spin = nullptr;

@@ -64,6 +64,54 @@ GloveEditor::GloveEditor(DeviceHub* hub, QWidget* parent)
   left->addLayout(list_buttons);
   body->addLayout(left, 2);
 
+  body->addWidget(BuildFrameEditor(), 3);
+  edit_widgets_.push_back(del);
+  body->addWidget(BuildPreview(), 2);
+  top->addLayout(body, 1);
+  timeline_ = new QListWidget;
+  timeline_->setObjectName("glove-timeline");
+  timeline_->setFlow(QListView::LeftToRight);
+  timeline_->setViewMode(QListView::IconMode);
+  timeline_->setIconSize({36, 36});
+  timeline_->setFixedHeight(82);
+  timeline_->setMovement(QListView::Static);
+  top->addWidget(new QLabel("Timeline"));
+  top->addWidget(timeline_);
+  info_ = new QLabel;
+  top->addWidget(info_);
+
+  preview_timer_ = new QTimer(this);
+  preview_timer_->setSingleShot(true);
+  connect(preview_timer_, &QTimer::timeout, this, &GloveEditor::PreviewStep);
+  connect(list_, &QListWidget::currentTextChanged, this, [this](const QString& name) {
+    if (!name.isEmpty())
+      Select(name.startsWith(kBuiltinPrefix) ? name.mid(int(sizeof(kBuiltinPrefix)) - 1) : name);
+  });
+  connect(timeline_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (row >= 0 && row != frame_) SetFrame(row);
+  });
+  connect(dup, &QPushButton::clicked, this, &GloveEditor::Duplicate);
+  connect(del, &QPushButton::clicked, this, [this] {
+    if (!editable()) return;
+    user_.erase(selected_name().toStdString());
+    emit patternsChanged(user_);
+    RebuildList();
+    Select(QString::fromStdString(builtin_.front().name));
+  });
+  connect(hub_, &DeviceHub::ticked, this, [this] {
+    const auto ack = hub_->glove().last_ack_frames();
+    const auto err = hub_->glove().last_ack_error();
+    if (err)
+      send_status_->setText(QString("The glove refused the pattern (error %1)").arg(*err));
+    else if (ack && !send_status_->text().startsWith("Sent; the glove accepted"))
+      send_status_->setText(QString("Sent; the glove accepted %1 frames").arg(*ack));
+  });
+  RebuildList();
+  Select(QString::fromStdString(builtin_.front().name));
+}
+
+// The selected frame: its tactors, duration and repeats, Add and Remove.
+QGroupBox* GloveEditor::BuildFrameEditor() {
   auto* edit = new QGroupBox("Frame");
   auto* eg = new QGridLayout(edit);
   grid_ = new GloveGrid;
@@ -91,9 +139,18 @@ GloveEditor::GloveEditor(DeviceHub* hub, QWidget* parent)
       "wheel, +/- or 0-9 set its intensity.");
   hint->setWordWrap(true);
   eg->addWidget(hint, 3, 0, 1, 4);
-  body->addWidget(edit, 3);
-  edit_widgets_ = {grid_, duration_, repeats_, add, remove, del};
+  edit_widgets_ = {grid_, duration_, repeats_, add, remove};
 
+  connect(grid_, &GloveGrid::edited, this, &GloveEditor::SetTactor);
+  connect(duration_, &QSpinBox::valueChanged, this, &GloveEditor::SetDuration);
+  connect(repeats_, &QSpinBox::valueChanged, this, &GloveEditor::SetRepeats);
+  connect(add, &QPushButton::clicked, this, &GloveEditor::AddFrame);
+  connect(remove, &QPushButton::clicked, this, &GloveEditor::RemoveFrame);
+  return edit;
+}
+
+// The pattern played in preview, sent to the glove, or the glove stopped.
+QGroupBox* GloveEditor::BuildPreview() {
   auto* right = new QGroupBox("Preview and send");
   auto* rg = new QVBoxLayout(right);
   preview_ = new GloveGrid;
@@ -110,44 +167,7 @@ GloveEditor::GloveEditor(DeviceHub* hub, QWidget* parent)
   send_status_ = new QLabel;
   send_status_->setWordWrap(true);
   rg->addWidget(send_status_);
-  body->addWidget(right, 2);
-  top->addLayout(body, 1);
 
-  timeline_ = new QListWidget;
-  timeline_->setObjectName("glove-timeline");
-  timeline_->setFlow(QListView::LeftToRight);
-  timeline_->setViewMode(QListView::IconMode);
-  timeline_->setIconSize({36, 36});
-  timeline_->setFixedHeight(82);
-  timeline_->setMovement(QListView::Static);
-  top->addWidget(new QLabel("Timeline"));
-  top->addWidget(timeline_);
-  info_ = new QLabel;
-  top->addWidget(info_);
-
-  preview_timer_ = new QTimer(this);
-  preview_timer_->setSingleShot(true);
-  connect(preview_timer_, &QTimer::timeout, this, &GloveEditor::PreviewStep);
-  connect(list_, &QListWidget::currentTextChanged, this, [this](const QString& name) {
-    if (!name.isEmpty())
-      Select(name.startsWith(kBuiltinPrefix) ? name.mid(int(sizeof(kBuiltinPrefix)) - 1) : name);
-  });
-  connect(timeline_, &QListWidget::currentRowChanged, this, [this](int row) {
-    if (row >= 0 && row != frame_) SetFrame(row);
-  });
-  connect(grid_, &GloveGrid::edited, this, &GloveEditor::SetTactor);
-  connect(duration_, &QSpinBox::valueChanged, this, &GloveEditor::SetDuration);
-  connect(repeats_, &QSpinBox::valueChanged, this, &GloveEditor::SetRepeats);
-  connect(add, &QPushButton::clicked, this, &GloveEditor::AddFrame);
-  connect(remove, &QPushButton::clicked, this, &GloveEditor::RemoveFrame);
-  connect(dup, &QPushButton::clicked, this, &GloveEditor::Duplicate);
-  connect(del, &QPushButton::clicked, this, [this] {
-    if (!editable()) return;
-    user_.erase(selected_name().toStdString());
-    emit patternsChanged(user_);
-    RebuildList();
-    Select(QString::fromStdString(builtin_.front().name));
-  });
   connect(play_, &QPushButton::toggled, this,
           [this](bool on) { on ? StartPreview() : StopPreview(); });
   connect(send, &QPushButton::clicked, this, [this] {
@@ -155,16 +175,7 @@ GloveEditor::GloveEditor(DeviceHub* hub, QWidget* parent)
     if (!Send(&error)) send_status_->setText(error);
   });
   connect(stop, &QPushButton::clicked, this, [this] { hub_->glove().Stop(hub_->now_s()); });
-  connect(hub_, &DeviceHub::ticked, this, [this] {
-    const auto ack = hub_->glove().last_ack_frames();
-    const auto err = hub_->glove().last_ack_error();
-    if (err)
-      send_status_->setText(QString("The glove refused the pattern (error %1)").arg(*err));
-    else if (ack && !send_status_->text().startsWith("Sent; the glove accepted"))
-      send_status_->setText(QString("Sent; the glove accepted %1 frames").arg(*ack));
-  });
-  RebuildList();
-  Select(QString::fromStdString(builtin_.front().name));
+  return right;
 }
 
 void GloveEditor::SetUserPatterns(const devices::GlovePatterns& patterns) {

@@ -15,6 +15,8 @@ class QPushButton;
 class QSpinBox;
 class QTimer;
 
+class QGroupBox;
+
 namespace lintel {
 
 class GloveGrid;
@@ -51,6 +53,8 @@ class GloveEditor : public QWidget {
   void patternsChanged(const devices::GlovePatterns& patterns);  // the user's, to save
 
  private:
+  QGroupBox* BuildFrameEditor();
+  QGroupBox* BuildPreview();
   void RebuildList();
   void ShowPattern();
   void Store();  // the edited pattern back into user_

@@ -342,6 +342,20 @@ bool LabelMode::eventFilter(QObject* watched, QEvent* event) {
   }
 }
 
+namespace {
+// The cursor over a label: cross on empty space, move inside a box, resize on an edge or corner.
+Qt::CursorShape CursorFor(const LabelHit& hit) {
+  const int ed = hit.edges;
+  if (ed == (LabelHit::kLeft | LabelHit::kTop) || ed == (LabelHit::kRight | LabelHit::kBottom))
+    return Qt::SizeFDiagCursor;
+  if (ed == (LabelHit::kRight | LabelHit::kTop) || ed == (LabelHit::kLeft | LabelHit::kBottom))
+    return Qt::SizeBDiagCursor;
+  if (ed == LabelHit::kLeft || ed == LabelHit::kRight) return Qt::SizeHorCursor;
+  if (ed == LabelHit::kTop || ed == LabelHit::kBottom) return Qt::SizeVerCursor;
+  return hit.kind == LabelHit::Kind::kNone ? Qt::CrossCursor : Qt::SizeAllCursor;
+}
+}  // namespace
+
 bool LabelMode::HandleMouse(ImageView* pane, QEvent* event) {
   auto* e = static_cast<QMouseEvent*>(event);
   const cv::Point2f p = ToSource(pane->ToFrame(e->position()));
@@ -372,20 +386,7 @@ bool LabelMode::HandleMouse(ImageView* pane, QEvent* event) {
   }
   if (event->type() == QEvent::MouseMove) {
     if (drag_ == Drag::kNone) {
-      const LabelHit hit = HitLabel(current_, p, tolerance);
-      const int ed = hit.edges;
-      Qt::CursorShape shape =
-          hit.kind == LabelHit::Kind::kNone ? Qt::CrossCursor : Qt::SizeAllCursor;
-      if (ed == (LabelHit::kLeft | LabelHit::kTop) || ed == (LabelHit::kRight | LabelHit::kBottom))
-        shape = Qt::SizeFDiagCursor;
-      else if (ed == (LabelHit::kRight | LabelHit::kTop) ||
-               ed == (LabelHit::kLeft | LabelHit::kBottom))
-        shape = Qt::SizeBDiagCursor;
-      else if (ed == LabelHit::kLeft || ed == LabelHit::kRight)
-        shape = Qt::SizeHorCursor;
-      else if (ed == LabelHit::kTop || ed == LabelHit::kBottom)
-        shape = Qt::SizeVerCursor;
-      pane->setCursor(shape);
+      pane->setCursor(CursorFor(HitLabel(current_, p, tolerance)));
       return false;  // the inspector still follows the mouse
     }
     current_ = set_.Get(frame_.frame);
@@ -530,18 +531,43 @@ void LabelMode::UpdatePanel() {
   file_->setToolTip(path_);
 }
 
+namespace {
+constexpr const char* kPanelHelp =
+    "Label mode (L): drag on empty space for a new box; drag a box to move it, its edge or "
+    "corner "
+    "to resize; Ctrl+click a candidate to make it a label; right-drag pans. Del deletes, V "
+    "toggles "
+    "fully visible, N near, C copies the previous labelled frame, E marks \"no door here\"; "
+    "[ and ] go to the previous / next labelled frame, . to the next sampled one.";
+}  // namespace
+
+// Open...: a YOLO folder (images) or a video labels file, chosen in a dialog.
+void LabelMode::OpenDialog() {
+  const QString path = image_folder_
+                           ? QFileDialog::getExistingDirectory(panel_, "YOLO label folder", path_)
+                           : QFileDialog::getOpenFileName(panel_, "Video labels", path_,
+                                                          "Video labels (*.jsonl);;All files (*)");
+  QString error;
+  if (!path.isEmpty() && !OpenChosen(path, &error)) emit message(error);
+}
+
+// Save as...: the labels saved where the dialog says, which becomes their place.
+void LabelMode::SaveAsDialog() {
+  const QString path =
+      image_folder_ ? QFileDialog::getExistingDirectory(panel_, "Save YOLO labels into", path_)
+                    : QFileDialog::getSaveFileName(panel_, "Save video labels", path_,
+                                                   "Video labels (*.jsonl)");
+  if (path.isEmpty()) return;
+  path_ = path;
+  QString error;
+  if (!Save(&error)) emit message(error);
+}
+
 QWidget* LabelMode::MakePanel(QWidget* parent) {
   panel_ = new QWidget(parent);
   panel_->setObjectName("label-panel");
   auto* v = new QVBoxLayout(panel_);
-  auto* help = new QLabel(
-      "Label mode (L): drag on empty space for a new box; drag a box to move it, its edge or "
-      "corner "
-      "to resize; Ctrl+click a candidate to make it a label; right-drag pans. Del deletes, V "
-      "toggles "
-      "fully visible, N near, C copies the previous labelled frame, E marks \"no door here\"; "
-      "[ and ] go to the previous / next labelled frame, . to the next sampled one.",
-      panel_);
+  auto* help = new QLabel(kPanelHelp, panel_);
   help->setWordWrap(true);
   v->addWidget(help);
   file_ = new QLabel(panel_);
@@ -558,14 +584,7 @@ QWidget* LabelMode::MakePanel(QWidget* parent) {
     l->addWidget(b);
     return b;
   };
-  button(files, "Open...", "label-open", [this] {
-    const QString path =
-        image_folder_ ? QFileDialog::getExistingDirectory(panel_, "YOLO label folder", path_)
-                      : QFileDialog::getOpenFileName(panel_, "Video labels", path_,
-                                                     "Video labels (*.jsonl);;All files (*)");
-    QString error;
-    if (!path.isEmpty() && !OpenChosen(path, &error)) emit message(error);
-  });
+  button(files, "Open...", "label-open", [this] { OpenDialog(); });
   button(files, "Save", "label-save", [this] {
     QString error;
     if (!Save(&error))
@@ -573,16 +592,7 @@ QWidget* LabelMode::MakePanel(QWidget* parent) {
     else
       emit message("Labels saved to " + path_);
   });
-  button(files, "Save as...", "label-save-as", [this] {
-    const QString path =
-        image_folder_ ? QFileDialog::getExistingDirectory(panel_, "Save YOLO labels into", path_)
-                      : QFileDialog::getSaveFileName(panel_, "Save video labels", path_,
-                                                     "Video labels (*.jsonl)");
-    if (path.isEmpty()) return;
-    path_ = path;
-    QString error;
-    if (!Save(&error)) emit message(error);
-  });
+  button(files, "Save as...", "label-save-as", [this] { SaveAsDialog(); });
   v->addLayout(files);
   auto* form = new QFormLayout();
   new_kind_ = new QComboBox(panel_);

@@ -109,6 +109,8 @@ class LabelMode : public QObject {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  void OpenDialog();
+  void SaveAsDialog();
   bool HandleMouse(ImageView* pane, QEvent* event);
   void ToggleSelected(bool VideoDoorLabel::*flag, const QString& what);
   cv::Rect2f& SelectedBox(VideoFrameLabels& labels) const;  // the selected door's or distractor's

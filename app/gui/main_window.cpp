@@ -205,6 +205,26 @@ void MainWindow::BuildPanes() {
 }
 
 void MainWindow::BuildDocks() {
+  QDockWidget* params = BuildParametersDock();
+  QDockWidget* metrics_dock = BuildMetricsDock();
+  undo_group_.addStack(&undo_);
+  undo_group_.addStack(&label_undo_);
+  undo_group_.setActiveStack(&undo_);
+  QDockWidget* labels_dock = BuildLabelsDock();
+  QDockWidget* cal = BuildCalibrationDock();
+  tabifyDockWidget(params, cal);
+  tabifyDockWidget(params, metrics_dock);
+  tabifyDockWidget(params, labels_dock);
+  params->raise();
+  BuildRangeDock();
+  QDockWidget* timing = BuildTimingDock();
+  QDockWidget* marks = BuildBookmarksDock();
+  tabifyDockWidget(timing, marks);  // one column for both, the panes get the room
+  timing->raise();
+  resizeDocks({timing, params}, {260, 380}, Qt::Horizontal);
+}
+
+QDockWidget* MainWindow::BuildParametersDock() {
   auto* params = new QDockWidget("Parameters", this);
   params->setObjectName("dock-parameters");
   panel_ = new ParamPanel(params);
@@ -258,6 +278,10 @@ void MainWindow::BuildDocks() {
     statusBar()->showMessage("Saved preset " + name, 4000);
   });
 
+  return params;
+}
+
+QDockWidget* MainWindow::BuildMetricsDock() {
   auto* metrics_dock = new QDockWidget("Metrics", this);
   metrics_dock->setObjectName("dock-metrics");
   metrics_ = new MetricsPanel(metrics_dock);
@@ -306,9 +330,10 @@ void MainWindow::BuildDocks() {
     if (ok) AttachMetrics("sim:" + name);
   });
 
-  undo_group_.addStack(&undo_);
-  undo_group_.addStack(&label_undo_);
-  undo_group_.setActiveStack(&undo_);
+  return metrics_dock;
+}
+
+QDockWidget* MainWindow::BuildLabelsDock() {
   auto* labels_dock = new QDockWidget("Labels", this);
   labels_dock->setObjectName("dock-labels");
   label_mode_ = new LabelMode({panes_[0], panes_[3]}, &label_undo_, this);
@@ -345,15 +370,15 @@ void MainWindow::BuildDocks() {
                              8000);
   });
 
+  return labels_dock;
+}
+
+QDockWidget* MainWindow::BuildCalibrationDock() {
   auto* cal = new QDockWidget("Calibration", this);
   cal->setObjectName("dock-calibration");
   calibration_page_ = new CalibrationPage(cal);
   cal->setWidget(Scrolled(calibration_page_));
   addDockWidget(Qt::RightDockWidgetArea, cal);
-  tabifyDockWidget(params, cal);
-  tabifyDockWidget(params, metrics_dock);
-  tabifyDockWidget(params, labels_dock);
-  params->raise();
   connect(calibration_page_, &CalibrationPage::saveRequested, this,
           [this](const LaserCalibration& c) {
             doc_.config.calibration = c;
@@ -363,12 +388,20 @@ void MainWindow::BuildDocks() {
                 "Calibration saved into the config (File > Save config writes it to disk)", 8000);
             Request();
           });
+  return cal;
+}
+
+QDockWidget* MainWindow::BuildRangeDock() {
   auto* range = new QDockWidget("Range", this);
   range->setObjectName("dock-range");
   range_ = new RangePlot(range);
   range->setWidget(range_);
   addDockWidget(Qt::BottomDockWidgetArea, range);
 
+  return range;
+}
+
+QDockWidget* MainWindow::BuildTimingDock() {
   auto* timing = new QDockWidget("Timing", this);
   timing->setObjectName("dock-timing");
   timing_ = new QTableWidget(timing);
@@ -385,6 +418,10 @@ void MainWindow::BuildDocks() {
   timing->setWidget(timing_);
   addDockWidget(Qt::LeftDockWidgetArea, timing);
 
+  return timing;
+}
+
+QDockWidget* MainWindow::BuildBookmarksDock() {
   auto* marks = new QDockWidget("Bookmarks", this);
   marks->setObjectName("dock-bookmarks");
   auto* box = new QWidget(marks);
@@ -404,9 +441,6 @@ void MainWindow::BuildDocks() {
   v->addLayout(row);
   marks->setWidget(box);
   addDockWidget(Qt::LeftDockWidgetArea, marks);
-  tabifyDockWidget(timing, marks);  // one column for both, the panes get the room
-  timing->raise();
-  resizeDocks({timing, params}, {260, 380}, Qt::Horizontal);
   connect(bookmark_list_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
     GoToFrame(bookmarks_[size_t(bookmark_list_->row(item))].frame);
   });
@@ -427,6 +461,7 @@ void MainWindow::BuildDocks() {
     else
       statusBar()->showMessage("Check them with: lintel --no-gui check --bookmarks " + path, 10000);
   });
+  return marks;
 }
 
 // --- sources and transport ----------------------------------------------------------------

@@ -3,6 +3,7 @@
 // configuration the headless runner reads.
 #pragma once
 
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QUndoGroup>
@@ -31,6 +32,8 @@ class QToolButton;
 namespace lintel::loop {
 class RecordingWriter;
 }
+
+class QHBoxLayout;
 
 namespace lintel {
 
@@ -154,6 +157,7 @@ class MainWindow : public QMainWindow {
   void ShowRangeForSource(const QString& spec);  // main_window_layout.cpp
   void BuildMenus();                             // main_window_menus.cpp
   void BuildFileMenu();
+  void ExportForHeadlessDialog();
   void BuildEditMenu();
   void BuildViewMenu();
   void BuildDevicesMenu();
@@ -162,7 +166,16 @@ class MainWindow : public QMainWindow {
   void AddTransportKeys();  // main_window_transport.cpp
   void BuildPanes();
   void BuildTransport(QWidget* parent);
-  void BuildDocks();
+  void BuildTimeline(QWidget* row, QHBoxLayout* layout);
+  void ToggleRecording();
+  void BuildDocks();  // one factory per dock, each adding its dock and returning it
+  QDockWidget* BuildParametersDock();
+  QDockWidget* BuildMetricsDock();
+  QDockWidget* BuildLabelsDock();
+  QDockWidget* BuildCalibrationDock();
+  QDockWidget* BuildRangeDock();
+  QDockWidget* BuildTimingDock();
+  QDockWidget* BuildBookmarksDock();
   void BuildDevices();
   void BuildRig();
   // The rig's camera: the v4l2: source (released by the worker), or the sim: scene linked to

@@ -77,6 +77,30 @@ void MainWindow::BuildMenus() {
   AddTransportKeys();
 }
 
+// File > Export for headless: the config written, and the command the chair runs shown.
+void MainWindow::ExportForHeadlessDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, "Export config for lintel --no-gui",
+                                                    "lintel.json", "Config (*.json)");
+  if (path.isEmpty()) return;
+  QString command, error;
+  if (!ExportForHeadless(path, &command, &error)) {
+    ShowError(error);
+    return;
+  }
+  QString warning;
+  const devices::ControllerState& c = devices_window_->hub()->controller().state();
+  if ((c.pan && *c.pan != 180) || (c.tilt && *c.tilt != 90))
+    // The runner starts with the pan/tilt unit where its config puts it, not where the bench left
+    // it.
+    warning = QString(
+                  "Not reproducible as it stands: the camera is panned to %1 and tilted to %2 "
+                  "(protocol degrees); the headless run starts with the unit ahead (180, 90).")
+                  .arg(c.pan.value_or(180))
+                  .arg(c.tilt.value_or(90));
+  ExportDialog dialog(command, QFileInfo(path).absolutePath(), warning, this);
+  dialog.exec();
+}
+
 void MainWindow::BuildFileMenu() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("Open &video...", QKeySequence::Open, this, [this] {
@@ -125,28 +149,8 @@ void MainWindow::BuildFileMenu() {
     QString error;
     if (!path.isEmpty() && !SaveConfig(path, &error)) ShowError(error);
   });
-  file->addAction("&Export for headless...", QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Export config for lintel --no-gui",
-                                                      "lintel.json", "Config (*.json)");
-    if (path.isEmpty()) return;
-    QString command, error;
-    if (!ExportForHeadless(path, &command, &error)) {
-      ShowError(error);
-      return;
-    }
-    QString warning;
-    const devices::ControllerState& c = devices_window_->hub()->controller().state();
-    if ((c.pan && *c.pan != 180) || (c.tilt && *c.tilt != 90))
-      // The runner starts with the pan/tilt unit where its config puts it, not where the bench left
-      // it.
-      warning = QString(
-                    "Not reproducible as it stands: the camera is panned to %1 and tilted to %2 "
-                    "(protocol degrees); the headless run starts with the unit ahead (180, 90).")
-                    .arg(c.pan.value_or(180))
-                    .arg(c.tilt.value_or(90));
-    ExportDialog dialog(command, QFileInfo(path).absolutePath(), warning, this);
-    dialog.exec();
-  });
+  file->addAction("&Export for headless...", QKeySequence(Qt::CTRL | Qt::Key_E), this,
+                  &MainWindow::ExportForHeadlessDialog);
   file->addAction("Snapshot of all panes...", QKeySequence(Qt::Key_F12), this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         this, "Snapshot", QString("lintel_frame_%1.png").arg(transport_.frame), "PNG (*.png)");

@@ -67,6 +67,52 @@
 
 namespace lintel {
 
+// The timeline's row: the slider, go-to, the frame's label, the speed and Loop.
+void MainWindow::BuildTimeline(QWidget* row, QHBoxLayout* th) {
+  timeline_ = new QSlider(Qt::Horizontal, row);
+  timeline_->setObjectName("timeline");
+  timeline_->setFocusPolicy(Qt::NoFocus);
+  timeline_->setMinimumWidth(200);
+  th->addWidget(timeline_, 1);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
+    if (v != transport_.frame) GoToFrame(v);
+  });
+  goto_ = new QSpinBox(row);
+  goto_->setObjectName("goto");
+  goto_->setToolTip("Go to frame N");
+  goto_->setKeyboardTracking(false);
+  connect(goto_, &QSpinBox::valueChanged, this, [this](int v) {
+    if (v != transport_.frame) GoToFrame(v);
+  });
+  th->addWidget(goto_);
+  frame_label_ = new QLabel(row);
+  th->addWidget(frame_label_);
+  speed_ = new QComboBox(row);
+  speed_->setToolTip("Playback speed");
+  for (const char* s : {"0.25x", "0.5x", "1x", "2x", "4x", "max"}) speed_->addItem(s);
+  speed_->setCurrentText("1x");
+  connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
+    if (transport_.playing) SetPlaying(true);
+  });
+  th->addWidget(speed_);
+  loop_ = new QCheckBox("Loop", row);
+  th->addWidget(loop_);
+}
+
+// The Record button: stops a recording, or asks where to record and starts one.
+void MainWindow::ToggleRecording() {
+  QString error;
+  if (recording()) {
+    if (!StopRecording(&error)) ShowError(error);
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(
+      this, "Record to",
+      "lintel-" + QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss") + ".rec",
+      "Recordings (*.rec)");
+  if (!path.isEmpty() && !StartRecording(path, &error)) ShowError(error);
+}
+
 void MainWindow::BuildTransport(QWidget* parent) {
   // The timeline has a row of its own, full width, so the buttons never squeeze it.
   auto* timeline_row = new QWidget(parent);
@@ -109,51 +155,12 @@ void MainWindow::BuildTransport(QWidget* parent) {
       "media-seek-forward", "100", "Forward 100 frames (Page Down)", [this] { Step(100); }, true);
   button("media-skip-forward", ">|", "Last frame (End)",
          [this] { GoToFrame(std::max(0, transport_.frame_count - 1)); });
-  timeline_ = new QSlider(Qt::Horizontal, timeline_row);
-  timeline_->setObjectName("timeline");
-  timeline_->setFocusPolicy(Qt::NoFocus);
-  timeline_->setMinimumWidth(200);
-  th->addWidget(timeline_, 1);
+  BuildTimeline(timeline_row, th);
   h->addStretch(1);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
-    if (v != transport_.frame) GoToFrame(v);
-  });
-  goto_ = new QSpinBox(timeline_row);
-  goto_->setObjectName("goto");
-  goto_->setToolTip("Go to frame N");
-  goto_->setKeyboardTracking(false);
-  connect(goto_, &QSpinBox::valueChanged, this, [this](int v) {
-    if (v != transport_.frame) GoToFrame(v);
-  });
-  th->addWidget(goto_);
-  frame_label_ = new QLabel(timeline_row);
-  th->addWidget(frame_label_);
-  speed_ = new QComboBox(timeline_row);
-  speed_->setToolTip("Playback speed");
-  for (const char* s : {"0.25x", "0.5x", "1x", "2x", "4x", "max"}) speed_->addItem(s);
-  speed_->setCurrentText("1x");
-  connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
-    if (transport_.playing) SetPlaying(true);
-  });
-  th->addWidget(speed_);
-  loop_ = new QCheckBox("Loop", timeline_row);
-  th->addWidget(loop_);
   record_button_ = button(
       "media-record", "Record",
       "Record what is shown, with the devices' state, to a .rec file (Ctrl+Shift+R)",
-      [this] {
-        QString error;
-        if (recording()) {
-          if (!StopRecording(&error)) ShowError(error);
-          return;
-        }
-        const QString path = QFileDialog::getSaveFileName(
-            this, "Record to",
-            "lintel-" + QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss") + ".rec",
-            "Recordings (*.rec)");
-        if (!path.isEmpty() && !StartRecording(path, &error)) ShowError(error);
-      },
-      true);
+      [this] { ToggleRecording(); }, true);
   record_button_->setObjectName("record");
   record_button_->setCheckable(true);
   record_button_->setFocusPolicy(Qt::NoFocus);

@@ -52,6 +52,26 @@ double Value(const SetMetrics& m, const QString& key) {
 
 MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new MetricsEngine(this)) {
   auto* layout = new QVBoxLayout(this);
+  BuildHeader(layout);
+  BuildNumbers(layout);
+  BuildChart();
+  layout->addWidget(chart_, 2);
+  layout->addWidget(new QLabel("Missed doors and false positives (click to show):", this));
+  findings_ = new QListWidget(this);
+  findings_->setObjectName("findings");
+  layout->addWidget(findings_, 1);
+  auto jump = [this](QListWidgetItem* item) {
+    if (auto s = set())
+      emit jumpTo(QString::fromStdString(s->source), item->data(Qt::UserRole).toInt());
+  };
+  connect(findings_, &QListWidget::itemActivated, this, jump);  // Enter
+  connect(findings_, &QListWidget::itemClicked, this, jump);
+
+  ConnectEngine();
+}
+
+// The set attached (and Attach set, Tune...), and what the changes are compared with.
+void MetricsPanel::BuildHeader(QVBoxLayout* layout) {
   auto* top = new QHBoxLayout;
   auto* attach = new QToolButton(this);
   attach->setText("Attach set");
@@ -84,7 +104,10 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   compare_row->addWidget(new QLabel("Compare with", this));
   compare_row->addWidget(compare_, 1);
   layout->addLayout(compare_row);
+}
 
+// The progress, the status line and one row per metric.
+void MetricsPanel::BuildNumbers(QVBoxLayout* layout) {
   progress_ = new QProgressBar(this);
   progress_->setTextVisible(true);
   progress_->setRange(0, 1);
@@ -108,7 +131,11 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
     ++row;
   }
   layout->addLayout(grid);
+}
 
+// The precision-recall curve, now and before the last change, with the threshold's point and
+// the best F1's.
+void MetricsPanel::BuildChart() {
   auto* chart = new QChart;
   chart->setTitle("Precision-recall over the score threshold");
   chart->setMargins(QMargins(2, 2, 2, 2));
@@ -152,19 +179,9 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), engine_(new Metri
   chart_ = new QChartView(chart, this);
   chart_->setRenderHint(QPainter::Antialiasing);
   chart_->setMinimumHeight(200);
-  layout->addWidget(chart_, 2);
+}
 
-  layout->addWidget(new QLabel("Missed doors and false positives (click to show):", this));
-  findings_ = new QListWidget(this);
-  findings_->setObjectName("findings");
-  layout->addWidget(findings_, 1);
-  auto jump = [this](QListWidgetItem* item) {
-    if (auto s = set())
-      emit jumpTo(QString::fromStdString(s->source), item->data(Qt::UserRole).toInt());
-  };
-  connect(findings_, &QListWidget::itemActivated, this, jump);  // Enter
-  connect(findings_, &QListWidget::itemClicked, this, jump);
-
+void MetricsPanel::ConnectEngine() {
   connect(engine_, &MetricsEngine::progress, this, [this](int done, int total, bool loading) {
     progress_->setRange(0, total);
     progress_->setValue(done);

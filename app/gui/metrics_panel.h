@@ -20,6 +20,8 @@ class QScatterSeries;
 class QComboBox;
 class QValueAxis;
 
+class QVBoxLayout;
+
 namespace lintel {
 
 class MetricsPanel : public QWidget {
@@ -65,6 +67,10 @@ class MetricsPanel : public QWidget {
   void baselineRequested(const QString& preset);  // "" = before this step
 
  private:
+  void BuildHeader(QVBoxLayout* layout);
+  void BuildNumbers(QVBoxLayout* layout);
+  void BuildChart();
+  void ConnectEngine();
   void OnFinished(std::shared_ptr<const MetricsResult> r);
   void ShowMetrics();
   void ShowCurve();

@@ -98,6 +98,71 @@ void DrawTruth(QPainter& p, const sim::FrameTruth& t) {
   }
 }
 
+// The stripe as extracted from the laser-on frame: a polyline through each run of found
+// columns (broken where a column was not found), one path instead of an ellipse per column.
+void DrawStripe(QPainter& p, const StripeProfile& st) {
+  QPen pen(InkColour(Ink::kStripe), 2.0);
+  pen.setCosmetic(true);
+  p.setPen(pen);
+  p.setBrush(Qt::NoBrush);
+  QPolygonF run;
+  auto flush = [&] {
+    if (run.size() == 1) run.append(run.front() + QPointF(1, 0));  // a lone column: a dash
+    if (!run.isEmpty()) p.drawPolyline(run);
+    run.clear();
+  };
+  for (size_t x = 0; x < st.row.size(); ++x) {
+    if (st.status[x] != StripeStatus::kFound) {
+      flush();
+      continue;
+    }
+    const QPointF q(double(x) + 0.5, st.row[x] + 0.5);
+    if (!run.isEmpty() && std::abs(run.back().y() - q.y()) > 2) flush();  // a step in range
+    run.append(q);
+  }
+  flush();
+}
+
+// The Edges pane: vertical in cyan, horizontal in magenta (mode 0), or one of them in grey.
+cv::Mat EdgesImage(const FrameResult& r, int mode) {
+  cv::Mat edges;
+  if (mode == 0) {
+    cv::Mat h = r.horizontal_edges.empty() ? cv::Mat::zeros(r.vertical_edges.size(), CV_8U)
+                                           : r.horizontal_edges;
+    cv::merge(std::vector<cv::Mat>{cv::max(r.vertical_edges, h), r.vertical_edges, h}, edges);
+  } else {
+    edges = mode == 1 ? r.vertical_edges : r.horizontal_edges;
+    if (edges.empty()) edges = cv::Mat::zeros(r.vertical_edges.size(), CV_8U);
+  }
+  return edges;
+}
+
+// The Lines pane's overlay: the lintel search region, raw and merged segments, and the
+// corridor's vanishing point as the loop finds it (it follows the camera's turns).
+void DrawLinesOverlay(QPainter& p, const FrameResult& fr, double k, bool raw, bool merged,
+                      bool region, const std::optional<VanishingPoint>& vp) {
+  if (region && fr.horizontal_rows > 0) {
+    p.fillRect(QRectF(0, 0, fr.working.cols * k, fr.horizontal_rows * k),
+               InkColour(Ink::kSearchRegion, 35));
+  }
+  size_t colour = 0;
+  if (raw) {
+    DrawSegments(p, fr.raw_vertical, k, 1.0, &colour);
+    DrawSegments(p, fr.raw_horizontal, k, 1.0, &colour);
+  }
+  if (!merged) return;
+  DrawSegments(p, fr.merged_vertical, k, 2.5, &colour);
+  DrawSegments(p, fr.merged_horizontal, k, 2.5, &colour);
+  if (vp) {
+    const QPointF c(vp->point.x * k, vp->point.y * k);
+    p.setPen(QPen(Qt::white, 1.5));
+    p.setBrush(Qt::NoBrush);
+    p.drawEllipse(c, 7, 7);
+    p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
+    p.drawLine(c - QPointF(0, 12), c + QPointF(0, 12));
+  }
+}
+
 }  // namespace
 
 void MainWindow::UpdatePanes() {
@@ -124,44 +189,9 @@ void MainWindow::UpdatePanes() {
   panes_[0]->SetOverlay([result, truth, labels](QPainter& p) {
     if (truth) DrawTruth(p, *result->truth);
     labels->Draw(p);
-    if (result->laser) {  // the stripe as extracted from the laser-on frame
-      // A polyline through each run of found columns (broken where a column was not found):
-      // one path for the stripe instead of an ellipse per column on every repaint.
-      QPen pen(InkColour(Ink::kStripe), 2.0);
-      pen.setCosmetic(true);
-      p.setPen(pen);
-      p.setBrush(Qt::NoBrush);
-      const auto& st = result->laser->stripe;
-      QPolygonF run;
-      auto flush = [&] {
-        if (run.size() == 1) run.append(run.front() + QPointF(1, 0));  // a lone column: a dash
-        if (!run.isEmpty()) p.drawPolyline(run);
-        run.clear();
-      };
-      for (size_t x = 0; x < st.row.size(); ++x) {
-        if (st.status[x] != StripeStatus::kFound) {
-          flush();
-          continue;
-        }
-        const QPointF q(double(x) + 0.5, st.row[x] + 0.5);
-        if (!run.isEmpty() && std::abs(run.back().y() - q.y()) > 2) flush();  // a step in range
-        run.append(q);
-      }
-      flush();
-    }
+    if (result->laser) DrawStripe(p, result->laser->stripe);
   });
-  // Edges: vertical in cyan, horizontal in magenta, or one of them in grey.
-  const int mode = edges_mode_->currentIndex();
-  cv::Mat edges;
-  if (mode == 0) {
-    cv::Mat h = r.horizontal_edges.empty() ? cv::Mat::zeros(r.vertical_edges.size(), CV_8U)
-                                           : r.horizontal_edges;
-    cv::merge(std::vector<cv::Mat>{cv::max(r.vertical_edges, h), r.vertical_edges, h}, edges);
-  } else {
-    edges = mode == 1 ? r.vertical_edges : r.horizontal_edges;
-    if (edges.empty()) edges = cv::Mat::zeros(r.vertical_edges.size(), CV_8U);
-  }
-  panes_[1]->SetImage(ToQImage(edges), k);
+  panes_[1]->SetImage(ToQImage(EdgesImage(r, edges_mode_->currentIndex())), k);
   panes_[1]->SetOverlay({});
   // Lines: segments over the dimmed edges, the lintel search region as a band.
   cv::Mat dim = r.vertical_edges.clone();
@@ -173,29 +203,7 @@ void MainWindow::UpdatePanes() {
   // Found once per result, not on every repaint of the pane.
   const auto vp = merged ? FindVanishingPoint(r.merged_horizontal, r.working.size()) : std::nullopt;
   panes_[2]->SetOverlay([result, k, raw, merged, region, vp](QPainter& p) {
-    const FrameResult& fr = result->result;
-    if (region && fr.horizontal_rows > 0) {
-      p.fillRect(QRectF(0, 0, fr.working.cols * k, fr.horizontal_rows * k),
-                 InkColour(Ink::kSearchRegion, 35));
-    }
-    size_t colour = 0;
-    if (raw) {
-      DrawSegments(p, fr.raw_vertical, k, 1.0, &colour);
-      DrawSegments(p, fr.raw_horizontal, k, 1.0, &colour);
-    }
-    if (merged) {
-      DrawSegments(p, fr.merged_vertical, k, 2.5, &colour);
-      DrawSegments(p, fr.merged_horizontal, k, 2.5, &colour);
-      // The corridor's vanishing point, as the loop finds it (it follows the camera's turns).
-      if (vp) {
-        const QPointF c(vp->point.x * k, vp->point.y * k);
-        p.setPen(QPen(Qt::white, 1.5));
-        p.setBrush(Qt::NoBrush);
-        p.drawEllipse(c, 7, 7);
-        p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
-        p.drawLine(c - QPointF(0, 12), c + QPointF(0, 12));
-      }
-    }
+    DrawLinesOverlay(p, result->result, k, raw, merged, region, vp);
   });
   // Doors: candidates over the original.
   panes_[3]->SetImage(ToQImage(w.camera.image));

@@ -33,11 +33,69 @@
 #include "widgets/range_plot.h"
 
 namespace lintel {
+namespace {
+
+// One decision of the loop as a line of the Decisions list: time, kind and what it says.
+QString DecisionText(const loop::LoopEvent& e, double t0) {
+  QString text = QString("%1 s  %2  ").arg(e.time_s - t0, 0, 'f', 2).arg(e.Kind());
+  if (const auto* v = e.As<loop::VerifyEvent>())
+    text += QString(v->verified ? "VERIFIED " : "refused ") + QString::fromStdString(v->reason);
+  else if (const auto* a = e.As<loop::AnnounceEvent>())
+    text += QString::fromStdString(a->text);
+  else if (const auto* st = e.As<loop::StateEvent>())
+    text += QString("%1 -> %2: %3")
+                .arg(loop::StateName(st->from), loop::StateName(st->to),
+                     QString::fromStdString(st->text)) +
+            (st->centre_pan ? QString(", centring: pan to %1 deg").arg(*st->centre_pan - 180)
+                            : QString());
+  else if (const auto* m = e.As<loop::AimedEvent>())
+    text += QString("camera turned %1 deg in %2 ms: this frame is the laser-off frame")
+                .arg(m->pan - 180)
+                .arg(m->ms, 0, 'f', 0);
+  else if (const auto* f = e.As<loop::FaultEvent>())
+    text += QString::fromStdString(f->what);
+  else if (const auto* k = e.As<loop::SkipEvent>())
+    text += QString(loop::SkipWhyText(k->why)) +
+            (k->duty ? QString(" (duty %1%; a pair may need up to loop.verify_timeout_ms "
+                               "of the window)")
+                           .arg(100 * *k->duty, 0, 'f', 0)
+                     : QString());
+  return text;
+}
+
+}  // namespace
 
 RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   setWindowTitle("Lintel run mode");
   setObjectName("run-window");
   auto* top = new QVBoxLayout(this);
+  BuildBar(top);
+  summary_ = new QLabel;
+  summary_->setObjectName("run-summary");
+  summary_->setWordWrap(true);
+  summary_->hide();
+  top->addWidget(summary_);
+
+  auto* split = new QSplitter;
+  split->addWidget(BuildFramePane());
+  QWidget* right = BuildDecisionsPane();
+  split->addWidget(right);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  right->setMinimumWidth(280);  // the decisions stay readable beside the image
+  top->addWidget(split, 1);
+  FitToScreen(this, {1280, 800});
+
+  poll_ = new QTimer(this);
+  poll_->setInterval(100);
+  connect(poll_, &QTimer::timeout, this, &RunWindow::Poll);
+  connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+    if (v != shown_) ShowStep(v);
+  });
+}
+
+// Scene, Run, Open and Save recording, Follow, and the loop's state.
+void RunWindow::BuildBar(QVBoxLayout* top) {
   auto* bar = new QHBoxLayout;
   scene_ = new QComboBox;
   for (const auto& n : sim::BuiltinSceneNames()) scene_->addItem(QString::fromStdString(n));
@@ -71,13 +129,30 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   }
   bar->addWidget(state_);
   top->addLayout(bar);
-  summary_ = new QLabel;
-  summary_->setObjectName("run-summary");
-  summary_->setWordWrap(true);
-  summary_->hide();
-  top->addWidget(summary_);
+  connect(run_, &QPushButton::clicked, this, [this] {
+    if (live()) {
+      StopLive();
+      return;
+    }
+    QString error;
+    if (!StartLive(scene_->currentText(), 0, &error)) announce_->setText(error);
+  });
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, "Save the recording", "run.rec",
+                                                   "Lintel recordings (*.rec)");
+    QString error;
+    if (!p.isEmpty() && !SaveRecording(p, &error)) announce_->setText(error);
+  });
+  connect(open, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, "Open a recording", {},
+                                                   "Lintel recordings (*.rec);;All files (*)");
+    QString error;
+    if (!p.isEmpty() && !OpenRecording(p, &error)) announce_->setText(error);
+  });
+}
 
-  auto* split = new QSplitter;
+// The frame with the tracks, the legend, the frame slider and the range plot.
+QWidget* RunWindow::BuildFramePane() {
   auto* left = new QWidget;
   auto* lv = new QVBoxLayout(left);
   lv->setContentsMargins(0, 0, 0, 0);
@@ -85,12 +160,14 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   image_->setMinimumSize(320, 240);
   image_->setAlignment(Qt::AlignCenter);
   lv->addWidget(image_, 1);
-  auto* legend = new QLabel(
-      "<span style='color:#28c85a'>&#9632;</span> verified &nbsp; <span "
-      "style='color:#dc463c'>&#9632;</span> refused "
-      "&nbsp; <span style='color:#fac828'>&#9632;</span> not verified yet &nbsp; dashed: not seen "
-      "this frame &nbsp; "
-      "dotted: the box just measured &nbsp; #track, frames tracked, confidence");
+  auto swatch = [](Ink ink) {
+    return "<span style='color:" + InkColour(ink).name() + "'>&#9632;</span>";
+  };
+  auto* legend = new QLabel(swatch(Ink::kVerified) + " verified &nbsp; " + swatch(Ink::kRefused) +
+                            " refused &nbsp; " + swatch(Ink::kCandidate) +
+                            " not verified yet &nbsp; dashed: not seen this frame &nbsp; "
+                            "dotted: the box just measured &nbsp; #track, frames tracked, "
+                            "confidence");
   legend->setObjectName("run-legend");
   legend->setWordWrap(true);
   lv->addWidget(legend);
@@ -106,8 +183,12 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   range_ = new RangePlot;
   range_->setMinimumHeight(160);
   lv->addWidget(range_);
-  split->addWidget(left);
 
+  return left;
+}
+
+// The glove and the announcement, the decisions and the packets.
+QWidget* RunWindow::BuildDecisionsPane() {
   auto* right = new QWidget;
   auto* rv = new QVBoxLayout(right);
   rv->setContentsMargins(0, 0, 0, 0);
@@ -134,39 +215,7 @@ RunWindow::RunWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
   mono.setStyleHint(QFont::Monospace);
   packets_->setFont(mono);
   rv->addWidget(packets_, 1);
-  split->addWidget(right);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
-  right->setMinimumWidth(280);  // the decisions stay readable beside the image
-  top->addWidget(split, 1);
-  FitToScreen(this, {1280, 800});
-
-  poll_ = new QTimer(this);
-  poll_->setInterval(100);
-  connect(poll_, &QTimer::timeout, this, &RunWindow::Poll);
-  connect(run_, &QPushButton::clicked, this, [this] {
-    if (live()) {
-      StopLive();
-      return;
-    }
-    QString error;
-    if (!StartLive(scene_->currentText(), 0, &error)) announce_->setText(error);
-  });
-  connect(save_, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, "Save the recording", "run.rec",
-                                                   "Lintel recordings (*.rec)");
-    QString error;
-    if (!p.isEmpty() && !SaveRecording(p, &error)) announce_->setText(error);
-  });
-  connect(open, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, "Open a recording", {},
-                                                   "Lintel recordings (*.rec);;All files (*)");
-    QString error;
-    if (!p.isEmpty() && !OpenRecording(p, &error)) announce_->setText(error);
-  });
-  connect(slider_, &QSlider::valueChanged, this, [this](int v) {
-    if (v != shown_) ShowStep(v);
-  });
+  return right;
 }
 
 RunWindow::~RunWindow() {
@@ -506,6 +555,13 @@ void RunWindow::ShowStep(int index) {
   const Tone tones[] = {Tone::kInfo, Tone::kWarning, Tone::kError};  // search, verify, safe
   state_->setText(QString(loop::StateName(s.state)).toUpper());
   state_->setStyleSheet("font-size: 16pt; font-weight: bold; " + ToneStyle(tones[int(s.state)]));
+  ShowDecisions(index);
+  ShowPackets(s);
+  ShowLastMeasured(index);
+}
+
+// The decisions up to frame `index`, newest last, with what was said among them.
+void RunWindow::ShowDecisions(int index) {
   // The decisions up to this frame, newest last.
   decisions_->clear();
   int shown = 0;
@@ -513,29 +569,7 @@ void RunWindow::ShowStep(int index) {
     for (auto it = steps_[size_t(i)].events.rbegin();
          it != steps_[size_t(i)].events.rend() && shown < 60; ++it, ++shown) {
       const auto& e = *it;
-      QString text = QString("%1 s  %2  ").arg(e.time_s - t0_, 0, 'f', 2).arg(e.Kind());
-      if (const auto* v = e.As<loop::VerifyEvent>())
-        text += QString(v->verified ? "VERIFIED " : "refused ") + QString::fromStdString(v->reason);
-      else if (const auto* a = e.As<loop::AnnounceEvent>())
-        text += QString::fromStdString(a->text);
-      else if (const auto* st = e.As<loop::StateEvent>())
-        text += QString("%1 -> %2: %3")
-                    .arg(loop::StateName(st->from), loop::StateName(st->to),
-                         QString::fromStdString(st->text)) +
-                (st->centre_pan ? QString(", centring: pan to %1 deg").arg(*st->centre_pan - 180)
-                                : QString());
-      else if (const auto* m = e.As<loop::AimedEvent>())
-        text += QString("camera turned %1 deg in %2 ms: this frame is the laser-off frame")
-                    .arg(m->pan - 180)
-                    .arg(m->ms, 0, 'f', 0);
-      else if (const auto* f = e.As<loop::FaultEvent>())
-        text += QString::fromStdString(f->what);
-      else if (const auto* k = e.As<loop::SkipEvent>())
-        text += QString(loop::SkipWhyText(k->why)) +
-                (k->duty ? QString(" (duty %1%; a pair may need up to loop.verify_timeout_ms "
-                                   "of the window)")
-                               .arg(100 * *k->duty, 0, 'f', 0)
-                         : QString());
+      const QString text = DecisionText(e, t0_);
       auto* item = new QListWidgetItem(text);
       item->setToolTip(text);
       if (e.As<loop::AnnounceEvent>()) item->setForeground(ToneColour(Tone::kOk));
@@ -567,6 +601,10 @@ void RunWindow::ShowStep(int index) {
       decisions_->insertItem(row, item);
     }
   decisions_->scrollToBottom();
+}
+
+// The packets since the previous frame.
+void RunWindow::ShowPackets(const RunStep& s) {
   packets_->clear();
   for (const auto& p : s.packets) {
     char hex[16];
@@ -579,6 +617,10 @@ void RunWindow::ShowStep(int index) {
                           .arg(p.problem ? QString("(problem)  ") : QString(hex))
                           .arg(QString::fromStdString(p.text)));
   }
+}
+
+// The last verification (on the range plot) and announcement (on the glove) up to `index`.
+void RunWindow::ShowLastMeasured(int index) {
   // The last verification and announcement up to this frame.
   for (int i = index; i >= 0; --i) {
     const RunStep& v = steps_[size_t(i)];

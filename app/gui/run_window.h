@@ -23,6 +23,8 @@ class QPushButton;
 class QSlider;
 class QTimer;
 
+class QVBoxLayout;
+
 namespace lintel {
 
 class GloveGrid;
@@ -81,6 +83,12 @@ class RunWindow : public QWidget {
   void liveFinished(int exit_code);
 
  private:
+  void ShowDecisions(int index);
+  void ShowPackets(const RunStep& step);
+  void ShowLastMeasured(int index);
+  void BuildBar(QVBoxLayout* top);
+  QWidget* BuildFramePane();
+  QWidget* BuildDecisionsPane();
   void Poll();  // reads what the recording has gained
   void ShowSummary();
   void Process(const loop::StepInput& in);

@@ -26,6 +26,29 @@ QSlider* Slider(int lo, int hi, int step, QWidget* parent) {
 }
 }  // namespace
 
+// Each control's change as the notify.* parameter it is (one undo step each, in the window),
+// the values shown beside the sliders, and Say.
+void SpeechPanel::Connect() {
+  connect(on_, &QCheckBox::toggled, this,
+          [this](bool on) { emit paramChanged("notify.speech", on ? 1 : 0); });
+  connect(language_, &QComboBox::activated, this,
+          [this](int i) { emit paramChanged("notify.language", i); });
+  connect(voice_, &QComboBox::activated, this,
+          [this](int i) { emit paramChanged("notify.voice", i); });
+  connect(rate_, &QSlider::sliderReleased, this,
+          [this] { emit paramChanged("notify.rate_wpm", rate_->value()); });
+  connect(rate_, &QSlider::valueChanged, this,
+          [this](int v) { rate_label_->setText(QString("%1 wpm").arg(v)); });
+  connect(volume_, &QSlider::sliderReleased, this,
+          [this] { emit paramChanged("notify.volume", volume_->value()); });
+  connect(volume_, &QSlider::valueChanged, this,
+          [this](int v) { volume_label_->setText(QString::number(v)); });
+  connect(samples_, &QComboBox::activated, this,
+          [this](int) { text_->setText(samples_->currentText()); });
+  connect(say_, &QPushButton::clicked, this, [this] { Say(); });
+  connect(text_, &QLineEdit::returnPressed, this, [this] { Say(); });
+}
+
 SpeechPanel::SpeechPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   auto* note = new QLabel(
@@ -84,24 +107,7 @@ SpeechPanel::SpeechPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(status_);
   layout->addStretch(1);
 
-  connect(on_, &QCheckBox::toggled, this,
-          [this](bool on) { emit paramChanged("notify.speech", on ? 1 : 0); });
-  connect(language_, &QComboBox::activated, this,
-          [this](int i) { emit paramChanged("notify.language", i); });
-  connect(voice_, &QComboBox::activated, this,
-          [this](int i) { emit paramChanged("notify.voice", i); });
-  connect(rate_, &QSlider::sliderReleased, this,
-          [this] { emit paramChanged("notify.rate_wpm", rate_->value()); });
-  connect(rate_, &QSlider::valueChanged, this,
-          [this](int v) { rate_label_->setText(QString("%1 wpm").arg(v)); });
-  connect(volume_, &QSlider::sliderReleased, this,
-          [this] { emit paramChanged("notify.volume", volume_->value()); });
-  connect(volume_, &QSlider::valueChanged, this,
-          [this](int v) { volume_label_->setText(QString::number(v)); });
-  connect(samples_, &QComboBox::activated, this,
-          [this](int) { text_->setText(samples_->currentText()); });
-  connect(say_, &QPushButton::clicked, this, [this] { Say(); });
-  connect(text_, &QLineEdit::returnPressed, this, [this] { Say(); });
+  Connect();
   poll_ = new QTimer(this);
   poll_->setInterval(50);
   connect(poll_, &QTimer::timeout, this, &SpeechPanel::Poll);

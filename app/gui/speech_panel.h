@@ -38,6 +38,7 @@ class SpeechPanel : public QWidget {
   void paramChanged(const QString& key, double value);
 
  private:
+  void Connect();
   void Poll();
   bool Build(QString* error);
   NotifyParams params_;

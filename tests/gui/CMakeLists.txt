@@ -27,5 +27,6 @@ lintel_add_gui_test(lintel_label_gui_tests 180 label_mode_test.cc)
 lintel_add_gui_test(lintel_rig_gui_tests 240 rig_test.cc)
 # First-start geometry on a 1024x700 laptop screen (the offscreen platform's screen from a file).
 lintel_add_gui_test(lintel_small_screen_gui_tests 120 small_screen_test.cc)
+lintel_add_gui_test(lintel_frame_requests_tests 60 frame_requests_test.cc)
 set_tests_properties(lintel_small_screen_gui_tests PROPERTIES ENVIRONMENT
   "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/small_screen.json;QT_LOGGING_RULES=qt.qpa.*=false")
