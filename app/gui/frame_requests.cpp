@@ -47,6 +47,9 @@ std::optional<double> FrameRequests::Painted(uint64_t serial, SteadyTime now) {
 }
 
 double FrameRequests::MedianLatencyMs() const { return Median(latencies_); }
+double FrameRequests::ShownWorkMs() const {
+  return shown_ ? Ms(shown_->requested, shown_->done) : 0;
+}
 double FrameRequests::MedianIntervalMs() const { return Median(intervals_); }
 
 }  // namespace lintel

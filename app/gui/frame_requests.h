@@ -31,8 +31,9 @@ class FrameRequests {
 
   const std::shared_ptr<WorkResult>& shown() const { return shown_; }
   double last_latency_ms() const { return last_latency_ms_; }
-  double MedianLatencyMs() const;                            // of the last 50
-  double MedianIntervalMs() const;                           // between the last 31 shown results
+  double MedianLatencyMs() const;   // of the last 50
+  double ShownWorkMs() const;       // the shown result: its request to its result, ms (0: none)
+  double MedianIntervalMs() const;  // between the last 31 shown results
   QElapsedTimer& table_changed() { return table_changed_; }  // since the Timing table changed
 
  private:

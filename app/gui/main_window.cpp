@@ -88,10 +88,6 @@ QScrollArea* Scrolled(QWidget* page) {
   return area;
 }
 
-double Ms(SteadyTime a, SteadyTime b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
 }  // namespace
 
 // The system palette (Qt follows the desktop's light or dark scheme through its platform
@@ -646,7 +642,7 @@ void MainWindow::UpdateTiming() {
   };
   for (const StageTime& s : t) put(QString::fromStdString(s.stage), s.ms);
   put("pipeline total", requests_.shown()->result.total_ms);
-  put("request to result", Ms(requests_.shown()->requested, requests_.shown()->done));
+  put("request to result", requests_.ShownWorkMs());
   put("slider to repaint (median)", requests_.MedianLatencyMs());
   const double interval = requests_.MedianIntervalMs();
   put("frames per second", interval > 0 ? 1000.0 / interval : 0, 1);
