@@ -26,10 +26,10 @@
 
 #include "app/devices/device_hub.h"
 #include "app/gui/rig_pairs.h"
+#include "app/gui/ui_post.h"
 #include "core/laser/laser_frame.h"
 #include "core/rig/target_capture.h"
 #include "core/simlab/sim_capture.h"
-#include "core/util/guarded.h"
 #include "widgets/colours.h"
 
 namespace lintel {
@@ -169,7 +169,7 @@ void CalibrationPage::BuildFitRow(QVBoxLayout* v) {
   v->addWidget(status_);
   connect(remove, &QPushButton::clicked, this, [this] { DeleteSample(table_->currentRow()); });
   connect(fit_, &QPushButton::clicked, this, &CalibrationPage::Fit);
-  connect(cancel_button_, &QPushButton::clicked, this, [this] { cancel_ = true; });
+  connect(cancel_button_, &QPushButton::clicked, this, [this] { fit_worker_.Cancel(); });
   connect(save_, &QPushButton::clicked, this, [this] {
     if (!report_ || !report_->accepted) return;
     emit saveRequested(report_->calibration);
@@ -202,10 +202,7 @@ void CalibrationPage::BuildReport(QVBoxLayout* v) {
   v->addWidget(text_);
 }
 
-CalibrationPage::~CalibrationPage() {
-  cancel_ = true;
-  if (fit_thread_.joinable()) fit_thread_.join();
-}
+CalibrationPage::~CalibrationPage() = default;
 
 QString CalibrationPage::message() const { return status_->text(); }
 
@@ -472,63 +469,57 @@ void CalibrationPage::DeleteSample(int row) {
 
 void CalibrationPage::Fit() {
   if (fitting_) return;
-  if (fit_thread_.joinable()) fit_thread_.join();
   fitting_ = true;
-  cancel_ = false;
   fit_->setEnabled(false);
   cancel_button_->setEnabled(true);
   progress_->show();
   const std::vector<LaserCalibration::Sample> samples = samples_;
-  fit_thread_ = GuardedThread(
-      "calibration fit",
-      [this, samples] {
-        FaultPoint("calibration fit");
-        calibration::Options o;
-        o.initial = SimTrueModel();
-        o.initial.theta = 0;
-        o.progress = [this](int) { return !cancel_.load(); };
-        auto r = std::make_shared<calibration::Report>(calibration::Calibrate(samples, o));
-        QMetaObject::invokeMethod(
-            this,
-            [this, r] {
-              fitting_ = false;
-              fit_->setEnabled(true);
-              cancel_button_->setEnabled(false);
-              progress_->hide();
-              if (r->cancelled) {
-                status_->setText("Fit cancelled; the previous fit is kept");
-              } else {
-                report_ = *r;
-                history_.back() = report_;
-                status_->setText(r->accepted ? "Accepted. " + QString::fromStdString(r->hint)
-                                             : "Not accepted: see the failed gates. " +
-                                                   QString::fromStdString(r->hint));
-              }
-              ShowReport();
-              // The page scrolls in its dock: bring the charts and the report into view, the
-              // result the user pressed Fit for.
-              for (QWidget* w = parentWidget(); w; w = w->parentWidget())
-                if (auto* area = qobject_cast<QScrollArea*>(w)) {
-                  area->verticalScrollBar()->setValue(area->verticalScrollBar()->maximum());
-                  break;
-                }
-              emit fitted();
-            },
-            Qt::QueuedConnection);
-      },
-      [this](const std::string& message) {
-        const QString why = QString::fromStdString(message);
-        QMetaObject::invokeMethod(
-            this,
-            [this, why] {
-              fitting_ = false;
-              fit_->setEnabled(true);
-              cancel_button_->setEnabled(false);
-              progress_->hide();
+  fit_worker_.Post(
+      0, {[this, samples](const JobControl& control) {
+            calibration::Options o;
+            o.initial = SimTrueModel();
+            o.initial.theta = 0;
+            o.progress = [&control](int) { return !control.cancelled(); };
+            auto r = std::make_shared<calibration::Report>(calibration::Calibrate(samples, o));
+            PostToUi(this, [this, r] { OnFitted(*r); });
+          },
+          {},
+          [this](const std::string& message) {
+            const QString why = QString::fromStdString(message);
+            PostToUi(this, [this, why] {
+              EndFit();
               status_->setText("Fit failed: " + why + "; the previous fit is kept");
-            },
-            Qt::QueuedConnection);
-      });
+            });
+          }});
+}
+
+void CalibrationPage::EndFit() {
+  fitting_ = false;
+  fit_->setEnabled(true);
+  cancel_button_->setEnabled(false);
+  progress_->hide();
+}
+
+void CalibrationPage::OnFitted(const calibration::Report& r) {
+  EndFit();
+  if (r.cancelled) {
+    status_->setText("Fit cancelled; the previous fit is kept");
+  } else {
+    report_ = r;
+    history_.back() = report_;
+    status_->setText(r.accepted
+                         ? "Accepted. " + QString::fromStdString(r.hint)
+                         : "Not accepted: see the failed gates. " + QString::fromStdString(r.hint));
+  }
+  ShowReport();
+  // The page scrolls in its dock: bring the charts and the report into view, the result the
+  // user pressed Fit for.
+  for (QWidget* w = parentWidget(); w; w = w->parentWidget())
+    if (auto* area = qobject_cast<QScrollArea*>(w)) {
+      area->verticalScrollBar()->setValue(area->verticalScrollBar()->maximum());
+      break;
+    }
+  emit fitted();
 }
 
 void CalibrationPage::ShowReport() {

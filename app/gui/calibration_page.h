@@ -9,11 +9,9 @@
 #pragma once
 
 #include <QWidget>
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "calibration/laser_calibration.h"
@@ -22,6 +20,7 @@
 #include "core/params/params.h"
 #include "core/rig/pair_taker.h"
 #include "core/sources/frame_source.h"
+#include "core/util/background_worker.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -83,6 +82,8 @@ class CalibrationPage : public QWidget {
   void BuildFitRow(QVBoxLayout* layout);
   void BuildReport(QVBoxLayout* layout);
   void ShowReport();
+  void OnFitted(const calibration::Report& r);  // the fit's result, on the UI thread
+  void EndFit();                                // the Fit and Cancel buttons as when idle
   bool AddSample(const calibration::StoredSample& s, const QString& how);
   void OnPair(const loop::LaserPair& pair);
   void FinishCapture();
@@ -107,8 +108,6 @@ class CalibrationPage : public QWidget {
   // that was there before it.
   std::vector<std::optional<calibration::Report>> history_;
   std::optional<calibration::Report> report_;
-  std::thread fit_thread_;
-  std::atomic<bool> cancel_{false};
   bool fitting_ = false;
   unsigned seed_ = 200;
   QDoubleSpinBox* distance_ = nullptr;
@@ -128,6 +127,7 @@ class CalibrationPage : public QWidget {
   QPushButton* save_ = nullptr;
   QWidget* residual_chart_ = nullptr;
   QWidget* sigma_chart_ = nullptr;
+  BackgroundWorker fit_worker_{"calibration fit"};  // last: cancelled and joined first
 };
 
 }  // namespace lintel

@@ -58,6 +58,7 @@
 #include "app/gui/speech_panel.h"
 #include "app/gui/stop_banner.h"
 #include "app/gui/tune_dialog.h"
+#include "app/gui/ui_post.h"
 #include "core/detect/result_json.h"
 #include "core/params/param_table.h"
 #include "core/record/recording.h"
@@ -125,14 +126,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   connect(&undo_, &QUndoStack::cleanChanged, this, [this] { UpdateTitle(); });
   // Worker callbacks arrive on the worker thread; re-post them to this (the UI) thread.
   worker_ = std::make_unique<PipelineWorker>(
-      [this](std::shared_ptr<WorkResult> r) {
-        QMetaObject::invokeMethod(
-            this, [this, r] { OnResult(r); }, Qt::QueuedConnection);
-      },
-      [this](OpenResult r) {
-        QMetaObject::invokeMethod(
-            this, [this, r] { OnOpened(r); }, Qt::QueuedConnection);
-      });
+      [this](std::shared_ptr<WorkResult> r) { PostToUi(this, [this, r] { OnResult(r); }); },
+      [this](OpenResult r) { PostToUi(this, [this, r] { OnOpened(r); }); });
   qApp->installEventFilter(this);
   RefreshPresets();
   // First start (no saved layout yet): the default layout, fitted to the screen's width. The

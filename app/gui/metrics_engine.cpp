@@ -1,45 +1,63 @@
-// One worker thread: loads, then evaluates whatever parameters are newest.
+// Loads in one lane, evaluates in the other: a load always runs before the evaluation waiting
+// behind it, so an evaluation sees the newest set.
 #include "app/gui/metrics_engine.h"
 
-#include <QMetaObject>
-
-#include "core/util/guarded.h"
+#include "app/gui/ui_post.h"
 
 namespace lintel {
 
-MetricsEngine::MetricsEngine(QObject* parent) : QObject(parent) {
-  thread_ = std::thread([this] { Loop(); });
-}
+namespace {
+constexpr int kLoadLane = 0, kEvaluateLane = 1;
+}  // namespace
 
-MetricsEngine::~MetricsEngine() {
-  {
-    std::lock_guard lock(mu_);
-    stop_ = true;
-    cancel_ = true;
-  }
-  cv_.notify_all();
-  thread_.join();
-}
+MetricsEngine::MetricsEngine(QObject* parent) : QObject(parent) {}
+
+MetricsEngine::~MetricsEngine() = default;
 
 void MetricsEngine::Attach(Loader loader) {
+  // A new set replaces whatever is loading or being evaluated. An exception while loading (a
+  // damaged image) is shown in the panel; the engine waits for the next request.
+  worker_.Post(kLoadLane,
+               {[this, loader = std::move(loader)](const JobControl& c) { LoadNow(loader, c); },
+                [this](int done, int total) {
+                  PostToUi(this, [this, done, total] { emit progress(done, total, true); });
+                },
+                [this](const std::string& message) {
+                  const QString why = QString::fromStdString(message);
+                  PostToUi(this, [this, why] { emit loadFailed(why); });
+                }},
+               Preempt::kAny);
+  std::optional<Run> last;
   {
     std::lock_guard lock(mu_);
-    pending_load_ = std::move(loader);
-    if (working_) cancel_ = true;
-    if (!pending_ && last_) pending_ = last_;  // evaluate the new set for the same params
+    last = last_;
   }
-  cv_.notify_all();
+  // The new set is evaluated for the same parameters, unless newer ones are already waiting.
+  if (last && !worker_.Waiting(kEvaluateLane)) PostEvaluation(*last);
 }
 
 void MetricsEngine::SetParams(const DetectorParams& params, const EvalRules& rules) {
   {
     std::lock_guard lock(mu_);
-    pending_ = std::make_pair(params, rules);
-    last_ = pending_;
-    // A run for older parameters gives way; a load in progress does not (it is needed).
-    if (working_ && !loading_) cancel_ = true;
+    last_ = Run{params, rules};
   }
-  cv_.notify_all();
+  PostEvaluation(Run{params, rules});
+}
+
+void MetricsEngine::PostEvaluation(const Run& run) {
+  // A run for older parameters gives way; a load in progress does not (it is needed). An
+  // exception while evaluating is shown in the panel and the previous result stays.
+  worker_.Post(kEvaluateLane,
+               {[this, run](const JobControl& c) { EvaluateNow(run, c); },
+                [this](int done, int total) {
+                  if (item_hook_) item_hook_(done, total);
+                  PostToUi(this, [this, done, total] { emit progress(done, total, false); });
+                },
+                [this](const std::string& message) {
+                  const QString why = QString::fromStdString(message);
+                  PostToUi(this, [this, why] { emit failed(why); });
+                }},
+               Preempt::kSameLane);
 }
 
 std::shared_ptr<const LabelledSet> MetricsEngine::set() const {
@@ -47,99 +65,48 @@ std::shared_ptr<const LabelledSet> MetricsEngine::set() const {
   return set_;
 }
 
-bool MetricsEngine::busy() const {
-  std::lock_guard lock(mu_);
-  return working_ || pending_load_ || (pending_ && set_);
-}
+bool MetricsEngine::busy() const { return worker_.Busy(); }
 
-void MetricsEngine::Loop() {
-  for (;;) {
-    std::optional<Loader> load;
-    std::optional<std::pair<DetectorParams, EvalRules>> run;
-    std::shared_ptr<const LabelledSet> set;
-    {
-      std::unique_lock lock(mu_);
-      cv_.wait(lock, [&] { return stop_ || pending_load_ || (pending_ && set_); });
-      if (stop_) return;
-      if (pending_load_) {
-        load = std::move(pending_load_);
-        pending_load_.reset();
-      } else {
-        run = std::move(pending_);
-        pending_.reset();
-        set = set_;
-      }
-      working_ = true;
-      loading_ = load.has_value();
-      cancel_ = false;
-    }
-    // An exception while loading or evaluating (a damaged image, a stage that throws) is shown
-    // in the panel; the engine waits for the next request.
-    RunGuarded(
-        "metrics", [&] { Process(load, run, set); },
-        [&](const std::string& message) {
-          std::lock_guard lock(mu_);
-          working_ = loading_ = false;
-          const QString why = QString::fromStdString(message);
-          if (load)
-            QMetaObject::invokeMethod(
-                this, [this, why] { emit loadFailed(why); }, Qt::QueuedConnection);
-          else
-            QMetaObject::invokeMethod(
-                this, [this, why] { emit failed(why); }, Qt::QueuedConnection);
-        });
-  }
-}
-
-void MetricsEngine::Process(std::optional<Loader>& load,
-                            const std::optional<std::pair<DetectorParams, EvalRules>>& run,
-                            const std::shared_ptr<const LabelledSet>& set) {
-  FaultPoint("metrics");
-  if (load) {
-    WorkControl control;
-    control.cancel = &cancel_;
-    control.progress = [this](int done, int total) {
-      QMetaObject::invokeMethod(
-          this, [this, done, total] { emit progress(done, total, true); }, Qt::QueuedConnection);
-    };
-    std::string error;
-    std::optional<LabelledSet> loaded_set = (*load)(control, &error);
-    std::lock_guard lock(mu_);
-    working_ = loading_ = false;
-    if (loaded_set) {
-      set_ = std::make_shared<const LabelledSet>(std::move(*loaded_set));
-      QStringList problems;
-      for (const std::string& p : set_->problems) problems << QString::fromStdString(p);
-      const QString description = QString::fromStdString(set_->Description());
-      QMetaObject::invokeMethod(
-          this, [this, description, problems] { emit loaded(description, problems); },
-          Qt::QueuedConnection);
-    } else if (!pending_load_) {
+void MetricsEngine::LoadNow(const Loader& load, const JobControl& control) {
+  WorkControl work;
+  work.cancel = control.cancel_flag();
+  work.progress = [&control](int done, int total) { control.Progress(done, total); };
+  std::string error;
+  std::optional<LabelledSet> loaded_set = load(work, &error);
+  if (!loaded_set) {
+    // A load cancelled by a newer set says nothing: the newer one reports.
+    if (!worker_.Waiting(kLoadLane)) {
       const QString why = QString::fromStdString(error);
-      QMetaObject::invokeMethod(
-          this, [this, why] { emit loadFailed(why); }, Qt::QueuedConnection);
+      PostToUi(this, [this, why] { emit loadFailed(why); });
     }
     return;
   }
+  auto set = std::make_shared<const LabelledSet>(std::move(*loaded_set));
+  {
+    std::lock_guard lock(mu_);
+    set_ = set;
+  }
+  QStringList problems;
+  for (const std::string& p : set->problems) problems << QString::fromStdString(p);
+  const QString description = QString::fromStdString(set->Description());
+  PostToUi(this, [this, description, problems] { emit loaded(description, problems); });
+}
+
+void MetricsEngine::EvaluateNow(const Run& run, const JobControl& control) {
+  const std::shared_ptr<const LabelledSet> set = this->set();
+  if (!set) return;  // nothing attached yet: Attach evaluates these parameters once loaded
   ++started_;
-  WorkControl control;
-  control.cancel = &cancel_;
-  control.progress = [this](int done, int total) {
-    if (item_hook_) item_hook_(done, total);
-    QMetaObject::invokeMethod(
-        this, [this, done, total] { emit progress(done, total, false); }, Qt::QueuedConnection);
-  };
+  WorkControl work;
+  work.cancel = control.cancel_flag();
+  work.progress = [&control](int done, int total) { control.Progress(done, total); };
   auto metrics = std::make_shared<const MetricsResult>(MetricsResult{
-      EvaluateSet(*set, run->first, run->second, nullptr, control), run->first, run->second});
-  std::lock_guard lock(mu_);
-  working_ = false;
+      EvaluateSet(*set, run.first, run.second, nullptr, work), run.first, run.second});
   if (!metrics->metrics.complete) {
     ++cancelled_;
     return;
   }
   ++finished_;
-  QMetaObject::invokeMethod(
-      this, [this, metrics] { emit finished(metrics); }, Qt::QueuedConnection);
+  PostToUi(this, [this, metrics] { emit finished(metrics); });
 }
 
 }  // namespace lintel

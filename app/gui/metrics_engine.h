@@ -1,18 +1,19 @@
-// The metrics panel's background worker: holds the attached labelled set and evaluates it
-// for the latest parameters. A parameter change while a run is going cancels that run and
-// starts one for the new parameters, so only the latest settings are ever finished.
+// The metrics panel's background work: holds the attached labelled set and evaluates it for
+// the latest parameters, on a BackgroundWorker with two lanes (loading a set, then evaluating
+// it). A parameter change while a run is going cancels that run and starts one for the new
+// parameters, so only the latest settings are ever finished; a load in progress is not
+// cancelled by a parameter change (it is needed), only by a newer set.
 #pragma once
 
 #include <QObject>
 #include <atomic>
-#include <condition_variable>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include "core/metrics/set_metrics.h"
+#include "core/util/background_worker.h"
 
 namespace lintel {
 
@@ -56,21 +57,18 @@ class MetricsEngine : public QObject {
   void failed(QString error);  // an evaluation threw; the previous result stays
 
  private:
-  void Loop();
-  void Process(std::optional<Loader>& load,
-               const std::optional<std::pair<DetectorParams, EvalRules>>& run,
-               const std::shared_ptr<const LabelledSet>& set);
+  using Run = std::pair<DetectorParams, EvalRules>;
+  // The worker's two jobs.
+  void LoadNow(const Loader& load, const JobControl& control);
+  void EvaluateNow(const Run& run, const JobControl& control);
+  void PostEvaluation(const Run& run);
 
-  mutable std::mutex mu_;
-  std::condition_variable cv_;
-  std::optional<Loader> pending_load_;
-  std::optional<std::pair<DetectorParams, EvalRules>> pending_, last_;
+  mutable std::mutex mu_;    // guards set_ and last_
+  std::optional<Run> last_;  // the parameters asked for last (evaluated again for a new set)
   std::shared_ptr<const LabelledSet> set_;
-  std::atomic<bool> cancel_{false};
-  bool working_ = false, loading_ = false, stop_ = false;
   std::atomic<int> started_{0}, cancelled_{0}, finished_{0};
   std::function<void(int, int)> item_hook_;
-  std::thread thread_;
+  BackgroundWorker worker_{"metrics", 2};  // last: joined before the rest goes
 };
 
 }  // namespace lintel

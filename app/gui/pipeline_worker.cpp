@@ -2,7 +2,6 @@
 
 #include "core/detect/result_json.h"
 #include "core/sources/sim_source.h"
-#include "core/util/guarded.h"
 
 namespace lintel {
 
@@ -21,44 +20,46 @@ std::shared_ptr<WorkResult> ResultFor(const WorkRequest& request) {
 
 }  // namespace
 
+namespace {
+constexpr int kOpenLane = 0, kFrameLane = 1;  // a source is opened before frames are read
+}  // namespace
+
 PipelineWorker::PipelineWorker(std::function<void(std::shared_ptr<WorkResult>)> on_result,
                                std::function<void(OpenResult)> on_open)
-    : on_result_(std::move(on_result)), on_open_(std::move(on_open)) {
-  thread_ = std::thread([this] { Loop(); });
-}
+    : on_result_(std::move(on_result)), on_open_(std::move(on_open)) {}
 
-PipelineWorker::~PipelineWorker() {
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    stop_ = true;
-  }
-  cv_.notify_all();
-  thread_.join();
-}
+PipelineWorker::~PipelineWorker() = default;
 
 void PipelineWorker::Open(const std::string& spec, const SourceOptions& options) {
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    open_ = std::make_pair(spec, options);
-    pending_.reset();  // requests were for the old source
-  }
-  cv_.notify_all();
+  worker_.Drop(kFrameLane);  // requests were for the old source
+  // An exception (a source that throws) becomes the open's error, shown in the bench's banner.
+  worker_.Post(kOpenLane, {[this, spec, options](const JobControl&) { OpenNow(spec, options); },
+                           {},
+                           [this, spec](const std::string& message) {
+                             OpenResult r;
+                             r.spec = spec;
+                             r.error = message;
+                             on_open_(r);
+                           }});
 }
 
 void PipelineWorker::Submit(const WorkRequest& request) {
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    pending_ = request;  // the latest wins
-  }
-  cv_.notify_all();
+  // The latest wins. An exception (a cv::Exception from a stage) becomes this request's error;
+  // the worker goes on with the next request.
+  worker_.Post(kFrameLane, {[this, request](const JobControl&) { ProcessNow(request); },
+                            {},
+                            [this, request](const std::string& message) {
+                              auto out = ResultFor(request);
+                              out->read.status = FrameRead::Status::kError;
+                              out->read.error = message;
+                              out->done = std::chrono::steady_clock::now();
+                              on_result_(out);
+                            }});
 }
 
 void PipelineWorker::Close() { Open("", {}); }
 
-bool PipelineWorker::busy() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return working_ || pending_ || open_;
-}
+bool PipelineWorker::busy() const { return worker_.Busy(); }
 
 void PipelineWorker::Verify(const cv::Mat& on, const cv::Mat& off, int key_frame,
                             const WorkRequest& request, WorkResult* out) {
@@ -77,106 +78,66 @@ void PipelineWorker::Verify(const cv::Mat& on, const cv::Mat& off, int key_frame
                                                *request.laser));
 }
 
-void PipelineWorker::Loop() {
-  for (;;) {
-    std::optional<std::pair<std::string, SourceOptions>> open;
-    std::optional<WorkRequest> request;
-    {
-      std::unique_lock<std::mutex> lock(mu_);
-      working_ = false;
-      cv_.wait(lock, [&] { return stop_ || open_ || pending_; });
-      if (stop_) return;
-      working_ = true;
-      if (open_) {
-        open.swap(open_);
-      } else {
-        request.swap(pending_);
-      }
-    }
-    // An exception (a cv::Exception from a stage, a source that throws) becomes this request's
-    // error, shown in the bench's banner; the worker goes on with the next request.
-    RunGuarded(
-        "pipeline worker", [&] { Process(open, request); },
-        [&](const std::string& message) {
-          if (open) {
-            OpenResult r;
-            r.spec = open->first;
-            r.error = message;
-            on_open_(r);
-            return;
-          }
-          auto out = ResultFor(*request);
-          out->read.status = FrameRead::Status::kError;
-          out->read.error = message;
-          out->done = std::chrono::steady_clock::now();
-          on_result_(out);
-        });
-  }
-}
-
-void PipelineWorker::Process(const std::optional<std::pair<std::string, SourceOptions>>& open,
-                             const std::optional<WorkRequest>& request) {
-  FaultPoint("pipeline worker");
-  if (open) {
-    OpenResult r;
-    r.spec = open->first;
-    if (open->first.empty()) {  // Close()
-      frames_.reset();
-      return;
-    }
-    auto frames = FrameCache::Open(open->first, open->second, &r.error);
-    if (frames) {
-      frames_ = std::move(frames);
-      sim_frame_ = -1;
-      laser_cache_.reset();
-      r.ok = true;
-      r.description = frames_->Description();
-      r.frame_count = frames_->FrameCount();
-    }
-    on_open_(r);
+void PipelineWorker::OpenNow(const std::string& spec, const SourceOptions& options) {
+  OpenResult r;
+  r.spec = spec;
+  if (spec.empty()) {  // Close()
+    frames_.reset();
     return;
   }
-  auto out = ResultFor(*request);
-  if (request->pair) {
+  auto frames = FrameCache::Open(spec, options, &r.error);
+  if (frames) {
+    frames_ = std::move(frames);
+    sim_frame_ = -1;
+    laser_cache_.reset();
+    r.ok = true;
+    r.description = frames_->Description();
+    r.frame_count = frames_->FrameCount();
+  }
+  on_open_(r);
+}
+
+void PipelineWorker::ProcessNow(const WorkRequest& request) {
+  auto out = ResultFor(request);
+  if (request.pair) {
     // A laser pair from the rig: the off frame is searched, the pair verifies.
-    const loop::LaserPair& pair = *request->pair;
+    const loop::LaserPair& pair = *request.pair;
     out->pair_serial = pair.serial;
     out->read.status = FrameRead::Status::kFrame;
     out->read.index = pair.off.index;
     out->read.image = pair.off.image;
     out->frame_count = frames_ ? frames_->FrameCount() : -1;
-    out->camera = ToCameraFrame(pair.off.image, request->fit);
-    out->result = DetectDoorways(out->camera.image, request->params);
+    out->camera = ToCameraFrame(pair.off.image, request.fit);
+    out->result = DetectDoorways(out->camera.image, request.params);
     out->laser_on = pair.on.image;
     // A pair's key is its negative serial: never a frame number of the source.
-    if (request->laser) Verify(pair.on.image, pair.off.image, -pair.serial, *request, out.get());
+    if (request.laser) Verify(pair.on.image, pair.off.image, -pair.serial, request, out.get());
   } else if (!frames_) {
     out->read.status = FrameRead::Status::kError;
     out->read.error = "no source open";
   } else {
-    out->read = frames_->Get(request->frame);
+    out->read = frames_->Get(request.frame);
     out->frame_count = frames_->FrameCount();
     if (out->read.status == FrameRead::Status::kFrame) {
-      out->camera = ToCameraFrame(out->read.image, request->fit);
-      out->result = DetectDoorways(out->camera.image, request->params);
+      out->camera = ToCameraFrame(out->read.image, request.fit);
+      out->result = DetectDoorways(out->camera.image, request.params);
       if (auto* sim = dynamic_cast<SimSource*>(&frames_->source())) {
         // A sim frame's truth and laser-on exposure depend on the frame alone: render them
         // once per frame, not again on every slider move.
         // With the simulated devices attached the pose may have changed since: render again.
-        if (sim_frame_ != request->frame || sim->FramesDependOnDevices()) {
-          sim_frame_ = request->frame;
+        if (sim_frame_ != request.frame || sim->FramesDependOnDevices()) {
+          sim_frame_ = request.frame;
           sim_laser_on_.release();
-          if (sim->LastTruth().frame == request->frame)
+          if (sim->LastTruth().frame == request.frame)
             sim_truth_ = sim->LastTruth();
           else
-            sim->RenderFrame(request->frame, false, &sim_truth_);  // it came from the cache
+            sim->RenderFrame(request.frame, false, &sim_truth_);  // it came from the cache
         }
         out->truth = sim_truth_;
-        if (request->laser) {  // the laser-on exposure of the same pose, then verify
-          if (sim_laser_on_.empty())
-            sim_laser_on_ = sim->RenderFrame(request->frame, true, nullptr);
+        if (request.laser) {  // the laser-on exposure of the same pose, then verify
+          if (sim_laser_on_.empty()) sim_laser_on_ = sim->RenderFrame(request.frame, true, nullptr);
           out->laser_on = sim_laser_on_;
-          Verify(out->laser_on, out->read.image, request->frame, *request, out.get());
+          Verify(out->laser_on, out->read.image, request.frame, request, out.get());
         }
       }
     }

@@ -1,17 +1,15 @@
-// The GUI's processing thread. Opening a source and running the pipeline happen here, never
-// on the UI thread. Requests coalesce: while one frame is processed, newer requests replace
-// older ones, so the latest slider position always wins and nothing queues up.
+// The GUI's processing thread (a BackgroundWorker with two lanes: opening a source, then frame
+// requests). Opening a source and running the pipeline happen here, never on the UI thread.
+// Requests coalesce: while one frame is processed, newer requests replace older ones, so the
+// latest slider position always wins and nothing queues up.
 #pragma once
 
 #include <chrono>
-#include <condition_variable>
 #include <cstring>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "core/detect/pipeline.h"
 #include "core/laser/laser_frame.h"
@@ -20,6 +18,7 @@
 #include "core/sim/truth.h"
 #include "core/sources/camera_frame.h"
 #include "core/sources/frame_cache.h"
+#include "core/util/background_worker.h"
 
 namespace lintel {
 
@@ -72,20 +71,15 @@ class PipelineWorker {
   bool busy() const;
 
  private:
-  void Loop();
-  void Process(const std::optional<std::pair<std::string, SourceOptions>>& open,
-               const std::optional<WorkRequest>& request);
+  // Jobs of the worker thread: open a source (or let it go), then one frame request.
+  void OpenNow(const std::string& spec, const SourceOptions& options);
+  void ProcessNow(const WorkRequest& request);
   // Stripe, range and walls of a laser pair (cached by key_frame and the laser parameters),
   // then every candidate's verification, into *out.
   void Verify(const cv::Mat& on, const cv::Mat& off, int key_frame, const WorkRequest& request,
               WorkResult* out);
   std::function<void(std::shared_ptr<WorkResult>)> on_result_;
   std::function<void(OpenResult)> on_open_;
-  mutable std::mutex mu_;
-  std::condition_variable cv_;
-  std::optional<std::pair<std::string, SourceOptions>> open_;
-  std::optional<WorkRequest> pending_;
-  bool working_ = false, stop_ = false;
   std::unique_ptr<FrameCache> frames_;  // worker thread only
   int sim_frame_ = -1;                  // the sim frame sim_truth_ and sim_laser_on_ belong to
   sim::FrameTruth sim_truth_;
@@ -103,7 +97,7 @@ class PipelineWorker {
   };
   LaserKey laser_key_;
   std::optional<LaserFrame> laser_cache_;
-  std::thread thread_;
+  BackgroundWorker worker_{"pipeline worker", 2};  // last: joined before the rest goes
 };
 
 }  // namespace lintel

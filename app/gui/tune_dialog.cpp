@@ -15,10 +15,10 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "app/gui/ui_post.h"
 #include "core/config/config.h"
 #include "core/params/param_table.h"
 #include "core/tune/tune_report.h"
-#include "core/util/guarded.h"
 
 namespace lintel {
 
@@ -78,16 +78,11 @@ TuneDialog::TuneDialog(std::shared_ptr<const LabelledSet> set, const DetectorPar
   layout->addWidget(buttons);
 }
 
-TuneDialog::~TuneDialog() {
-  cancel_flag_ = true;
-  if (thread_.joinable()) thread_.join();
-}
+TuneDialog::~TuneDialog() = default;
 
 void TuneDialog::Start() {
   if (running_) return;
-  if (thread_.joinable()) thread_.join();
   running_ = true;
-  cancel_flag_ = false;
   start_->setEnabled(false);
   cancel_->setEnabled(true);
   apply_->setEnabled(false);
@@ -106,60 +101,52 @@ void TuneDialog::Start() {
   status_->setText("Evaluating the base parameters...");
   clock_.start();
   report_->clear();
-  thread_ = GuardedThread(
-      "tune",
-      [this, o] {
-        FaultPoint("tune");
-        auto r = std::make_shared<tune::TuneResult>(tune::Tune(
-            *set_, base_, o,
-            [this, o](const tune::TuneProgress& p) {
-              QMetaObject::invokeMethod(
-                  this,
-                  [this, p, o] {
-                    const int done = p.search * o.evaluations + p.evaluations;
-                    progress_->setValue(done);
-                    const bool fold = p.search + 1 < p.searches;
-                    // Time left, from the pace so far (evaluations cost alike).
-                    const double elapsed = double(clock_.elapsed()) / 1000.0;
-                    const double left =
-                        done > 0 ? elapsed / done * (progress_->maximum() - done) : 0;
-                    status_->setText(
-                        (fold ? QString("Fold %1 of %2").arg(p.search + 1).arg(p.searches - 1)
-                              : QString("Final search")) +
-                        QString(": evaluation %1 of %2, best F1 %3; about %4 s left")
-                            .arg(p.evaluations)
-                            .arg(p.budget)
-                            .arg(p.best, 0, 'f', 3)
-                            .arg(std::lround(left)));
-                  },
-                  Qt::QueuedConnection);
-            },
-            &cancel_flag_));
-        QMetaObject::invokeMethod(
-            this, [this, r] { OnFinished(r); }, Qt::QueuedConnection);
-      },
-      [this](const std::string& message) {
-        const QString why = QString::fromStdString(message);
-        QMetaObject::invokeMethod(
-            this,
-            [this, why] {
-              running_ = false;
-              start_->setEnabled(true);
-              cancel_->setEnabled(false);
-              if (thread_.joinable()) thread_.join();
-              progress_->setValue(0);
-              status_->setText("Tuning failed: " + why + "; nothing was changed");
-              emit done(false);
-            },
-            Qt::QueuedConnection);
-      });
+  worker_.Post(0, {[this, o](const JobControl& control) {
+                     auto r = std::make_shared<tune::TuneResult>(tune::Tune(
+                         *set_, base_, o,
+                         [this, o](const tune::TuneProgress& p) {
+                           PostToUi(this, [this, p, o] { ShowProgress(p, o); });
+                         },
+                         control.cancel_flag()));
+                     PostToUi(this, [this, r] { OnFinished(r); });
+                   },
+                   {},
+                   [this](const std::string& message) {
+                     const QString why = QString::fromStdString(message);
+                     PostToUi(this, [this, why] { OnFailed(why); });
+                   }});
+}
+
+void TuneDialog::ShowProgress(const tune::TuneProgress& p, const tune::TuneOptions& o) {
+  const int done = p.search * o.evaluations + p.evaluations;
+  progress_->setValue(done);
+  const bool fold = p.search + 1 < p.searches;
+  // Time left, from the pace so far (evaluations cost alike).
+  const double elapsed = double(clock_.elapsed()) / 1000.0;
+  const double left = done > 0 ? elapsed / done * (progress_->maximum() - done) : 0;
+  status_->setText((fold ? QString("Fold %1 of %2").arg(p.search + 1).arg(p.searches - 1)
+                         : QString("Final search")) +
+                   QString(": evaluation %1 of %2, best F1 %3; about %4 s left")
+                       .arg(p.evaluations)
+                       .arg(p.budget)
+                       .arg(p.best, 0, 'f', 3)
+                       .arg(std::lround(left)));
+}
+
+void TuneDialog::OnFailed(const QString& why) {
+  running_ = false;
+  start_->setEnabled(true);
+  cancel_->setEnabled(false);
+  progress_->setValue(0);
+  status_->setText("Tuning failed: " + why + "; nothing was changed");
+  emit done(false);
 }
 
 QString TuneDialog::status_text() const { return status_->text(); }
 
 void TuneDialog::Cancel() {
   if (!running_) return;
-  cancel_flag_ = true;
+  worker_.Cancel();
   status_->setText("Cancelling...");
 }
 
@@ -167,7 +154,6 @@ void TuneDialog::OnFinished(std::shared_ptr<tune::TuneResult> r) {
   running_ = false;
   start_->setEnabled(true);
   cancel_->setEnabled(false);
-  if (thread_.joinable()) thread_.join();
   if (r->cancelled) {
     status_->setText("Cancelled: nothing was changed");
     emit done(true);

@@ -5,11 +5,10 @@
 
 #include <QDialog>
 #include <QElapsedTimer>
-#include <atomic>
 #include <memory>
-#include <thread>
 
 #include "core/tune/tuner.h"
+#include "core/util/background_worker.h"
 
 class QCheckBox;
 class QLabel;
@@ -46,6 +45,8 @@ class TuneDialog : public QDialog {
 
  private:
   void OnFinished(std::shared_ptr<tune::TuneResult> r);
+  void OnFailed(const QString& why);
+  void ShowProgress(const tune::TuneProgress& p, const tune::TuneOptions& o);
 
   std::shared_ptr<const LabelledSet> set_;
   DetectorParams base_;
@@ -60,12 +61,11 @@ class TuneDialog : public QDialog {
   QPushButton* cancel_;
   QPushButton* apply_;
   tune::TuneOptions options_;  // of the run started last
-  std::atomic<bool> cancel_flag_{false};
   bool running_ = false;
-  std::thread thread_;
   std::optional<tune::TuneResult> result_;
   QString saved_preset_;
-  QElapsedTimer clock_;  // since Start: the time-left estimate
+  QElapsedTimer clock_;              // since Start: the time-left estimate
+  BackgroundWorker worker_{"tune"};  // last: cancelled and joined before the rest goes
 };
 
 }  // namespace lintel
