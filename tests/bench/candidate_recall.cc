@@ -5,14 +5,29 @@
 // With --draw, each item with a missed door is written to DIR as a picture of the working
 // image: merged verticals (yellow), merged horizontals (cyan), the missed doors (red), the
 // found ones (green) and the detections (magenta), to see which evidence is there.
+// Last, each building's doors measured as the leaf cue measures a jamb pair, on the label's
+// own box (jambs at its sides): the leaf's contrast with the brighter wall and whether it is no
+// brighter than either wall, found and missed doors apart, against the same for every pair of
+// merged verticals the leaf cue's geometry admits that overlaps no such door (what a contrast
+// gate must tell doors from; they may hold far or partly visible doors, scored neither way);
+// and, for items whose colour image can be read (photos and stills), the leaf's distance in
+// Lab's (a, b) to the nearer and to the farther wall, the colour cue a door might add.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "core/detect/coverage_match.h"
+#include "core/detect/leaf_match.h"
 #include "core/detect/pipeline.h"
+#include "core/detect/preprocess.h"
+#include "core/eval/stills_labels.h"
 #include "core/metrics/suite.h"
+#include "core/sources/camera_frame.h"
 
 namespace lintel {
 namespace {
@@ -20,7 +35,98 @@ namespace {
 struct Counts {
   int doors = 0, left = 0, right = 0, both = 0, pair = 0, final = 0;
   long verticals = 0, pairs = 0, items = 0;
+  // Leaf contrast (-1 when no wall is in the image) of found and missed doors, and of the
+  // admissible jamb pairs that match no door; with "no brighter than either wall".
+  std::vector<std::pair<double, bool>> found_leaf, missed_leaf, other_leaf;
+  // The same boxes' chroma: the distance in Lab's (a, b) from the leaf to the nearer and to the
+  // farther wall (8-bit Lab units), for items whose colour image can be read.
+  std::vector<std::pair<double, bool>> found_near, missed_near, other_near;
+  std::vector<std::pair<double, bool>> found_far, missed_far, other_far;
 };
+
+// Integral images of Lab's a and b channels at the working image's size.
+struct Chroma {
+  cv::Mat a, b;  // CV_64F integrals
+  bool ok() const { return !a.empty(); }
+};
+
+double Mean(const cv::Mat& in, double x0, double y0, double x1, double y1) {
+  const int cols = in.cols - 1, rows = in.rows - 1;
+  const int l = std::clamp(int(std::lround(x0)), 0, cols),
+            r = std::clamp(int(std::lround(x1)), 0, cols);
+  const int t = std::clamp(int(std::lround(y0)), 0, rows),
+            d = std::clamp(int(std::lround(y1)), 0, rows);
+  if (r <= l || d <= t) return -1e9;
+  return (in.at<double>(d, r) - in.at<double>(t, r) - in.at<double>(d, l) + in.at<double>(t, l)) /
+         double((r - l) * (d - t));
+}
+
+// Leaf-to-wall chroma distances (nearer, farther wall) of the box between x0 and x1 over rows
+// y0..y1, walls sampled as the leaf cue samples them; -1 when no wall is in the image.
+std::pair<double, double> ChromaDistance(const Chroma& c, double x0, double x1, double y0,
+                                         double y1) {
+  const double w = x1 - x0, inset = std::max(1.0, w / 8), strip = std::max(2.0, w * 0.5),
+               gap = std::max(1.0, w / 8);
+  const double la = Mean(c.a, x0 + inset, y0, x1 - inset, y1),
+               lb = Mean(c.b, x0 + inset, y0, x1 - inset, y1);
+  std::vector<double> d;
+  const double cols = c.a.cols - 1;
+  for (const auto& [s0, s1] :
+       {std::pair{x0 - gap - strip, x0 - gap}, std::pair{x1 + gap, x1 + gap + strip}}) {
+    if (s0 < 0 || s1 > cols) continue;
+    const double wa = Mean(c.a, s0, y0, s1, y1), wb = Mean(c.b, s0, y0, s1, y1);
+    d.push_back(std::hypot(la - wa, lb - wb));
+  }
+  if (d.empty()) return {-1, -1};
+  std::sort(d.begin(), d.end());
+  return {d.front(), d.back()};
+}
+
+Chroma ChromaOf(const LabelledItem& item, const std::map<std::string, StillLabels>& stills) {
+  if (item.path.empty()) return {};
+  cv::Mat image = cv::imread(item.path, cv::IMREAD_COLOR);
+  if (image.empty()) return {};
+  const std::string name = item.path.substr(item.path.find_last_of('/') + 1);
+  if (auto it = stills.find(name); it != stills.end()) image = UprightStill(image, it->second);
+  const CameraFrame frame = ToCameraFrame(image, FrameFit::kFit);
+  if (frame.image.size() != item.frame_size || frame.image.channels() != 3) return {};
+  cv::Mat half, lab;
+  cv::pyrDown(frame.image, half);
+  if (half.size() != item.working.size()) return {};
+  cv::cvtColor(half, lab, cv::COLOR_BGR2Lab);
+  cv::Mat ch[3];
+  cv::split(lab, ch);
+  Chroma c;
+  cv::integral(ch[1], c.a, CV_64F);
+  cv::integral(ch[2], c.b, CV_64F);
+  return c;
+}
+
+// Quantiles (10, 25, 50, 75, 90%) of the contrasts, and the share no brighter than either wall.
+std::string Describe(std::vector<std::pair<double, bool>> v, const char* what = "contrast",
+                     bool share = true) {
+  if (v.empty()) return "none";
+  std::sort(v.begin(), v.end());
+  int darker = 0;
+  for (const auto& [c, d] : v) darker += d;
+  char buf[160];
+  auto q = [&](double f) { return v[size_t(f * double(v.size() - 1))].first; };
+  std::snprintf(buf, sizeof buf, "n %4zu  %s %5.2f %5.2f %5.2f %5.2f %5.2f", v.size(), what, q(0.1),
+                q(0.25), q(0.5), q(0.75), q(0.9));
+  std::string out = buf;
+  if (share) {
+    std::snprintf(buf, sizeof buf, "  not brighter %.2f", double(darker) / double(v.size()));
+    out += buf;
+  }
+  return out;
+}
+
+// The label box's leaf levels, its jambs at its sides over its height.
+LeafLevels LevelsOfBox(const cv::Mat& integral, const cv::Rect2f& w) {
+  const Segment l{{w.x, w.y + w.height}, {w.x, w.y}};
+  const Segment r{{w.x + w.width, w.y + w.height}, {w.x + w.width, w.y}};
+  return MeasureLeaf(integral, l, r, LeafOptions{}.wall_strip);
+}
 
 cv::Rect2f Working(const cv::Rect2f& source, const LabelledItem& item, double working_to_frame) {
   const double kx = working_to_frame * item.scale.x, ky = working_to_frame * item.scale.y;
@@ -62,8 +168,19 @@ int Run(const std::string& path, const std::string& draw_dir) {
   std::map<std::string, Counts> by;
   for (const auto& set : data.sets) {
     Counts& c = by[set.building];
+    std::map<std::string, StillLabels> stills;
+    if (set.set.kind == LabelledSet::Kind::kStills) {
+      std::string why;
+      if (auto all = LoadStillsLabels(set.set.labels_dir, &why))
+        for (const StillLabels& st : *all)
+          stills[st.image.substr(st.image.find_last_of('/') + 1)] = st;
+    }
     for (const LabelledItem& item : set.set.items) {
       const FrameResult r = DetectInWorking(item.working, item.frame_size, params);
+      const Chroma chroma = ChromaOf(item, stills);
+      cv::Mat integral;
+      cv::integral(r.working, integral, CV_64F);
+      std::vector<cv::Rect2f> door_boxes;
       ++c.items;
       c.verticals += long(r.merged_vertical.size());
       const auto& v = r.merged_vertical;
@@ -104,9 +221,43 @@ int Run(const std::string& path, const std::string& draw_dir) {
         bool found = false;
         for (const cv::Rect2f& b : finals) found |= IoU(b, door.box) >= 0.3f;
         c.final += found;
+        const LeafLevels levels = LevelsOfBox(integral, w);
+        (found ? c.found_leaf : c.missed_leaf)
+            .emplace_back(levels.Contrast(), levels.NoBrighterThanEitherWall());
+        door_boxes.push_back(w);
+        if (chroma.ok()) {
+          const auto [dn, df] = ChromaDistance(chroma, w.x, w.x + w.width, w.y, w.y + w.height);
+          (found ? c.found_near : c.missed_near).emplace_back(dn, true);
+          (found ? c.found_far : c.missed_far).emplace_back(df, true);
+        }
         drawn.emplace_back(w, found);
         missed |= !found;
       }
+      // Every pair the leaf cue's geometry admits that overlaps no labelled door.
+      const LeafOptions leaf = LeafOptionsFor(params, r.working.rows);
+      for (size_t i = 0; i < v.size(); ++i)
+        for (size_t j = 0; j < v.size(); ++j) {
+          const Segment& l = v[i];
+          const Segment& rr = v[j];
+          const float xl = 0.5f * (l.a.x + l.b.x), xr = 0.5f * (rr.a.x + rr.b.x);
+          const float top = std::max(std::min(l.a.y, l.b.y), std::min(rr.a.y, rr.b.y));
+          const float bottom = std::min(std::max(l.a.y, l.b.y), std::max(rr.a.y, rr.b.y));
+          const float width = xr - xl, height = bottom - top;
+          if (width < leaf.min_width || width > leaf.max_width || height < leaf.min_height)
+            continue;
+          if (height / width < leaf.min_aspect || height / width > leaf.max_aspect) continue;
+          const cv::Rect2f box{xl, top, width, height};
+          bool door = false;
+          for (const cv::Rect2f& d : door_boxes) door |= IoU(box, d) >= 0.1f;
+          if (door) continue;
+          const LeafLevels levels = MeasureLeaf(integral, l, rr, leaf.wall_strip);
+          c.other_leaf.emplace_back(levels.Contrast(), levels.NoBrighterThanEitherWall());
+          if (chroma.ok()) {
+            const auto [dn, df] = ChromaDistance(chroma, xl, xr, top, bottom);
+            c.other_near.emplace_back(dn, true);
+            c.other_far.emplace_back(df, true);
+          }
+        }
       if (!draw_dir.empty() && missed) Draw(draw_dir, set.building + "_" + item.name, r, drawn);
     }
   }
@@ -117,6 +268,20 @@ int Run(const std::string& path, const std::string& draw_dir) {
                 c.doors, double(c.left) / c.doors, double(c.right) / c.doors,
                 double(c.both) / c.doors, double(c.pair) / c.doors, double(c.final) / c.doors,
                 double(c.verticals) / double(c.items), double(c.pairs) / double(c.items));
+  std::printf("\nleaf levels on the label's box (doors) and on admissible pairs matching none:\n");
+  for (const auto& [b, c] : by) {
+    std::printf("%s\n  found  %s\n  missed %s\n  other  %s\n", b.c_str(),
+                Describe(c.found_leaf).c_str(), Describe(c.missed_leaf).c_str(),
+                Describe(c.other_leaf).c_str());
+    for (const auto& [what, found, missed, other] :
+         {std::tuple{"to the nearer wall ", &c.found_near, &c.missed_near, &c.other_near},
+          std::tuple{"to the farther wall", &c.found_far, &c.missed_far, &c.other_far}})
+      std::printf(
+          "  chroma %s: found  %s\n                             missed %s\n                        "
+          "     other  %s\n",
+          what, Describe(*found, "Lab ab", false).c_str(),
+          Describe(*missed, "Lab ab", false).c_str(), Describe(*other, "Lab ab", false).c_str());
+  }
   return 0;
 }
 
