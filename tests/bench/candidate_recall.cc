@@ -42,6 +42,9 @@ struct Counts {
   // farther wall (8-bit Lab units), for items whose colour image can be read.
   std::vector<std::pair<double, bool>> found_near, missed_near, other_near;
   std::vector<std::pair<double, bool>> found_far, missed_far, other_far;
+  // The floor line: mean |d grey / dy| on the box's bottom row (+-1 row) across its width,
+  // over the same inside the box (a door's bottom meets the floor; a poster's does not).
+  std::vector<std::pair<double, bool>> found_floor, missed_floor, other_floor;
 };
 
 // Integral images of Lab's a and b channels at the working image's size.
@@ -59,6 +62,16 @@ double Mean(const cv::Mat& in, double x0, double y0, double x1, double y1) {
   if (r <= l || d <= t) return -1e9;
   return (in.at<double>(d, r) - in.at<double>(t, r) - in.at<double>(d, l) + in.at<double>(t, l)) /
          double((r - l) * (d - t));
+}
+
+// Mean |dI/dy| over the bottom band of the box, over the mean inside it; -1 out of the image.
+double FloorEdge(const cv::Mat& dy_integral, double x0, double x1, double y0, double y1) {
+  const double rows = dy_integral.rows - 1;
+  if (y1 + 2 > rows) return -1;
+  const double band = Mean(dy_integral, x0, y1 - 1.5, x1, y1 + 1.5);
+  const double inside = Mean(dy_integral, x0, y0, x1, y1 - 2);
+  if (band < -1e8 || inside < -1e8) return -1;
+  return band / std::max(1.0, inside);
 }
 
 // Leaf-to-wall chroma distances (nearer, farther wall) of the box between x0 and x1 over rows
@@ -178,8 +191,10 @@ int Run(const std::string& path, const std::string& draw_dir) {
     for (const LabelledItem& item : set.set.items) {
       const FrameResult r = DetectInWorking(item.working, item.frame_size, params);
       const Chroma chroma = ChromaOf(item, stills);
-      cv::Mat integral;
+      cv::Mat integral, dy, dy_integral;
       cv::integral(r.working, integral, CV_64F);
+      cv::Sobel(r.working, dy, CV_32F, 0, 1);
+      cv::integral(cv::abs(dy), dy_integral, CV_64F);
       std::vector<cv::Rect2f> door_boxes;
       ++c.items;
       c.verticals += long(r.merged_vertical.size());
@@ -225,6 +240,8 @@ int Run(const std::string& path, const std::string& draw_dir) {
         (found ? c.found_leaf : c.missed_leaf)
             .emplace_back(levels.Contrast(), levels.NoBrighterThanEitherWall());
         door_boxes.push_back(w);
+        (found ? c.found_floor : c.missed_floor)
+            .emplace_back(FloorEdge(dy_integral, w.x, w.x + w.width, w.y, w.y + w.height), true);
         if (chroma.ok()) {
           const auto [dn, df] = ChromaDistance(chroma, w.x, w.x + w.width, w.y, w.y + w.height);
           (found ? c.found_near : c.missed_near).emplace_back(dn, true);
@@ -252,6 +269,7 @@ int Run(const std::string& path, const std::string& draw_dir) {
           if (door) continue;
           const LeafLevels levels = MeasureLeaf(integral, l, rr, leaf.wall_strip);
           c.other_leaf.emplace_back(levels.Contrast(), levels.NoBrighterThanEitherWall());
+          c.other_floor.emplace_back(FloorEdge(dy_integral, xl, xr, top, bottom), true);
           if (chroma.ok()) {
             const auto [dn, df] = ChromaDistance(chroma, xl, xr, top, bottom);
             c.other_near.emplace_back(dn, true);
@@ -273,6 +291,10 @@ int Run(const std::string& path, const std::string& draw_dir) {
     std::printf("%s\n  found  %s\n  missed %s\n  other  %s\n", b.c_str(),
                 Describe(c.found_leaf).c_str(), Describe(c.missed_leaf).c_str(),
                 Describe(c.other_leaf).c_str());
+    std::printf("  floor line: found  %s\n              missed %s\n              other  %s\n",
+                Describe(c.found_floor, "edge ratio", false).c_str(),
+                Describe(c.missed_floor, "edge ratio", false).c_str(),
+                Describe(c.other_floor, "edge ratio", false).c_str());
     for (const auto& [what, found, missed, other] :
          {std::tuple{"to the nearer wall ", &c.found_near, &c.missed_near, &c.other_near},
           std::tuple{"to the farther wall", &c.found_far, &c.missed_far, &c.other_far}})
