@@ -7,6 +7,8 @@ namespace lintel {
 
 namespace {
 
+constexpr int kOpenLane = 0, kFrameLane = 1;  // a source is opened before frames are read
+
 // A result for `request`, before its frame is read: what it asked for and when.
 std::shared_ptr<WorkResult> ResultFor(const WorkRequest& request) {
   auto out = std::make_shared<WorkResult>();
@@ -18,10 +20,6 @@ std::shared_ptr<WorkResult> ResultFor(const WorkRequest& request) {
   return out;
 }
 
-}  // namespace
-
-namespace {
-constexpr int kOpenLane = 0, kFrameLane = 1;  // a source is opened before frames are read
 }  // namespace
 
 PipelineWorker::PipelineWorker(std::function<void(std::shared_ptr<WorkResult>)> on_result,
