@@ -11,7 +11,8 @@
 // merged verticals the leaf cue's geometry admits that overlaps no such door (what a contrast
 // gate must tell doors from; they may hold far or partly visible doors, scored neither way);
 // and, for items whose colour image can be read (photos and stills), the leaf's distance in
-// Lab's (a, b) to the nearer and to the farther wall, the colour cue a door might add.
+// Lab's (a, b) to the nearer and to the farther wall, the colour cue a door might add; and
+// each missed door by the first leaf-cue gate the segments nearest its sides fail.
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -45,6 +46,7 @@ struct Counts {
   // The floor line: mean |d grey / dy| on the box's bottom row (+-1 row) across its width,
   // over the same inside the box (a door's bottom meets the floor; a poster's does not).
   std::vector<std::pair<double, bool>> found_floor, missed_floor, other_floor;
+  std::map<std::string, int> missed_gate;  // missed doors by the first leaf gate their pair fails
 };
 
 // Integral images of Lab's a and b channels at the working image's size.
@@ -236,6 +238,58 @@ int Run(const std::string& path, const std::string& draw_dir) {
         bool found = false;
         for (const cv::Rect2f& b : finals) found |= IoU(b, door.box) >= 0.3f;
         c.final += found;
+        // The first leaf-cue gate the door's nearest jamb pair fails ("no pair": no segment at
+        // one of its sides); "passes" when it passes them all (lost later, to suppression).
+        std::string gate = "no pair";
+        {
+          const Segment* bl = nullptr;
+          const Segment* br = nullptr;
+          float dl = 1e9f, dr = 1e9f;
+          for (const Segment& sg : v) {
+            const float x = 0.5f * (sg.a.x + sg.b.x);
+            if (sg.Length() < 0.25f * w.height) continue;
+            if (std::abs(x - w.x) < tol && std::abs(x - w.x) < dl) dl = std::abs(x - w.x), bl = &sg;
+            if (std::abs(x - (w.x + w.width)) < tol && std::abs(x - (w.x + w.width)) < dr)
+              dr = std::abs(x - (w.x + w.width)), br = &sg;
+          }
+          if (bl && br && bl != br) {
+            const LeafOptions lo = LeafOptionsFor(params, r.working.rows);
+            auto top = [](const Segment& q) { return std::min(q.a.y, q.b.y); };
+            auto bot = [](const Segment& q) { return std::max(q.a.y, q.b.y); };
+            const double hl = bot(*bl) - top(*bl), hr = bot(*br) - top(*br);
+            const double width = 0.5 * (br->a.x + br->b.x) - 0.5 * (bl->a.x + bl->b.x);
+            const double overlap = std::min(bot(*bl), bot(*br)) - std::max(top(*bl), top(*br));
+            const double shorter = std::min(hl, hr);
+            const double box_h = std::max(bot(*bl), bot(*br)) - std::min(top(*bl), top(*br));
+            const double aspect = box_h / std::max(1.0, width);
+            const LeafLevels lv = MeasureLeaf(integral, *bl, *br, lo.wall_strip);
+            if (width < lo.min_width)
+              gate = "min_width";
+            else if (width > lo.max_width)
+              gate = "max_width";
+            else if (shorter < lo.min_height)
+              gate = "min_height";
+            else if (overlap < lo.min_overlap * shorter)
+              gate = "overlap";
+            else if (shorter < lo.min_jamb_ratio * std::max(hl, hr))
+              gate = "jamb_ratio";
+            else if (lo.horizon_row >= 0 &&
+                     (std::max(top(*bl), top(*br)) > lo.horizon_row - lo.horizon_margin ||
+                      std::min(bot(*bl), bot(*br)) < lo.horizon_row + lo.horizon_margin))
+              gate = "horizon";
+            else if (aspect < lo.min_aspect)
+              gate = "min_aspect";
+            else if (aspect > lo.max_aspect)
+              gate = "max_aspect";
+            else if (lv.Contrast() < lo.min_contrast)
+              gate = "contrast";
+            else if (!lv.NoBrighterThanEitherWall())
+              gate = "brighter";
+            else
+              gate = "passes";
+          }
+        }
+        if (!found) ++c.missed_gate[gate];
         const LeafLevels levels = LevelsOfBox(integral, w);
         (found ? c.found_leaf : c.missed_leaf)
             .emplace_back(levels.Contrast(), levels.NoBrighterThanEitherWall());
@@ -286,6 +340,12 @@ int Run(const std::string& path, const std::string& draw_dir) {
                 c.doors, double(c.left) / c.doors, double(c.right) / c.doors,
                 double(c.both) / c.doors, double(c.pair) / c.doors, double(c.final) / c.doors,
                 double(c.verticals) / double(c.items), double(c.pairs) / double(c.items));
+  std::printf("\nmissed doors by the first leaf-cue gate their nearest jamb pair fails:\n");
+  for (const auto& [b, c] : by) {
+    std::printf("%-14s", b.c_str());
+    for (const auto& [gate, n] : c.missed_gate) std::printf("  %s %d", gate.c_str(), n);
+    std::printf("\n");
+  }
   std::printf("\nleaf levels on the label's box (doors) and on admissible pairs matching none:\n");
   for (const auto& [b, c] : by) {
     std::printf("%s\n  found  %s\n  missed %s\n  other  %s\n", b.c_str(),
