@@ -113,11 +113,15 @@ std::optional<Suite> LoadSuite(const std::string& path, std::string* error) {
       if (source && j.contains("labels")) labels = path_of("labels");
       if (j.contains("frames")) {
         const json& f = j["frames"];
-        const auto a = f.is_array() && f.size() == 2 ? JsonInt(f[0], 0, 100000000) : std::nullopt;
-        const auto b = f.is_array() && f.size() == 2 ? JsonInt(f[1], 0, 100000000) : std::nullopt;
-        if (!a || !b || *b < *a) return fail(at + "\"frames\" is [first, last]");
-        s.first = int(*a);
-        s.last = int(*b);
+        // -1: not a frame number (JsonInt refuses negatives here).
+        long long first = -1, last = -1;
+        if (f.is_array() && f.size() == 2) {
+          first = JsonInt(f[0], 0, 100000000).value_or(-1);
+          last = JsonInt(f[1], 0, 100000000).value_or(-1);
+        }
+        if (first < 0 || last < first) return fail(at + "\"frames\" is [first, last]");
+        s.first = int(first);
+        s.last = int(last);
       }
     } else if (j.contains("stills")) {
       s.kind = SuiteSet::Kind::kStills;

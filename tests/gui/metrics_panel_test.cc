@@ -103,9 +103,9 @@ class MetricsPanelTest : public QObject {
       labels_ = dir_.filePath("set/labels");
       for (int i = 0; i < 12; ++i) {
         const test::DrawnDoor d = test::DrawDoor(150 + 15 * i, 330 + 20 * i, 70 + 4 * i, 440);
-        const std::string stem = "d" + std::to_string(10 + i);
-        cv::imwrite((images_ + "/" + QString::fromStdString(stem) + ".png").toStdString(), d.frame);
-        std::ofstream((labels_ + "/" + QString::fromStdString(stem) + ".txt").toStdString())
+        const QString stem = "d" + QString::number(10 + i);
+        cv::imwrite((images_ + "/" + stem + ".png").toStdString(), d.frame);
+        std::ofstream((labels_ + "/" + stem + ".txt").toStdString())
             << "0 " << (d.left_top.x + d.right_top.x) / 1280 << " "
             << (d.left_top.y + d.left_bottom.y) / 960 << " " << (d.right_top.x - d.left_top.x) / 640
             << " " << (d.left_bottom.y - d.left_top.y) / 480 << "\n";

@@ -122,6 +122,29 @@ TEST(Suite, ScoresBuildingByBuildingAndSaysWhatIsSkipped) {
   EXPECT_NE(error.find("${NOT_SET_ANYWHERE_42} is not set"), std::string::npos) << error;
 }
 
+// A video set's "frames" is [first, last] of frame numbers, first <= last; anything else is
+// refused, naming the set, before anything is loaded.
+TEST(Suite, AVideoSetsFramesAreFirstThenLast) {
+  test::TempDir dir("suite-frames");
+  auto load = [&](const std::string& frames, std::string* error) {
+    std::ofstream(dir / "s.json") << R"({"lintel_suite_version": 1, "sets": [{"building": "V",
+      "video": "walk.mp4", "labels": "walk.jsonl", "frames": )" +
+                                         frames + "}]}";
+    return LoadSuite(dir / "s.json", error);
+  };
+  std::string error;
+  const auto good = load("[0, 239]", &error);
+  ASSERT_TRUE(good) << error;
+  EXPECT_EQ(good->sets[0].first, 0);
+  EXPECT_EQ(good->sets[0].last, 239);
+  ASSERT_TRUE(load("[7, 7]", &error)) << error;
+  for (const char* bad : {"[239, 0]", "[5]", "[1, 2, 3]", "[-1, 3]", "[\"a\", 2]", "7"}) {
+    error.clear();
+    EXPECT_FALSE(load(bad, &error)) << bad;
+    EXPECT_NE(error.find("\"frames\" is [first, last]"), std::string::npos) << bad << ": " << error;
+  }
+}
+
 // Every committed stills line is in the manifest the fetch script reads, with the same
 // repository, commit, path and md5, so what is fetched is what was labelled.
 TEST(Buildings, TheLabelsAgreeWithTheManifest) {
