@@ -110,7 +110,9 @@ void StrayAtEveryTickOfATurn(bool towards_host) {
       if (const auto* v = e.As<VerifyEvent>(); v && v->end == VerifyEnd::kMeasured && !measured)
         measured = e.time_s;
     }
-    if (!in_grace) EXPECT_TRUE(fault) << where;
+    if (!in_grace) {
+      EXPECT_TRUE(fault) << where;
+    }
     ASSERT_TRUE(searching) << where << ": never back in Search";
     EXPECT_LT(*searching - at, 2.0) << where;
     ASSERT_TRUE(measured) << where << ": no pair measured after it";

@@ -104,7 +104,9 @@ TEST(LaserLease, RenewalsKeepItOnAndTheLeaseIsSetByTheHost) {
   for (double t = 0.01; t < 1.0; t += 0.09) {
     c.Receive(protocol::Encode(protocol::Laser(true)), t);
     for (double u = t; u < t + 0.09; u += 0.005) c.Advance(u);
-    if (t > 0.05) EXPECT_TRUE(c.laser_on()) << t;
+    if (t > 0.05) {
+      EXPECT_TRUE(c.laser_on()) << t;
+    }
   }
   // A renewal 10 ms too late: it has gone off, and stays off until the next "on".
   for (double u = 1.0; u < 1.2; u += 0.005) c.Advance(u);

@@ -31,7 +31,7 @@ void MakeSamples(int n, unsigned seed, cv::Mat* x, cv::Mat* y) {
 }
 
 // The boost's sum of its trees' outputs (RAW_OUTPUT alone gives the class index).
-constexpr int kSum = cv::ml::DTrees::PREDICT_SUM | cv::ml::StatModel::RAW_OUTPUT;
+constexpr int kSum = int(cv::ml::DTrees::PREDICT_SUM) | int(cv::ml::StatModel::RAW_OUTPUT);
 
 TEST(DoorModel, ConvertedTreesGiveOpenCVsRawOutputExactly) {
   cv::Mat x, y;
