@@ -10,6 +10,7 @@
 #include "app/cli/interrupt.h"
 #include "app/cli/labelled_input.h"
 #include "app/cli/progress.h"
+#include "app/cli/report_dir.h"
 #include "core/detect/door_model.h"
 #include "core/tune/door_model_train.h"
 #include "core/util/atomic_file.h"
@@ -64,23 +65,14 @@ std::optional<DoorModel> Train(const LabelledSet& set, const Config& config,
 // The model, the config that carries it, the report and what was judged, into `dir`.
 int WriteTrained(const fs::path& dir, const Config& trained, const std::string& report,
                  const nlohmann::json& judged) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  std::string error;
-  const std::string config_path = (dir / "trained.json").string();
-  if (!WriteFileAtomically((dir / "door_model.json").string(),
-                           trained.detector.score.model->ToJson(), &error) ||
-      !SaveConfigFile(config_path, trained, &error) ||
-      !WriteFileAtomically((dir / "report.md").string(), report, &error) ||
-      (!judged.is_null() &&
-       !WriteFileAtomically((dir / "judged.json").string(), JsonText(judged, 2) + "\n", &error))) {
-    std::cerr << "lintel: " << error << "\n";
-    return kExitCannotOpen;
-  }
-  std::fputs(report.c_str(), stdout);
-  std::printf("\nWrote %s (--config it), %s/door_model.json and %s/report.md\n",
-              config_path.c_str(), dir.c_str(), dir.c_str());
-  return kExitOk;
+  std::vector<ReportFile> files = {{"door_model.json", trained.detector.score.model->ToJson()},
+                                   {"trained.json", ConfigToJson(trained)},
+                                   {"report.md", report}};
+  if (!judged.is_null()) files.push_back({"judged.json", JsonText(judged, 2) + "\n"});
+  const std::string d = dir.string();
+  return WriteReportDir(dir, files, report,
+                        "Wrote " + (dir / "trained.json").string() + " (--config it), " + d +
+                            "/door_model.json and " + d + "/report.md");
 }
 
 }  // namespace

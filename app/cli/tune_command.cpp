@@ -10,6 +10,7 @@
 #include "app/cli/interrupt.h"
 #include "app/cli/labelled_input.h"
 #include "app/cli/progress.h"
+#include "app/cli/report_dir.h"
 #include "core/params/param_table.h"
 #include "core/tune/tune_report.h"
 #include "core/util/atomic_file.h"
@@ -36,8 +37,6 @@ bool NumericKeys(const std::vector<std::string>& keys) {
 // The tuned config, the report, the search's history and its plot, into `dir`.
 int WriteTuned(const fs::path& dir, const Config& tuned, const tune::TuneResult& r,
                const std::string& report) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
   std::string history_text;
   for (const tune::Evaluation& e : r.history) {
     const nlohmann::json h = {{"search", e.search},
@@ -48,21 +47,16 @@ int WriteTuned(const fs::path& dir, const Config& tuned, const tune::TuneResult&
   }
   std::vector<uchar> png;
   cv::imencode(".png", tune::PlotSearch(r), png);
-  std::string error;
-  const std::string config_path = (dir / "tuned.json").string();
-  if (!SaveConfigFile(config_path, tuned, &error) ||
-      !WriteFileAtomically((dir / "report.md").string(), report, &error) ||
-      !WriteFileAtomically((dir / "search.jsonl").string(), history_text, &error) ||
-      !WriteFileAtomically((dir / "search.png").string(),
-                           std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
-                           &error)) {
-    std::cerr << "lintel: " << error << "\n";
-    return kExitCannotOpen;
-  }
-  std::fputs(report.c_str(), stdout);
-  std::printf("\nWrote %s, %s/report.md, %s/search.png and %s/search.jsonl\n", config_path.c_str(),
-              dir.c_str(), dir.c_str(), dir.c_str());
-  return kExitOk;
+  const std::string d = dir.string();
+  return WriteReportDir(
+      dir,
+      {{"tuned.json", ConfigToJson(tuned)},
+       {"report.md", report},
+       {"search.jsonl", history_text},
+       {"search.png", std::string(reinterpret_cast<const char*>(png.data()), png.size())}},
+      report,
+      "Wrote " + (dir / "tuned.json").string() + ", " + d + "/report.md, " + d +
+          "/search.png and " + d + "/search.jsonl");
 }
 
 }  // namespace

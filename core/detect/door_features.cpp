@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/detect/box_sum.h"
 #include "core/detect/coverage_match.h"
 
 namespace lintel {
@@ -14,31 +15,14 @@ float Top(const Segment& s) { return std::min(s.a.y, s.b.y); }
 float Bottom(const Segment& s) { return std::max(s.a.y, s.b.y); }
 float MidX(const Segment& s) { return 0.5f * (s.a.x + s.b.x); }
 
-// Sum and area over [x0, x1) x [y0, y1) clipped to the image (integral of type CV_64F).
-struct BoxSum {
-  double sum = 0, area = 0;
-  double Mean() const { return area > 0 ? sum / area : 0; }
-};
-BoxSum Sum(const cv::Mat& integral, double x0, double y0, double x1, double y1) {
-  const int cols = integral.cols - 1, rows = integral.rows - 1;
-  const int a = std::clamp(int(std::lround(x0)), 0, cols),
-            b = std::clamp(int(std::lround(x1)), 0, cols);
-  const int c = std::clamp(int(std::lround(y0)), 0, rows),
-            d = std::clamp(int(std::lround(y1)), 0, rows);
-  if (b <= a || d <= c) return {};
-  const double s = integral.at<double>(d, b) - integral.at<double>(c, b) -
-                   integral.at<double>(d, a) + integral.at<double>(c, a);
-  return {s, double((b - a) * (d - c))};
-}
-
 struct Region {
   double mean = 0, sd = 0;
   bool valid = false;
 };
 Region Grey(const FrameEvidence& e, double x0, double y0, double x1, double y1) {
-  const BoxSum s = Sum(e.grey, x0, y0, x1, y1);
+  const BoxSum s = SumOver(e.grey, x0, y0, x1, y1);
   if (s.area < 4) return {};
-  const BoxSum q = Sum(e.grey_sq, x0, y0, x1, y1);
+  const BoxSum q = SumOver(e.grey_sq, x0, y0, x1, y1);
   const double mean = s.sum / s.area;
   return {mean, std::sqrt(std::max(0.0, q.sum / q.area - mean * mean)), true};
 }
@@ -172,19 +156,20 @@ DoorFeatures MeasureFeatures(const DoorCandidate& d, const FrameEvidence& e,
   const double strip = std::max(1.5, std::min(3.0, w / 8));
   const double xl = MidX(d.left_jamb), xr = MidX(d.right_jamb);
   f[kLeftJambEdge] = float(
-      Sum(e.vertical, xl - strip, Top(d.left_jamb), xl + strip, Bottom(d.left_jamb)).Mean() / 255);
+      SumOver(e.vertical, xl - strip, Top(d.left_jamb), xl + strip, Bottom(d.left_jamb)).Mean() /
+      255);
   f[kRightJambEdge] = float(
-      Sum(e.vertical, xr - strip, Top(d.right_jamb), xr + strip, Bottom(d.right_jamb)).Mean() /
+      SumOver(e.vertical, xr - strip, Top(d.right_jamb), xr + strip, Bottom(d.right_jamb)).Mean() /
       255);
   if (!e.horizontal.empty()) {
-    f[kLintelEdge] = float(Sum(e.horizontal, x0, y0 - 2.5, x1, y0 + 2.5).Mean() / 255);
-    f[kFloorEdge] = float(Sum(e.horizontal, x0, y1 - 2.5, x1, y1 + 2.5).Mean() / 255);
+    f[kLintelEdge] = float(SumOver(e.horizontal, x0, y0 - 2.5, x1, y0 + 2.5).Mean() / 255);
+    f[kFloorEdge] = float(SumOver(e.horizontal, x0, y1 - 2.5, x1, y1 + 2.5).Mean() / 255);
   }
   const double inset = std::max(1.0, w / 8);
   const double ix0 = xl + inset, ix1 = xr - inset, iy0 = y0 + h * 0.08, iy1 = y1 - h * 0.05;
-  f[kInsideVertical] = float(Sum(e.vertical, ix0, iy0, ix1, iy1).Mean() / 255);
+  f[kInsideVertical] = float(SumOver(e.vertical, ix0, iy0, ix1, iy1).Mean() / 255);
   if (!e.horizontal.empty())
-    f[kInsideHorizontal] = float(Sum(e.horizontal, ix0, iy0, ix1, iy1).Mean() / 255);
+    f[kInsideHorizontal] = float(SumOver(e.horizontal, ix0, iy0, ix1, iy1).Mean() / 255);
   const Region leaf = Grey(e, ix0, iy0, ix1, iy1);
   f[kLeafLevel] = float(leaf.mean / 255);
   f[kLeafTexture] = float(leaf.sd / 255);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/detect/box_sum.h"
 #include "core/detect/coverage_match.h"
 
 namespace lintel {
@@ -12,15 +13,7 @@ namespace {
 
 // Mean over [x0, x1) x [y0, y1) clipped to the image; -1 when nothing is left.
 double BoxMean(const cv::Mat& integral, double x0, double y0, double x1, double y1) {
-  const int cols = integral.cols - 1, rows = integral.rows - 1;
-  const int a = std::clamp(int(std::lround(x0)), 0, cols),
-            b = std::clamp(int(std::lround(x1)), 0, cols);
-  const int c = std::clamp(int(std::lround(y0)), 0, rows),
-            d = std::clamp(int(std::lround(y1)), 0, rows);
-  if (b <= a || d <= c) return -1;
-  const double sum = integral.at<double>(d, b) - integral.at<double>(c, b) -
-                     integral.at<double>(d, a) + integral.at<double>(c, a);
-  return sum / double((b - a) * (d - c));
+  return SumOver(integral, x0, y0, x1, y1).MeanOr(-1);
 }
 
 float Top(const Segment& s) { return std::min(s.a.y, s.b.y); }
@@ -82,42 +75,78 @@ LeafLevels MeasureLeaf(const cv::Mat& integral, const Segment& l, const Segment&
   return out;
 }
 
+const char* ToString(LeafGate gate) {
+  switch (gate) {
+    case LeafGate::kPasses:
+      return "passes";
+    case LeafGate::kMinWidth:
+      return "min_width";
+    case LeafGate::kMaxWidth:
+      return "max_width";
+    case LeafGate::kMinHeight:
+      return "min_height";
+    case LeafGate::kOverlap:
+      return "overlap";
+    case LeafGate::kJambRatio:
+      return "jamb_ratio";
+    case LeafGate::kHorizon:
+      return "horizon";
+    case LeafGate::kMinAspect:
+      return "min_aspect";
+    case LeafGate::kMaxAspect:
+      return "max_aspect";
+    case LeafGate::kContrast:
+      return "contrast";
+    case LeafGate::kBrighter:
+      return "brighter";
+  }
+  return "?";
+}
+
+LeafGate JudgeLeaf(const cv::Mat& integral, const Segment& l, const Segment& r,
+                   const LeafOptions& o, DoorCandidate* out) {
+  const double w = MidX(r) - MidX(l);
+  if (w < o.min_width) return LeafGate::kMinWidth;
+  if (w > o.max_width) return LeafGate::kMaxWidth;
+  const double hl = Bottom(l) - Top(l), hr = Bottom(r) - Top(r);
+  const double overlap = std::min(Bottom(l), Bottom(r)) - std::max(Top(l), Top(r));
+  const double shorter = std::min(hl, hr);
+  if (shorter < o.min_height) return LeafGate::kMinHeight;
+  if (overlap < o.min_overlap * shorter) return LeafGate::kOverlap;
+  if (shorter < o.min_jamb_ratio * std::max(hl, hr)) return LeafGate::kJambRatio;
+  if (o.horizon_row >= 0 && (std::max(Top(l), Top(r)) > o.horizon_row - o.horizon_margin ||
+                             std::min(Bottom(l), Bottom(r)) < o.horizon_row + o.horizon_margin))
+    return LeafGate::kHorizon;
+  DoorCandidate d;
+  d.cue = DoorCandidate::Cue::kLeaf;
+  d.left_jamb = {{l.a.x, Bottom(l)}, {l.b.x, Top(l)}};
+  d.right_jamb = {{r.a.x, Bottom(r)}, {r.b.x, Top(r)}};
+  d.lintel = {d.left_jamb.b, d.right_jamb.b};
+  d.bbox = CandidateBox(d);
+  const double aspect = d.bbox.height / std::max(1.f, d.bbox.width);
+  if (aspect < o.min_aspect) return LeafGate::kMinAspect;
+  if (aspect > o.max_aspect) return LeafGate::kMaxAspect;
+  const LeafLevels levels = MeasureLeaf(integral, d.left_jamb, d.right_jamb, o.wall_strip);
+  const double contrast = levels.Contrast();
+  if (contrast < o.min_contrast) return LeafGate::kContrast;
+  if (!levels.NoBrighterThanEitherWall()) return LeafGate::kBrighter;
+  d.score = float(contrast);
+  if (out) *out = d;
+  return LeafGate::kPasses;
+}
+
 DoorCandidates FindLeaves(const cv::Mat& integral, const Segments& jambs, const LeafOptions& o) {
   Segments sorted = jambs;
   std::sort(sorted.begin(), sorted.end(),
             [](const Segment& a, const Segment& b) { return MidX(a) < MidX(b); });
   DoorCandidates out;
-  for (size_t i = 0; i < sorted.size(); ++i) {
-    const Segment& l = sorted[i];
-    const double hl = Bottom(l) - Top(l);
+  for (size_t i = 0; i < sorted.size(); ++i)
     for (size_t j = i + 1; j < sorted.size(); ++j) {
-      const Segment& r = sorted[j];
-      const double w = MidX(r) - MidX(l);
-      if (w < o.min_width) continue;
-      if (w > o.max_width) break;
-      const double hr = Bottom(r) - Top(r);
-      const double overlap = std::min(Bottom(l), Bottom(r)) - std::max(Top(l), Top(r));
-      const double shorter = std::min(hl, hr);
-      if (shorter < o.min_height || overlap < o.min_overlap * shorter) continue;
-      if (shorter < o.min_jamb_ratio * std::max(hl, hr)) continue;
-      if (o.horizon_row >= 0 && (std::max(Top(l), Top(r)) > o.horizon_row - o.horizon_margin ||
-                                 std::min(Bottom(l), Bottom(r)) < o.horizon_row + o.horizon_margin))
-        continue;
       DoorCandidate d;
-      d.cue = DoorCandidate::Cue::kLeaf;
-      d.left_jamb = {{l.a.x, Bottom(l)}, {l.b.x, Top(l)}};
-      d.right_jamb = {{r.a.x, Bottom(r)}, {r.b.x, Top(r)}};
-      d.lintel = {d.left_jamb.b, d.right_jamb.b};
-      d.bbox = CandidateBox(d);
-      const double aspect = d.bbox.height / std::max(1.f, d.bbox.width);
-      if (aspect < o.min_aspect || aspect > o.max_aspect) continue;
-      const LeafLevels levels = MeasureLeaf(integral, d.left_jamb, d.right_jamb, o.wall_strip);
-      const double contrast = levels.Contrast();
-      if (contrast < o.min_contrast || !levels.NoBrighterThanEitherWall()) continue;
-      d.score = float(contrast);
-      out.push_back(d);
+      const LeafGate gate = JudgeLeaf(integral, sorted[i], sorted[j], o, &d);
+      if (gate == LeafGate::kMaxWidth) break;  // sorted: every later jamb is farther
+      if (gate == LeafGate::kPasses) out.push_back(d);
     }
-  }
   std::stable_sort(out.begin(), out.end(), [](const DoorCandidate& a, const DoorCandidate& b) {
     return a.score > b.score;
   });

@@ -50,6 +50,29 @@ struct LeafLevels {
 LeafLevels MeasureLeaf(const cv::Mat& integral, const Segment& left_jamb, const Segment& right_jamb,
                        double wall_strip);
 
+// The leaf cue's gates, in the order FindLeaves applies them; a pair is a leaf when it passes
+// them all.
+enum class LeafGate {
+  kPasses,
+  kMinWidth,
+  kMaxWidth,   // jamb to jamb
+  kMinHeight,  // the shorter jamb
+  kOverlap,
+  kJambRatio,  // rows both cover; shorter / longer
+  kHorizon,    // both must cross the horizon row
+  kMinAspect,
+  kMaxAspect,  // the box's height / width
+  kContrast,
+  kBrighter,  // the leaf against the walls beside it
+};
+const char* ToString(LeafGate gate);  // "passes", "min_height", ... (the parameters' names)
+
+// The first gate the pair (`left`'s middle left of `right`'s, a = bottom or either way) fails,
+// and when it passes all, the leaf candidate in *out (score its contrast). What FindLeaves
+// does with each pair, for tools that ask why a door was not taken.
+LeafGate JudgeLeaf(const cv::Mat& integral, const Segment& left, const Segment& right,
+                   const LeafOptions& options, DoorCandidate* out = nullptr);
+
 // Candidates from every pair of jambs (a = bottom, b = top) whose leaf is darker than the wall
 // by min_contrast (and no brighter than the wall on its other side), with bbox set and the lintel
 // the line between the jamb tops; overlapping candidates keep the higher contrast. Best (highest

@@ -22,10 +22,10 @@
 #include <tuple>
 #include <vector>
 
+#include "core/detect/box_sum.h"
 #include "core/detect/coverage_match.h"
 #include "core/detect/leaf_match.h"
 #include "core/detect/pipeline.h"
-#include "core/detect/preprocess.h"
 #include "core/eval/stills_labels.h"
 #include "core/metrics/suite.h"
 #include "core/sources/camera_frame.h"
@@ -55,43 +55,24 @@ struct Chroma {
   bool ok() const { return !a.empty(); }
 };
 
-double Mean(const cv::Mat& in, double x0, double y0, double x1, double y1) {
-  const int cols = in.cols - 1, rows = in.rows - 1;
-  const int l = std::clamp(int(std::lround(x0)), 0, cols),
-            r = std::clamp(int(std::lround(x1)), 0, cols);
-  const int t = std::clamp(int(std::lround(y0)), 0, rows),
-            d = std::clamp(int(std::lround(y1)), 0, rows);
-  if (r <= l || d <= t) return -1e9;
-  return (in.at<double>(d, r) - in.at<double>(t, r) - in.at<double>(d, l) + in.at<double>(t, l)) /
-         double((r - l) * (d - t));
-}
-
 // Mean |dI/dy| over the bottom band of the box, over the mean inside it; -1 out of the image.
 double FloorEdge(const cv::Mat& dy_integral, double x0, double x1, double y0, double y1) {
-  const double rows = dy_integral.rows - 1;
-  if (y1 + 2 > rows) return -1;
-  const double band = Mean(dy_integral, x0, y1 - 1.5, x1, y1 + 1.5);
-  const double inside = Mean(dy_integral, x0, y0, x1, y1 - 2);
-  if (band < -1e8 || inside < -1e8) return -1;
-  return band / std::max(1.0, inside);
+  if (y1 + 2 > dy_integral.rows - 1) return -1;
+  const BoxSum band = SumOver(dy_integral, x0, y1 - 1.5, x1, y1 + 1.5);
+  const BoxSum inside = SumOver(dy_integral, x0, y0, x1, y1 - 2);
+  if (band.area <= 0 || inside.area <= 0) return -1;
+  return band.Mean() / std::max(1.0, inside.Mean());
 }
 
-// Leaf-to-wall chroma distances (nearer, farther wall) of the box between x0 and x1 over rows
-// y0..y1, walls sampled as the leaf cue samples them; -1 when no wall is in the image.
-std::pair<double, double> ChromaDistance(const Chroma& c, double x0, double x1, double y0,
-                                         double y1) {
-  const double w = x1 - x0, inset = std::max(1.0, w / 8), strip = std::max(2.0, w * 0.5),
-               gap = std::max(1.0, w / 8);
-  const double la = Mean(c.a, x0 + inset, y0, x1 - inset, y1),
-               lb = Mean(c.b, x0 + inset, y0, x1 - inset, y1);
+// The leaf's distances in Lab's (a, b) to the nearer and to the farther wall beside the pair,
+// leaf and walls sampled as the leaf cue samples grey (MeasureLeaf on each channel); -1 when
+// no wall is in the image.
+std::pair<double, double> ChromaDistance(const Chroma& c, const Segment& l, const Segment& r) {
+  const double strip = LeafOptions{}.wall_strip;
+  const LeafLevels a = MeasureLeaf(c.a, l, r, strip), b = MeasureLeaf(c.b, l, r, strip);
   std::vector<double> d;
-  const double cols = c.a.cols - 1;
-  for (const auto& [s0, s1] :
-       {std::pair{x0 - gap - strip, x0 - gap}, std::pair{x1 + gap, x1 + gap + strip}}) {
-    if (s0 < 0 || s1 > cols) continue;
-    const double wa = Mean(c.a, s0, y0, s1, y1), wb = Mean(c.b, s0, y0, s1, y1);
-    d.push_back(std::hypot(la - wa, lb - wb));
-  }
+  if (a.left_wall >= 0) d.push_back(std::hypot(a.leaf - a.left_wall, b.leaf - b.left_wall));
+  if (a.right_wall >= 0) d.push_back(std::hypot(a.leaf - a.right_wall, b.leaf - b.right_wall));
   if (d.empty()) return {-1, -1};
   std::sort(d.begin(), d.end());
   return {d.front(), d.back()};
@@ -136,11 +117,21 @@ std::string Describe(std::vector<std::pair<double, bool>> v, const char* what = 
   return out;
 }
 
-// The label box's leaf levels, its jambs at its sides over its height.
-LeafLevels LevelsOfBox(const cv::Mat& integral, const cv::Rect2f& w) {
-  const Segment l{{w.x, w.y + w.height}, {w.x, w.y}};
-  const Segment r{{w.x + w.width, w.y + w.height}, {w.x + w.width, w.y}};
-  return MeasureLeaf(integral, l, r, LeafOptions{}.wall_strip);
+// A label box's jambs: its sides over its height (a = bottom).
+std::pair<Segment, Segment> JambsOfBox(const cv::Rect2f& w) {
+  return {Segment{{w.x, w.y + w.height}, {w.x, w.y}},
+          Segment{{w.x + w.width, w.y + w.height}, {w.x + w.width, w.y}}};
+}
+
+// The merged vertical nearest `x` within `tol` and at least `min_length` long; null if none.
+const Segment* Nearest(const Segments& v, float x, float tol, float min_length) {
+  const Segment* best = nullptr;
+  float best_d = tol;
+  for (const Segment& s : v) {
+    const float d = std::abs(0.5f * (s.a.x + s.b.x) - x);
+    if (s.Length() >= min_length && d < best_d) best_d = d, best = &s;
+  }
+  return best;
 }
 
 cv::Rect2f Working(const cv::Rect2f& source, const LabelledItem& item, double working_to_frame) {
@@ -198,6 +189,7 @@ int Run(const std::string& path, const std::string& draw_dir) {
       cv::Sobel(r.working, dy, CV_32F, 0, 1);
       cv::integral(cv::abs(dy), dy_integral, CV_64F);
       std::vector<cv::Rect2f> door_boxes;
+      const LeafOptions leaf = LeafOptionsFor(params, r.working.rows);
       ++c.items;
       c.verticals += long(r.merged_vertical.size());
       const auto& v = r.merged_vertical;
@@ -211,16 +203,10 @@ int Run(const std::string& path, const std::string& draw_dir) {
         ++c.doors;
         const cv::Rect2f w = Working(door.box, item, r.working_to_frame);
         const float tol = std::max(3.f, 0.15f * w.width);
-        bool left = false, right = false;
-        for (const Segment& s : v) {
-          const float x = 0.5f * (s.a.x + s.b.x);
-          const float len = s.Length();
-          if (len < 0.25f * w.height) continue;
-          left |= std::abs(x - w.x) < tol;
-          right |= std::abs(x - (w.x + w.width)) < tol;
-        }
-        c.left += left;
-        c.right += right;
+        const Segment* left = Nearest(v, w.x, tol, 0.25f * w.height);
+        const Segment* right = Nearest(v, w.x + w.width, tol, 0.25f * w.height);
+        c.left += left != nullptr;
+        c.right += right != nullptr;
         c.both += left && right;
         bool pair = false;
         for (size_t i = 0; i < v.size() && !pair; ++i)
@@ -240,83 +226,38 @@ int Run(const std::string& path, const std::string& draw_dir) {
         c.final += found;
         // The first leaf-cue gate the door's nearest jamb pair fails ("no pair": no segment at
         // one of its sides); "passes" when it passes them all (lost later, to suppression).
-        std::string gate = "no pair";
-        {
-          const Segment* bl = nullptr;
-          const Segment* br = nullptr;
-          float dl = 1e9f, dr = 1e9f;
-          for (const Segment& sg : v) {
-            const float x = 0.5f * (sg.a.x + sg.b.x);
-            if (sg.Length() < 0.25f * w.height) continue;
-            if (std::abs(x - w.x) < tol && std::abs(x - w.x) < dl) dl = std::abs(x - w.x), bl = &sg;
-            if (std::abs(x - (w.x + w.width)) < tol && std::abs(x - (w.x + w.width)) < dr)
-              dr = std::abs(x - (w.x + w.width)), br = &sg;
-          }
-          if (bl && br && bl != br) {
-            const LeafOptions lo = LeafOptionsFor(params, r.working.rows);
-            auto top = [](const Segment& q) { return std::min(q.a.y, q.b.y); };
-            auto bot = [](const Segment& q) { return std::max(q.a.y, q.b.y); };
-            const double hl = bot(*bl) - top(*bl), hr = bot(*br) - top(*br);
-            const double width = 0.5 * (br->a.x + br->b.x) - 0.5 * (bl->a.x + bl->b.x);
-            const double overlap = std::min(bot(*bl), bot(*br)) - std::max(top(*bl), top(*br));
-            const double shorter = std::min(hl, hr);
-            const double box_h = std::max(bot(*bl), bot(*br)) - std::min(top(*bl), top(*br));
-            const double aspect = box_h / std::max(1.0, width);
-            const LeafLevels lv = MeasureLeaf(integral, *bl, *br, lo.wall_strip);
-            if (width < lo.min_width)
-              gate = "min_width";
-            else if (width > lo.max_width)
-              gate = "max_width";
-            else if (shorter < lo.min_height)
-              gate = "min_height";
-            else if (overlap < lo.min_overlap * shorter)
-              gate = "overlap";
-            else if (shorter < lo.min_jamb_ratio * std::max(hl, hr))
-              gate = "jamb_ratio";
-            else if (lo.horizon_row >= 0 &&
-                     (std::max(top(*bl), top(*br)) > lo.horizon_row - lo.horizon_margin ||
-                      std::min(bot(*bl), bot(*br)) < lo.horizon_row + lo.horizon_margin))
-              gate = "horizon";
-            else if (aspect < lo.min_aspect)
-              gate = "min_aspect";
-            else if (aspect > lo.max_aspect)
-              gate = "max_aspect";
-            else if (lv.Contrast() < lo.min_contrast)
-              gate = "contrast";
-            else if (!lv.NoBrighterThanEitherWall())
-              gate = "brighter";
-            else
-              gate = "passes";
-          }
-        }
-        if (!found) ++c.missed_gate[gate];
-        const LeafLevels levels = LevelsOfBox(integral, w);
+        if (!found)
+          ++c.missed_gate[left && right && left != right
+                              ? ToString(JudgeLeaf(integral, *left, *right, leaf))
+                              : "no pair"];
+        const auto [box_left, box_right] = JambsOfBox(w);
+        const LeafLevels levels = MeasureLeaf(integral, box_left, box_right, leaf.wall_strip);
         (found ? c.found_leaf : c.missed_leaf)
             .emplace_back(levels.Contrast(), levels.NoBrighterThanEitherWall());
         door_boxes.push_back(w);
         (found ? c.found_floor : c.missed_floor)
             .emplace_back(FloorEdge(dy_integral, w.x, w.x + w.width, w.y, w.y + w.height), true);
         if (chroma.ok()) {
-          const auto [dn, df] = ChromaDistance(chroma, w.x, w.x + w.width, w.y, w.y + w.height);
+          const auto [dn, df] = ChromaDistance(chroma, box_left, box_right);
           (found ? c.found_near : c.missed_near).emplace_back(dn, true);
           (found ? c.found_far : c.missed_far).emplace_back(df, true);
         }
         drawn.emplace_back(w, found);
         missed |= !found;
       }
-      // Every pair the leaf cue's geometry admits that overlaps no labelled door.
-      const LeafOptions leaf = LeafOptionsFor(params, r.working.rows);
-      for (size_t i = 0; i < v.size(); ++i)
-        for (size_t j = 0; j < v.size(); ++j) {
-          const Segment& l = v[i];
-          const Segment& rr = v[j];
+      // Every pair the leaf cue's geometry admits (it passes every gate before the contrast)
+      // that overlaps no labelled door.
+      for (const Segment& l : v)
+        for (const Segment& rr : v) {
           const float xl = 0.5f * (l.a.x + l.b.x), xr = 0.5f * (rr.a.x + rr.b.x);
+          if (xr <= xl) continue;
+          const LeafGate gate = JudgeLeaf(integral, l, rr, leaf);
+          if (gate != LeafGate::kContrast && gate != LeafGate::kBrighter &&
+              gate != LeafGate::kPasses)
+            continue;
           const float top = std::max(std::min(l.a.y, l.b.y), std::min(rr.a.y, rr.b.y));
           const float bottom = std::min(std::max(l.a.y, l.b.y), std::max(rr.a.y, rr.b.y));
           const float width = xr - xl, height = bottom - top;
-          if (width < leaf.min_width || width > leaf.max_width || height < leaf.min_height)
-            continue;
-          if (height / width < leaf.min_aspect || height / width > leaf.max_aspect) continue;
           const cv::Rect2f box{xl, top, width, height};
           bool door = false;
           for (const cv::Rect2f& d : door_boxes) door |= IoU(box, d) >= 0.1f;
@@ -325,7 +266,7 @@ int Run(const std::string& path, const std::string& draw_dir) {
           c.other_leaf.emplace_back(levels.Contrast(), levels.NoBrighterThanEitherWall());
           c.other_floor.emplace_back(FloorEdge(dy_integral, xl, xr, top, bottom), true);
           if (chroma.ok()) {
-            const auto [dn, df] = ChromaDistance(chroma, xl, xr, top, bottom);
+            const auto [dn, df] = ChromaDistance(chroma, l, rr);
             c.other_near.emplace_back(dn, true);
             c.other_far.emplace_back(df, true);
           }

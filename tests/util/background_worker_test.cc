@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -62,14 +63,18 @@ Job Logging(Log* log, std::string name) {
       [log, name](const std::string& m) { log->Add(name + " failed: " + m); }};
 }
 
-// A job that says it started, then waits at `gate`; logs whether it passed or was cancelled.
-Job Blocking(Log* log, std::string name, Gate* gate, std::promise<void>* started) {
-  return {[=](const JobControl& c) {
-            started->set_value();
-            log->Add(name + (gate->Pass(c) ? "-passed" : "-cancelled"));
-          },
-          {},
-          {}};
+// Posts a job that waits at `gate` (logging whether it passed or was cancelled) and returns
+// once it runs: the job is then certainly in progress.
+void StartBlocking(BackgroundWorker& worker, int lane, Log* log, std::string name, Gate* gate) {
+  auto started = std::make_shared<std::promise<void>>();  // the job may outlive this call's frame
+  std::future<void> running = started->get_future();
+  worker.Post(lane, {[=](const JobControl& c) {
+                       started->set_value();
+                       log->Add(name + (gate->Pass(c) ? "-passed" : "-cancelled"));
+                     },
+                     {},
+                     {}});
+  running.wait();
 }
 
 TEST(BackgroundWorker, RunsAJobWithProgressAndGoesIdle) {
@@ -115,9 +120,7 @@ TEST(BackgroundWorker, TheNewestJobOfALaneReplacesTheWaitingOneAndLowerLanesGoFi
   BackgroundWorker worker("lanes", 2);
   Log log;
   Gate gate;
-  std::promise<void> started;
-  worker.Post(1, Blocking(&log, "running", &gate, &started));
-  started.get_future().wait();
+  StartBlocking(worker, 1, &log, "running", &gate);
   worker.Post(1, Logging(&log, "frame 1"));
   worker.Post(1, Logging(&log, "frame 2"));  // replaces frame 1: it never runs
   worker.Post(0, Logging(&log, "open"));     // posted last, runs first
@@ -132,9 +135,7 @@ TEST(BackgroundWorker, DropForgetsTheWaitingJob) {
   BackgroundWorker worker("drop", 2);
   Log log;
   Gate gate;
-  std::promise<void> started;
-  worker.Post(0, Blocking(&log, "running", &gate, &started));
-  started.get_future().wait();
+  StartBlocking(worker, 0, &log, "running", &gate);
   worker.Post(1, Logging(&log, "stale frame"));
   worker.Drop(1);
   EXPECT_FALSE(worker.Waiting(1));
@@ -148,26 +149,20 @@ TEST(BackgroundWorker, PreemptionCancelsOnlyTheRunningJobItNames) {
   Log log;
   {  // a load (lane 0) runs: a newer evaluation (lane 1, kSameLane) does not stop it
     Gate gate;
-    std::promise<void> started;
-    worker.Post(0, Blocking(&log, "load", &gate, &started));
-    started.get_future().wait();
+    StartBlocking(worker, 0, &log, "load", &gate);
     worker.Post(1, Logging(&log, "evaluate"), Preempt::kSameLane);
     gate.Open();
     worker.WaitIdle();
   }
   {  // an evaluation runs: a newer evaluation stops it
     Gate gate;
-    std::promise<void> started;
-    worker.Post(1, Blocking(&log, "old evaluate", &gate, &started));
-    started.get_future().wait();
+    StartBlocking(worker, 1, &log, "old evaluate", &gate);
     worker.Post(1, Logging(&log, "new evaluate"), Preempt::kSameLane);
     worker.WaitIdle();
   }
   {  // an evaluation runs: a new set (lane 0, kAny) stops it
     Gate gate;
-    std::promise<void> started;
-    worker.Post(1, Blocking(&log, "evaluate again", &gate, &started));
-    started.get_future().wait();
+    StartBlocking(worker, 1, &log, "evaluate again", &gate);
     worker.Post(0, Logging(&log, "new set"), Preempt::kAny);
     worker.WaitIdle();
   }
@@ -180,9 +175,7 @@ TEST(BackgroundWorker, CancelReachesARunningJobAndOneNotStartedYetButNotTheNext)
   BackgroundWorker worker("cancel");
   Log log;
   Gate gate;
-  std::promise<void> started;
-  worker.Post(0, Blocking(&log, "running", &gate, &started));
-  started.get_future().wait();
+  StartBlocking(worker, 0, &log, "running", &gate);
   worker.Post(0, Logging(&log, "waiting"));
   worker.Cancel();  // both: the running one stops, the waiting one starts cancelled
   worker.WaitIdle();
@@ -197,9 +190,7 @@ TEST(BackgroundWorker, TheDestructorStopsTheRunningJobAndDropsTheWaiting) {
   Gate gate;  // never opened: only the cancel can end the job
   {
     BackgroundWorker worker("shutdown", 2);
-    std::promise<void> started;
-    worker.Post(0, Blocking(&log, "running", &gate, &started));
-    started.get_future().wait();
+    StartBlocking(worker, 0, &log, "running", &gate);
     worker.Post(1, Logging(&log, "waiting"));
   }  // joins here
   EXPECT_EQ(log.lines, (std::vector<std::string>{"running-cancelled"}));
